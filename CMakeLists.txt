@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.16)
+project(sovs VERSION 0.1.0 LANGUAGES CXX)
+
+option(BUILD_TESTS "Build the GoogleTest suites and register them with ctest" ON)
+option(BUILD_TUTORIALS "Build the tutorial executables" ON)
+option(BUILD_APPS "Build the applications (sovs-experiments)" ON)
+option(BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
+option(BUILD_ROBOT_MUJOCO "Build the MuJoCo-backed simulated arm module" ON)
+option(BUILD_VISION_SIM "Build the rendered-AprilTag camera module" ON)
+option(SOVS_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# ViSP's config sets C++17 and appends -fopenmp -fPIC to the global flags.
+find_package(VISP 3.5 REQUIRED COMPONENTS visp_core visp_visual_features visp_vs visp_robot visp_vision visp_detection
+                                          visp_io visp_gui)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+if(SOVS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+include(cmake/sovsModule.cmake)
+
+if(BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+endif()
+if(BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+set(SOVS_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+set(SOVS_INSTALL_DATA_DIR "${CMAKE_INSTALL_DATADIR}/sovs")
+
+add_subdirectory(modules)
+if(BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(BUILD_TUTORIALS)
+  add_subdirectory(tutorial)
+endif()
+if(BUILD_TESTS)
+  add_subdirectory(test)
+endif()
+
+install(DIRECTORY data/ DESTINATION ${SOVS_INSTALL_DATA_DIR})
+
+set(SOVS_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/sovs)
+install(EXPORT sovsTargets NAMESPACE sovs:: DESTINATION ${SOVS_CMAKE_DIR})
+configure_package_config_file(cmake/sovsConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/sovsConfig.cmake
+                              INSTALL_DESTINATION ${SOVS_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/sovsConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sovsConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/sovsConfigVersion.cmake
+        DESTINATION ${SOVS_CMAKE_DIR})

@@ -1,0 +1,7 @@
+add_subdirectory(sovs)
+if(BUILD_ROBOT_MUJOCO)
+  add_subdirectory(robot_mujoco)
+endif()
+if(BUILD_VISION_SIM)
+  add_subdirectory(vision_sim)
+endif()

@@ -1,0 +1,18 @@
+file(GLOB_RECURSE SOVS_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+sovs_add_module(sovs SOURCES ${SOVS_SOURCES} DEPENDS visp_core visp_visual_features visp_vs Eigen3::Eigen)
+
+if(BUILD_TESTS)
+  file(GLOB_RECURSE SOVS_TESTS CONFIGURE_DEPENDS test/*.cpp)
+  foreach(src ${SOVS_TESTS})
+    get_filename_component(name ${src} NAME_WE)
+    sovs_add_gtest(${name} ${src} LIBS visp_sovs visp_robot LABELS sovs)
+  endforeach()
+endif()
+
+if(BUILD_BENCHMARKS)
+  file(GLOB SOVS_BENCHMARKS CONFIGURE_DEPENDS benchmark/*.cpp)
+  foreach(src ${SOVS_BENCHMARKS})
+    get_filename_component(name ${src} NAME_WE)
+    sovs_add_benchmark(${name} ${src} LIBS visp_sovs)
+  endforeach()
+endif()

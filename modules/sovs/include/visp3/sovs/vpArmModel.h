@@ -1,0 +1,55 @@
+/*!
+  \file vpArmModel.h
+  \brief The small model interface that the joint-space mapping and the computed torque of sovs need of a serial arm.
+*/
+#ifndef vpArmModel_h
+#define vpArmModel_h
+
+#include <Eigen/Core>
+
+#include <visp3/core/vpConfig.h>
+#include <visp3/core/vpHomogeneousMatrix.h>
+
+/*!
+  \class vpArmModel
+  \ingroup group_sovs_robot
+
+  \brief Kinematic and dynamic model of a serial arm carrying a camera, evaluated at one state \f$(\theta,
+  \dot\theta)\f$.
+
+  In the manner of Pinocchio's Model/Data split, update() computes everything at the given state and the getters read
+  the results, so one update() serves the whole control step. The quantities, all at the state of the last update():
+  - get_fMc(): pose of the camera in the base frame;
+  - get_cJc(): camera body Jacobian, \f${\bf v} = {^c}{\bf J}_c \dot\theta\f$ with \f${\bf v}\f$ the camera twist in
+    the camera frame. It is the product \f$\mathbb{A}{\bf J}\f$ of (21);
+  - get_c_a_drift(): the classical camera acceleration (camera frame) when \f$\ddot\theta = 0\f$, so that
+    \f${\bf a} = {^c}{\bf J}_c\ddot\theta + {\bf a}_{drift}\f$. Since \f$\dot{\bf v} = {\bf a} + [v\times\omega;\ 0]\f$,
+    \f${\bf a}_{drift} = \frac{d}{dt}(\mathbb{A}{\bf J})\dot\theta - [v\times\omega;\ 0]\f$: this is the
+    \f$\mathbb{A}\dot{\bf J}\dot\theta + \dot{\mathbb{A}}{\bf J}\dot\theta\f$ term that (22) needs, with the
+    classical-acceleration correction;
+  - get_M(): joint-space inertia matrix \f${\bf M}(\theta)\f$;
+  - get_h(): bias forces \f${\bf C}(\theta,\dot\theta)\dot\theta + {\bf G}(\theta)\f$;
+  - get_friction(): \f${\bf F}_v\dot\theta + {\bf F}_c\,\mathrm{sign}(\dot\theta)\f$.
+*/
+class VISP_EXPORT vpArmModel
+{
+public:
+  typedef Eigen::Matrix<double, 6, Eigen::Dynamic> Matrix6X;
+  typedef Eigen::Matrix<double, 6, 1> Vector6;
+
+  virtual ~vpArmModel() = default;
+
+  //! Number of joints.
+  virtual unsigned int nq() const = 0;
+  //! Evaluates the model at joint positions \e q (rad) and velocities \e dq (rad/s), both of size nq().
+  virtual void update(const Eigen::VectorXd &q, const Eigen::VectorXd &dq) = 0;
+
+  virtual vpHomogeneousMatrix get_fMc() const = 0;
+  virtual const Matrix6X &get_cJc() const = 0;
+  virtual const Vector6 &get_c_a_drift() const = 0;
+  virtual const Eigen::MatrixXd &get_M() const = 0;
+  virtual const Eigen::VectorXd &get_h() const = 0;
+  virtual const Eigen::VectorXd &get_friction() const = 0;
+};
+
+#endif

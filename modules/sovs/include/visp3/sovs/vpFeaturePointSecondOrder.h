@@ -1,0 +1,72 @@
+/*!
+  \file vpFeaturePointSecondOrder.h
+  \brief Normalized image point with its interaction matrix and its time derivative (SO-IBVS).
+*/
+#ifndef vpFeaturePointSecondOrder_h
+#define vpFeaturePointSecondOrder_h
+
+#include <visp3/sovs/vpBasicFeatureSecondOrder.h>
+
+/*!
+  \class vpFeaturePointSecondOrder
+  \ingroup group_sovs_features
+
+  \brief A normalized image point \f${\bf s} = (x, y)\f$ of a scene point at depth \f$Z\f$ in the camera frame, as in
+  the paper's SO-IBVS (section III-A-2).
+
+  The interaction matrix is (29):
+  \f[ {\bf L} = \begin{bmatrix} -1/Z & 0 & x/Z & xy & -(1+x^2) & y \\
+                                0 & -1/Z & y/Z & 1+y^2 & -xy & -x \end{bmatrix}. \f]
+  Its derivative follows by the chain rule from \f$(\dot x, \dot y) = {\bf L}{\bf v}\f$ and the depth rate of a point
+  fixed in the scene, \f$\dot Z = -v_z - \omega_x\, y Z + \omega_y\, x Z\f$; with \f$\rho = 1/Z\f$,
+  \f$\dot\rho = -\dot Z / Z^2\f$:
+  \f[ \dot{\bf L} = \begin{bmatrix} -\dot\rho & 0 & \dot x\rho + x\dot\rho & \dot x y + x \dot y & -2x\dot x & \dot y \\
+                      0 & -\dot\rho & \dot y\rho + y\dot\rho & 2y\dot y & -\dot x y - x\dot y & -\dot x \end{bmatrix}. \f]
+
+  \code
+#include <visp3/sovs/vpFeaturePointSecondOrder.h>
+
+int main()
+{
+  vpFeaturePointSecondOrder p;
+  p.buildFrom(0.1, -0.05, 1.2); // x, y (normalized), Z (m)
+  vpColVector v(6, 0.);
+  v[0] = 0.02;
+  std::cout << p.interaction() << "\n" << p.interactionDerivative(v) << std::endl;
+}
+  \endcode
+*/
+class VISP_EXPORT vpFeaturePointSecondOrder : public vpBasicFeatureSecondOrder
+{
+public:
+  vpFeaturePointSecondOrder();
+
+  vpFeaturePointSecondOrder &buildFrom(double x, double y, double Z);
+
+  void computeInteraction(const Twist &v, unsigned int select, InteractionBlock L,
+                          InteractionBlock L_dot) const override;
+
+  void display(const vpCameraParameters &cam, const vpImage<unsigned char> &I, const vpColor &color = vpColor::green,
+               unsigned int thickness = 1) const override;
+  void display(const vpCameraParameters &cam, const vpImage<vpRGBa> &I, const vpColor &color = vpColor::green,
+               unsigned int thickness = 1) const override;
+  vpFeaturePointSecondOrder *duplicate() const override;
+  void init() override;
+  void print(unsigned int select = FEATURE_ALL) const override;
+
+  double get_x() const { return s[0]; }
+  double get_y() const { return s[1]; }
+  //! Depth of the point in the camera frame (m).
+  double get_Z() const { return Z; }
+  void set_x(double x);
+  void set_y(double y);
+  void set_Z(double Z);
+
+  static unsigned int selectX();
+  static unsigned int selectY();
+
+private:
+  double Z;
+};
+
+#endif

@@ -1,0 +1,109 @@
+/*!
+  \file vpFeatureQuaternion.h
+  \brief Orientation feature: the vector part of a unit quaternion, with its interaction matrix and its derivative.
+*/
+#ifndef vpFeatureQuaternion_h
+#define vpFeatureQuaternion_h
+
+#include <visp3/core/vpHomogeneousMatrix.h>
+#include <visp3/core/vpQuaternionVector.h>
+#include <visp3/core/vpRotationMatrix.h>
+#include <visp3/sovs/vpBasicFeatureSecondOrder.h>
+
+/*!
+  \class vpFeatureQuaternion
+  \ingroup group_sovs_features
+
+  \brief The camera orientation as the vector part \f${\bf q} = (q_1, q_2, q_3)\f$ of a unit quaternion
+  \f$q = (q_0, {\bf q})\f$, the orientation feature of the paper's quaternion PBVS (section II-A).
+
+  With the type vpFeatureQuaternion::cdRc the quaternion is that of \f${^{c^*}}{\bf R}_c\f$, the rotation from the
+  current to the desired camera frame; with vpFeatureQuaternion::cRcd it is that of
+  \f${^{c}}{\bf R}_{c^*} = {^{c^*}}{\bf R}_c^\top\f$, whose vector part is the opposite. Of the two quaternions
+  \f$\pm q\f$ of a rotation, the one with \f$q_0 \geq 0\f$ (the shorter rotation, angle at most \f$\pi\f$) is kept;
+  \f$q_0 = \sqrt{1 - \|{\bf q}\|^2}\f$ is readable with get_q0().
+
+  \b Interaction \b matrix. For cdRc the desired frame is fixed, so
+  \f$\dot{q} = \frac{1}{2} q \circ \omega\f$ (6) with \f$\omega\f$ in the camera frame, whose vector part is (12)-(13):
+  \f[ \dot{\bf q} = {\bf B}_1(q)\, \omega, \qquad
+      {\bf B}_1(q) = \frac{1}{2}\left(q_0 {\bf I}_3 + [{\bf q}]_\times\right), \qquad
+      {\bf L}_{\bf q} = \begin{bmatrix} {\bf 0}_3 & {\bf B}_1(q) \end{bmatrix}, \f]
+  and \f$\dot{q}_0 = -\frac{1}{2}{\bf q}^\top\omega\f$. For cRcd, \f${\bf L} = -[{\bf 0}_3\ \ {\bf B}_1(q)]\f$ with the
+  quaternion \f$q\f$ of \f${^{c^*}}{\bf R}_c\f$.
+
+  \b Derivative. By the chain rule (17),
+  \f[ \dot{\bf B}_1 = \frac{1}{2}\left(\dot{q}_0 {\bf I}_3 + [\dot{\bf q}]_\times\right), \qquad
+      \dot{\bf L}_{\bf q} = \begin{bmatrix} {\bf 0}_3 & \dot{\bf B}_1 \end{bmatrix} \f]
+  (negated for cRcd), where \f$\dot q\f$ is the quaternion rate for the twist given to interactionDerivative().
+
+  \b Singularity. \f$\det {\bf B}_1 = q_0 / 8\f$: at a rotation of \f$\pi\f$ (\f$q_0 = 0\f$) the interaction matrix
+  loses rank along \f${\bf q}\f$. vpServoSecondOrder then truncates that singular value, so the command stays finite;
+  close to it the command along the rotation axis grows like \f$1/q_0\f$.
+
+  \code
+#include <visp3/sovs/vpFeatureQuaternion.h>
+
+int main()
+{
+  vpHomogeneousMatrix cdMc(0.1, 0.0, 0.2, vpMath::rad(10), vpMath::rad(-20), vpMath::rad(30));
+  vpFeatureQuaternion q(vpFeatureQuaternion::cdRc);
+  q.buildFrom(cdMc);
+  vpColVector v(6, 0.);
+  v[4] = 0.1; // rotate about the camera y axis at 0.1 rad/s
+  vpMatrix L = q.interaction();                // 3 x 6
+  vpMatrix L_dot = q.interactionDerivative(v); // 3 x 6
+  std::cout << "q0 = " << q.get_q0() << "\nL =\n" << L << "\nL_dot =\n" << L_dot << std::endl;
+}
+  \endcode
+*/
+class VISP_EXPORT vpFeatureQuaternion : public vpBasicFeatureSecondOrder
+{
+public:
+  //! Which rotation the quaternion represents.
+  typedef enum {
+    cdRc, //!< \f${^{c^*}}{\bf R}_c\f$: rotation from the current to the desired camera frame (the paper's choice).
+    cRcd  //!< \f${^{c}}{\bf R}_{c^*}\f$: its inverse.
+  } vpFeatureQuaternionRotationRepresentationType;
+
+  vpFeatureQuaternion();
+  explicit vpFeatureQuaternion(vpFeatureQuaternionRotationRepresentationType r);
+
+  vpFeatureQuaternion &buildFrom(const vpRotationMatrix &R);
+  vpFeatureQuaternion &buildFrom(const vpHomogeneousMatrix &M);
+  vpFeatureQuaternion &buildFrom(const vpQuaternionVector &q);
+  vpFeatureQuaternion &buildFrom(double q0, double q1, double q2, double q3);
+
+  void computeInteraction(const Twist &v, unsigned int select, InteractionBlock L,
+                          InteractionBlock L_dot) const override;
+
+  void display(const vpCameraParameters &cam, const vpImage<unsigned char> &I, const vpColor &color = vpColor::green,
+               unsigned int thickness = 1) const override;
+  void display(const vpCameraParameters &cam, const vpImage<vpRGBa> &I, const vpColor &color = vpColor::green,
+               unsigned int thickness = 1) const override;
+  vpFeatureQuaternion *duplicate() const override;
+  void init() override;
+  void print(unsigned int select = FEATURE_ALL) const override;
+
+  //! Scalar part \f$q_0 \geq 0\f$ of the represented quaternion.
+  double get_q0() const { return q0; }
+  double get_q1() const { return s[0]; }
+  double get_q2() const { return s[1]; }
+  double get_q3() const { return s[2]; }
+  vpFeatureQuaternionRotationRepresentationType getFeatureQuaternionType() const { return rotation; }
+  void setFeatureQuaternionType(vpFeatureQuaternionRotationRepresentationType r);
+
+  static unsigned int selectQ1();
+  static unsigned int selectQ2();
+  static unsigned int selectQ3();
+
+private:
+  // Stores the quaternion of the represented rotation, scalar part made non-negative; validates it.
+  void setQuaternion(double w, double x, double y, double z);
+  // Quaternion extraction from the 9 entries of a rotation, validated as orthonormal.
+  void setFromRotation(const double R[3][3]);
+
+  vpFeatureQuaternionRotationRepresentationType rotation;
+  double q0;
+};
+
+#endif

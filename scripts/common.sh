@@ -1,0 +1,28 @@
+# Shared by the quick-start scripts: install what is missing, then configure and build.
+# Usage (sourced): sovs_prepare <build-dir> [extra cmake arguments...]
+set -euo pipefail
+
+SOVS_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+SOVS_PACKAGES=(cmake g++ make pkg-config libvisp-dev libeigen3-dev libopencv-dev libmujoco-dev libqhull-dev
+               googletest libgtest-dev libbenchmark-dev gnuplot-nox)
+
+sovs_install_packages() {
+  local missing=()
+  for p in "${SOVS_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "sovs: installing ${missing[*]}"
+  local sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+sovs_prepare() {
+  local build_dir="$1"
+  shift
+  sovs_install_packages
+  cmake -S "$SOVS_ROOT" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "$@"
+  cmake --build "$build_dir" -j "$(nproc)"
+}
