@@ -5,6 +5,7 @@
 #ifndef vpServoSecondOrder_h
 #define vpServoSecondOrder_h
 
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
@@ -83,6 +84,8 @@ public:
   } vpErrorDerivativeType;
 
   vpServoSecondOrder();
+  vpServoSecondOrder(const vpServoSecondOrder &) = delete;
+  vpServoSecondOrder &operator=(const vpServoSecondOrder &) = delete;
 
   /*!
     Adds a feature and its desired value. Both are kept by reference and must outlive the task; their values are read
@@ -150,16 +153,17 @@ private:
 
   struct Entry {
     vpBasicFeatureSecondOrder *s;
-    vpBasicFeatureSecondOrder *s_star; // nullptr: desired value zero
+    vpBasicFeatureSecondOrder *s_star; // the user's, or a zero feature owned by the task
     unsigned int select;
     unsigned int dim;
   };
 
   void addEntry(vpBasicFeatureSecondOrder &s, vpBasicFeatureSecondOrder *s_star, unsigned int select);
-  void checkReady() const;
-  void pseudoInverseSolve(); // fills Lp and rank from L_hat
+  void resize();
+  void pseudoInverse(); // fills Lp and rank from L_hat
 
   std::vector<Entry> features;
+  std::vector<std::unique_ptr<vpBasicFeatureSecondOrder> > ownedDesired;
   unsigned int dim;
   vpServo::vpServoIteractionMatrixType lType;
   vpErrorDerivativeType edotType;

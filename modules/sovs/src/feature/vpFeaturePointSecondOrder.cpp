@@ -1,0 +1,114 @@
+#include <cmath>
+
+#include <visp3/core/vpMeterPixelConversion.h>
+#include <visp3/core/vpDisplay.h>
+#include <visp3/sovs/vpFeaturePointSecondOrder.h>
+#include <visp3/visual_features/vpFeatureException.h>
+
+#include "vpFeatureCheck.h"
+
+vpFeaturePointSecondOrder::vpFeaturePointSecondOrder() : vpBasicFeatureSecondOrder(), Z(1.) { init(); }
+
+void vpFeaturePointSecondOrder::init()
+{
+  // Two components (x, y) plus the depth, which is a parameter of L but not a feature.
+  dim_s = 2;
+  nbParameters = 3;
+  s.resize(dim_s, true);
+  Z = 1.;
+  if (flags == nullptr)
+    flags = new bool[nbParameters];
+  for (unsigned int i = 0; i < nbParameters; ++i)
+    flags[i] = false;
+}
+
+void vpFeaturePointSecondOrder::set_x(double x)
+{
+  sovs_detail::checkFinite(x, "vpFeaturePointSecondOrder", "x");
+  s[0] = x;
+  flags[0] = true;
+}
+
+void vpFeaturePointSecondOrder::set_y(double y)
+{
+  sovs_detail::checkFinite(y, "vpFeaturePointSecondOrder", "y");
+  s[1] = y;
+  flags[1] = true;
+}
+
+void vpFeaturePointSecondOrder::set_Z(double Z_)
+{
+  sovs_detail::checkFinite(Z_, "vpFeaturePointSecondOrder", "Z");
+  if (Z_ <= 0.)
+    throw vpFeatureException(vpFeatureException::badInitializationError,
+                             "vpFeaturePointSecondOrder: the depth Z = %g m must be > 0 (point behind the camera)", Z_);
+  Z = Z_;
+  flags[2] = true;
+}
+
+vpFeaturePointSecondOrder &vpFeaturePointSecondOrder::buildFrom(double x, double y, double Z_)
+{
+  set_Z(Z_);
+  set_x(x);
+  set_y(y);
+  return *this;
+}
+
+void vpFeaturePointSecondOrder::computeInteraction(const Twist &v, unsigned int select, InteractionBlock L,
+                                                   InteractionBlock L_dot) const
+{
+  checkInitialized("vpFeaturePointSecondOrder");
+  const double x = s[0], y = s[1];
+  const double rho = 1. / Z;
+  Eigen::Matrix<double, 2, 6> Lf;
+  Lf << -rho, 0, x * rho, x * y, -(1 + x * x), y, 0, -rho, y * rho, 1 + y * y, -x * y, -x;
+
+  // Rates of x, y and of the inverse depth for a scene point fixed in the world.
+  const Eigen::Vector2d xy_dot = Lf * v;
+  const double xd = xy_dot[0], yd = xy_dot[1];
+  const double Z_dot = -v[2] - v[3] * y * Z + v[4] * x * Z;
+  const double rho_dot = -Z_dot * rho * rho;
+  Eigen::Matrix<double, 2, 6> Lf_dot;
+  Lf_dot << -rho_dot, 0, xd * rho + x * rho_dot, xd * y + x * yd, -2 * x * xd, yd, 0, -rho_dot, yd * rho + y * rho_dot,
+      2 * y * yd, -xd * y - x * yd, -xd;
+
+  Eigen::Index row = 0;
+  for (unsigned int i = 0; i < 2; ++i) {
+    if (!(FEATURE_LINE[i] & select))
+      continue;
+    L.row(row) = Lf.row(i);
+    L_dot.row(row) = Lf_dot.row(i);
+    ++row;
+  }
+}
+
+void vpFeaturePointSecondOrder::print(unsigned int select) const
+{
+  std::cout << "Point:";
+  if (FEATURE_LINE[0] & select)
+    std::cout << "  x = " << s[0];
+  if (FEATURE_LINE[1] & select)
+    std::cout << "  y = " << s[1];
+  std::cout << "  Z = " << Z << std::endl;
+}
+
+vpFeaturePointSecondOrder *vpFeaturePointSecondOrder::duplicate() const { return new vpFeaturePointSecondOrder; }
+
+void vpFeaturePointSecondOrder::display(const vpCameraParameters &cam, const vpImage<unsigned char> &I,
+                                        const vpColor &color, unsigned int thickness) const
+{
+  double u = 0., v = 0.;
+  vpMeterPixelConversion::convertPoint(cam, s[0], s[1], u, v);
+  vpDisplay::displayCross(I, vpImagePoint(v, u), 15, color, thickness);
+}
+
+void vpFeaturePointSecondOrder::display(const vpCameraParameters &cam, const vpImage<vpRGBa> &I, const vpColor &color,
+                                        unsigned int thickness) const
+{
+  double u = 0., v = 0.;
+  vpMeterPixelConversion::convertPoint(cam, s[0], s[1], u, v);
+  vpDisplay::displayCross(I, vpImagePoint(v, u), 15, color, thickness);
+}
+
+unsigned int vpFeaturePointSecondOrder::selectX() { return FEATURE_LINE[0]; }
+unsigned int vpFeaturePointSecondOrder::selectY() { return FEATURE_LINE[1]; }

@@ -1,0 +1,78 @@
+#include <cmath>
+
+#include <visp3/sovs/vpServoFirstOrderAcceleration.h>
+#include <visp3/vs/vpServoException.h>
+
+vpServoFirstOrderAcceleration::vpServoFirstOrderAcceleration(vpServo &task_, double gamma_)
+  : task(&task_), gamma(0.), dt(0.), feedforward(false), hasPrevious(false), v(6, 0.), v_prev(6, 0.), a_ff(6, 0.)
+{
+  setGamma(gamma_);
+}
+
+void vpServoFirstOrderAcceleration::setGamma(double gamma_)
+{
+  if (!std::isfinite(gamma_) || gamma_ <= 0.)
+    throw vpServoException(vpServoException::servoError,
+                           "vpServoFirstOrderAcceleration: gamma = %g 1/s must be finite and > 0", gamma_);
+  gamma = gamma_;
+}
+
+void vpServoFirstOrderAcceleration::setFeedForward(bool enable, double dt_)
+{
+  if (enable && !(std::isfinite(dt_) && dt_ > 0.))
+    throw vpServoException(vpServoException::servoError,
+                           "vpServoFirstOrderAcceleration: the feed-forward time step dt = %g s must be > 0", dt_);
+  feedforward = enable;
+  dt = dt_;
+  reset();
+}
+
+void vpServoFirstOrderAcceleration::reset()
+{
+  hasPrevious = false;
+  a_ff = 0.;
+}
+
+vpColVector vpServoFirstOrderAcceleration::computeControlLaw(const vpColVector &v_c)
+{
+  v = task->computeControlLaw();
+  return accelerationFrom(v_c);
+}
+
+vpColVector vpServoFirstOrderAcceleration::computeControlLaw(const vpColVector &v_c, double t)
+{
+  if (!std::isfinite(t) || t < 0.)
+    throw vpServoException(vpServoException::servoError,
+                           "vpServoFirstOrderAcceleration: the time t = %g s must be finite and >= 0", t);
+  v = task->computeControlLaw(t);
+  return accelerationFrom(v_c);
+}
+
+vpColVector vpServoFirstOrderAcceleration::accelerationFrom(const vpColVector &v_c)
+{
+  if (v_c.size() != 6)
+    throw vpException(vpException::dimensionError,
+                      "vpServoFirstOrderAcceleration: the camera twist must have 6 values, got %u", v_c.size());
+  for (unsigned int i = 0; i < 6; ++i)
+    if (!std::isfinite(v_c[i]))
+      throw vpServoException(vpServoException::servoError,
+                             "vpServoFirstOrderAcceleration: v_c[%u] is not finite (%g)", i, v_c[i]);
+  if (v.size() != 6)
+    throw vpException(vpException::dimensionError,
+                      "vpServoFirstOrderAcceleration: the vpServo task gives %u velocities, not a 6-DoF camera twist",
+                      v.size());
+
+  if (feedforward && hasPrevious)
+    a_ff = (v - v_prev) / dt;
+  else
+    a_ff = 0.;
+  v_prev = v;
+  hasPrevious = true;
+
+  // (27)/(28) prescribe the twist rate; the classical acceleration that realises it removes [v x w; 0] (16).
+  vpColVector a = a_ff + gamma * (v - v_c);
+  a[0] -= v_c[1] * v_c[5] - v_c[2] * v_c[4];
+  a[1] -= v_c[2] * v_c[3] - v_c[0] * v_c[5];
+  a[2] -= v_c[0] * v_c[4] - v_c[1] * v_c[3];
+  return a;
+}
