@@ -7,6 +7,7 @@ option(BUILD_APPS "Build the applications (sovs-experiments)" ON)
 option(BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
 option(BUILD_ROBOT_MUJOCO "Build the MuJoCo-backed simulated arm module" ON)
 option(BUILD_VISION_SIM "Build the rendered-AprilTag camera module" ON)
+option(BUILD_SHARED_LIBS "Build the modules as shared libraries, as ViSP does" ON)
 option(SOVS_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

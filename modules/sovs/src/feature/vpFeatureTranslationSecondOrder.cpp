@@ -1,5 +1,7 @@
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 #include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
 #include <visp3/visual_features/vpFeatureException.h>
 

@@ -1,5 +1,7 @@
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 #include <visp3/sovs/vpServoSecondOrder.h>
 #include <visp3/vs/vpServoException.h>
 
@@ -184,17 +186,17 @@ void vpServoSecondOrder::computeControlLaw(const vpColVector &v, vpColVector &a)
 
   switch (edotType) {
   case ERROR_DERIVATIVE_LV:
-    e_dot.noalias() = L * tw;
+    e_dot.noalias() = L.lazyProduct(tw);
     break;
   case ERROR_DERIVATIVE_LV_MINUS_SDOT:
-    e_dot.noalias() = L * tw;
+    e_dot.noalias() = L.lazyProduct(tw);
     e_dot -= sd_dot;
     break;
   case ERROR_DERIVATIVE_FINITE_DIFFERENCE:
     if (hasPrevious) {
       e_dot = (e - e_prev) / dt_fd;
     } else {
-      e_dot.noalias() = L * tw;
+      e_dot.noalias() = L.lazyProduct(tw);
       e_dot -= sd_dot;
     }
     break;
@@ -222,13 +224,13 @@ void vpServoSecondOrder::computeControlLaw(const vpColVector &v, vpColVector &a)
   coriolis.head<3>() = tw.head<3>().cross(tw.tail<3>());
   coriolis.tail<3>().setZero();
   rhs = sd_ddot - kd * e_dot - kp * e;
-  rhs.noalias() -= L * coriolis;
-  rhs.noalias() -= L_hat_dot * tw;
+  rhs.noalias() -= L.lazyProduct(coriolis);
+  rhs.noalias() -= L_hat_dot.lazyProduct(tw);
   pseudoInverse();
 
   if (a.size() != 6)
     a.resize(6, false);
-  const Vector6 acc = Lp * rhs;
+  const Vector6 acc = Lp.lazyProduct(rhs);
   for (unsigned int i = 0; i < 6; ++i) {
     if (!std::isfinite(acc[i]))
       throw vpServoException(vpServoException::servoError,
@@ -241,9 +243,26 @@ void vpServoSecondOrder::computeControlLaw(const vpColVector &v, vpColVector &a)
 
 void vpServoSecondOrder::pseudoInverse()
 {
-  // L^+ = (L^T L)^+ L^T from the eigen decomposition of the 6x6 normal matrix: fixed size, no allocation. A singular
-  // value sigma_i is kept when sigma_i > threshold * sigma_max, i.e. lambda_i > threshold^2 * lambda_max.
-  const Matrix6 A = L_hat.transpose() * L_hat;
+  // L^+ = (L^T L)^+ L^T through the 6x6 normal matrix: fixed size, no allocation. Lazy products keep Eigen's
+  // blocked GEMM, made for large matrices, out of these 6 x n ones.
+  const Matrix6 A = L_hat.transpose().lazyProduct(L_hat);
+
+  // Well-conditioned case (all PBVS and IBVS tasks away from singularities): invert by Cholesky. The 1-norm
+  // condition number is within a factor 6 of lambda_max / lambda_min; below 1e10 every singular value is far above
+  // the truncation threshold, so the eigen route below would keep them all and give the same result.
+  llt.compute(A);
+  if (llt.info() == Eigen::Success) {
+    const Matrix6 Ainv = llt.solve(Matrix6::Identity());
+    const double cond = A.cwiseAbs().colwise().sum().maxCoeff() * Ainv.cwiseAbs().colwise().sum().maxCoeff();
+    if (std::isfinite(cond) && cond < 1e10) {
+      Lp.noalias() = Ainv.lazyProduct(L_hat.transpose());
+      rank = 6;
+      return;
+    }
+  }
+
+  // Near a singularity: drop the singular values sigma_i <= threshold * sigma_max, i.e. the eigenvalues of L^T L
+  // below threshold^2 * lambda_max, so that the command stays finite.
   eig.compute(A);
   const Vector6 &lambda = eig.eigenvalues(); // increasing order
   const double lambda_max = lambda[5];
@@ -259,7 +278,7 @@ void vpServoSecondOrder::pseudoInverse()
   }
   const Matrix6 &V = eig.eigenvectors();
   const Matrix6 Ainv = V * inv.asDiagonal() * V.transpose();
-  Lp.noalias() = Ainv * L_hat.transpose();
+  Lp.noalias() = Ainv.lazyProduct(L_hat.transpose());
 }
 
 vpColVector vpServoSecondOrder::getError() const { return toVisp(e); }

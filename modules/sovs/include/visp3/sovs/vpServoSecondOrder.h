@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
 #include <visp3/sovs/vpBasicFeatureSecondOrder.h>
@@ -43,9 +44,10 @@
   - ERROR_DERIVATIVE_FINITE_DIFFERENCE: \f$\dot{\bf e}_k = ({\bf e}_k - {\bf e}_{k-1})/\delta t\f$; the first call,
     which has no previous error, uses \f${\bf L}_s{\bf v} - \dot{\bf s}^*\f$.
 
-  The pseudo-inverse is computed from the eigen decomposition of \f$\widehat{\bf L}_s^\top\widehat{\bf L}_s\f$;
-  singular values below setPseudoInverseThreshold() times the largest one are dropped, so the command stays finite
-  where \f$\widehat{\bf L}_s\f$ loses rank (a rotation of \f$\pi\f$ for the quaternion features).
+  The pseudo-inverse goes through the 6x6 normal matrix \f$\widehat{\bf L}_s^\top\widehat{\bf L}_s\f$: a
+  Cholesky solve when it is well conditioned, otherwise its eigen decomposition, dropping the singular values below
+  setPseudoInverseThreshold() times the largest one, so the command stays finite where \f$\widehat{\bf L}_s\f$
+  loses rank (a rotation of \f$\pi\f$ for the quaternion features).
 
   After the features have been added, computeControlLaw(const vpColVector &, vpColVector &) does not allocate.
 
@@ -174,6 +176,7 @@ private:
   Eigen::VectorXd e, e_prev, e_dot, sd_dot, sd_ddot, rhs, values, values_star;
   MatrixX6 L, L_dot, L_star, L_star_dot, L_hat, L_hat_dot;
   Eigen::Matrix<double, 6, Eigen::Dynamic> Lp;
+  Eigen::LLT<Matrix6> llt;
   Eigen::SelfAdjointEigenSolver<Matrix6> eig;
 };
 

@@ -1,0 +1,166 @@
+// One visual servoing control step: feature update from a pose, then the control law. ViSP's first-order PBVS
+// (vpFeatureTranslation + vpFeatureThetaU through vpServo::computeControlLaw()) runs beside the second-order laws, in
+// the same binary, on the same poses. Each benchmark also reports the worst step seen.
+#include <algorithm>
+#include <chrono>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include <visp3/core/vpMath.h>
+#include <visp3/sovs/vpFeaturePointSecondOrder.h>
+#include <visp3/sovs/vpFeatureQuaternion.h>
+#include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
+#include <visp3/sovs/vpServoSecondOrder.h>
+#include <visp3/visual_features/vpFeatureThetaU.h>
+#include <visp3/visual_features/vpFeatureTranslation.h>
+#include <visp3/vs/vpServo.h>
+
+namespace
+{
+// A small cycle of poses around the Table I start, so that each step sees new values.
+std::vector<vpHomogeneousMatrix> poses()
+{
+  std::vector<vpHomogeneousMatrix> M;
+  for (int i = 0; i < 64; ++i) {
+    const double k = i / 64.;
+    M.emplace_back(-0.32 + 0.1 * k, 0.36 - 0.05 * k, -0.4 + 0.2 * k, vpMath::rad(-5 + 10 * k), vpMath::rad(3 * k),
+                   vpMath::rad(-70 + 20 * k));
+  }
+  return M;
+}
+
+const vpHomogeneousMatrix cdMo(-0.486, 0.030, 1.422, vpMath::rad(180), 0., 0.);
+
+// Times the loop body and records the worst iteration as a counter.
+template <typename Step> void timeSteps(benchmark::State &state, Step step)
+{
+  double worst = 0.;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    step();
+    const auto t1 = std::chrono::steady_clock::now();
+    worst = std::max(worst, std::chrono::duration<double, std::micro>(t1 - t0).count());
+  }
+  state.counters["worst_us"] = worst;
+}
+
+void BM_ViSP_FO_PBVS(benchmark::State &state)
+{
+  const std::vector<vpHomogeneousMatrix> M = poses();
+  vpFeatureTranslation t(vpFeatureTranslation::cdMc);
+  vpFeatureThetaU tu(vpFeatureThetaU::cdRc);
+  t.buildFrom(M[0]);
+  tu.buildFrom(M[0]);
+  vpServo task;
+  task.setServo(vpServo::EYEINHAND_CAMERA);
+  task.setInteractionMatrixType(vpServo::CURRENT);
+  task.setLambda(2.35);
+  task.addFeature(t);
+  task.addFeature(tu);
+  size_t k = 0;
+  vpColVector v;
+  timeSteps(state, [&] {
+    const vpHomogeneousMatrix &cdMc = M[k++ % M.size()];
+    t.buildFrom(cdMc);
+    tu.buildFrom(cdMc);
+    v = task.computeControlLaw();
+    benchmark::DoNotOptimize(v.data);
+  });
+}
+
+void BM_SO_PBVS_L1(benchmark::State &state)
+{
+  const std::vector<vpHomogeneousMatrix> M = poses();
+  vpFeatureTranslationSecondOrder t(vpFeatureTranslationSecondOrder::cdMc);
+  vpFeatureQuaternion q(vpFeatureQuaternion::cdRc);
+  t.buildFrom(M[0]);
+  q.buildFrom(M[0]);
+  vpServoSecondOrder task;
+  task.addFeature(t);
+  task.addFeature(q);
+  task.setGains(11.56, 6.8);
+  vpColVector v(6, 0.), a(6);
+  v[0] = 0.05;
+  v[4] = 0.1;
+  size_t k = 0;
+  timeSteps(state, [&] {
+    const vpHomogeneousMatrix &cdMc = M[k++ % M.size()];
+    t.buildFrom(cdMc);
+    q.buildFrom(cdMc);
+    task.computeControlLaw(v, a);
+    benchmark::DoNotOptimize(a.data);
+  });
+}
+
+void BM_SO_PBVS_L2(benchmark::State &state)
+{
+  const std::vector<vpHomogeneousMatrix> M = poses();
+  vpFeatureTranslationSecondOrder t(vpFeatureTranslationSecondOrder::cMo), td(vpFeatureTranslationSecondOrder::cMo);
+  vpFeatureQuaternion q(vpFeatureQuaternion::cdRc);
+  td.buildFrom(cdMo);
+  t.buildFrom(M[0].inverse() * cdMo);
+  q.buildFrom(M[0]);
+  vpServoSecondOrder task;
+  task.addFeature(t, td);
+  task.addFeature(q);
+  task.setGains(11.56, 6.8);
+  vpColVector v(6, 0.), a(6);
+  v[0] = 0.05;
+  v[4] = 0.1;
+  // The c t_o poses are computed outside the timed loop, as a pose estimator would deliver them.
+  std::vector<vpHomogeneousMatrix> cMo;
+  for (const vpHomogeneousMatrix &cdMc : M)
+    cMo.push_back(cdMc.inverse() * cdMo);
+  size_t k = 0;
+  timeSteps(state, [&] {
+    const size_t i = k++ % M.size();
+    t.buildFrom(cMo[i]);
+    q.buildFrom(M[i]);
+    task.computeControlLaw(v, a);
+    benchmark::DoNotOptimize(a.data);
+  });
+}
+
+void BM_SO_IBVS_4points(benchmark::State &state)
+{
+  const std::vector<vpHomogeneousMatrix> M = poses();
+  const double h = 0.05; // half side of the square marker (m)
+  const double P[4][3] = {{-h, -h, 0}, {h, -h, 0}, {h, h, 0}, {-h, h, 0}};
+  std::vector<vpHomogeneousMatrix> cMo;
+  for (const vpHomogeneousMatrix &cdMc : M)
+    cMo.push_back(cdMc.inverse() * cdMo);
+  vpFeaturePointSecondOrder p[4], pd[4];
+  vpServoSecondOrder task;
+  for (int j = 0; j < 4; ++j) {
+    vpColVector X(4, 1.);
+    X[0] = P[j][0], X[1] = P[j][1], X[2] = P[j][2];
+    const vpColVector cX = cdMo * X, cXc = cMo[0] * X;
+    pd[j].buildFrom(cX[0] / cX[2], cX[1] / cX[2], cX[2]);
+    p[j].buildFrom(cXc[0] / cXc[2], cXc[1] / cXc[2], cXc[2]);
+    task.addFeature(p[j], pd[j]);
+  }
+  task.setGains(11.56, 6.8);
+  vpColVector v(6, 0.), a(6);
+  v[0] = 0.05;
+  v[4] = 0.1;
+  size_t k = 0;
+  timeSteps(state, [&] {
+    const vpHomogeneousMatrix &c = cMo[k++ % cMo.size()];
+    for (int j = 0; j < 4; ++j) {
+      const double X = c[0][0] * P[j][0] + c[0][1] * P[j][1] + c[0][3];
+      const double Y = c[1][0] * P[j][0] + c[1][1] * P[j][1] + c[1][3];
+      const double Z = c[2][0] * P[j][0] + c[2][1] * P[j][1] + c[2][3];
+      p[j].buildFrom(X / Z, Y / Z, Z);
+    }
+    task.computeControlLaw(v, a);
+    benchmark::DoNotOptimize(a.data);
+  });
+}
+} // namespace
+
+BENCHMARK(BM_ViSP_FO_PBVS);
+BENCHMARK(BM_SO_PBVS_L1);
+BENCHMARK(BM_SO_PBVS_L2);
+BENCHMARK(BM_SO_IBVS_4points);
+BENCHMARK_MAIN();

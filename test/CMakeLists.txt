@@ -1,0 +1,10 @@
+# Cross-module tests: comparisons with ViSP's first-order PBVS, allocation checks, the installed package.
+sovs_add_gtest(testCompareFirstOrderPBVS testCompareFirstOrderPBVS.cpp LIBS visp_sovs visp_robot LABELS integration)
+sovs_add_gtest(testNoAllocation testNoAllocation.cpp LIBS visp_sovs LABELS integration)
+
+# Installs sovs into a scratch prefix and builds a downstream project against it with find_package(sovs).
+add_test(NAME testInstalledPackage
+         COMMAND ${CMAKE_COMMAND} -DSOVS_BINARY_DIR=${CMAKE_BINARY_DIR} -DDOWNSTREAM_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/downstream
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream-check -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/check.cmake)
+set_tests_properties(testInstalledPackage PROPERTIES LABELS integration TIMEOUT 900 RUN_SERIAL TRUE)

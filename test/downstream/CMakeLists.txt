@@ -1,0 +1,6 @@
+# A user's project: finds the installed sovs package and links its imported target.
+cmake_minimum_required(VERSION 3.16)
+project(sovs_downstream LANGUAGES CXX)
+find_package(sovs REQUIRED)
+add_executable(downstream main.cpp)
+target_link_libraries(downstream PRIVATE sovs::sovs)

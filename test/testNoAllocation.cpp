@@ -1,0 +1,96 @@
+// The hot path of vpServoSecondOrder (feature updates from a pose, then the non-allocating control law) must not
+// touch the heap: count every operator new while it runs.
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include <gtest/gtest.h>
+
+#include <visp3/core/vpMath.h>
+#include <visp3/sovs/vpCameraVelocityIntegrator.h>
+#include <visp3/sovs/vpFeaturePointSecondOrder.h>
+#include <visp3/sovs/vpFeatureQuaternion.h>
+#include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
+#include <visp3/sovs/vpServoSecondOrder.h>
+
+namespace
+{
+std::atomic<long> allocations{0};
+}
+
+void *operator new(std::size_t n)
+{
+  ++allocations;
+  if (void *p = std::malloc(n ? n : 1))
+    return p;
+  throw std::bad_alloc();
+}
+void *operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void *p) noexcept { std::free(p); }
+void operator delete[](void *p) noexcept { std::free(p); }
+void operator delete(void *p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void *p, std::size_t) noexcept { std::free(p); }
+
+namespace
+{
+vpHomogeneousMatrix poseAt(int k)
+{
+  return vpHomogeneousMatrix(-0.3 + 0.001 * k, 0.3, -0.4, vpMath::rad(-5. + 0.1 * k), 0.1, vpMath::rad(-60.));
+}
+} // namespace
+
+TEST(NoAllocation, PBVSStep)
+{
+  const vpHomogeneousMatrix cdMo(-0.486, 0.030, 1.422, M_PI, 0., 0.);
+  for (vpFeatureTranslationSecondOrder::vpFeatureTranslationRepresentationType type :
+       {vpFeatureTranslationSecondOrder::cdMc, vpFeatureTranslationSecondOrder::cMo}) {
+    vpFeatureTranslationSecondOrder t(type), td(type);
+    vpFeatureQuaternion q(vpFeatureQuaternion::cdRc);
+    td.buildFrom(type == vpFeatureTranslationSecondOrder::cMo ? cdMo : vpHomogeneousMatrix());
+    vpServoSecondOrder task;
+    task.addFeature(t, td);
+    task.addFeature(q);
+    task.setGains(11.56, 6.8);
+    task.setErrorDerivative(vpServoSecondOrder::ERROR_DERIVATIVE_FINITE_DIFFERENCE, 0.05);
+    vpCameraVelocityIntegrator integrator;
+    vpColVector a(6);
+    std::vector<vpHomogeneousMatrix> M, cMo;
+    for (int k = 0; k < 100; ++k) {
+      M.push_back(poseAt(k));
+      cMo.push_back(M.back().inverse() * cdMo);
+    }
+
+    const long before = allocations.load();
+    for (int k = 0; k < 100; ++k) {
+      t.buildFrom(type == vpFeatureTranslationSecondOrder::cMo ? cMo[k] : M[k]);
+      q.buildFrom(M[k]);
+      task.computeControlLaw(integrator.getVelocity(), a);
+      integrator.integrate(a, 0.05);
+    }
+    EXPECT_EQ(allocations.load() - before, 0) << "translation type " << type;
+    EXPECT_TRUE(std::isfinite(a.frobeniusNorm()));
+  }
+}
+
+TEST(NoAllocation, IBVSStep)
+{
+  vpFeaturePointSecondOrder p[4], pd[4];
+  vpServoSecondOrder task;
+  for (int j = 0; j < 4; ++j) {
+    pd[j].buildFrom(0.1 * (j % 2) - 0.05, 0.1 * (j / 2) - 0.05, 1.);
+    p[j].buildFrom(0.12 * (j % 2) - 0.04, 0.12 * (j / 2) - 0.07, 1.2);
+    task.addFeature(p[j], pd[j]);
+  }
+  task.setGains(11.56, 6.8);
+  for (vpServo::vpServoIteractionMatrixType type : {vpServo::CURRENT, vpServo::DESIRED, vpServo::MEAN}) {
+    task.setInteractionMatrixType(type);
+    vpColVector v(6, 0.01), a(6);
+    const long before = allocations.load();
+    for (int k = 0; k < 100; ++k) {
+      for (int j = 0; j < 4; ++j)
+        p[j].buildFrom(0.12 * (j % 2) - 0.04 + 1e-4 * k, 0.12 * (j / 2) - 0.07, 1.2 - 1e-3 * k);
+      task.computeControlLaw(v, a);
+    }
+    EXPECT_EQ(allocations.load() - before, 0) << "interaction matrix type " << type;
+  }
+}
