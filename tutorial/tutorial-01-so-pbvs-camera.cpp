@@ -1,0 +1,56 @@
+//! \example tutorial-01-so-pbvs-camera.cpp
+//! Second-order PBVS on ViSP's free-flying camera: the quaternion features, the acceleration law (20), and its
+//! integration into the velocity commands that vpSimulatorCamera (like any velocity-controlled robot) accepts.
+#include <iostream>
+
+#include <visp3/core/vpRzyxVector.h>
+#include <visp3/robot/vpSimulatorCamera.h>
+#include <visp3/sovs/vpCameraVelocityIntegrator.h>
+#include <visp3/sovs/vpFeatureQuaternion.h>
+#include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
+#include <visp3/sovs/vpServoSecondOrder.h>
+
+int main()
+{
+  try {
+    // Table I of the paper: camera start and goal in the base frame, R = Rz Ry Rx.
+    const vpHomogeneousMatrix wMc(vpTranslationVector(-0.406, 0.206, 0.700),
+                                  vpRotationMatrix(vpRzyxVector(vpMath::rad(-50), 0, vpMath::rad(-15))));
+    const vpHomogeneousMatrix wMcd(vpTranslationVector(0.106, 0.006, 1.000),
+                                   vpRotationMatrix(vpRzyxVector(vpMath::rad(20), vpMath::rad(15), 0)));
+
+    vpSimulatorCamera robot;
+    const double dt = 0.01; // servo period (s)
+    robot.setSamplingTime(dt);
+    robot.setMaxRotationVelocity(vpMath::rad(360)); // the law peaks at 1.6 rad/s, above the default pi/2
+    robot.setMaxTranslationVelocity(5.);
+    robot.setPosition(wMc);
+
+    // s = (c*t_c, q), s* = 0: the paper's L_s^1.
+    vpFeatureTranslationSecondOrder t(vpFeatureTranslationSecondOrder::cdMc);
+    vpFeatureQuaternion q(vpFeatureQuaternion::cdRc);
+    vpServoSecondOrder task;
+    task.addFeature(t);
+    task.addFeature(q);
+    task.setGains(11.56, 6.8); // critically damped: kd^2 = 4 kp
+
+    vpCameraVelocityIntegrator integrator; // starts at rest
+    for (unsigned int k = 0; k <= 600; ++k) {
+      const vpHomogeneousMatrix cdMc = wMcd.inverse() * robot.getPosition();
+      t.buildFrom(cdMc);
+      q.buildFrom(cdMc);
+
+      const vpColVector a = task.computeControlLaw(integrator.getVelocity());
+      robot.setVelocity(vpRobot::CAMERA_FRAME, integrator.integrate(a, dt));
+
+      if (k % 100 == 0)
+        std::cout << "t = " << k * dt << " s  |e| = " << task.getError().frobeniusNorm() << std::endl;
+    }
+    const double residual = task.getError().frobeniusNorm();
+    std::cout << "final error norm: " << residual << std::endl;
+    return residual < 1e-4 ? EXIT_SUCCESS : EXIT_FAILURE;
+  } catch (const vpException &e) {
+    std::cerr << "Catch an exception: " << e.getMessage() << std::endl;
+    return EXIT_FAILURE;
+  }
+}
