@@ -1,0 +1,140 @@
+// Tables I and II of the paper: the features computed from the printed poses reproduce the printed values to the
+// printed digits. Poses are (x, y, z, thx, thy, thz) in the base frame with R = Rz Ry Rx.
+#include <algorithm>
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include <visp3/sovs/vpFeatureQuaternion.h>
+#include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
+
+#include "../sovsTestSupport.h"
+
+using namespace sovs_test;
+
+namespace
+{
+struct PrintedTable {
+  vpHomogeneousMatrix bMc, bMcd, bMo;
+  double cdtc[3], q[3], cto[3], cdto[3]; // s = (cd t_c, q), c t_o, and s* translation cd t_o
+};
+
+// The tables truncate to 3 decimals (Table I prints q3 = -0.5778 as -0.577 and c t_o z = 1.7849 as 1.784), so a
+// computed value reproduces a printed one when it has the same sign and exceeds it in magnitude by less than 0.001.
+// The 1e-9 slack covers floating-point ties only; rounding instead of truncation would fail 9 of the 12 Table I values.
+::testing::AssertionResult truncatesTo(double computed, double printed)
+{
+  const double excess = (printed < 0. ? -1. : 1.) * (computed - printed);
+  if (excess >= -1e-9 && excess < 1e-3)
+    return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << computed << " does not truncate to the printed " << printed;
+}
+
+void checkTable(const char *name, const PrintedTable &T)
+{
+  const vpHomogeneousMatrix cdMc = T.bMcd.inverse() * T.bMc;
+  const vpHomogeneousMatrix cMo = T.bMc.inverse() * T.bMo;
+  const vpHomogeneousMatrix cdMo = T.bMcd.inverse() * T.bMo;
+
+  vpFeatureTranslationSecondOrder t(vpFeatureTranslationSecondOrder::cdMc);
+  vpFeatureQuaternion q(vpFeatureQuaternion::cdRc);
+  vpFeatureTranslationSecondOrder t_o(vpFeatureTranslationSecondOrder::cMo);
+  vpFeatureTranslationSecondOrder t_o_star(vpFeatureTranslationSecondOrder::cMo);
+  vpFeatureTranslationSecondOrder t_star(vpFeatureTranslationSecondOrder::cdMc);
+  vpFeatureQuaternion q_star(vpFeatureQuaternion::cdRc);
+  t.buildFrom(cdMc);
+  q.buildFrom(cdMc);
+  t_o.buildFrom(cMo);
+  t_o_star.buildFrom(cdMo);
+  t_star.buildFrom(vpHomogeneousMatrix());
+  q_star.buildFrom(vpHomogeneousMatrix());
+
+  double worst = 0.;
+  for (unsigned int i = 0; i < 3; ++i) {
+    const double dev[4] = {t.get_s()[i] - T.cdtc[i], q.get_s()[i] - T.q[i], t_o.get_s()[i] - T.cto[i],
+                           t_o_star.get_s()[i] - T.cdto[i]};
+    for (double d : dev)
+      worst = std::max(worst, std::fabs(d));
+    EXPECT_TRUE(truncatesTo(t.get_s()[i], T.cdtc[i])) << name << " c*t_c[" << i << "]";
+    EXPECT_TRUE(truncatesTo(q.get_s()[i], T.q[i])) << name << " q[" << i << "]";
+    EXPECT_TRUE(truncatesTo(t_o.get_s()[i], T.cto[i])) << name << " c t_o[" << i << "]";
+    EXPECT_TRUE(truncatesTo(t_o_star.get_s()[i], T.cdto[i])) << name << " c*t_o[" << i << "]";
+    // s* = (0, 0) for the cdMc/cdRc pair at the desired pose.
+    EXPECT_NEAR(t_star.get_s()[i], 0., 1e-15);
+    EXPECT_NEAR(q_star.get_s()[i], 0., 1e-15);
+  }
+  EXPECT_GT(q.get_q0(), 0.);
+  std::printf("%s: s = (%.4f %.4f %.4f | %.4f %.4f %.4f), c t_o = (%.4f %.4f %.4f), c* t_o = (%.4f %.4f %.4f); "
+              "largest deviation from the printed values %.2e\n",
+              name, t.get_s()[0], t.get_s()[1], t.get_s()[2], q.get_s()[0], q.get_s()[1], q.get_s()[2], t_o.get_s()[0],
+              t_o.get_s()[1], t_o.get_s()[2], t_o_star.get_s()[0], t_o_star.get_s()[1], t_o_star.get_s()[2], worst);
+}
+} // namespace
+
+TEST(PaperTables, TableISimulation)
+{
+  // Marker at z = 2.5 m, x axis rotated by 180 deg (section III).
+  const PrintedTable T{paperPose(-0.406, 0.206, 0.700, -15, 0, -50),
+                       paperPose(0.106, 0.006, 1.000, 0, 15, 20),
+                       paperPose(0, 0, 2.5, 180, 0, 0),
+                       {-0.321, 0.363, -0.396},
+                       {-0.031, -0.031, -0.577},
+                       {0.418, -0.293, 1.784},
+                       {-0.486, 0.030, 1.422}};
+  checkTable("Table I", T);
+}
+
+namespace
+{
+// Table II. The marker position is printed to the centimetre, (0.39, 0.10, -0.01) m; of the positions it rounds,
+// z = -0.015 m reproduces all twelve printed values (c* t_o z = 0.340 - z_o exactly, printed 0.355).
+PrintedTable tableII(double marker_z)
+{
+  return PrintedTable{paperPose(0.426, -0.180, 0.189, 156, -21, 149),
+                      paperPose(0.372, 0.183, 0.340, 180, 0, 90),
+                      paperPose(0.39, 0.10, marker_z, 0, 0, 180),
+                      {-0.363, 0.054, 0.151},
+                      {-0.090, 0.255, -0.440},
+                      {0.090, 0.099, 0.321},
+                      {-0.083, 0.018, 0.355}};
+}
+} // namespace
+
+TEST(PaperTables, TableIIRealRobot) { checkTable("Table II", tableII(-0.015)); }
+
+TEST(PaperTables, TableIIWithPrintedMarkerPosition)
+{
+  // With the marker exactly at the printed z = -0.01 m, s = (c* t_c, q) does not depend on the marker and still
+  // truncates to the printed values; c t_o and c* t_o move by at most the 5 mm of the marker's rounding (each
+  // component is a rotated 5 mm offset along z) plus the 1 mm of truncation.
+  const PrintedTable T = tableII(-0.01);
+  const vpHomogeneousMatrix cdMc = T.bMcd.inverse() * T.bMc;
+  vpFeatureTranslationSecondOrder t(vpFeatureTranslationSecondOrder::cdMc), t_o(vpFeatureTranslationSecondOrder::cMo),
+      t_o_star(vpFeatureTranslationSecondOrder::cMo);
+  vpFeatureQuaternion q(vpFeatureQuaternion::cdRc);
+  t.buildFrom(cdMc);
+  q.buildFrom(cdMc);
+  t_o.buildFrom(T.bMc.inverse() * T.bMo);
+  t_o_star.buildFrom(T.bMcd.inverse() * T.bMo);
+  double worst = 0.;
+  for (unsigned int i = 0; i < 3; ++i) {
+    EXPECT_TRUE(truncatesTo(t.get_s()[i], T.cdtc[i]));
+    EXPECT_TRUE(truncatesTo(q.get_s()[i], T.q[i]));
+    EXPECT_NEAR(t_o.get_s()[i], T.cto[i], 0.006);
+    EXPECT_NEAR(t_o_star.get_s()[i], T.cdto[i], 0.006);
+    worst = std::max({worst, std::fabs(t_o.get_s()[i] - T.cto[i]), std::fabs(t_o_star.get_s()[i] - T.cdto[i])});
+  }
+  std::printf("Table II with the marker at z = -0.01 m: c t_o and c* t_o off by up to %.4f m\n", worst);
+}
+
+TEST(PaperTables, PoseConventionIsRzRyRx)
+{
+  // The angles compose as R = Rz Ry Rx: check against a hand-built product at a generic triple.
+  const vpHomogeneousMatrix M = paperPose(0, 0, 0, 10, 20, 30);
+  const double a = vpMath::rad(10), b = vpMath::rad(20), c = vpMath::rad(30);
+  const vpRotationMatrix Rx(vpThetaUVector(a, 0, 0)), Ry(vpThetaUVector(0, b, 0)), Rz(vpThetaUVector(0, 0, c));
+  const vpRotationMatrix R = Rz * Ry * Rx;
+  for (unsigned int i = 0; i < 3; ++i)
+    for (unsigned int j = 0; j < 3; ++j)
+      EXPECT_NEAR(M[i][j], R[i][j], 1e-15);
+}

@@ -1,0 +1,147 @@
+// The second-order model (16): along an analytic camera motion with varying twist and known classical acceleration,
+// the numerical s_ddot equals L (a + [v x w; 0]) + L_dot v for every feature type.
+#include <cstdio>
+#include <functional>
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include <visp3/sovs/vpFeaturePointSecondOrder.h>
+#include <visp3/sovs/vpFeatureQuaternion.h>
+#include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
+
+#include "../sovsTestSupport.h"
+
+using namespace sovs_test;
+
+namespace
+{
+// Five-point second difference with h = 5e-3: truncation h^4/90 |s^(6)| < 1e-8 for the sampled motions
+// (|s^(6)| < 1e3) and rounding about 5 * 10 eps |s| / h^2 < 1e-8, so 1e-6 is safe. The Coriolis term
+// L [v x w; 0] that (16) adds, and L_dot v, are checked below to reach 1e-2, so dropping either would fail (orientation
+// features do not see the linear velocity: their Coriolis term is identically zero).
+const double h = 5e-3;
+const double tolerance = 1e-6;
+const unsigned int samples = 100;
+
+// Builds the feature from the camera pose in the world at time t.
+typedef std::function<std::unique_ptr<vpBasicFeatureSecondOrder>(const vpHomogeneousMatrix &wMc)> Builder;
+
+void checkModel(const char *name, unsigned int seed, const std::function<Builder(Random &)> &make_builder)
+{
+  Random rng(seed);
+  double worst = 0., worst_first = 0., largest_coriolis = 0., largest_L_dot_v = 0., largest_linear_L = 0.;
+  for (unsigned int k = 0; k < samples; ++k) {
+    const AnalyticMotion motion = AnalyticMotion::random(rng, rng.pose(0.5, M_PI / 3.));
+    const Builder build = make_builder(rng);
+    Eigen::VectorXd s[5];
+    for (int i = 0; i < 5; ++i)
+      s[i] = toEigenX(build(motion.wMc((i - 2) * h))->get_s());
+    const Eigen::VectorXd s_dot_fd = (s[0] - 8. * s[1] + 8. * s[3] - s[4]) / (12. * h);
+    const Eigen::VectorXd s_ddot_fd = (-s[0] + 16. * s[1] - 30. * s[2] + 16. * s[3] - s[4]) / (12. * h * h);
+
+    const Vector6 v = motion.twist(0.), a = motion.acceleration(0.);
+    std::unique_ptr<vpBasicFeatureSecondOrder> f = build(motion.wMc(0.));
+    const Eigen::MatrixXd L = toEigen(f->interaction());
+    const Eigen::MatrixXd L_dot = toEigen(f->interactionDerivative(toVisp(v)));
+    const Eigen::VectorXd s_ddot = L * twistRate(v, a) + L_dot * v;
+
+    const double dev = (s_ddot - s_ddot_fd).cwiseAbs().maxCoeff();
+    const double dev_first = (L * v - s_dot_fd).cwiseAbs().maxCoeff();
+    EXPECT_LT(dev, tolerance) << name << " sample " << k;
+    EXPECT_LT(dev_first, tolerance) << name << " sample " << k;
+    worst = std::max(worst, dev);
+    worst_first = std::max(worst_first, dev_first);
+    largest_coriolis = std::max(largest_coriolis, (L * (twistRate(v, a) - a)).cwiseAbs().maxCoeff());
+    largest_L_dot_v = std::max(largest_L_dot_v, (L_dot * v).cwiseAbs().maxCoeff());
+    largest_linear_L = std::max(largest_linear_L, L.leftCols(3).cwiseAbs().maxCoeff());
+  }
+  if (largest_linear_L > 0.)
+    EXPECT_GT(largest_coriolis, 1e-2) << name << ": the motions do not exercise the [v x w; 0] term";
+  EXPECT_GT(largest_L_dot_v, 1e-2) << name << ": the motions do not exercise the L_dot v term";
+  std::printf("%-22s max |s_ddot(16) - FD| = %.2e   max |L v - FD| = %.2e   (max |L [v x w; 0]| = %.2f)\n", name,
+              worst, worst_first, largest_coriolis);
+}
+} // namespace
+
+TEST(SecondOrderModel, QuaternionCdRc)
+{
+  checkModel("quaternion cdRc", 11, [](Random &rng) -> Builder {
+    const vpHomogeneousMatrix wMcd = rng.pose(0.5, M_PI / 3.);
+    return [wMcd](const vpHomogeneousMatrix &wMc) {
+      std::unique_ptr<vpFeatureQuaternion> f(new vpFeatureQuaternion(vpFeatureQuaternion::cdRc));
+      f->buildFrom(wMcd.inverse() * wMc);
+      return std::unique_ptr<vpBasicFeatureSecondOrder>(std::move(f));
+    };
+  });
+}
+
+TEST(SecondOrderModel, QuaternionCRcd)
+{
+  checkModel("quaternion cRcd", 12, [](Random &rng) -> Builder {
+    const vpHomogeneousMatrix wMcd = rng.pose(0.5, M_PI / 3.);
+    return [wMcd](const vpHomogeneousMatrix &wMc) {
+      std::unique_ptr<vpFeatureQuaternion> f(new vpFeatureQuaternion(vpFeatureQuaternion::cRcd));
+      f->buildFrom(wMc.inverse() * wMcd);
+      return std::unique_ptr<vpBasicFeatureSecondOrder>(std::move(f));
+    };
+  });
+}
+
+TEST(SecondOrderModel, TranslationCdMc)
+{
+  checkModel("translation cdMc", 13, [](Random &rng) -> Builder {
+    const vpHomogeneousMatrix wMcd = rng.pose(0.5, M_PI / 3.);
+    return [wMcd](const vpHomogeneousMatrix &wMc) {
+      std::unique_ptr<vpFeatureTranslationSecondOrder> f(
+          new vpFeatureTranslationSecondOrder(vpFeatureTranslationSecondOrder::cdMc));
+      f->buildFrom(wMcd.inverse() * wMc);
+      return std::unique_ptr<vpBasicFeatureSecondOrder>(std::move(f));
+    };
+  });
+}
+
+TEST(SecondOrderModel, TranslationCMcd)
+{
+  checkModel("translation cMcd", 14, [](Random &rng) -> Builder {
+    const vpHomogeneousMatrix wMcd = rng.pose(0.5, M_PI / 3.);
+    return [wMcd](const vpHomogeneousMatrix &wMc) {
+      std::unique_ptr<vpFeatureTranslationSecondOrder> f(
+          new vpFeatureTranslationSecondOrder(vpFeatureTranslationSecondOrder::cMcd));
+      f->buildFrom(wMc.inverse() * wMcd);
+      return std::unique_ptr<vpBasicFeatureSecondOrder>(std::move(f));
+    };
+  });
+}
+
+TEST(SecondOrderModel, TranslationCMo)
+{
+  checkModel("translation cMo", 15, [](Random &rng) -> Builder {
+    const vpHomogeneousMatrix wMo = rng.pose(1.5, M_PI);
+    return [wMo](const vpHomogeneousMatrix &wMc) {
+      std::unique_ptr<vpFeatureTranslationSecondOrder> f(
+          new vpFeatureTranslationSecondOrder(vpFeatureTranslationSecondOrder::cMo));
+      f->buildFrom(wMc.inverse() * wMo);
+      return std::unique_ptr<vpBasicFeatureSecondOrder>(std::move(f));
+    };
+  });
+}
+
+TEST(SecondOrderModel, ImagePoint)
+{
+  checkModel("image point", 16, [](Random &) -> Builder {
+    return [](const vpHomogeneousMatrix &wMc) {
+      // The camera starts within 0.5 m of the world origin; the point sits 2 m ahead of it along the world z axis,
+      // so that it stays in front of the camera (rotations < 60 deg keep its depth > 0.5 m).
+      vpColVector wP(4);
+      wP[0] = 0.1;
+      wP[1] = -0.2;
+      wP[2] = 2.0;
+      wP[3] = 1.;
+      const vpColVector cP = wMc.inverse() * wP;
+      std::unique_ptr<vpFeaturePointSecondOrder> f(new vpFeaturePointSecondOrder);
+      f->buildFrom(cP[0] / cP[2], cP[1] / cP[2], cP[2]);
+      return std::unique_ptr<vpBasicFeatureSecondOrder>(std::move(f));
+    };
+  });
+}
