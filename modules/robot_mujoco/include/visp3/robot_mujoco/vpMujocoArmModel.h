@@ -1,0 +1,200 @@
+/*!
+  \file vpMujocoArmModel.h
+  \brief vpArmModel of a serial arm read from an MJCF file, evaluated with MuJoCo.
+*/
+#ifndef vpMujocoArmModel_h
+#define vpMujocoArmModel_h
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <mujoco/mujoco.h>
+
+#include <visp3/core/vpColVector.h>
+#include <visp3/core/vpHomogeneousMatrix.h>
+#include <visp3/sovs/vpArmModel.h>
+
+/*!
+  \class vpMujocoArmModel
+  \ingroup group_robot_mujoco
+
+  \brief Kinematics and rigid-body dynamics of a serial arm with a camera, from an MJCF file.
+
+  The arm is any chain of hinge or slide joints (one DoF each, \f$n\f$ joints); the camera is an MJCF \c site whose
+  frame is the camera optical frame in the ViSP convention (z along the optical axis, x right, y down). The class
+  owns its own \c mjModel and \c mjData: it is meant to be the \e controller's model, built from the same file as the
+  simulated plant (vpSimulatorMujocoArm) and possibly perturbed with setMassScale() or setFrictionScale() so that
+  a model mismatch can be studied.
+
+  update() evaluates, at \f$(\theta, \dot\theta)\f$ and with MuJoCo's own recursive algorithms:
+  - \f${^f}{\bf M}_c\f$, from the forward kinematics (\c mj_kinematics);
+  - the camera body Jacobian. With \f${^f}{\bf J}_p, {^f}{\bf J}_r\f$ the site Jacobians of \c mj_jacSite (linear
+    velocity of the camera origin and angular velocity, both in the base frame),
+    \f[ {^c}{\bf J}_c = \begin{bmatrix} {^f}{\bf R}_c^T\,{^f}{\bf J}_p \\ {^f}{\bf R}_c^T\,{^f}{\bf J}_r
+    \end{bmatrix}, \qquad {\bf v} = (\upsilon, \omega) = {^c}{\bf J}_c\,\dot\theta, \f]
+    which is \f$\mathbb{A}{\bf J}\f$ of (21) in ViSP's (translation, rotation) order;
+  - the drift \f${\bf a}_{drift}\f$, the classical camera acceleration at \f$\ddot\theta = 0\f$: linear part
+    \f${^f}{\bf R}_c^T\,\ddot{\bf p}\f$ with \f${\bf p}\f$ the camera origin in the base frame, angular part
+    \f${^f}{\bf R}_c^T\dot\omega\f$. MuJoCo 2.2 has no \c mj_jacDot; with \f$\ddot\theta = 0\f$,
+    \c mj_rnePostConstraint propagates the spatial acceleration \f$\dot{\bf J}\dot\theta\f$ along the chain and
+    \c mj_objectAcceleration turns it into the classical acceleration of the site. MuJoCo seeds that recursion with
+    \f$-{\bf g}\f$ at the root (so that accelerometers read the specific force); it is removed here:
+    \f${\bf a}_{drift,\upsilon} = {\bf a}_{mj,\upsilon} + {^f}{\bf R}_c^T{\bf g}\f$;
+  - \f${\bf M}(\theta)\f$ from the composite rigid-body algorithm (\c mj_crb, \c mj_fullM), joint armature included;
+  - \f${\bf h} = {\bf C}\dot\theta + {\bf G}\f$ from the recursive Newton-Euler algorithm at zero acceleration
+    (\c mj_rne);
+  - the friction \f${\bf F}_v\dot\theta + {\bf F}_c\,\mathrm{sign}(\dot\theta)\f$, \f$\mathrm{sign}(0) = 0\f$, with
+    \f${\bf F}_v, {\bf F}_c\f$ defaulting to the MJCF joint \c damping and \c frictionloss.
+
+  Velocity and torque limits come from the file: a custom numeric \c sovs_velocity_limit (rad/s or m/s, one per
+  joint) and the \c ctrlrange of a \c motor actuator on each joint (N·m or N). Missing ones are infinite.
+
+  \code
+  #include <visp3/robot_mujoco/vpMujocoArmModel.h>
+  #include <visp3/sovs/vpComputedTorque.h>
+
+  int main()
+  {
+    vpMujocoArmModel model("data/kinova_gen3.xml", "camera_color_optical");
+    model.setMassScale(1.05); // the controller believes the arm 5 % heavier than it is
+    vpComputedTorque ct(model);
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(7), dq = Eigen::VectorXd::Zero(7), tau;
+    vpArmModel::Vector6 a;
+    a << 0.1, 0, 0, 0, 0, 0.2; // m/s², rad/s², camera frame
+    ct.compute(q, dq, a, tau);
+  }
+  \endcode
+*/
+class VISP_EXPORT vpMujocoArmModel : public vpArmModel
+{
+public:
+  //! Options of inverseKinematics().
+  struct IkParameters
+  {
+    double tolerance_translation = 1e-9; //!< in [m], on \f$\|{^c}{\bf t}_{c^*}\|\f$
+    double tolerance_rotation = 1e-9;    //!< in [rad], on the angle of \f${^c}{\bf R}_{c^*}\f$
+    unsigned int max_iterations = 200;   //!< Gauss-Newton iterations per start
+    unsigned int restarts = 200;         //!< random starts tried after the initial guess
+    unsigned int seed = 1;               //!< seed of the random starts, for reproducible results
+    double damping = 0.05;               //!< Levenberg damping factor, \f$\lambda^2 = \mu^2\|{\bf e}\|^2\f$
+    double max_step = 0.5;               //!< in [rad], largest joint step per iteration
+  };
+
+  /*!
+    Loads the arm.
+    \param mjcf_file [in] : Path to the MJCF file.
+    \param camera_site [in] : Name of the site holding the camera optical frame.
+    \exception vpException::ioError : The file cannot be read or compiled.
+    \exception vpException::badValue : The site does not exist or a joint is not a hinge or slide.
+  */
+  vpMujocoArmModel(const std::string &mjcf_file, const std::string &camera_site);
+  ~vpMujocoArmModel() override;
+  vpMujocoArmModel(const vpMujocoArmModel &) = delete;
+  vpMujocoArmModel &operator=(const vpMujocoArmModel &) = delete;
+
+  unsigned int nq() const override { return n; }
+  /*!
+    Evaluates the model. Allocation-free.
+    \param q [in] : Joint positions (rad), size nq().
+    \param dq [in] : Joint velocities (rad/s), size nq().
+    \exception vpException::dimensionError, vpException::badValue : Wrong size, non-finite value.
+  */
+  void update(const Eigen::VectorXd &q, const Eigen::VectorXd &dq) override;
+  //! vpColVector front end of update().
+  void update(const vpColVector &q, const vpColVector &dq);
+
+  vpHomogeneousMatrix get_fMc() const override { return fMc; }
+  const Matrix6X &get_cJc() const override { return cJc; }
+  const Vector6 &get_c_a_drift() const override { return c_a_drift; }
+  const Eigen::MatrixXd &get_M() const override { return M; }
+  const Eigen::VectorXd &get_h() const override { return h; }
+  const Eigen::VectorXd &get_friction() const override { return friction; }
+
+  /*!
+    Forward kinematics only, on a scratch copy of the data: the results of the last update() stay valid.
+    \param q [in] : Joint positions (rad).
+    \param cJc_out [out] : If not null, the camera body Jacobian at \e q.
+  */
+  vpHomogeneousMatrix computeCameraPose(const Eigen::VectorXd &q, Matrix6X *cJc_out = nullptr);
+
+  /*!
+    Numerical inverse kinematics: joint positions, inside the joint limits, placing the camera at \e fMc_des.
+
+    Gauss-Newton on SE(3) with Levenberg damping: with \f${\bf e} = \log({^f}{\bf M}_c(\theta)^{-1}\,
+    {^f}{\bf M}_{c^*})\f$ (vpExponentialMap::inverse, camera frame) and since \f${^f}{\bf M}_c(\theta +
+    \delta\theta) \approx {^f}{\bf M}_c(\theta)\exp({^c}{\bf J}_c\delta\theta)\f$, each iteration takes
+    \f[ \delta\theta = {^c}{\bf J}_c^T({^c}{\bf J}_c{^c}{\bf J}_c^T + \mu^2\|{\bf e}\|^2{\bf I}_6)^{-1}{\bf e}, \f]
+    which becomes Newton's step (quadratic convergence) as \f${\bf e} \to 0\f$, then clamps \f$\theta\f$ to the
+    joint limits. It starts from \e q_guess, then from seeded random configurations (limited joints uniform in their
+    range, unlimited ones in \f$[-\pi, \pi]\f$). Unlimited revolute joints of the result are wrapped to
+    \f$[-\pi, \pi]\f$.
+    \param fMc_des [in] : Desired camera pose in the base frame.
+    \param q_guess [in] : First start (rad), size nq().
+    \param params [in] : Tolerances and options.
+    \return Joint positions (rad).
+    \exception vpException::fatalError : No start reached the tolerance; the message gives the best residual.
+  */
+  vpColVector inverseKinematics(const vpHomogeneousMatrix &fMc_des, const vpColVector &q_guess,
+                                const IkParameters &params);
+  vpColVector inverseKinematics(const vpHomogeneousMatrix &fMc_des, const vpColVector &q_guess)
+  {
+    return inverseKinematics(fMc_des, q_guess, IkParameters());
+  }
+
+  /*!
+    Scales the mass and rotational inertia of every body, relative to the file (scale 1 restores it).
+    \exception vpException::badValue : \e scale is not finite and > 0.
+  */
+  void setMassScale(double scale);
+  //! Same as setMassScale() for one body. \exception vpException::badValue : unknown body or bad scale.
+  void setBodyMassScale(const std::string &body, double scale);
+  /*!
+    Sets \f${\bf F}_v\f$ (N·m·s/rad) and \f${\bf F}_c\f$ (N·m), both of size nq(), finite and >= 0.
+  */
+  void setFriction(const Eigen::VectorXd &Fv, const Eigen::VectorXd &Fc);
+  //! \f${\bf F}_v, {\bf F}_c\f$ = \e scale times the file's \c damping and \c frictionloss.
+  void setFrictionScale(double scale);
+  const Eigen::VectorXd &getViscousFriction() const { return Fv; }
+  const Eigen::VectorXd &getCoulombFriction() const { return Fc; }
+
+  //! Lower joint limits (rad or m); \f$-\infty\f$ for unlimited joints.
+  const Eigen::VectorXd &getJointLowerLimits() const { return q_min; }
+  //! Upper joint limits (rad or m); \f$+\infty\f$ for unlimited joints.
+  const Eigen::VectorXd &getJointUpperLimits() const { return q_max; }
+  //! Joint speed limits (rad/s or m/s); \f$+\infty\f$ where the file gives none.
+  const Eigen::VectorXd &getVelocityLimits() const { return dq_max; }
+  //! Joint torque limits (N·m or N); \f$+\infty\f$ where the file gives none.
+  const Eigen::VectorXd &getTorqueLimits() const { return tau_max; }
+  //! Name of joint \e i, as in the file.
+  std::string getJointName(unsigned int i) const;
+
+  //! MuJoCo model (read-only: use the setters to perturb it).
+  const mjModel *getMjModel() const { return m; }
+  //! Index of the camera site in the MuJoCo model.
+  int getCameraSiteId() const { return site_id; }
+
+private:
+  void checkState(const char *where, const Eigen::VectorXd &q, const Eigen::VectorXd &dq) const;
+  void checkBodyScale(const char *where, double scale) const;
+  void evaluateKinematics(mjData *data, const Eigen::VectorXd &q, vpHomogeneousMatrix &pose, Matrix6X &J);
+
+  mjModel *m;
+  mjData *d;    // state of update()
+  mjData *d_fk; // scratch for computeCameraPose() and inverseKinematics()
+  unsigned int n;
+  int site_id;
+  std::vector<int> qpos_adr, dof_adr;
+  std::vector<mjtNum> body_mass0, body_inertia0;
+  Eigen::VectorXd damping0, frictionloss0;
+
+  vpHomogeneousMatrix fMc;
+  Matrix6X cJc;
+  Vector6 c_a_drift;
+  Eigen::MatrixXd M;
+  Eigen::VectorXd h, friction, Fv, Fc;
+  Eigen::VectorXd q_min, q_max, dq_max, tau_max;
+  Eigen::Matrix<mjtNum, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> M_rowmajor, jacp, jacr;
+};
+
+#endif

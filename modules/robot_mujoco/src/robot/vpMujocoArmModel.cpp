@@ -1,0 +1,377 @@
+/*!
+  \file vpMujocoArmModel.cpp
+  \brief vpArmModel of a serial arm read from an MJCF file.
+*/
+#include <visp3/robot_mujoco/vpMujocoArmModel.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <sstream>
+
+#include <Eigen/Cholesky>
+
+#include <visp3/core/vpException.h>
+#include <visp3/core/vpExponentialMap.h>
+#include <visp3/core/vpThetaUVector.h>
+
+namespace
+{
+const double inf = std::numeric_limits<double>::infinity();
+
+template <typename Derived> void checkFinite(const char *where, const char *name, const Eigen::MatrixBase<Derived> &x)
+{
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    if (!std::isfinite(x(i))) {
+      std::ostringstream os;
+      os << where << ": " << name << "[" << i << "] = " << x(i) << " is not finite";
+      throw vpException(vpException::badValue, os.str());
+    }
+  }
+}
+
+void checkSize(const char *where, const char *name, Eigen::Index size, unsigned int expected)
+{
+  if (size != static_cast<Eigen::Index>(expected)) {
+    std::ostringstream os;
+    os << where << ": " << name << " has size " << size << ", the arm has " << expected << " joints";
+    throw vpException(vpException::dimensionError, os.str());
+  }
+}
+
+double wrapToPi(double x) { return std::atan2(std::sin(x), std::cos(x)); }
+} // namespace
+
+vpMujocoArmModel::vpMujocoArmModel(const std::string &mjcf_file, const std::string &camera_site)
+  : m(nullptr), d(nullptr), d_fk(nullptr), n(0), site_id(-1)
+{
+  char error[1024] = "";
+  m = mj_loadXML(mjcf_file.c_str(), nullptr, error, sizeof(error));
+  if (m == nullptr) {
+    throw vpException(vpException::ioError, "vpMujocoArmModel: cannot load MJCF file \"%s\": %s", mjcf_file.c_str(),
+                      error);
+  }
+  site_id = mj_name2id(m, mjOBJ_SITE, camera_site.c_str());
+  if (site_id < 0) {
+    mj_deleteModel(m);
+    throw vpException(vpException::badValue, "vpMujocoArmModel: no site \"%s\" in \"%s\"", camera_site.c_str(),
+                      mjcf_file.c_str());
+  }
+  // One DoF per joint keeps q, dq and the columns of the Jacobian in the same order as the joints.
+  for (int j = 0; j < m->njnt; ++j) {
+    if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE) {
+      const char *name = mj_id2name(m, mjOBJ_JOINT, j);
+      const std::string jname = name ? name : std::to_string(j);
+      mj_deleteModel(m);
+      throw vpException(vpException::badValue, "vpMujocoArmModel: joint \"%s\" of \"%s\" is not a hinge or slide",
+                        jname.c_str(), mjcf_file.c_str());
+    }
+  }
+  n = static_cast<unsigned int>(m->njnt);
+  d = mj_makeData(m);
+  d_fk = mj_makeData(m);
+
+  const Eigen::Index ne = static_cast<Eigen::Index>(n);
+  qpos_adr.resize(n);
+  dof_adr.resize(n);
+  q_min = Eigen::VectorXd::Constant(ne, -inf);
+  q_max = Eigen::VectorXd::Constant(ne, inf);
+  dq_max = Eigen::VectorXd::Constant(ne, inf);
+  tau_max = Eigen::VectorXd::Constant(ne, inf);
+  damping0.resize(ne);
+  frictionloss0.resize(ne);
+  for (unsigned int i = 0; i < n; ++i) {
+    qpos_adr[i] = m->jnt_qposadr[i];
+    dof_adr[i] = m->jnt_dofadr[i];
+    if (m->jnt_limited[i]) {
+      q_min(i) = m->jnt_range[2 * i];
+      q_max(i) = m->jnt_range[2 * i + 1];
+    }
+    damping0(i) = m->dof_damping[dof_adr[i]];
+    frictionloss0(i) = m->dof_frictionloss[dof_adr[i]];
+  }
+  const int vel_id = mj_name2id(m, mjOBJ_NUMERIC, "sovs_velocity_limit");
+  if (vel_id >= 0) {
+    if (m->numeric_size[vel_id] != static_cast<int>(n)) {
+      const int size = m->numeric_size[vel_id];
+      mj_deleteData(d);
+      mj_deleteData(d_fk);
+      mj_deleteModel(m);
+      throw vpException(vpException::dimensionError,
+                        "vpMujocoArmModel: numeric sovs_velocity_limit of \"%s\" has %d values, the arm has %u joints",
+                        mjcf_file.c_str(), size, n);
+    }
+    for (unsigned int i = 0; i < n; ++i) {
+      dq_max(i) = m->numeric_data[m->numeric_adr[vel_id] + static_cast<int>(i)];
+    }
+  }
+  for (int a = 0; a < m->nu; ++a) {
+    if (m->actuator_trntype[a] == mjTRN_JOINT && m->actuator_ctrllimited[a]) {
+      const int j = m->actuator_trnid[2 * a];
+      const double gear = std::abs(m->actuator_gear[6 * a]);
+      const double u_max = std::max(std::abs(m->actuator_ctrlrange[2 * a]), std::abs(m->actuator_ctrlrange[2 * a + 1]));
+      tau_max(j) = gear * u_max;
+    }
+  }
+  body_mass0.assign(m->body_mass, m->body_mass + m->nbody);
+  body_inertia0.assign(m->body_inertia, m->body_inertia + 3 * m->nbody);
+  Fv = damping0;
+  Fc = frictionloss0;
+
+  cJc = Matrix6X::Zero(6, ne);
+  c_a_drift.setZero();
+  M = Eigen::MatrixXd::Zero(ne, ne);
+  h = Eigen::VectorXd::Zero(ne);
+  friction = Eigen::VectorXd::Zero(ne);
+  M_rowmajor.setZero(m->nv, m->nv);
+  jacp.setZero(3, m->nv);
+  jacr.setZero(3, m->nv);
+  update(Eigen::VectorXd::Zero(ne), Eigen::VectorXd::Zero(ne));
+}
+
+vpMujocoArmModel::~vpMujocoArmModel()
+{
+  mj_deleteData(d_fk);
+  mj_deleteData(d);
+  mj_deleteModel(m);
+}
+
+std::string vpMujocoArmModel::getJointName(unsigned int i) const
+{
+  if (i >= n) {
+    throw vpException(vpException::badValue, "vpMujocoArmModel::getJointName: joint index %u >= %u", i, n);
+  }
+  const char *name = mj_id2name(m, mjOBJ_JOINT, static_cast<int>(i));
+  return name ? std::string(name) : std::to_string(i);
+}
+
+void vpMujocoArmModel::checkState(const char *where, const Eigen::VectorXd &q, const Eigen::VectorXd &dq) const
+{
+  checkSize(where, "q", q.size(), n);
+  checkSize(where, "dq", dq.size(), n);
+  checkFinite(where, "q", q);
+  checkFinite(where, "dq", dq);
+}
+
+void vpMujocoArmModel::update(const Eigen::VectorXd &q, const Eigen::VectorXd &dq)
+{
+  checkState("vpMujocoArmModel::update", q, dq);
+  for (unsigned int i = 0; i < n; ++i) {
+    d->qpos[qpos_adr[i]] = q(i);
+    d->qvel[dof_adr[i]] = dq(i);
+  }
+  mju_zero(d->qacc, m->nv);
+
+  mj_kinematics(m, d);
+  mj_comPos(m, d);
+  mj_crb(m, d);
+  mj_comVel(m, d);
+  mj_rne(m, d, 0, d->qfrc_bias);
+  // With qacc = 0 the spatial accelerations of the bodies are the velocity-product terms only.
+  mj_rnePostConstraint(m, d);
+
+  mj_fullM(m, M_rowmajor.data(), d->qM);
+  mj_jacSite(m, d, jacp.data(), jacr.data(), site_id);
+  mjtNum acc[6];
+  mj_objectAcceleration(m, d, mjOBJ_SITE, site_id, acc, 1);
+
+  const mjtNum *xpos = d->site_xpos + 3 * site_id;
+  const mjtNum *xmat = d->site_xmat + 9 * site_id;
+  const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> fRc(xmat);
+  for (unsigned int r = 0; r < 3; ++r) {
+    for (unsigned int c = 0; c < 3; ++c) {
+      fMc[r][c] = fRc(r, c);
+    }
+    fMc[r][3] = xpos[r];
+  }
+
+  const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 1>> gravity(m->opt.gravity);
+  const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 1>> acc_rot(acc), acc_lin(acc + 3);
+  c_a_drift.head<3>().noalias() = fRc.transpose() * gravity;
+  c_a_drift.head<3>() += acc_lin;
+  c_a_drift.tail<3>() = acc_rot;
+
+  for (unsigned int i = 0; i < n; ++i) {
+    const int vi = dof_adr[i];
+    cJc.block<3, 1>(0, i).noalias() = fRc.transpose() * jacp.col(vi);
+    cJc.block<3, 1>(3, i).noalias() = fRc.transpose() * jacr.col(vi);
+    h(i) = d->qfrc_bias[vi];
+    for (unsigned int k = 0; k < n; ++k) {
+      M(i, k) = M_rowmajor(vi, dof_adr[k]);
+    }
+    const double s = dq(i) > 0.0 ? 1.0 : (dq(i) < 0.0 ? -1.0 : 0.0);
+    friction(i) = Fv(i) * dq(i) + Fc(i) * s;
+  }
+}
+
+void vpMujocoArmModel::update(const vpColVector &q, const vpColVector &dq)
+{
+  checkSize("vpMujocoArmModel::update", "q", q.size(), n);
+  checkSize("vpMujocoArmModel::update", "dq", dq.size(), n);
+  update(Eigen::Map<const Eigen::VectorXd>(q.data, n), Eigen::Map<const Eigen::VectorXd>(dq.data, n));
+}
+
+void vpMujocoArmModel::evaluateKinematics(mjData *data, const Eigen::VectorXd &q, vpHomogeneousMatrix &pose,
+                                          Matrix6X &J)
+{
+  for (unsigned int i = 0; i < n; ++i) {
+    data->qpos[qpos_adr[i]] = q(i);
+  }
+  mj_kinematics(m, data);
+  mj_comPos(m, data);
+  const mjtNum *xpos = data->site_xpos + 3 * site_id;
+  const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> fRc(data->site_xmat + 9 * site_id);
+  for (unsigned int r = 0; r < 3; ++r) {
+    for (unsigned int c = 0; c < 3; ++c) {
+      pose[r][c] = fRc(r, c);
+    }
+    pose[r][3] = xpos[r];
+  }
+  mj_jacSite(m, data, jacp.data(), jacr.data(), site_id);
+  for (unsigned int i = 0; i < n; ++i) {
+    J.block<3, 1>(0, i).noalias() = fRc.transpose() * jacp.col(dof_adr[i]);
+    J.block<3, 1>(3, i).noalias() = fRc.transpose() * jacr.col(dof_adr[i]);
+  }
+}
+
+vpHomogeneousMatrix vpMujocoArmModel::computeCameraPose(const Eigen::VectorXd &q, Matrix6X *cJc_out)
+{
+  checkSize("vpMujocoArmModel::computeCameraPose", "q", q.size(), n);
+  checkFinite("vpMujocoArmModel::computeCameraPose", "q", q);
+  vpHomogeneousMatrix pose;
+  Matrix6X J(6, n);
+  evaluateKinematics(d_fk, q, pose, J);
+  if (cJc_out) {
+    *cJc_out = J;
+  }
+  return pose;
+}
+
+vpColVector vpMujocoArmModel::inverseKinematics(const vpHomogeneousMatrix &fMc_des, const vpColVector &q_guess,
+                                                const IkParameters &params)
+{
+  const char *where = "vpMujocoArmModel::inverseKinematics";
+  checkSize(where, "q_guess", q_guess.size(), n);
+  const Eigen::Map<const Eigen::VectorXd> q_guess_e(q_guess.data, n);
+  checkFinite(where, "q_guess", q_guess_e);
+  for (unsigned int r = 0; r < 3; ++r) {
+    for (unsigned int c = 0; c < 4; ++c) {
+      if (!std::isfinite(fMc_des[r][c])) {
+        throw vpException(vpException::badValue, "%s: fMc_des[%u][%u] = %g is not finite", where, r, c,
+                          fMc_des[r][c]);
+      }
+    }
+  }
+
+  std::mt19937 rng(params.seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const Eigen::Index ne = static_cast<Eigen::Index>(n);
+  Eigen::VectorXd q(ne), dq(ne);
+  Matrix6X J(6, ne);
+  vpHomogeneousMatrix pose;
+  double best_t = inf, best_r = inf;
+
+  for (unsigned int start = 0; start <= params.restarts; ++start) {
+    if (start == 0) {
+      q = q_guess_e.cwiseMax(q_min).cwiseMin(q_max);
+    } else {
+      for (unsigned int i = 0; i < n; ++i) {
+        const bool limited = std::isfinite(q_min(i)) && std::isfinite(q_max(i));
+        q(i) = limited ? q_min(i) + unit(rng) * (q_max(i) - q_min(i)) : -M_PI + unit(rng) * 2.0 * M_PI;
+      }
+    }
+    for (unsigned int it = 0; it <= params.max_iterations; ++it) {
+      evaluateKinematics(d_fk, q, pose, J);
+      const vpHomogeneousMatrix cMcd = pose.inverse() * fMc_des;
+      const vpColVector e_v = vpExponentialMap::inverse(cMcd);
+      const double err_t = cMcd.getTranslationVector().frobeniusNorm();
+      const double err_r = vpThetaUVector(cMcd.getRotationMatrix()).getTheta();
+      if (err_t + err_r < best_t + best_r) {
+        best_t = err_t;
+        best_r = err_r;
+      }
+      if (err_t < params.tolerance_translation && err_r < params.tolerance_rotation) {
+        vpColVector q_out(n);
+        for (unsigned int i = 0; i < n; ++i) {
+          const bool unlimited_hinge = m->jnt_type[i] == mjJNT_HINGE && !m->jnt_limited[i];
+          q_out[i] = unlimited_hinge ? wrapToPi(q(i)) : q(i);
+        }
+        return q_out;
+      }
+      if (it == params.max_iterations) {
+        break;
+      }
+      const Eigen::Map<const Vector6> e(e_v.data);
+      Eigen::Matrix<double, 6, 6> A = J * J.transpose();
+      A.diagonal().array() += params.damping * params.damping * e.squaredNorm();
+      dq.noalias() = J.transpose() * A.ldlt().solve(e);
+      const double step = dq.cwiseAbs().maxCoeff();
+      if (step > params.max_step) {
+        dq *= params.max_step / step;
+      }
+      q = (q + dq).cwiseMax(q_min).cwiseMin(q_max);
+    }
+  }
+  throw vpException(vpException::fatalError,
+                    "%s: pose not reached within %g m / %g rad after %u starts; best residual %g m, %g rad", where,
+                    params.tolerance_translation, params.tolerance_rotation, params.restarts + 1, best_t, best_r);
+}
+
+void vpMujocoArmModel::checkBodyScale(const char *where, double scale) const
+{
+  if (!std::isfinite(scale) || scale <= 0.0) {
+    throw vpException(vpException::badValue, "%s: mass scale %g must be finite and > 0", where, scale);
+  }
+}
+
+void vpMujocoArmModel::setMassScale(double scale)
+{
+  checkBodyScale("vpMujocoArmModel::setMassScale", scale);
+  for (int b = 0; b < m->nbody; ++b) {
+    m->body_mass[b] = scale * body_mass0[b];
+    for (int k = 0; k < 3; ++k) {
+      m->body_inertia[3 * b + k] = scale * body_inertia0[3 * b + k];
+    }
+  }
+}
+
+void vpMujocoArmModel::setBodyMassScale(const std::string &body, double scale)
+{
+  checkBodyScale("vpMujocoArmModel::setBodyMassScale", scale);
+  const int b = mj_name2id(m, mjOBJ_BODY, body.c_str());
+  if (b < 0) {
+    throw vpException(vpException::badValue, "vpMujocoArmModel::setBodyMassScale: no body \"%s\"", body.c_str());
+  }
+  m->body_mass[b] = scale * body_mass0[b];
+  for (int k = 0; k < 3; ++k) {
+    m->body_inertia[3 * b + k] = scale * body_inertia0[3 * b + k];
+  }
+}
+
+void vpMujocoArmModel::setFriction(const Eigen::VectorXd &Fv_, const Eigen::VectorXd &Fc_)
+{
+  const char *where = "vpMujocoArmModel::setFriction";
+  checkSize(where, "Fv", Fv_.size(), n);
+  checkSize(where, "Fc", Fc_.size(), n);
+  checkFinite(where, "Fv", Fv_);
+  checkFinite(where, "Fc", Fc_);
+  for (unsigned int i = 0; i < n; ++i) {
+    if (Fv_(i) < 0.0 || Fc_(i) < 0.0) {
+      throw vpException(vpException::badValue, "%s: friction of joint %u must be >= 0, got Fv = %g, Fc = %g", where, i,
+                        Fv_(i), Fc_(i));
+    }
+  }
+  Fv = Fv_;
+  Fc = Fc_;
+}
+
+void vpMujocoArmModel::setFrictionScale(double scale)
+{
+  if (!std::isfinite(scale) || scale < 0.0) {
+    throw vpException(vpException::badValue, "vpMujocoArmModel::setFrictionScale: scale %g must be finite and >= 0",
+                      scale);
+  }
+  Fv = scale * damping0;
+  Fc = scale * frictionloss0;
+}

@@ -1,0 +1,154 @@
+/*
+  vpComputedTorque on the Gen3 with the ideal model (controller model == plant): the torque it computes, applied
+  to the plant's forward dynamics, must give back the commanded camera acceleration.
+*/
+#include <cmath>
+#include <random>
+#include <string>
+
+#include <Eigen/SVD>
+#include <gtest/gtest.h>
+
+#include <visp3/core/vpException.h>
+#include <visp3/robot_mujoco/vpMujocoArmModel.h>
+#include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
+#include <visp3/sovs/vpComputedTorque.h>
+
+namespace
+{
+const std::string arm_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
+const char *camera_site = "camera_color_optical";
+const int n_states = 60;
+
+void drawState(const vpMujocoArmModel &model, std::mt19937 &rng, Eigen::VectorXd &q, Eigen::VectorXd &dq)
+{
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const Eigen::Index n = model.nq();
+  q.resize(n);
+  dq.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double lo = model.getJointLowerLimits()(i), hi = model.getJointUpperLimits()(i);
+    q(i) = std::isfinite(lo) ? 0.5 * (hi + lo) + (0.5 * (hi - lo) - 0.1) * unit(rng) : M_PI * unit(rng);
+    dq(i) = unit(rng);
+  }
+}
+
+vpColVector toVisp(const Eigen::VectorXd &x)
+{
+  vpColVector v(static_cast<unsigned int>(x.size()));
+  Eigen::Map<Eigen::VectorXd>(v.data, x.size()) = x;
+  return v;
+}
+} // namespace
+
+// The chain a -> ddq (23) -> tau (24) -> plant forward dynamics -> ddq' -> a' = cJc ddq' + drift is exact up to
+// rounding when the model is the plant and cJc has full rank. The residual is bounded by cond(M) cond(cJc) eps times
+// the accelerations (|a| ~ 1): 1e-8 m/s², rad/s² is well above it (measured ~1e-12) and far below any modelling
+// error (a 1 % mass error gives ~1e-2).
+TEST(vpComputedTorque, IdealModelRealisesTheCommandedAcceleration)
+{
+  vpMujocoArmModel model(arm_file, camera_site);
+  vpSimulatorMujocoArm plant(arm_file, camera_site);
+  plant.setTorqueLimits(vpColVector(7, 1e6));
+  vpComputedTorque ct(model);
+  ct.setDamping(0.0);
+  mjData *d_inv = mj_makeData(plant.getMjModel());
+
+  std::mt19937 rng(2024);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  Eigen::VectorXd q, dq, tau;
+  double worst_a = 0.0, worst_tau = 0.0;
+  int checked = 0;
+  for (int k = 0; k < n_states; ++k) {
+    drawState(model, rng, q, dq);
+    vpArmModel::Vector6 a;
+    for (int i = 0; i < 6; ++i) {
+      a(i) = unit(rng);
+    }
+    ct.compute(q, dq, a, tau);
+    // Near-singular draws are skipped: there the damped inverse rightly does not realise a.
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(model.get_cJc());
+    if (svd.singularValues()(5) < 1e-2) {
+      continue;
+    }
+    ++checked;
+    plant.setState(toVisp(q), toVisp(dq));
+    plant.setTorque(toVisp(tau));
+    plant.step();
+    EXPECT_FALSE(plant.getLimitStatus().torque_active);
+    const vpColVector ddq_plant = plant.getJointAccelerations();
+    const Eigen::Map<const Eigen::VectorXd> ddq_p(ddq_plant.data, 7);
+    const vpArmModel::Vector6 a_plant = model.get_cJc() * ddq_p + model.get_c_a_drift();
+    const double err_a = (a_plant - a).cwiseAbs().maxCoeff();
+    worst_a = std::max(worst_a, err_a);
+    EXPECT_LT(err_a, 1e-8) << "state " << k << "\na       = " << a.transpose() << "\na_plant = " << a_plant.transpose();
+    EXPECT_LT((ddq_p - ct.getJointAcceleration()).cwiseAbs().maxCoeff(), 1e-8);
+
+    // mj_inverse at the plant's acceleration gives back the torque, once the plant's explicit friction is added.
+    for (int i = 0; i < 7; ++i) {
+      d_inv->qpos[i] = q(i);
+      d_inv->qvel[i] = dq(i);
+      d_inv->qacc[i] = ddq_p(i);
+    }
+    mj_inverse(plant.getMjModel(), d_inv);
+    const Eigen::VectorXd tau_inv = Eigen::Map<const Eigen::VectorXd>(d_inv->qfrc_inverse, 7) + model.get_friction();
+    const double err_tau = (tau_inv - tau).cwiseAbs().maxCoeff();
+    worst_tau = std::max(worst_tau, err_tau);
+    EXPECT_LT(err_tau, 1e-8) << "state " << k;
+  }
+  EXPECT_GE(checked, 50);
+  std::cout << "CT: worst |a_plant - a| = " << worst_a << ", worst |tau - mj_inverse| = " << worst_tau << " N·m over "
+            << checked << " states" << std::endl;
+  mj_deleteData(d_inv);
+}
+
+// The null-space term damps the self-motion without touching the camera: with a = drift-compensated zero, the
+// camera acceleration stays zero whatever k_null, while the joint acceleration opposes the self-motion velocity.
+TEST(vpComputedTorque, NullSpaceDampingDoesNotDisturbTheCamera)
+{
+  vpMujocoArmModel model(arm_file, camera_site);
+  vpComputedTorque ct(model);
+  std::mt19937 rng(5);
+  Eigen::VectorXd q, dq, tau;
+  drawState(model, rng, q, dq);
+  model.update(q, dq);
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(model.get_cJc(), Eigen::ComputeFullV);
+  const Eigen::VectorXd null_dir = svd.matrixV().col(6);
+  const vpArmModel::Vector6 a = vpArmModel::Vector6::Constant(0.3);
+  ct.setNullSpaceDamping(0.0);
+  ct.compute(q, null_dir, a, tau);
+  const Eigen::VectorXd ddq_free = ct.getJointAcceleration();
+  ct.setNullSpaceDamping(10.0);
+  ct.compute(q, null_dir, a, tau);
+  const Eigen::VectorXd ddq_damped = ct.getJointAcceleration();
+  EXPECT_LT((model.get_cJc() * (ddq_damped - ddq_free)).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_NEAR(null_dir.dot(ddq_damped - ddq_free), -10.0, 1e-8);
+}
+
+TEST(vpComputedTorque, BadInputsThrow)
+{
+  vpMujocoArmModel model(arm_file, camera_site);
+  vpComputedTorque ct(model);
+  Eigen::VectorXd tau;
+  vpArmModel::Vector6 a = vpArmModel::Vector6::Zero();
+  try {
+    ct.compute(Eigen::VectorXd::Zero(5), Eigen::VectorXd::Zero(7), a, tau);
+    FAIL() << "a wrong size must throw";
+  } catch (const vpException &e) {
+    EXPECT_EQ(e.getCode(), vpException::dimensionError);
+    EXPECT_NE(std::string(e.getMessage()).find("size 5"), std::string::npos) << e.getMessage();
+  }
+  a(4) = std::numeric_limits<double>::infinity();
+  try {
+    ct.compute(Eigen::VectorXd::Zero(7), Eigen::VectorXd::Zero(7), a, tau);
+    FAIL() << "a non-finite acceleration must throw";
+  } catch (const vpException &e) {
+    EXPECT_EQ(e.getCode(), vpException::badValue);
+    EXPECT_NE(std::string(e.getMessage()).find("a[4] = inf"), std::string::npos) << e.getMessage();
+  }
+  EXPECT_THROW(ct.compute(vpColVector(7), vpColVector(7), vpColVector(5)), vpException);
+  EXPECT_THROW(ct.setDamping(-1.0), vpException);
+  EXPECT_THROW(ct.setNullSpaceDamping(std::nan("")), vpException);
+  const vpColVector tau_v = ct.compute(vpColVector(7, 0.0), vpColVector(7, 0.0), vpColVector(6, 0.0));
+  EXPECT_EQ(tau_v.size(), 7u);
+}
