@@ -238,6 +238,25 @@ inline double criticallyDamped(double e0, double e_dot0, double lambda, double t
   return (e0 + (e_dot0 + lambda * e0) * t) * std::exp(-lambda * t);
 }
 
+//! Table I of the paper: initial and desired camera poses and the marker, in the robot base frame.
+struct TableIScene {
+  vpHomogeneousMatrix bMc0 = paperPose(-0.406, 0.206, 0.700, -15, 0, -50);
+  vpHomogeneousMatrix bMcd = paperPose(0.106, 0.006, 1.000, 0, 15, 20);
+  vpHomogeneousMatrix bMo = paperPose(0, 0, 2.5, 180, 0, 0);
+};
+
+//! The paper's SO gains (section III): critically damped, kd^2 = 4 kp.
+const double paperKp = 11.56;
+const double paperKd = 6.8;
+
+inline bool allFinite(const vpColVector &x)
+{
+  for (unsigned int i = 0; i < x.size(); ++i)
+    if (!std::isfinite(x[i]))
+      return false;
+  return true;
+}
+
 inline bool contains(const std::string &haystack, const std::string &needle)
 {
   return haystack.find(needle) != std::string::npos;
