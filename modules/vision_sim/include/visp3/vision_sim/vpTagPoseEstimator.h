@@ -1,0 +1,134 @@
+/*!
+  \file vpTagPoseEstimator.h
+  \brief AprilTag detection and pose with a guard against lost tags and pose flips.
+*/
+#ifndef vpTagPoseEstimator_h
+#define vpTagPoseEstimator_h
+
+#include <vector>
+
+#include <visp3/core/vpCameraParameters.h>
+#include <visp3/core/vpHomogeneousMatrix.h>
+#include <visp3/core/vpImage.h>
+#include <visp3/core/vpImagePoint.h>
+#include <visp3/detection/vpDetectorAprilTag.h>
+
+/*!
+  \class vpTagPoseEstimator
+  \ingroup group_vision_sim
+
+  \brief Measures \f$ {}^c\mathbf{M}_o \f$ of one tag36h11 tag per image and only lets plausible poses through.
+
+  Each call to track() detects the tag of the configured id with vpDetectorAprilTag (z aligned with the camera
+  axis, the frame of vpSimulatedTagCamera), estimates its pose and classifies the frame:
+  - #TAG_DETECTED: the pose is accepted and becomes get_cMo();
+  - #TAG_LOST: no tag of that id in the image (out of view, too small, occluded);
+  - #TAG_REJECTED_JUMP: the tag is seen but its pose moved more than a frame can allow from the last accepted one,
+    typically the planar-pose ambiguity flipping the tilt sign. The measurement is kept in getMeasured_cMo() for
+    inspection only.
+
+  In the last two cases get_cMo() still holds the last accepted pose, so a controller never receives a wild value;
+  it reads getStatus() to decide whether to hold or extrapolate.
+
+  <b>Jump test.</b> With \f$ n \f$ one plus the frames lost since the last accepted pose (the camera may have moved
+  while the tag was out of sight; rejected frames do not widen the test), the measurement is rejected when
+  \f[ \theta\left({}^c\mathbf{R}_{o,\mathrm{last}}^{\top}\, {}^c\mathbf{R}_o\right) > n\,\theta_{\max}
+      \quad\text{or}\quad \|{}^ct_o - {}^ct_{o,\mathrm{last}}\| > n\, t_{\max}. \f]
+  Defaults: \f$ \theta_{\max} = 10^\circ \f$ and \f$ t_{\max} = 0.05 \f$ m per frame, i.e. 200 deg/s and 1 m/s at
+  the paper's 20 Hz, several times what the Gen3 reaches in the Table II motions, while a tilt flip of a 20 deg tilted
+  tag already moves the rotation by about 40 deg. After setMaxConsecutiveRejections() rejections in a row (default
+  10, 0.5 s at 20 Hz; 0 never gives in) the next measurement is accepted anyway: a stable pose that the guard keeps refusing means the
+  reference itself was wrong, and holding it forever would be worse.
+
+  <b>Pose method.</b> Measured by testTagPoseAccuracy over 0.2 to 0.8 m, tilts 0 to 40 deg, 0.06 m tag, Gen3
+  1280x720 (max / mean over the sweep):
+
+  | method                                 | t max [mm] | t mean [mm] | rot max [deg] | rot mean [deg] |
+  |----------------------------------------|-----------:|------------:|--------------:|---------------:|
+  | HOMOGRAPHY                             | @HOMOG@ |
+  | HOMOGRAPHY_VIRTUAL_VS                  | @HVVS@ |
+  | HOMOGRAPHY_ORTHOGONAL_ITERATION        | @HOI@ |
+  | BEST_RESIDUAL_VIRTUAL_VS               | @BRVVS@ |
+  | HOMOGRAPHY_VIRTUAL_VS + half-pixel fix | @FIX@ |
+
+  apriltag 3 reports corners with pixel centres at half-integer coordinates, ViSP (and its camera calibration) at
+  integers; the detector's pose is therefore computed from corners shifted by (0.5, 0.5) px. The "half-pixel fix"
+  shifts them back and refines the pose by virtual visual servoing (vpPose::VIRTUAL_VS) from the detector's
+  estimate. @CHOICE@
+
+  \code
+  #include <visp3/vision_sim/vpSimulatedTagCamera.h>
+  #include <visp3/vision_sim/vpTagPoseEstimator.h>
+
+  int main()
+  {
+    vpSimulatedTagCamera camera;
+    vpTagPoseEstimator estimator(camera.getTagSize(), camera.getTagId(), camera.getCameraParameters());
+    vpImage<unsigned char> I;
+    camera.acquire(I, vpHomogeneousMatrix(0.0, 0.0, 0.35, 0.0, 0.0, 0.0));
+    if (estimator.track(I) == vpTagPoseEstimator::TAG_DETECTED) {
+      std::cout << estimator.get_cMo() << std::endl;
+    }
+    return 0;
+  }
+  \endcode
+*/
+class vpTagPoseEstimator
+{
+public:
+  //! Outcome of the last track() call.
+  enum vpTagStatus {
+    TAG_DETECTED,     //!< Tag found and its pose accepted.
+    TAG_LOST,         //!< No tag of the configured id in the image; get_cMo() holds the last accepted pose.
+    TAG_REJECTED_JUMP //!< Tag found but its pose jumped; get_cMo() holds the last accepted pose.
+  };
+
+  vpTagPoseEstimator(double tagSize, int tagId, const vpCameraParameters &cam);
+
+  vpTagStatus track(const vpImage<unsigned char> &I);
+  void reset();
+
+  //! Last accepted pose of the tag in the camera frame; meaningful once hasPose() is true.
+  const vpHomogeneousMatrix &get_cMo() const { return m_cMo; }
+  //! Pose measured in the last frame where the tag was seen, accepted or not.
+  const vpHomogeneousMatrix &getMeasured_cMo() const { return m_cMo_measured; }
+  //! Black-border corners of the last frame where the tag was seen, ViSP pixel convention, detector order.
+  const std::vector<vpImagePoint> &getCorners() const { return m_corners; }
+  vpTagStatus getStatus() const { return m_status; }
+  bool hasPose() const { return m_hasPose; }
+  unsigned int getNbConsecutiveRejections() const { return m_nbRejections; }
+  vpDetectorAprilTag &getDetector() { return m_detector; }
+
+  void setHalfPixelCorrection(bool correct) { m_halfPixelCorrection = correct; }
+  //! Re-locate the black-border edges to sub-pixel precision before the pose refinement (default on).
+  void setEdgeRefinement(bool refine) { m_edgeRefinement = refine; }
+  void setJumpThresholds(double maxRotationPerFrame, double maxTranslationPerFrame);
+  void setMaxConsecutiveRejections(unsigned int n) { m_maxRejections = n; }
+  void setPoseEstimationMethod(vpDetectorAprilTag::vpPoseEstimationMethod method);
+  void setQuadDecimate(float quadDecimate);
+  void setNbThreads(int nbThreads);
+
+private:
+  bool measure(const vpImage<unsigned char> &I);
+  void refineCorners(const vpImage<unsigned char> &I);
+
+  double m_tagSize;
+  int m_tagId;
+  vpCameraParameters m_cam;
+  vpDetectorAprilTag m_detector;
+  bool m_halfPixelCorrection;
+  bool m_edgeRefinement;
+  double m_maxRotation;    // rad per frame
+  double m_maxTranslation; // m per frame
+  unsigned int m_maxRejections;
+
+  vpTagStatus m_status;
+  bool m_hasPose;
+  unsigned int m_nbLostSinceAccepted;
+  unsigned int m_nbRejections;
+  vpHomogeneousMatrix m_cMo;
+  vpHomogeneousMatrix m_cMo_measured;
+  std::vector<vpImagePoint> m_corners;
+};
+
+#endif

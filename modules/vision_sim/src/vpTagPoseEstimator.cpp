@@ -1,0 +1,312 @@
+#include <visp3/vision_sim/vpTagPoseEstimator.h>
+
+#include <cmath>
+#include <map>
+
+#include <visp3/core/vpException.h>
+#include <visp3/core/vpMath.h>
+#include <visp3/core/vpPixelMeterConversion.h>
+#include <visp3/core/vpThetaUVector.h>
+#include <visp3/vision/vpPose.h>
+#include <visp3/vision_sim/vpAprilTagTexture.h>
+
+namespace
+{
+const double vpAprilTagCells = vpAprilTagTexture::blackBorderCells;
+}
+
+/*!
+  \param tagSize [in] : black-border side in m, > 0.
+  \param tagId [in] : tag36h11 identifier to follow; other tags in the image are ignored.
+  \param cam [in] : intrinsic parameters, without distortion.
+
+  \exception vpException::badValue when the tag size is not positive and finite or the id is negative.
+*/
+vpTagPoseEstimator::vpTagPoseEstimator(double tagSize, int tagId, const vpCameraParameters &cam)
+  : m_tagSize(tagSize), m_tagId(tagId), m_cam(cam),
+    m_detector(vpDetectorAprilTag::TAG_36h11, vpDetectorAprilTag::HOMOGRAPHY_VIRTUAL_VS), m_halfPixelCorrection(true), m_edgeRefinement(true),
+    m_maxRotation(vpMath::rad(10.0)), m_maxTranslation(0.05), m_maxRejections(10), m_status(TAG_LOST),
+    m_hasPose(false), m_nbLostSinceAccepted(0), m_nbRejections(0), m_cMo(), m_cMo_measured(), m_corners()
+{
+  if (!(std::isfinite(tagSize) && tagSize > 0.0)) {
+    throw vpException(vpException::badValue, "vpTagPoseEstimator: tag size %g m must be > 0", tagSize);
+  }
+  if (tagId < 0) {
+    throw vpException(vpException::badValue, "vpTagPoseEstimator: tag id %d must be >= 0", tagId);
+  }
+  m_detector.setZAlignedWithCameraAxis(true);
+  m_detector.setAprilTagQuadDecimate(2.0f);
+  m_detector.setAprilTagNbThreads(2);
+}
+
+/*!
+  Detect the tag in \e I, estimate its pose and run the jump test (see the class documentation).
+
+  \return the status of this frame, also given by getStatus().
+
+  \exception vpException::dimensionError when \e I is empty.
+*/
+vpTagPoseEstimator::vpTagStatus vpTagPoseEstimator::track(const vpImage<unsigned char> &I)
+{
+  if (I.getWidth() == 0 || I.getHeight() == 0) {
+    throw vpException(vpException::dimensionError, "vpTagPoseEstimator::track: image size %ux%u is empty",
+                      I.getWidth(), I.getHeight());
+  }
+  if (!measure(I)) {
+    // The camera may move while the tag is out of sight, so each lost frame widens the next jump test.
+    ++m_nbLostSinceAccepted;
+    m_status = TAG_LOST;
+    return m_status;
+  }
+
+  bool accept = !m_hasPose;
+  if (m_hasPose) {
+    const vpHomogeneousMatrix lastMmeasured = m_cMo.inverse() * m_cMo_measured;
+    const double rotation = vpThetaUVector(lastMmeasured.getRotationMatrix()).getTheta();
+    const double translation = (m_cMo_measured.getTranslationVector() - m_cMo.getTranslationVector()).frobeniusNorm();
+    const double n = 1.0 + m_nbLostSinceAccepted;
+    accept = rotation <= n * m_maxRotation && translation <= n * m_maxTranslation;
+    if (!accept && m_maxRejections > 0 && m_nbRejections >= m_maxRejections) {
+      accept = true;
+    }
+  }
+
+  if (accept) {
+    m_cMo = m_cMo_measured;
+    m_hasPose = true;
+    m_nbLostSinceAccepted = 0;
+    m_nbRejections = 0;
+    m_status = TAG_DETECTED;
+  } else {
+    ++m_nbRejections;
+    m_status = TAG_REJECTED_JUMP;
+  }
+  return m_status;
+}
+
+bool vpTagPoseEstimator::measure(const vpImage<unsigned char> &I)
+{
+  if (!m_detector.detect(I)) {
+    return false;
+  }
+  const std::vector<int> ids = m_detector.getTagsId();
+  size_t index = ids.size();
+  for (size_t k = 0; k < ids.size(); ++k) {
+    if (ids[k] == m_tagId) {
+      index = k;
+      break;
+    }
+  }
+  if (index == ids.size()) {
+    return false;
+  }
+
+  vpHomogeneousMatrix cMo;
+  if (!m_detector.getPose(index, m_tagSize, m_cam, cMo)) {
+    return false;
+  }
+  // apriltag puts pixel centres at half-integers, ViSP at integers.
+  m_corners = m_detector.getPolygon(index);
+  for (vpImagePoint &ip : m_corners) {
+    ip.set_uv(ip.get_u() - 0.5, ip.get_v() - 0.5);
+  }
+
+  if (m_edgeRefinement) {
+    refineCorners(I);
+  }
+  if (m_halfPixelCorrection || m_edgeRefinement) {
+    const std::map<int, double> sizes = {{m_tagId, m_tagSize}};
+    std::vector<vpPoint> points = m_detector.getTagsPoints3D(std::vector<int>(1, m_tagId), sizes)[0];
+    vpPose pose;
+    for (size_t k = 0; k < points.size(); ++k) {
+      double x = 0.0, y = 0.0;
+      vpPixelMeterConversion::convertPoint(m_cam, m_corners[k], x, y);
+      points[k].set_x(x);
+      points[k].set_y(y);
+      pose.addPoint(points[k]);
+    }
+    pose.computePose(vpPose::VIRTUAL_VS, cMo);
+  }
+
+  for (unsigned int i = 0; i < 3; ++i) {
+    for (unsigned int j = 0; j < 4; ++j) {
+      if (!std::isfinite(cMo[i][j])) {
+        return false;
+      }
+    }
+  }
+  m_cMo_measured = cMo;
+  return true;
+}
+
+namespace
+{
+// Bilinear grey level at (u, v); the caller keeps (u, v) at least one pixel inside the image.
+double sampleBilinear(const vpImage<unsigned char> &I, double u, double v)
+{
+  const unsigned int j = static_cast<unsigned int>(u);
+  const unsigned int i = static_cast<unsigned int>(v);
+  const double a = u - j, b = v - i;
+  return (1.0 - b) * ((1.0 - a) * I[i][j] + a * I[i][j + 1]) + b * ((1.0 - a) * I[i + 1][j] + a * I[i + 1][j + 1]);
+}
+
+// Total least squares line through points: returns a point on it and its unit direction.
+bool fitLine(const std::vector<vpImagePoint> &points, vpImagePoint &p0, double &du, double &dv)
+{
+  if (points.size() < 3) {
+    return false;
+  }
+  double mu = 0.0, mv = 0.0;
+  for (const vpImagePoint &p : points) {
+    mu += p.get_u();
+    mv += p.get_v();
+  }
+  mu /= static_cast<double>(points.size());
+  mv /= static_cast<double>(points.size());
+  double suu = 0.0, suv = 0.0, svv = 0.0;
+  for (const vpImagePoint &p : points) {
+    suu += (p.get_u() - mu) * (p.get_u() - mu);
+    suv += (p.get_u() - mu) * (p.get_v() - mv);
+    svv += (p.get_v() - mv) * (p.get_v() - mv);
+  }
+  const double angle = 0.5 * std::atan2(2.0 * suv, suu - svv);
+  du = std::cos(angle);
+  dv = std::sin(angle);
+  p0.set_uv(mu, mv);
+  return true;
+}
+} // namespace
+
+// apriltag's corners come from a line fit on the segmented quad boundary and are off by 0.1 to 0.3 px, which a
+// fronto-parallel view turns into a degree of tilt error. Each black-border edge is re-located where the grey
+// level crosses halfway between the black border and the white margin, along the normal, every pixel between the
+// corners; a line is fitted to those points and adjacent lines are intersected.
+void vpTagPoseEstimator::refineCorners(const vpImage<unsigned char> &I)
+{
+  const size_t nb = m_corners.size();
+  if (nb != 4) {
+    return;
+  }
+  const double margin = 2.0;
+  std::vector<vpImagePoint> linePoint(4);
+  std::vector<double> lineDu(4), lineDv(4);
+  for (size_t k = 0; k < 4; ++k) {
+    const vpImagePoint &c0 = m_corners[k];
+    const vpImagePoint &c1 = m_corners[(k + 1) % 4];
+    const double length = vpImagePoint::distance(c0, c1);
+    // The black border is one eighth of the side: keep the scan inside it and inside the white margin.
+    const double range = std::min(4.0, 0.3 * length / vpAprilTagCells);
+    if (range < 1.0) {
+      return;
+    }
+    const double du = (c1.get_u() - c0.get_u()) / length, dv = (c1.get_v() - c0.get_v()) / length;
+    double nu = -dv, nv = du;
+    // Orient the normal outwards, away from the opposite corners.
+    const vpImagePoint &c2 = m_corners[(k + 2) % 4];
+    if ((c2.get_u() - c0.get_u()) * nu + (c2.get_v() - c0.get_v()) * nv > 0.0) {
+      nu = -nu;
+      nv = -nv;
+    }
+    std::vector<vpImagePoint> edge;
+    const double step = 0.25;
+    for (double t = 0.15 * length; t <= 0.85 * length; t += 1.0) {
+      const double pu = c0.get_u() + t * du, pv = c0.get_v() + t * dv;
+      const double uMin = std::min(pu - range * nu, pu + range * nu), uMax = std::max(pu - range * nu, pu + range * nu);
+      const double vMin = std::min(pv - range * nv, pv + range * nv), vMax = std::max(pv - range * nv, pv + range * nv);
+      if (uMin < margin || vMin < margin || uMax > I.getWidth() - margin || vMax > I.getHeight() - margin) {
+        continue;
+      }
+      const double inside = sampleBilinear(I, pu - range * nu, pv - range * nv);
+      const double outside = sampleBilinear(I, pu + range * nu, pv + range * nv);
+      if (outside - inside < 20.0) {
+        continue; // no contrast: occlusion or a glancing view
+      }
+      const double mid = 0.5 * (inside + outside);
+      double previous = inside;
+      for (double s = -range + step; s <= range + 1e-9; s += step) {
+        const double value = sampleBilinear(I, pu + s * nu, pv + s * nv);
+        if (value >= mid && previous < mid) {
+          const double sCross = s - step * (value - mid) / (value - previous);
+          vpImagePoint ip;
+          ip.set_uv(pu + sCross * nu, pv + sCross * nv);
+          edge.push_back(ip);
+          break;
+        }
+        previous = value;
+      }
+    }
+    if (!fitLine(edge, linePoint[k], lineDu[k], lineDv[k])) {
+      return;
+    }
+  }
+  // Corner k is where edge k-1 (ending at it) meets edge k (starting from it).
+  std::vector<vpImagePoint> refined(4);
+  for (size_t k = 0; k < 4; ++k) {
+    const size_t a = (k + 3) % 4, b = k;
+    const double det = lineDu[a] * (-lineDv[b]) - lineDv[a] * (-lineDu[b]);
+    if (std::fabs(det) < 1e-6) {
+      return;
+    }
+    const double ru = linePoint[b].get_u() - linePoint[a].get_u(), rv = linePoint[b].get_v() - linePoint[a].get_v();
+    const double ta = (ru * (-lineDv[b]) - rv * (-lineDu[b])) / det;
+    refined[k].set_uv(linePoint[a].get_u() + ta * lineDu[a], linePoint[a].get_v() + ta * lineDv[a]);
+    if (vpImagePoint::distance(refined[k], m_corners[k]) > 2.0) {
+      return; // the fit went astray; keep the detector's corners
+    }
+  }
+  m_corners = refined;
+}
+
+//! Forget the last accepted pose: the next detection is accepted without the jump test.
+void vpTagPoseEstimator::reset()
+{
+  m_hasPose = false;
+  m_status = TAG_LOST;
+  m_nbLostSinceAccepted = 0;
+  m_nbRejections = 0;
+}
+
+/*!
+  \param maxRotationPerFrame [in] : largest accepted rotation between consecutive frames in rad, > 0.
+  \param maxTranslationPerFrame [in] : largest accepted translation between consecutive frames in m, > 0.
+*/
+void vpTagPoseEstimator::setJumpThresholds(double maxRotationPerFrame, double maxTranslationPerFrame)
+{
+  if (!(std::isfinite(maxRotationPerFrame) && maxRotationPerFrame > 0.0)) {
+    throw vpException(vpException::badValue, "vpTagPoseEstimator: max rotation per frame %g rad must be > 0",
+                      maxRotationPerFrame);
+  }
+  if (!(std::isfinite(maxTranslationPerFrame) && maxTranslationPerFrame > 0.0)) {
+    throw vpException(vpException::badValue, "vpTagPoseEstimator: max translation per frame %g m must be > 0",
+                      maxTranslationPerFrame);
+  }
+  m_maxRotation = maxRotationPerFrame;
+  m_maxTranslation = maxTranslationPerFrame;
+}
+
+//! Pose method of vpDetectorAprilTag, refined afterwards when the half-pixel correction is on.
+void vpTagPoseEstimator::setPoseEstimationMethod(vpDetectorAprilTag::vpPoseEstimationMethod method)
+{
+  m_detector.setAprilTagPoseEstimationMethod(method);
+}
+
+/*!
+  Decimation of the image used for quad detection (decoding and corner refinement use the full image), >= 1.
+*/
+void vpTagPoseEstimator::setQuadDecimate(float quadDecimate)
+{
+  if (!(std::isfinite(quadDecimate) && quadDecimate >= 1.0f)) {
+    throw vpException(vpException::badValue, "vpTagPoseEstimator: quad decimate %g must be >= 1",
+                      static_cast<double>(quadDecimate));
+  }
+  m_detector.setAprilTagQuadDecimate(quadDecimate);
+}
+
+//! Threads used by the detector, >= 1.
+void vpTagPoseEstimator::setNbThreads(int nbThreads)
+{
+  if (nbThreads < 1) {
+    throw vpException(vpException::badValue, "vpTagPoseEstimator: %d threads, at least 1 needed", nbThreads);
+  }
+  m_detector.setAprilTagNbThreads(nbThreads);
+}

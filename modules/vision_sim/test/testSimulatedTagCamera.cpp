@@ -1,0 +1,128 @@
+// The rendered tag must land where the pinhole model projects it, and the camera must reject bad inputs.
+#include <visp3/vision_sim/vpSimulatedTagCamera.h>
+#include <visp3/vision_sim/vpTagPoseEstimator.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <iostream>
+#include <limits>
+
+#include <visp3/core/vpException.h>
+#include <visp3/core/vpMath.h>
+#include <visp3/detection/vpDetectorAprilTag.h>
+
+namespace
+{
+// Pose of a tag at depth z whose centre projects on the image centre, tilted by (rx, ry, rz) in degrees.
+vpHomogeneousMatrix viewFromImageCentre(const vpSimulatedTagCamera &camera, double z, double rx, double ry, double rz)
+{
+  const vpCameraParameters &cam = camera.getCameraParameters();
+  const double x = (0.5 * (camera.getWidth() - 1) - cam.get_u0()) / cam.get_px();
+  const double y = (0.5 * (camera.getHeight() - 1) - cam.get_v0()) / cam.get_py();
+  return vpHomogeneousMatrix(vpTranslationVector(x * z, y * z, z),
+                             vpRotationMatrix(vpRxyzVector(vpMath::rad(rx), vpMath::rad(ry), vpMath::rad(rz))));
+}
+
+// Largest distance from a detected corner to the projected corner it is closest to (order independent).
+double maxCornerError(const std::vector<vpImagePoint> &detected, const std::vector<vpImagePoint> &projected)
+{
+  double worst = 0.0;
+  for (const vpImagePoint &d : detected) {
+    double best = std::numeric_limits<double>::max();
+    for (const vpImagePoint &p : projected) {
+      best = std::min(best, vpImagePoint::distance(d, p));
+    }
+    worst = std::max(worst, best);
+  }
+  return worst;
+}
+} // namespace
+
+TEST(vpSimulatedTagCamera, RenderedCornersMatchProjection)
+{
+  vpSimulatedTagCamera camera;
+  vpTagPoseEstimator estimator(camera.getTagSize(), camera.getTagId(), camera.getCameraParameters());
+  vpImage<unsigned char> I;
+  double worst = 0.0;
+  for (double z : {0.2, 0.35, 0.5, 0.8}) {
+    for (double rx : {0.0, 25.0}) {
+      for (double rz : {0.0, 30.0}) {
+        const vpHomogeneousMatrix cMo = viewFromImageCentre(camera, z, rx, -0.6 * rx, rz);
+        camera.acquire(I, cMo);
+        estimator.reset(); // independent views: the jump guard is tested elsewhere
+        ASSERT_EQ(estimator.track(I), vpTagPoseEstimator::TAG_DETECTED) << "z " << z << " rx " << rx << " rz " << rz;
+        const double err = maxCornerError(estimator.getCorners(), camera.projectTagCorners(cMo));
+        std::cout << "z " << z << " rx " << rx << " rz " << rz << " corner error " << err << " px" << std::endl;
+        worst = std::max(worst, err);
+      }
+    }
+  }
+  // Without the (N-1)/N correction the 80-pixel texture renders 1.25 % too large: 3 px at the corners at 0.2 m.
+  EXPECT_LE(worst, 0.5);
+}
+
+TEST(vpSimulatedTagCamera, TagOutOfViewRendersBackgroundOnly)
+{
+  vpSimulatedTagCamera camera;
+  vpImage<unsigned char> I;
+  const vpHomogeneousMatrix behind(0.0, 0.0, -0.4, 0.0, 0.0, 0.0);
+  const vpHomogeneousMatrix aside(1.0, 0.0, 0.4, 0.0, 0.0, 0.0);
+  const vpHomogeneousMatrix backFacing(0.0, 0.0, 0.4, M_PI, 0.0, 0.0);
+  for (const vpHomogeneousMatrix &cMo : {behind, aside, backFacing}) {
+    EXPECT_FALSE(camera.isTagInView(cMo));
+    camera.acquire(I, cMo);
+    EXPECT_EQ(I.getWidth(), 1280u);
+    EXPECT_EQ(I.getHeight(), 720u);
+    EXPECT_EQ(I.getMinValue(), I.getMaxValue()) << cMo;
+  }
+  EXPECT_TRUE(camera.isTagInView(vpHomogeneousMatrix(0.0, 0.0, 0.4, 0.0, 0.0, 0.0)));
+}
+
+TEST(vpSimulatedTagCamera, NoiseIsSeeded)
+{
+  vpSimulatedTagCamera a, b;
+  a.setNoise(4.0, 7);
+  b.setNoise(4.0, 7);
+  a.setBlur(0.8);
+  b.setBlur(0.8);
+  vpImage<unsigned char> Ia, Ib;
+  const vpHomogeneousMatrix cMo(0.0, 0.05, 0.4, 0.1, 0.0, 0.0);
+  a.acquire(Ia, cMo);
+  b.acquire(Ib, cMo);
+  EXPECT_TRUE(Ia == Ib);
+  b.setNoise(4.0, 8);
+  b.acquire(Ib, cMo);
+  EXPECT_FALSE(Ia == Ib);
+}
+
+TEST(vpSimulatedTagCamera, BadInputsThrowWithTheValue)
+{
+  const vpCameraParameters cam = vpSimulatedTagCamera::getGen3ColorCamera720p();
+  auto expectMessage = [](const std::function<void()> &f, const std::string &value) {
+    try {
+      f();
+      FAIL() << "no exception, expected one naming " << value;
+    } catch (const vpException &e) {
+      EXPECT_EQ(e.getCode(), vpException::badValue);
+      EXPECT_NE(std::string(e.getMessage()).find(value), std::string::npos) << e.getMessage();
+    }
+  };
+  expectMessage([&] { vpSimulatedTagCamera(cam, 1280, 720, 0.0); }, "0 m");
+  expectMessage([&] { vpSimulatedTagCamera(cam, 1280, 720, -0.05); }, "-0.05");
+  expectMessage([&] { vpSimulatedTagCamera(cam, 1280, 720, std::numeric_limits<double>::quiet_NaN()); }, "nan");
+  expectMessage([&] { vpSimulatedTagCamera(cam, 0, 720, 0.06); }, "0x720");
+  expectMessage([&] { vpSimulatedTagCamera(cam, 1280, 100000, 0.06); }, "1280x100000");
+
+  vpSimulatedTagCamera camera;
+  vpImage<unsigned char> I;
+  vpHomogeneousMatrix cMo(0.0, 0.0, 0.4, 0.0, 0.0, 0.0);
+  cMo[1][3] = std::numeric_limits<double>::quiet_NaN();
+  expectMessage([&] { camera.acquire(I, cMo); }, "cMo[1][3] = nan");
+  vpHomogeneousMatrix sheared(0.0, 0.0, 0.4, 0.0, 0.0, 0.0);
+  sheared[0][1] = 0.3;
+  expectMessage([&] { camera.acquire(I, sheared); }, "not a rigid");
+  expectMessage([&] { camera.setNoise(-1.0, 1); }, "-1");
+  expectMessage([&] { camera.setBlur(50.0); }, "50");
+}
