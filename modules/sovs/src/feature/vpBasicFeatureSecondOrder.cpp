@@ -50,6 +50,10 @@ bool vpBasicFeatureSecondOrder::isInitialized() const
 
 void vpBasicFeatureSecondOrder::checkInitialized(const char *feature_name) const
 {
+  // vpServo::addFeature(s) stands for s* = 0 with s.duplicate() then init(), which clears the flags; the init() state
+  // is that zero feature, and ViSP's own features skip their check for it in the same way.
+  if (deallocate == vpBasicFeature::vpServo)
+    return;
   if (!isInitialized())
     throw vpFeatureException(vpFeatureException::notInitializedError,
                              "%s: the feature was never built; call buildFrom() before using it", feature_name);
