@@ -36,7 +36,7 @@ vpTagPoseEstimator::vpTagPoseEstimator(double tagSize, int tagId, const vpCamera
   }
   m_detector.setZAlignedWithCameraAxis(true);
   m_detector.setAprilTagQuadDecimate(2.0f);
-  m_detector.setAprilTagNbThreads(2);
+  m_detector.setAprilTagNbThreads(1);
 }
 
 /*!

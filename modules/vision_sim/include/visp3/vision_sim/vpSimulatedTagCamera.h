@@ -40,16 +40,23 @@
   - initial pose, \f$ {}^{c}t_o = (0.092, 0.101, 0.317) \f$ m: the tag centre projects to \f$ v \approx 657 \f$ px,
     63 px above the bottom edge, so no tag larger than 0.028 m fits entirely; the Table II start is not a
     fully visible start at 1280x720 whatever the size (at 640x480 it is, up to 0.033 m).
-  A small tag costs accuracy at range (at 0.8 m a 0.028 m tag is 45 px wide); 0.06 m keeps the rotation error
-  under 0.5 deg up to 0.8 m (see vpTagPoseEstimator) and the desired view comfortably inside the image. Pass
+  A small tag costs accuracy at range: over the sweep of vpTagPoseEstimator (0.2 to 0.8 m, tilts to 40 deg) the worst
+  rotation error is 9.7 deg for 0.028 m, 3.8 deg for 0.04 m, 0.074 deg for 0.06 m; a 0.08 m tag, at 0.2 m and
+  40 deg of tilt, leaves the 720 px high image. 0.06 m is the size that meets 3 mm / 0.5 deg up to 0.8 m and stays
+  in view from 0.2 m, and keeps the desired view well inside the image. Pass
   another size to the constructor when a scenario needs it.
 
   <b>Rendering.</b> vpImageSimulator with bilinear texture interpolation. It maps the 3D corners it is given to the
   centres of the texture's corner pixels, so an \f$ N \f$-pixel texture spread over the physical square would show
   its \f$ N \f$ pixels on \f$ N-1 \f$ pixel pitches. The corners passed to it are therefore those of the centres
   of the corner texels, the physical square shrunk by \f$ (N-1)/N \f$ about its centre; the rendered black border
-  then lands on the projection of getTagCorners() (checked to 0.5 px by a test). Optional Gaussian blur and seeded
-  Gaussian grey-level noise approximate a real sensor.
+  then lands on the projection of getTagCorners(): detected corners are within 0.02 px of it, against 3.5 px at
+  0.2 m without the correction (testSimulatedTagCamera). Bilinear interpolation spreads each texture edge over one
+  texel, which plays the part of the lens blur and carries the sub-pixel edge position; with the default 8 pixels
+  per bit that ramp is 1.5 to 6 px wide over 0.2 to 0.8 m. Coarser (4) or finer (16) textures made the frontal
+  rotation error 6 times larger. setSupersampling() averages f x f sub-pixels instead (area sampling); it did not
+  improve the pose and costs f^2 render time, so it is off by default. Optional Gaussian blur and seeded Gaussian
+  grey-level noise approximate a real sensor.
 
   \code
   #include <visp3/vision_sim/vpSimulatedTagCamera.h>
