@@ -12,7 +12,7 @@
 
 namespace
 {
-const double vpAprilTagCells = vpAprilTagTexture::blackBorderCells;
+const double borderCells = vpAprilTagTexture::blackBorderCells;
 }
 
 /*!
@@ -195,7 +195,7 @@ void vpTagPoseEstimator::refineCorners(const vpImage<unsigned char> &I)
     const vpImagePoint &c1 = m_corners[(k + 1) % 4];
     const double length = vpImagePoint::distance(c0, c1);
     // The black border is one eighth of the side: keep the scan inside it and inside the white margin.
-    const double range = std::min(4.0, 0.3 * length / vpAprilTagCells);
+    const double range = std::min(4.0, 0.3 * length / borderCells);
     if (range < 1.0) {
       return;
     }

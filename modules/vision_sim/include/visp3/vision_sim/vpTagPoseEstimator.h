@@ -71,6 +71,7 @@
   of 18 to 40 ms against 7 to 18 ms with 1 thread, so 1 thread is the default.
 
   \code
+  #include <iostream>
   #include <visp3/vision_sim/vpSimulatedTagCamera.h>
   #include <visp3/vision_sim/vpTagPoseEstimator.h>
 
@@ -113,6 +114,7 @@ public:
   unsigned int getNbConsecutiveRejections() const { return m_nbRejections; }
   vpDetectorAprilTag &getDetector() { return m_detector; }
 
+  //! Recompute the pose from corners in ViSP's pixel convention (default on); getCorners() always uses it.
   void setHalfPixelCorrection(bool correct) { m_halfPixelCorrection = correct; }
   //! Re-locate the black-border edges to sub-pixel precision before the pose refinement (default on).
   void setEdgeRefinement(bool refine) { m_edgeRefinement = refine; }
