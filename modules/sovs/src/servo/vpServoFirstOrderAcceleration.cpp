@@ -27,6 +27,15 @@ void vpServoFirstOrderAcceleration::setFeedForward(bool enable, double dt_)
   reset();
 }
 
+void vpServoFirstOrderAcceleration::setDesiredFeatureRate(const vpColVector &s_star_dot)
+{
+  for (unsigned int i = 0; i < s_star_dot.size(); ++i)
+    if (!std::isfinite(s_star_dot[i]))
+      throw vpServoException(vpServoException::servoError,
+                             "vpServoFirstOrderAcceleration: s*_dot[%u] is not finite (%g)", i, s_star_dot[i]);
+  sd_dot = s_star_dot;
+}
+
 void vpServoFirstOrderAcceleration::reset()
 {
   hasPrevious = false;
@@ -61,6 +70,15 @@ vpColVector vpServoFirstOrderAcceleration::accelerationFrom(const vpColVector &v
     throw vpException(vpException::dimensionError,
                       "vpServoFirstOrderAcceleration: the vpServo task gives %u velocities, not a 6-DoF camera twist",
                       v.size());
+
+  if (sd_dot.size() > 0) {
+    const vpMatrix Lp = task->getTaskJacobianPseudoInverse();
+    if (Lp.getCols() != sd_dot.size())
+      throw vpException(vpException::dimensionError,
+                        "vpServoFirstOrderAcceleration: s*_dot has %u values, the vpServo task has dimension %u",
+                        sd_dot.size(), Lp.getCols());
+    v += Lp * sd_dot;
+  }
 
   if (feedforward && hasPrevious)
     a_ff = (v - v_prev) / dt;

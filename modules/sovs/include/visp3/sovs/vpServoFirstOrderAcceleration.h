@@ -49,6 +49,8 @@ public:
     \param dt [in] : Period between two calls (s), for the numerical derivative of the velocity.
   */
   void setFeedForward(bool enable, double dt = 0.);
+  //! Desired feature rate \f$\dot{\bf s}^*\f$ (task dimension), added to the velocity law as in (25). Zero unless set.
+  void setDesiredFeatureRate(const vpColVector &s_star_dot);
   //! Forgets the previous velocity (the next feed-forward term is zero).
   void reset();
 
@@ -70,7 +72,7 @@ private:
   vpServo *task;
   double gamma, dt;
   bool feedforward, hasPrevious;
-  vpColVector v, v_prev, a_ff;
+  vpColVector v, v_prev, a_ff, sd_dot;
 };
 
 #endif

@@ -1,0 +1,3 @@
+if(BUILD_ROBOT_MUJOCO)
+  add_subdirectory(sovs-experiments)
+endif()

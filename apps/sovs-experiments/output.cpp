@@ -1,0 +1,120 @@
+#include "output.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <iomanip>
+#include <map>
+#include <sstream>
+
+#include <visp3/core/vpException.h>
+
+namespace study
+{
+namespace
+{
+bool has(const std::vector<Controller> &v, Controller c) { return std::find(v.begin(), v.end(), c) != v.end(); }
+bool has(const std::vector<Feature> &v, Feature f) { return std::find(v.begin(), v.end(), f) != v.end(); }
+
+std::string number(double x, int precision = 6)
+{
+  std::ostringstream s;
+  s << std::setprecision(precision) << x;
+  return s.str();
+}
+
+// Empty for "not defined" (negative sentinel), as metrics.csv asks.
+std::string optional(double x, int precision = 6) { return x < 0. ? std::string() : number(x, precision); }
+} // namespace
+
+std::vector<RunSpec> planRuns(const std::set<std::string> &scenarios, const std::vector<Controller> &controllers,
+                              const std::vector<Feature> &features, const std::vector<EDot> &edots,
+                              const std::vector<bool> &noises, const std::vector<unsigned int> &seeds,
+                              double duration)
+{
+  std::vector<RunSpec> runs;
+  const std::vector<std::string> order = {"fixed-L1", "fixed-L2", "fixed-ibvs", "tracking-L2", "real-L1", "real-L2"};
+  for (const std::string &sc : order) {
+    if (!scenarios.count(sc))
+      continue;
+    const bool real = sc.rfind("real-", 0) == 0;
+    const bool tracking = sc == "tracking-L2";
+    std::vector<std::pair<Controller, Feature> > pairs;
+    if (sc == "fixed-ibvs") {
+      for (Feature f : {Feature::G1, Feature::G2, Feature::G3})
+        if (has(features, f) && has(controllers, Controller::SO))
+          pairs.push_back({Controller::SO, f});
+    } else {
+      const Feature f = (sc == "fixed-L1" || sc == "real-L1") ? Feature::L1 : Feature::L2;
+      if (!has(features, f))
+        continue;
+      for (Controller c : controllers)
+        if (!(real && c == Controller::FOFF))
+          pairs.push_back({c, f});
+    }
+    // The estimators of e-dot that each scenario compares: L v alone at a fixed reference (section III-A), all
+    // three for tracking (III-B), the finite difference and L v on the real robot (IV).
+    std::vector<EDot> scenario_edots;
+    for (EDot e : edots)
+      if (tracking || (real && e != EDot::LvSd) || (!tracking && !real && e == EDot::Lv))
+        scenario_edots.push_back(e);
+    for (unsigned int seed : seeds)
+      for (bool noise : noises) {
+        if (real && noise)
+          continue; // section IV: the noise is the detector's
+        for (const auto &p : pairs) {
+          std::vector<EDot> es = p.first == Controller::SO ? scenario_edots : std::vector<EDot>{EDot::None};
+          for (EDot e : es) {
+            RunSpec r;
+            r.scenario = sc;
+            r.controller = p.first;
+            r.feature = p.second;
+            r.edot = e;
+            r.noise = noise;
+            r.seed = seed;
+            r.duration = duration > 0. ? duration : (real ? 15. : 10.);
+            runs.push_back(r);
+          }
+        }
+      }
+  }
+  return runs;
+}
+
+RunResult runOne(const RunSpec &spec, const Options &options, const std::atomic<bool> &stop, const Progress &progress)
+{
+  if (spec.scenario.rfind("real-", 0) == 0)
+    throw vpException(vpException::notImplementedError, "run %s: the vision-in-the-loop scenarios are not built in",
+                      spec.id().c_str());
+  return runTorque(spec, options, stop, progress);
+}
+
+MetricsFile::MetricsFile(const std::string &path) : f(path)
+{
+  if (!f)
+    throw vpException(vpException::ioError, "cannot write '%s'", path.c_str());
+  f << "scenario,controller,feature,edot,noise,seed,t_conv,err_t_final,err_r_final,rms_err_t,rms_err_r,path_ratio,"
+       "img_path_ratio,tau_tv,tau_max,min_margin_px,ok,note,csv\n";
+  f.flush();
+}
+
+std::string metricsRow(const RunResult &r)
+{
+  const Metrics &m = r.metrics;
+  std::ostringstream s;
+  s << r.spec.scenario << ',' << name(r.spec.controller) << ',' << name(r.spec.feature) << ',' << name(r.spec.edot)
+    << ',' << (r.spec.noise ? 1 : 0) << ',' << r.spec.seed << ',' << optional(m.t_conv) << ',' << number(m.err_t_final)
+    << ',' << number(m.err_r_final) << ',' << number(m.rms_err_t) << ',' << number(m.rms_err_r) << ','
+    << optional(m.path_ratio) << ',' << optional(m.img_path_ratio) << ',' << number(m.tau_tv) << ','
+    << number(m.tau_max) << ',' << number(m.min_margin_px, 4) << ',' << (m.ok ? 1 : 0) << ",\"" << m.note << "\","
+    << r.csv;
+  return s.str();
+}
+
+void MetricsFile::append(const RunResult &r)
+{
+  f << metricsRow(r) << '\n';
+  f.flush();
+}
+} // namespace study

@@ -1,0 +1,167 @@
+// Figures in the manner of the paper's Figs. 2-4: for each comparison, noise-free and noisy side by side; in each,
+// torque norm, image-plane trajectories and 3D camera path (first column), error, camera velocity and acceleration
+// (second column). Drawn by gnuplot from the per-run CSV files.
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <visp3/core/vpIoTools.h>
+
+#include "output.h"
+
+namespace study
+{
+namespace
+{
+// Column numbers (1-based, as gnuplot counts) of a CSV file, from its header.
+std::map<std::string, int> columns(const std::string &path)
+{
+  std::ifstream f(path);
+  std::string line;
+  std::getline(f, line);
+  std::map<std::string, int> c;
+  std::stringstream ss(line);
+  std::string name;
+  int k = 1;
+  while (std::getline(ss, name, ','))
+    c[name] = k++;
+  return c;
+}
+
+std::string label(const RunSpec &s)
+{
+  std::string l = std::string(name(s.controller));
+  if (s.scenario == "fixed-ibvs")
+    l = std::string("SO-IBVS ") + name(s.feature);
+  else if (s.controller == Controller::SO && s.scenario.rfind("fixed-", 0) == 0 && s.scenario != "fixed-ibvs")
+    l = std::string("SO-PBVS ") + name(s.feature);
+  if (s.edot != EDot::None && s.scenario.rfind("fixed", 0) != 0)
+    l += std::string(" (") + name(s.edot) + ")";
+  return l;
+}
+
+struct Panel {
+  std::string title, xlabel, ylabel, y2label;
+  std::string y, y2; // column names; y2 dashed on the right axis
+};
+
+void writeFigure(const std::string &file, const std::string &title, const std::vector<const RunResult *> &group,
+                 const Options &opt)
+{
+  if (group.empty())
+    return;
+  const std::string script = opt.out_dir + "/" + file + ".gp";
+  std::ofstream gp(script);
+  gp << "set terminal pngcairo size 2000,1300 font 'Sans,10'\n"
+     << "set output '" << opt.out_dir << "/" << file << ".png'\n"
+     << "set datafile separator ','\n"
+     << "set multiplot layout 3,4 title '" << title << "' font 'Sans,14'\n"
+     << "set key top right font 'Sans,8'\n"
+     << "set grid\n";
+  const char *colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b"};
+  const std::vector<Panel> left = {{"torque norm", "t (s)", "|tau| (N m)", "", "tau_norm", ""},
+                                   {"image plane", "u (px)", "v (px)", "", "", ""},
+                                   {"3D camera path", "", "", "", "", ""}};
+  const std::vector<Panel> right = {{"error (solid: position, dashed: rotation)", "t (s)", "m", "deg", "err_t", "err_r"},
+                                    {"camera velocity (solid: |v|, dashed: |w|)", "t (s)", "m/s", "rad/s", "v_norm",
+                                     "w_norm"},
+                                    {"camera acceleration (solid: linear, dashed: angular)", "t (s)", "m/s^2",
+                                     "rad/s^2", "a_lin_norm", "a_ang_norm"}};
+  // multiplot fills row by row: row r holds left[r], right[r] for noise 0, then for noise 1.
+  for (int row = 0; row < 3; ++row)
+    for (int noise = 0; noise < 2; ++noise)
+      for (int col = 0; col < 2; ++col) {
+        const Panel &p = col == 0 ? left[row] : right[row];
+        std::vector<const RunResult *> runs;
+        for (const RunResult *r : group)
+          if (r->spec.noise == (noise == 1))
+            runs.push_back(r);
+        gp << "unset y2tics; unset y2label; set ytics mirror; unset yrange; unset xrange\n";
+        gp << "set title '" << p.title << (noise ? " - noisy" : " - noise-free") << "'\n";
+        if (runs.empty()) {
+          gp << "set multiplot next\n";
+          continue;
+        }
+        if (row == 2 && col == 0) {
+          gp << "set xlabel 'x (m)'; set ylabel 'y (m)'; set zlabel 'z (m)'; set view 60,30\nsplot ";
+          for (size_t i = 0; i < runs.size(); ++i) {
+            const std::string csv = opt.out_dir + "/" + runs[i]->csv;
+            std::map<std::string, int> c = columns(csv);
+            gp << (i ? ", " : "") << "'" << csv << "' every ::1 using " << c["x"] << ":" << c["y"] << ":" << c["z"]
+               << " with lines lw 2 lc rgb '" << colors[i % 6] << "' title '" << label(runs[i]->spec) << "'";
+          }
+          const std::string csv0 = opt.out_dir + "/" + runs[0]->csv;
+          std::map<std::string, int> c = columns(csv0);
+          gp << ", '" << csv0 << "' every ::1::1 using " << c["xd"] << ":" << c["yd"] << ":" << c["zd"]
+             << " with points pt 7 ps 1.5 lc rgb 'black' title 'goal at t = 0'\n";
+          gp << "set xlabel; set ylabel; set zlabel\n";
+          continue;
+        }
+        gp << "set xlabel '" << p.xlabel << "'; set ylabel '" << p.ylabel << "'\n";
+        if (row == 1 && col == 0) {
+          gp << "set yrange [720:0]; set xrange [0:1280]\nplot ";
+          for (size_t i = 0; i < runs.size(); ++i) {
+            const std::string csv = opt.out_dir + "/" + runs[i]->csv;
+            std::map<std::string, int> c = columns(csv);
+            for (int k = 0; k < 4; ++k)
+              gp << (i || k ? ", " : "") << "'" << csv << "' every ::1 using " << c["px_u" + std::to_string(k)] << ":"
+                 << c["px_v" + std::to_string(k)] << " with lines lc rgb '" << colors[i % 6] << "' "
+                 << (k == 0 ? "title '" + label(runs[i]->spec) + "'" : "notitle");
+          }
+          gp << "\n";
+          continue;
+        }
+        if (!p.y2.empty())
+          gp << "set y2tics; set ytics nomirror; set y2label '" << p.y2label << "'\n";
+        gp << "plot ";
+        for (size_t i = 0; i < runs.size(); ++i) {
+          const std::string csv = opt.out_dir + "/" + runs[i]->csv;
+          std::map<std::string, int> c = columns(csv);
+          gp << (i ? ", " : "") << "'" << csv << "' every ::1 using " << c["time"] << ":" << c[p.y]
+             << " with lines lw 1.5 lc rgb '" << colors[i % 6] << "' title '" << label(runs[i]->spec) << "'";
+          if (!p.y2.empty())
+            gp << ", '" << csv << "' every ::1 using " << c["time"] << ":" << c[p.y2] << " axes x1y2 with lines dt 2 lc rgb '"
+               << colors[i % 6] << "' notitle";
+        }
+        gp << "\n";
+      }
+  gp << "unset multiplot\n";
+  gp.close();
+  const std::string cmd = "gnuplot '" + script + "' 2> '" + opt.out_dir + "/" + file + ".log'";
+  if (std::system(cmd.c_str()) != 0)
+    std::cerr << "sovs-experiments: gnuplot failed on " << script << " (see " << file << ".log)" << std::endl;
+  else
+    vpIoTools::remove(opt.out_dir + "/" + file + ".log");
+}
+} // namespace
+
+void writeFigures(const std::vector<RunResult> &runs, const Options &opt)
+{
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) {
+    std::cerr << "sovs-experiments: gnuplot not found, no figures drawn" << std::endl;
+    return;
+  }
+  auto select = [&](const std::function<bool(const RunSpec &)> &keep) {
+    std::vector<const RunResult *> g;
+    for (const RunResult &r : runs)
+      if (keep(r.spec) && r.spec.seed == runs.front().spec.seed)
+        g.push_back(&r);
+    return g;
+  };
+  if (runs.empty())
+    return;
+  writeFigure("fig2-fixed-L1", "Fixed configuration, L_s^1: FO, FOFF and SO-PBVS (cf. Fig. 2)",
+              select([](const RunSpec &s) { return s.scenario == "fixed-L1"; }), opt);
+  writeFigure("fig2-fixed-L2", "Fixed configuration, L_s^2: FO, FOFF and SO-PBVS (cf. Fig. 2)",
+              select([](const RunSpec &s) { return s.scenario == "fixed-L2"; }), opt);
+  writeFigure("fig3-ibvs", "SO-PBVS (L_s^1, L_s^2) against SO-IBVS (G^1, G^2, G^3) (cf. Fig. 3)",
+              select([](const RunSpec &s) {
+                return s.scenario == "fixed-ibvs" ||
+                       ((s.scenario == "fixed-L1" || s.scenario == "fixed-L2") && s.controller == Controller::SO);
+              }),
+              opt);
+  writeFigure("fig4-tracking", "Tracking with L_s^2: FO, FOFF and SO with three e-dot estimates (cf. Fig. 4)",
+              select([](const RunSpec &s) { return s.scenario == "tracking-L2"; }), opt);
+}
+} // namespace study

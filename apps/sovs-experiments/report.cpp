@@ -1,0 +1,293 @@
+// report.md: the metrics table and each qualitative claim of the paper's sections III and IV, marked reproduced or
+// not from the measured figures. A claim whose runs are missing from the selection is marked "not run".
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <sstream>
+
+#include <visp3/core/vpException.h>
+
+#include "output.h"
+
+namespace study
+{
+namespace
+{
+struct Claim {
+  std::string where, text, evidence;
+  int verdict; // 1 reproduced, 0 not reproduced, -1 not run
+};
+
+class Lookup
+{
+public:
+  Lookup(const std::vector<RunResult> &runs_) : runs(runs_), seed(runs_.empty() ? 1 : runs_.front().spec.seed) {}
+  const Metrics *get(const std::string &scenario, Controller c, Feature f, EDot e, bool noise) const
+  {
+    for (const RunResult &r : runs)
+      if (r.spec.scenario == scenario && r.spec.controller == c && r.spec.feature == f && r.spec.edot == e &&
+          r.spec.noise == noise && r.spec.seed == seed)
+        return &r.metrics;
+    return nullptr;
+  }
+
+private:
+  const std::vector<RunResult> &runs;
+  unsigned int seed;
+};
+
+std::string fmt(double x, int p = 3)
+{
+  if (x < 0.)
+    return "-";
+  std::ostringstream s;
+  s << std::setprecision(p) << x;
+  return s.str();
+}
+
+// A claim from a comparison of measured runs; `test` fills the evidence and returns the verdict.
+Claim claim(const std::string &where, const std::string &text, const std::vector<const Metrics *> &needed,
+            const std::function<bool(std::ostringstream &)> &test)
+{
+  Claim c{where, text, "", -1};
+  for (const Metrics *m : needed)
+    if (m == nullptr)
+      return c;
+  std::ostringstream ev;
+  c.verdict = test(ev) ? 1 : 0;
+  c.evidence = ev.str();
+  return c;
+}
+
+const Controller FO = Controller::FO, FOFF = Controller::FOFF, SO = Controller::SO;
+const EDot None = EDot::None, Lv = EDot::Lv, LvSd = EDot::LvSd, Fd = EDot::Fd;
+} // namespace
+
+void writeReport(const std::vector<RunResult> &runs, const Options &opt)
+{
+  const std::string path = opt.out_dir + "/report.md";
+  std::ofstream md(path);
+  if (!md)
+    throw vpException(vpException::ioError, "cannot write '%s'", path.c_str());
+  const Lookup L(runs);
+  std::vector<Claim> claims;
+
+  // Section III-A-1, L_s^1.
+  for (const char *sc : {"fixed-L1"}) {
+    const Metrics *fo = L.get(sc, FO, Feature::L1, None, false), *ff = L.get(sc, FOFF, Feature::L1, None, false),
+                  *so = L.get(sc, SO, Feature::L1, Lv, false);
+    claims.push_back(claim("III-A-1", "With L_s^1 there is little difference between FO, FOFF and SO: convergence times "
+                                      "within 25 % of each other and path ratios within 5 %",
+                           {fo, ff, so}, [&](std::ostringstream &ev) {
+                             ev << "t_conv FO " << fmt(fo->t_conv) << " s, FOFF " << fmt(ff->t_conv) << " s, SO "
+                                << fmt(so->t_conv) << " s; path ratio " << fmt(fo->path_ratio, 4) << ", "
+                                << fmt(ff->path_ratio, 4) << ", " << fmt(so->path_ratio, 4);
+                             if (fo->t_conv < 0 || ff->t_conv < 0 || so->t_conv < 0)
+                               return false;
+                             const double tmin = std::min({fo->t_conv, ff->t_conv, so->t_conv});
+                             const double tmax = std::max({fo->t_conv, ff->t_conv, so->t_conv});
+                             const double pmin = std::min({fo->path_ratio, ff->path_ratio, so->path_ratio});
+                             const double pmax = std::max({fo->path_ratio, ff->path_ratio, so->path_ratio});
+                             return tmax <= 1.25 * tmin && pmax <= 1.05 * pmin;
+                           }));
+    claims.push_back(claim("III-A-1", "With L_s^1 the FOFF keeps the straight-line camera path (path ratio below 1.01)",
+                           {ff}, [&](std::ostringstream &ev) {
+                             ev << "FOFF path ratio " << fmt(ff->path_ratio, 5);
+                             return ff->path_ratio >= 0. && ff->path_ratio < 1.01;
+                           }));
+  }
+
+  // Section III-A-1, L_s^2.
+  {
+    const char *sc = "fixed-L2";
+    const Metrics *fo = L.get(sc, FO, Feature::L2, None, false), *ff = L.get(sc, FOFF, Feature::L2, None, false),
+                  *so = L.get(sc, SO, Feature::L2, Lv, false);
+    claims.push_back(claim("III-A-1", "With L_s^2 the SO gives a better 3D path than FO and FOFF (smaller path ratio)",
+                           {fo, ff, so}, [&](std::ostringstream &ev) {
+                             ev << "path ratio SO " << fmt(so->path_ratio, 4) << ", FO " << fmt(fo->path_ratio, 4)
+                                << ", FOFF " << fmt(ff->path_ratio, 4);
+                             return so->path_ratio < fo->path_ratio && so->path_ratio < ff->path_ratio;
+                           }));
+  }
+
+  // Section III-A-1, noise.
+  for (Feature f : {Feature::L1, Feature::L2}) {
+    const std::string sc = f == Feature::L1 ? "fixed-L1" : "fixed-L2";
+    const Metrics *fo = L.get(sc, FO, f, None, true), *ff = L.get(sc, FOFF, f, None, true),
+                  *so = L.get(sc, SO, f, Lv, true);
+    claims.push_back(claim("III-A-1",
+                           std::string("With noise (") + name(f) +
+                               "), FOFF suffers the most: its torque varies most (largest torque total variation)",
+                           {fo, ff, so}, [&](std::ostringstream &ev) {
+                             ev << "tau_tv FOFF " << fmt(ff->tau_tv) << ", FO " << fmt(fo->tau_tv) << ", SO "
+                                << fmt(so->tau_tv) << " N m/s";
+                             return ff->tau_tv > fo->tau_tv && ff->tau_tv > so->tau_tv;
+                           }));
+    claims.push_back(claim("III-A-1",
+                           std::string("With noise (") + name(f) +
+                               "), FOFF ends farthest from the goal (largest final position error)",
+                           {fo, ff, so}, [&](std::ostringstream &ev) {
+                             ev << "final error FOFF " << fmt(1000 * ff->err_t_final) << " mm, FO "
+                                << fmt(1000 * fo->err_t_final) << " mm, SO " << fmt(1000 * so->err_t_final) << " mm";
+                             return ff->err_t_final > fo->err_t_final && ff->err_t_final > so->err_t_final;
+                           }));
+  }
+
+  // Section III-A-2, SO-IBVS against SO-PBVS.
+  {
+    const Metrics *l1 = L.get("fixed-L1", SO, Feature::L1, Lv, false), *l2 = L.get("fixed-L2", SO, Feature::L2, Lv, false),
+                  *g1 = L.get("fixed-ibvs", SO, Feature::G1, Lv, false),
+                  *g2 = L.get("fixed-ibvs", SO, Feature::G2, Lv, false),
+                  *g3 = L.get("fixed-ibvs", SO, Feature::G3, Lv, false);
+    claims.push_back(claim("III-A-2",
+                           "In the image, SO-PBVS with L_s^2 and SO-IBVS with G^1 behave best (the two smallest image "
+                           "path ratios)",
+                           {l1, l2, g1, g2, g3}, [&](std::ostringstream &ev) {
+                             ev << "image path ratio L1 " << fmt(l1->img_path_ratio, 4) << ", L2 "
+                                << fmt(l2->img_path_ratio, 4) << ", G1 " << fmt(g1->img_path_ratio, 4) << ", G2 "
+                                << fmt(g2->img_path_ratio, 4) << ", G3 " << fmt(g3->img_path_ratio, 4);
+                             const double worst_best = std::max(l2->img_path_ratio, g1->img_path_ratio);
+                             return worst_best < l1->img_path_ratio && worst_best < g2->img_path_ratio &&
+                                    worst_best < g3->img_path_ratio;
+                           }));
+    claims.push_back(claim("III-A-2", "SO-IBVS with G^1 makes a worse 3D path than SO-PBVS with L_s^1", {l1, g1},
+                           [&](std::ostringstream &ev) {
+                             ev << "path ratio G1 " << fmt(g1->path_ratio, 4) << ", L1 " << fmt(l1->path_ratio, 4);
+                             return g1->path_ratio > l1->path_ratio;
+                           }));
+    claims.push_back(claim("III-A-2", "In 3D, SO-IBVS with G^3 performs well but converges more slowly than SO-PBVS "
+                                      "with L_s^1",
+                           {l1, g3}, [&](std::ostringstream &ev) {
+                             ev << "t_conv G3 " << fmt(g3->t_conv) << " s, L1 " << fmt(l1->t_conv)
+                                << " s; path ratio G3 " << fmt(g3->path_ratio, 4);
+                             return l1->t_conv >= 0. && (g3->t_conv < 0. || g3->t_conv > l1->t_conv);
+                           }));
+    claims.push_back(claim("III-A-2", "SO-IBVS with G^2 deteriorates significantly (largest RMS position error of the "
+                                      "five)",
+                           {l1, l2, g1, g2, g3}, [&](std::ostringstream &ev) {
+                             ev << "RMS position error G2 " << fmt(1000 * g2->rms_err_t) << " mm, G1 "
+                                << fmt(1000 * g1->rms_err_t) << ", G3 " << fmt(1000 * g3->rms_err_t) << ", L1 "
+                                << fmt(1000 * l1->rms_err_t) << ", L2 " << fmt(1000 * l2->rms_err_t) << " mm";
+                             return g2->rms_err_t > std::max({g1->rms_err_t, g3->rms_err_t, l1->rms_err_t,
+                                                              l2->rms_err_t});
+                           }));
+  }
+
+  // Section III-B, tracking.
+  {
+    const char *sc = "tracking-L2";
+    const Feature f = Feature::L2;
+    const Metrics *fo = L.get(sc, FO, f, None, false), *ff = L.get(sc, FOFF, f, None, false),
+                  *s1 = L.get(sc, SO, f, Lv, false), *s2 = L.get(sc, SO, f, LvSd, false),
+                  *s3 = L.get(sc, SO, f, Fd, false);
+    const Metrics *fon = L.get(sc, FO, f, None, true), *ffn = L.get(sc, FOFF, f, None, true),
+                  *s1n = L.get(sc, SO, f, Lv, true), *s2n = L.get(sc, SO, f, LvSd, true),
+                  *s3n = L.get(sc, SO, f, Fd, true);
+    claims.push_back(claim("III-B", "FO and FOFF track translation worse than every SO variant (RMS position error)",
+                           {fo, ff, s1, s2, s3}, [&](std::ostringstream &ev) {
+                             ev << "RMS position error FO " << fmt(1000 * fo->rms_err_t) << ", FOFF "
+                                << fmt(1000 * ff->rms_err_t) << ", SO Lv " << fmt(1000 * s1->rms_err_t)
+                                << ", SO Lv-sd " << fmt(1000 * s2->rms_err_t) << ", SO fd " << fmt(1000 * s3->rms_err_t)
+                                << " mm";
+                             const double so_worst = std::max({s1->rms_err_t, s2->rms_err_t, s3->rms_err_t});
+                             return std::min(fo->rms_err_t, ff->rms_err_t) > so_worst;
+                           }));
+    claims.push_back(claim("III-B", "FO and FOFF have a slight advantage over SO (Lv) and SO (Lv-sd) in orientation",
+                           {fo, ff, s1, s2}, [&](std::ostringstream &ev) {
+                             ev << "RMS rotation error FO " << fmt(fo->rms_err_r) << ", FOFF " << fmt(ff->rms_err_r)
+                                << ", SO Lv " << fmt(s1->rms_err_r) << ", SO Lv-sd " << fmt(s2->rms_err_r) << " deg";
+                             return std::max(fo->rms_err_r, ff->rms_err_r) < std::min(s1->rms_err_r, s2->rms_err_r);
+                           }));
+    claims.push_back(claim("III-B", "With e-dot = L v - s*-dot the translation tracking error drops significantly "
+                                    "against e-dot = L v (by more than 30 %)",
+                           {s1, s2}, [&](std::ostringstream &ev) {
+                             ev << "RMS position error Lv-sd " << fmt(1000 * s2->rms_err_t) << " mm against Lv "
+                                << fmt(1000 * s1->rms_err_t) << " mm";
+                             return s2->rms_err_t < 0.7 * s1->rms_err_t;
+                           }));
+    claims.push_back(claim("III-B", "The orientation error is unchanged between e-dot = L v and L v - s*-dot (within "
+                                    "5 %)",
+                           {s1, s2}, [&](std::ostringstream &ev) {
+                             ev << "RMS rotation error Lv " << fmt(s1->rms_err_r, 4) << " deg, Lv-sd "
+                                << fmt(s2->rms_err_r, 4) << " deg";
+                             return std::fabs(s1->rms_err_r - s2->rms_err_r) <= 0.05 * s1->rms_err_r;
+                           }));
+    claims.push_back(claim("III-B", "Without noise, e-dot by finite difference tracks best (lowest RMS position and "
+                                    "rotation errors of all five)",
+                           {fo, ff, s1, s2, s3}, [&](std::ostringstream &ev) {
+                             ev << "SO fd: " << fmt(1000 * s3->rms_err_t) << " mm, " << fmt(s3->rms_err_r)
+                                << " deg; best of the others: "
+                                << fmt(1000 * std::min({fo->rms_err_t, ff->rms_err_t, s1->rms_err_t, s2->rms_err_t}))
+                                << " mm, " << fmt(std::min({fo->rms_err_r, ff->rms_err_r, s1->rms_err_r, s2->rms_err_r}))
+                                << " deg";
+                             return s3->rms_err_t < std::min({fo->rms_err_t, ff->rms_err_t, s1->rms_err_t, s2->rms_err_t}) &&
+                                    s3->rms_err_r < std::min({fo->rms_err_r, ff->rms_err_r, s1->rms_err_r, s2->rms_err_r});
+                           }));
+    claims.push_back(claim("III-B", "With noise, e-dot by finite difference behaves worst of the SO variants (largest "
+                                    "torque total variation)",
+                           {s1n, s2n, s3n}, [&](std::ostringstream &ev) {
+                             ev << "tau_tv SO fd " << fmt(s3n->tau_tv) << ", Lv " << fmt(s1n->tau_tv) << ", Lv-sd "
+                                << fmt(s2n->tau_tv) << " N m/s";
+                             return s3n->tau_tv > s1n->tau_tv && s3n->tau_tv > s2n->tau_tv;
+                           }));
+    claims.push_back(claim("III-B", "e-dot = L v - s*-dot is the best compromise: with noise it has the lowest RMS "
+                                    "position error of all five, with a torque variation below the finite "
+                                    "difference's",
+                           {fon, ffn, s1n, s2n, s3n}, [&](std::ostringstream &ev) {
+                             ev << "noisy RMS position error SO Lv-sd " << fmt(1000 * s2n->rms_err_t) << " mm, SO fd "
+                                << fmt(1000 * s3n->rms_err_t) << ", SO Lv " << fmt(1000 * s1n->rms_err_t) << ", FO "
+                                << fmt(1000 * fon->rms_err_t) << ", FOFF " << fmt(1000 * ffn->rms_err_t)
+                                << " mm; tau_tv Lv-sd " << fmt(s2n->tau_tv) << ", fd " << fmt(s3n->tau_tv);
+                             return s2n->rms_err_t <= std::min({fon->rms_err_t, ffn->rms_err_t, s1n->rms_err_t,
+                                                                s3n->rms_err_t}) &&
+                                    s2n->tau_tv < s3n->tau_tv;
+                           }));
+  }
+
+  md << "# sovs-experiments report\n\n"
+     << "The simulation study of Ribeiro et al., *Second-Order Position-Based Visual Servoing of a Robot "
+        "Manipulator*, reproduced on a simulated Kinova Gen3 (MuJoCo, computed torque). Every figure below was "
+        "measured by this run; nothing is copied from the paper.\n\n"
+     << "Settings: servo " << opt.servo_rate << " Hz, torque loop " << opt.torque_rate << " Hz, physics "
+     << opt.physics_rate << " Hz; SO kp = " << opt.so_kp << ", kd = " << opt.so_kd << "; FO kp = mu = " << opt.fo_kp
+     << "/" << opt.fo_mu << ", gamma = " << opt.fo_gamma << " 1/s; finite-difference step " << opt.fd_dt
+     << " s; noise sigma_t = " << opt.sigma_t << " m, sigma_r = " << opt.sigma_r_deg << " deg, " << opt.sigma_px
+     << " px (IBVS). Controller model: mass x" << opt.mass_scale << ", friction x" << opt.friction_scale << ".\n\n";
+
+  int reproduced = 0, refuted = 0, missing = 0;
+  for (const Claim &c : claims)
+    (c.verdict == 1 ? reproduced : (c.verdict == 0 ? refuted : missing))++;
+  md << "## Claims of the paper\n\n"
+     << reproduced << " reproduced, " << refuted << " not reproduced, " << missing << " not run.\n\n"
+     << "| section | claim | verdict | measured |\n|---|---|---|---|\n";
+  for (const Claim &c : claims)
+    md << "| " << c.where << " | " << c.text << " | "
+       << (c.verdict == 1 ? "reproduced" : (c.verdict == 0 ? "**not reproduced**" : "not run")) << " | "
+       << c.evidence << " |\n";
+
+  md << "\n## Metrics\n\n"
+     << "t_conv: first time after which the true position and rotation errors both stay below 2 % of their initial "
+        "values (- if never, and for tracking, which starts on the trajectory). Errors are the true camera pose "
+        "against the desired one. path ratio: camera path length over the start-end distance (- when that distance "
+        "is below 1 mm). image path: the same for the marker corners in the image. tau_tv: sum over joints of "
+        "|tau_k - tau_(k-1)| per second. margin: smallest distance of a corner to the image border (negative: "
+        "outside; the simulated camera of section III has no field-of-view limit).\n\n"
+     << "| scenario | controller | feature | edot | noise | t_conv (s) | final (mm) | final (deg) | RMS (mm) | "
+        "RMS (deg) | path ratio | image path | tau_tv (N m/s) | tau_max (N m) | margin (px) | ok |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const RunResult &r : runs) {
+    const Metrics &m = r.metrics;
+    md << "| " << r.spec.scenario << " | " << name(r.spec.controller) << " | " << name(r.spec.feature) << " | "
+       << name(r.spec.edot) << " | " << (r.spec.noise ? 1 : 0) << " | " << fmt(m.t_conv) << " | "
+       << fmt(1000 * m.err_t_final) << " | " << fmt(m.err_r_final) << " | " << fmt(1000 * m.rms_err_t) << " | "
+       << fmt(m.rms_err_r) << " | " << fmt(m.path_ratio, 4) << " | " << fmt(m.img_path_ratio, 4) << " | "
+       << fmt(m.tau_tv) << " | " << fmt(m.tau_max) << " | " << std::setprecision(4) << m.min_margin_px << " | "
+       << (m.ok ? "1" : "0 (" + m.note + ")") << " |\n";
+  }
+  md << "\n## Figures\n\n";
+  for (const char *f : {"fig2-fixed-L1", "fig2-fixed-L2", "fig3-ibvs", "fig4-tracking", "fig5-real-L1",
+                        "fig6-real-L2", "fig7-real-L1-image", "fig8-real-L2-image"})
+    md << "- [" << f << ".png](" << f << ".png)\n";
+}
+} // namespace study

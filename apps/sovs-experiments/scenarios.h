@@ -1,0 +1,44 @@
+// The scenes of the paper's sections III and IV: where the object is, where the camera starts, where it must go.
+#ifndef sovs_scenarios_h
+#define sovs_scenarios_h
+
+#include <array>
+#include <string>
+
+#include <visp3/core/vpCameraParameters.h>
+#include <visp3/core/vpColVector.h>
+#include <visp3/core/vpHomogeneousMatrix.h>
+
+namespace study
+{
+struct Scene {
+  std::string name;
+  vpHomogeneousMatrix bMo;   //!< object (marker) frame in the base frame
+  vpHomogeneousMatrix bMc0;  //!< initial camera pose
+  vpHomogeneousMatrix bMcd0; //!< desired camera pose at t = 0
+  double marker_side = 0.2;  //!< in [m]: side of the square whose corners are the four points
+  bool tracking = false;     //!< the desired pose follows the circle (30)-(31)
+  double tf = 5.;            //!< in [s]: duration of the circle
+  double lambda = 0.1;       //!< in [m]: radius of the circle
+  double alpha_deg = 5., beta_deg = 20.;
+
+  //! Desired camera pose at time t.
+  vpHomogeneousMatrix bMcd(double t) const;
+  //! Desired c* t_o at time t, with its first and second time derivatives.
+  void desiredObjectTranslation(double t, vpColVector &s, vpColVector &s_dot, vpColVector &s_ddot) const;
+  //! The four marker corners in the object frame.
+  std::array<vpColVector, 4> corners() const;
+};
+
+//! The scene of a scenario name (fixed-L1, fixed-L2, fixed-ibvs, tracking-L2, real-L1, real-L2).
+Scene makeScene(const std::string &scenario);
+
+//! The simulated camera of section III: OV5640 at 1280x720, principal point (620.9, 238.2), focal (1297, 1298) px.
+vpCameraParameters paperCamera();
+const unsigned int image_width = 1280, image_height = 720;
+
+//! The quintic p(t) from 0 to 2 pi over [0, tf] with zero end velocities and accelerations.
+double quinticPhase(double t, double tf);
+} // namespace study
+
+#endif

@@ -1,0 +1,48 @@
+#include "study.h"
+
+#include <sstream>
+
+namespace study
+{
+const char *name(Controller c) { return c == Controller::FO ? "FO" : (c == Controller::FOFF ? "FOFF" : "SO"); }
+
+const char *name(Feature f)
+{
+  switch (f) {
+  case Feature::L1:
+    return "L1";
+  case Feature::L2:
+    return "L2";
+  case Feature::G1:
+    return "G1";
+  case Feature::G2:
+    return "G2";
+  default:
+    return "G3";
+  }
+}
+
+const char *name(EDot e)
+{
+  switch (e) {
+  case EDot::Lv:
+    return "Lv";
+  case EDot::LvSd:
+    return "Lv-sd";
+  case EDot::Fd:
+    return "fd";
+  default:
+    return "-";
+  }
+}
+
+std::string RunSpec::id() const
+{
+  std::ostringstream s;
+  s << scenario << "_" << name(controller) << "_" << name(feature);
+  if (edot != EDot::None)
+    s << "_" << name(edot);
+  s << "_noise" << (noise ? 1 : 0) << "_seed" << seed;
+  return s.str();
+}
+} // namespace study

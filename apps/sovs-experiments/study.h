@@ -1,0 +1,84 @@
+// Shared types of the sovs-experiments application: what a run is, the options, and what a run measures.
+#ifndef sovs_study_h
+#define sovs_study_h
+
+#include <string>
+#include <vector>
+
+#include <visp3/core/vpHomogeneousMatrix.h>
+
+namespace study
+{
+enum class Controller { FO, FOFF, SO };
+enum class Feature { L1, L2, G1, G2, G3 };
+enum class EDot { None, Lv, LvSd, Fd };
+
+const char *name(Controller c);
+const char *name(Feature f);
+const char *name(EDot e);
+
+//! One simulation run of the study.
+struct RunSpec {
+  std::string scenario; //!< fixed-L1, fixed-L2, fixed-ibvs, tracking-L2, real-L1, real-L2
+  Controller controller = Controller::SO;
+  Feature feature = Feature::L1;
+  EDot edot = EDot::None; //!< None for first order
+  bool noise = false;
+  unsigned int seed = 1;
+  double duration = 10.; //!< in [s]
+
+  //! File-name stem, e.g. "fixed-L2_SO_L2_Lv_noise1_seed1".
+  std::string id() const;
+};
+
+//! Options shared by all runs (rates, noise levels, gains, model mismatch).
+struct Options {
+  std::string out_dir = "results";
+  std::string model_file;               //!< MJCF of the plant
+  std::string controller_model_file;    //!< MJCF of the controller's model (the plant's unless set)
+  double mass_scale = 1.;               //!< controller model mass / plant mass
+  double friction_scale = 1.;           //!< controller model friction / plant friction
+  double servo_rate = 20.;              //!< in [Hz]: measurement and visual control law
+  double torque_rate = 1000.;           //!< in [Hz]: joint mapping and computed torque
+  double physics_rate = 1000.;          //!< in [Hz]: MuJoCo time step
+  double log_rate = 100.;               //!< in [Hz]: rows of the per-run CSV
+  double fd_dt = 0.05;                  //!< in [s]: finite-difference step of e-dot (the paper's delta t)
+  double sigma_t = 0.005;               //!< in [m]: pose noise, per axis
+  double sigma_r_deg = 0.5;             //!< in [deg]: orientation noise, per axis of a rotation vector
+  double sigma_px = 2.;                 //!< in [px]: image-point noise (IBVS)
+  double so_kp = 11.56, so_kd = 6.8;    //!< SO gains (the paper's)
+  double fo_kp = 2.35, fo_mu = 2.35;    //!< FO gain lambda and the mu of (26)
+  double fo_gamma = 8.;                 //!< in [1/s]: the gamma of (27)-(28)
+  bool plots = true;
+  bool quiet = false;
+};
+
+//! The metrics of one run (metrics.csv columns).
+struct Metrics {
+  double t_conv = -1.;      //!< in [s]; < 0 when the error never stays below 2 % of its initial value
+  double err_t_final = 0.;  //!< in [m]
+  double err_r_final = 0.;  //!< in [deg]
+  double rms_err_t = 0.;    //!< in [m]
+  double rms_err_r = 0.;    //!< in [deg]
+  double path_ratio = -1.;  //!< camera path length over the start-end distance; < 0 when that distance is < 1 mm
+  double img_path_ratio = -1.; //!< mean over the 4 corners of the image path length over the start-end distance
+  double tau_tv = 0.;       //!< in [N·m/s]: sum of |tau_k - tau_(k-1)| over joints and samples, per second
+  double tau_max = 0.;      //!< in [N·m]
+  double min_margin_px = 0.; //!< smallest distance of a marker corner to the image border (negative: outside)
+  bool ok = true;           //!< no limit was hit and the state stayed finite and bounded
+  std::string note;         //!< why ok is false, if it is
+};
+
+struct RunResult {
+  RunSpec spec;
+  Metrics metrics;
+  std::string csv; //!< path of the time series
+};
+
+//! The paper's pose convention: (x, y, z) in m, angles in degrees, R = Rz(tz) Ry(ty) Rx(tx).
+vpHomogeneousMatrix paperPose(double x, double y, double z, double tx_deg, double ty_deg, double tz_deg);
+//! The inverse: (x, y, z, tx, ty, tz) with angles in degrees.
+void toPaperPose(const vpHomogeneousMatrix &M, double p[6]);
+} // namespace study
+
+#endif

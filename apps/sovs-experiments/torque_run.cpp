@@ -1,0 +1,299 @@
+// Section III on a physics engine: the controller's pose measurement and visual law at the servo rate, the joint
+// mapping (23) and computed torque (24) at the torque rate, MuJoCo at the physics rate.
+#include <cmath>
+#include <memory>
+#include <random>
+#include <sstream>
+
+#include <visp3/core/vpExponentialMap.h>
+#include <visp3/core/vpMath.h>
+#include <visp3/robot_mujoco/vpMujocoArmModel.h>
+#include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
+#include <visp3/sovs/vpComputedTorque.h>
+#include <visp3/sovs/vpFeaturePointSecondOrder.h>
+#include <visp3/sovs/vpFeatureQuaternion.h>
+#include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
+#include <visp3/sovs/vpServoFirstOrderAcceleration.h>
+#include <visp3/sovs/vpServoSecondOrder.h>
+#include <visp3/vs/vpServo.h>
+
+#include "recorder.h"
+#include "runs.h"
+#include "scenarios.h"
+
+namespace study
+{
+namespace
+{
+const char *camera_site = "camera_color_optical";
+
+// A joint configuration close to the Table I poses, so that inverse kinematics starts near the same branch for
+// every run (rad).
+vpColVector ikGuess()
+{
+  const double q[7] = {0., 0.26, 3.14, -2.27, 0., 0.96, 1.57};
+  vpColVector g(7);
+  for (unsigned int i = 0; i < 7; ++i)
+    g[i] = q[i];
+  return g;
+}
+
+unsigned int stepsPer(double slow_rate, double fast_rate, const char *what)
+{
+  const double r = fast_rate / slow_rate;
+  const long n = std::lround(r);
+  if (n < 1 || std::fabs(r - static_cast<double>(n)) > 1e-9)
+    throw vpException(vpException::badValue, "the %s (%g Hz) must be an integer multiple of the slower rate (%g Hz)",
+                      what, fast_rate, slow_rate);
+  return static_cast<unsigned int>(n);
+}
+
+// The measured camera pose: the true one with Gaussian noise on the position (sigma_t per axis, base frame) and on
+// the orientation (a rotation vector with sigma_r per axis, camera frame).
+vpHomogeneousMatrix noisyPose(const vpHomogeneousMatrix &bMc, double sigma_t, double sigma_r, std::mt19937 &rng)
+{
+  std::normal_distribution<double> n(0., 1.);
+  vpColVector dr(6, 0.);
+  for (unsigned int i = 3; i < 6; ++i)
+    dr[i] = sigma_r * n(rng);
+  vpHomogeneousMatrix M = bMc * vpExponentialMap::direct(dr, 1.);
+  for (unsigned int i = 0; i < 3; ++i)
+    M[i][3] += sigma_t * n(rng);
+  return M;
+}
+
+vpColVector toVisp(const Eigen::VectorXd &x)
+{
+  vpColVector out(static_cast<unsigned int>(x.size()));
+  for (unsigned int i = 0; i < out.size(); ++i)
+    out[i] = x[i];
+  return out;
+}
+} // namespace
+
+RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<bool> &stop, const Progress &progress)
+{
+  const Scene scene = makeScene(spec.scenario);
+  const bool pbvs = spec.feature == Feature::L1 || spec.feature == Feature::L2;
+  if (!pbvs && spec.controller != Controller::SO)
+    throw vpException(vpException::badValue, "run %s: image-point features are run with the SO controller only",
+                      spec.id().c_str());
+  if (spec.controller == Controller::SO && spec.edot == EDot::None)
+    throw vpException(vpException::badValue, "run %s: the SO controller needs an e-dot estimator", spec.id().c_str());
+
+  const unsigned int physics_per_torque = stepsPer(opt.torque_rate, opt.physics_rate, "physics rate");
+  const unsigned int torque_per_servo = stepsPer(opt.servo_rate, opt.torque_rate, "torque rate");
+  const double dt_torque = 1. / opt.torque_rate, dt_servo = 1. / opt.servo_rate;
+  const unsigned int torque_per_log =
+      std::max(1u, static_cast<unsigned int>(std::lround(opt.torque_rate / std::min(opt.log_rate, opt.torque_rate))));
+
+  // Plant and controller model, apart so that a mismatch can be studied.
+  vpSimulatorMujocoArm plant(opt.model_file, camera_site);
+  plant.setTimeStep(1. / opt.physics_rate);
+  vpMujocoArmModel model(opt.controller_model_file.empty() ? opt.model_file : opt.controller_model_file, camera_site);
+  if (opt.mass_scale != 1.)
+    model.setMassScale(opt.mass_scale);
+  if (opt.friction_scale != 1.)
+    model.setFrictionScale(opt.friction_scale);
+  vpComputedTorque ct(model);
+  const unsigned int n = plant.nq();
+  plant.setCameraPose(scene.bMc0, ikGuess());
+
+  // Features. The translation is c*t_c (L1) or c t_o (L2); the orientation the quaternion of c*Rc.
+  vpFeatureTranslationSecondOrder t(spec.feature == Feature::L2 ? vpFeatureTranslationSecondOrder::cMo
+                                                                : vpFeatureTranslationSecondOrder::cdMc);
+  vpFeatureTranslationSecondOrder t_star(t.getFeatureTranslationType());
+  vpFeatureQuaternion q(vpFeatureQuaternion::cdRc), q_star(vpFeatureQuaternion::cdRc);
+  q_star.buildFrom(1., 0., 0., 0.);
+  vpFeaturePointSecondOrder p[4], p_star[4];
+  const std::array<vpColVector, 4> corners = scene.corners();
+  const vpCameraParameters cam = paperCamera();
+
+  auto updateFeatures = [&](double time, const vpHomogeneousMatrix &bMc_meas, const vpHomogeneousMatrix &bMc_true,
+                            std::mt19937 &rng) {
+    const vpHomogeneousMatrix bMcd = scene.bMcd(time);
+    if (pbvs) {
+      const vpHomogeneousMatrix cdMc = bMcd.inverse() * bMc_meas;
+      if (spec.feature == Feature::L2) {
+        t.buildFrom(bMc_meas.inverse() * scene.bMo);
+        t_star.buildFrom(bMcd.inverse() * scene.bMo);
+      } else {
+        t.buildFrom(cdMc);
+        t_star.buildFrom(vpHomogeneousMatrix());
+      }
+      q.buildFrom(cdMc);
+    } else {
+      std::normal_distribution<double> noise(0., 1.);
+      const vpHomogeneousMatrix cMo = bMc_true.inverse() * scene.bMo, cdMo = bMcd.inverse() * scene.bMo;
+      for (int i = 0; i < 4; ++i) {
+        const vpColVector X = cMo * corners[i], Xd = cdMo * corners[i];
+        double x = X[0] / X[2], y = X[1] / X[2];
+        if (spec.noise) {
+          x += opt.sigma_px / cam.get_px() * noise(rng);
+          y += opt.sigma_px / cam.get_py() * noise(rng);
+        }
+        p[i].buildFrom(x, y, X[2]);
+        p_star[i].buildFrom(Xd[0] / Xd[2], Xd[1] / Xd[2], Xd[2]);
+      }
+    }
+  };
+  std::mt19937 rng(spec.seed);
+  updateFeatures(0., scene.bMc0, scene.bMc0, rng);
+
+  vpServoSecondOrder so;
+  vpServo fo_task;
+  std::unique_ptr<vpServoFirstOrderAcceleration> fo;
+  if (pbvs) {
+    so.addFeature(t, t_star);
+    so.addFeature(q, q_star);
+  } else {
+    for (int i = 0; i < 4; ++i)
+      so.addFeature(p[i], p_star[i]);
+    so.setInteractionMatrixType(spec.feature == Feature::G1 ? vpServo::CURRENT
+                                                            : (spec.feature == Feature::G2 ? vpServo::DESIRED
+                                                                                           : vpServo::MEAN));
+  }
+  so.setGains(opt.so_kp, opt.so_kd);
+  if (spec.edot == EDot::Fd)
+    so.setErrorDerivative(vpServoSecondOrder::ERROR_DERIVATIVE_FINITE_DIFFERENCE, opt.fd_dt);
+  else if (spec.edot == EDot::LvSd)
+    so.setErrorDerivative(vpServoSecondOrder::ERROR_DERIVATIVE_LV_MINUS_SDOT);
+  if (spec.controller != Controller::SO) {
+    fo_task.setServo(vpServo::EYEINHAND_CAMERA);
+    fo_task.setInteractionMatrixType(vpServo::CURRENT);
+    fo_task.setLambda(opt.fo_kp);
+    fo_task.setMu(opt.fo_mu);
+    fo_task.addFeature(t, t_star);
+    fo_task.addFeature(q, q_star);
+    fo.reset(new vpServoFirstOrderAcceleration(fo_task, opt.fo_gamma));
+    fo->setFeedForward(spec.controller == Controller::FOFF, dt_servo);
+  }
+  const unsigned int dim = so.getDimension();
+
+  Recorder rec(scene, opt.out_dir + "/" + spec.id() + ".csv", dim, n);
+  ServoState servo;
+  servo.a = vpColVector(6, 0.);
+  Eigen::VectorXd q_e(n), dq_e(n), tau_e(n);
+  vpArmModel::Vector6 a_e = vpArmModel::Vector6::Zero();
+  vpColVector tau(n, 0.);
+  bool ok = true;
+  std::ostringstream note;
+  const unsigned long total = static_cast<unsigned long>(std::lround(spec.duration * opt.torque_rate));
+  double e0_t = -1.;
+
+  for (unsigned long k = 0; k <= total; ++k) {
+    const double time = k * dt_torque;
+    const vpColVector qv = plant.getJointPositions(), dqv = plant.getJointVelocities();
+    for (unsigned int i = 0; i < n; ++i) {
+      q_e[i] = qv[i];
+      dq_e[i] = dqv[i];
+    }
+    const vpHomogeneousMatrix bMc = plant.get_fMc();
+
+    if (k % torque_per_servo == 0) try {
+      // Measurement: the pose (noisy or not), the camera twist from the encoders through the controller's model.
+      const vpHomogeneousMatrix bMc_meas =
+          (spec.noise && pbvs) ? noisyPose(bMc, opt.sigma_t, vpMath::rad(opt.sigma_r_deg), rng) : bMc;
+      model.update(q_e, dq_e);
+      const Eigen::Matrix<double, 6, 1> v_e = model.get_cJc() * dq_e;
+      servo.v = toVisp(v_e);
+      updateFeatures(time, bMc_meas, bMc, rng);
+
+      vpColVector sd(3), sd_dot(3), sd_ddot(3);
+      scene.desiredObjectTranslation(time, sd, sd_dot, sd_ddot);
+      vpColVector s_star_dot(dim, 0.), s_star_ddot(dim, 0.);
+      if (spec.feature == Feature::L2)
+        for (unsigned int i = 0; i < 3; ++i) {
+          s_star_dot[i] = sd_dot[i];
+          s_star_ddot[i] = sd_ddot[i];
+        }
+      if (spec.controller == Controller::SO) {
+        so.setDesiredFeatureRate(s_star_dot);
+        so.setDesiredFeatureAcceleration(s_star_ddot);
+        so.computeControlLaw(servo.v, servo.a);
+        servo.e = so.getError();
+        servo.e_dot = so.getErrorDerivative();
+      } else {
+        if (scene.tracking)
+          fo->setDesiredFeatureRate(s_star_dot);
+        servo.a = fo->computeControlLaw(servo.v, time);
+        servo.e = fo_task.getError();
+        servo.e_dot = vpColVector(dim, 0.);
+      }
+      servo.s = vpColVector(dim);
+      servo.s_star = vpColVector(dim);
+      for (unsigned int i = 0; i < dim; ++i)
+        servo.s_star[i] = 0.;
+      if (pbvs) {
+        for (unsigned int i = 0; i < 3; ++i) {
+          servo.s[i] = t[i];
+          servo.s_star[i] = t_star[i];
+          servo.s[3 + i] = q[i];
+        }
+      } else {
+        for (unsigned int i = 0; i < 4; ++i) {
+          servo.s[2 * i] = p[i].get_x();
+          servo.s[2 * i + 1] = p[i].get_y();
+          servo.s_star[2 * i] = p_star[i].get_x();
+          servo.s_star[2 * i + 1] = p_star[i].get_y();
+        }
+      }
+      for (unsigned int i = 0; i < 6; ++i)
+        a_e[i] = servo.a[i];
+    } catch (const vpException &e) {
+      // A feature that can no longer be measured (a point behind the camera, say) ends this run, not the study.
+      ok = false;
+      note << "stopped at t = " << time << " s: " << e.getMessage() << "; ";
+      break;
+    }
+
+    ct.compute(q_e, dq_e, a_e, tau_e);
+    for (unsigned int i = 0; i < n; ++i)
+      tau[i] = tau_e[i];
+
+    rec.sample(time, bMc, tau);
+    if (k % torque_per_log == 0)
+      rec.log(time, bMc, servo, qv, dqv, tau);
+
+    // A diverging state ends the run: non-finite values, or the camera 1 m beyond its initial error.
+    double et = 0., er = 0.;
+    rec.errors(time, bMc, et, er);
+    if (e0_t < 0.)
+      e0_t = et;
+    if (!std::isfinite(tau.frobeniusNorm()) || !std::isfinite(et) || et > e0_t + 1.) {
+      ok = false;
+      note << "diverged at t = " << time << " s; ";
+      break;
+    }
+    if (k == total || stop)
+      break;
+    plant.setTorque(tau);
+    plant.step(physics_per_torque);
+    if (progress && k % 500 == 0)
+      progress(static_cast<double>(k) / static_cast<double>(total));
+  }
+
+  const vpSimulatorMujocoArm::vpLimitStatus &limits = plant.getLimitStatus();
+  if (limits.torque_clamp_steps > 0) {
+    ok = false;
+    note << "torque limit on " << limits.torque_clamp_steps << " steps; ";
+  }
+  if (limits.velocity_clamp_steps > 0) {
+    ok = false;
+    note << "velocity limit on " << limits.velocity_clamp_steps << " steps; ";
+  }
+  if (limits.joint_limit_steps > 0) {
+    ok = false;
+    note << "joint range on " << limits.joint_limit_steps << " steps; ";
+  }
+  if (stop) {
+    ok = false;
+    note << "interrupted; ";
+  }
+  RunResult r;
+  r.spec = spec;
+  r.csv = spec.id() + ".csv";
+  r.metrics = rec.finish(ok, note.str());
+  return r;
+}
+} // namespace study
