@@ -44,7 +44,7 @@ double wrapToPi(double x) { return std::atan2(std::sin(x), std::cos(x)); }
 } // namespace
 
 vpMujocoArmModel::vpMujocoArmModel(const std::string &mjcf_file, const std::string &camera_site)
-  : m(nullptr), d(nullptr), d_fk(nullptr), n(0), site_id(-1)
+    : m(nullptr), d(nullptr), d_fk(nullptr), n(0), site_id(-1)
 {
   char error[1024] = "";
   m = mj_loadXML(mjcf_file.c_str(), nullptr, error, sizeof(error));
@@ -258,8 +258,7 @@ vpColVector vpMujocoArmModel::inverseKinematics(const vpHomogeneousMatrix &fMc_d
   for (unsigned int r = 0; r < 3; ++r) {
     for (unsigned int c = 0; c < 4; ++c) {
       if (!std::isfinite(fMc_des[r][c])) {
-        throw vpException(vpException::badValue, "%s: fMc_des[%u][%u] = %g is not finite", where, r, c,
-                          fMc_des[r][c]);
+        throw vpException(vpException::badValue, "%s: fMc_des[%u][%u] = %g is not finite", where, r, c, fMc_des[r][c]);
       }
     }
   }

@@ -13,14 +13,14 @@
 #include <visp3/core/vpException.h>
 
 vpSimulatorMujocoArm::vpSimulatorMujocoArm(const std::string &mjcf_file, const std::string &camera_site)
-  : model(mjcf_file, camera_site), m(nullptr), d(nullptr), n(model.nq()), qpos_adr(), dof_adr(),
-    mode(TORQUE_CONTROL), friction_mode(FRICTION_EXPLICIT), kv(100.0), lambda_cam(1e-3), status()
+    : model(mjcf_file, camera_site), m(nullptr), d(nullptr), n(model.nq()), qpos_adr(), dof_adr(), mode(TORQUE_CONTROL),
+      friction_mode(FRICTION_EXPLICIT), kv(100.0), lambda_cam(1e-3), status()
 {
   char error[1024] = "";
   m = mj_loadXML(mjcf_file.c_str(), nullptr, error, sizeof(error));
   if (m == nullptr) {
-    throw vpException(vpException::ioError, "vpSimulatorMujocoArm: cannot load MJCF file \"%s\": %s",
-                      mjcf_file.c_str(), error);
+    throw vpException(vpException::ioError, "vpSimulatorMujocoArm: cannot load MJCF file \"%s\": %s", mjcf_file.c_str(),
+                      error);
   }
   d = mj_makeData(m);
   const Eigen::Index ne = static_cast<Eigen::Index>(n);
@@ -56,8 +56,8 @@ void vpSimulatorMujocoArm::checkVector(const char *where, const char *name, cons
                                        unsigned int size) const
 {
   if (x.size() != size) {
-    throw vpException(vpException::dimensionError, "vpSimulatorMujocoArm::%s: %s has size %u, expected %u", where,
-                      name, x.size(), size);
+    throw vpException(vpException::dimensionError, "vpSimulatorMujocoArm::%s: %s has size %u, expected %u", where, name,
+                      x.size(), size);
   }
   for (unsigned int i = 0; i < size; ++i) {
     if (!std::isfinite(x[i])) {
@@ -88,8 +88,7 @@ void vpSimulatorMujocoArm::readState()
 void vpSimulatorMujocoArm::setTimeStep(double dt)
 {
   if (!std::isfinite(dt) || dt <= 0.0) {
-    throw vpException(vpException::badValue, "vpSimulatorMujocoArm::setTimeStep: dt = %g s must be finite and > 0",
-                      dt);
+    throw vpException(vpException::badValue, "vpSimulatorMujocoArm::setTimeStep: dt = %g s must be finite and > 0", dt);
   }
   if (kv * dt >= 1.0) {
     throw vpException(vpException::badValue,
@@ -277,8 +276,8 @@ void vpSimulatorMujocoArm::setTorqueLimits(const vpColVector &tau_max_)
   checkVector("setTorqueLimits", "tau_max", tau_max_, n);
   for (unsigned int i = 0; i < n; ++i) {
     if (tau_max_[i] <= 0.0) {
-      throw vpException(vpException::badValue, "vpSimulatorMujocoArm::setTorqueLimits: tau_max[%u] = %g N·m must be > 0",
-                        i, tau_max_[i]);
+      throw vpException(vpException::badValue,
+                        "vpSimulatorMujocoArm::setTorqueLimits: tau_max[%u] = %g N·m must be > 0", i, tau_max_[i]);
     }
   }
   tau_max = Eigen::Map<const Eigen::VectorXd>(tau_max_.data, n);

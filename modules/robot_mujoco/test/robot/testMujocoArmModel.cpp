@@ -18,8 +18,7 @@ const std::string arm_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
 const char *camera_site = "camera_color_optical";
 const int n_states = 60;
 
-struct RandomState
-{
+struct RandomState {
   Eigen::VectorXd q, dq, ddq;
 };
 
@@ -114,8 +113,8 @@ TEST(vpMujocoArmModel, DriftMatchesFiniteDifferences)
     const RandomState s = drawState(model, rng);
     model.update(s.q, s.dq);
     const vpHomogeneousMatrix fMc0 = model.get_fMc();
-    const Eigen::Matrix3d fRc0 = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
-        fMc0.getRotationMatrix().data);
+    const Eigen::Matrix3d fRc0 =
+        Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(fMc0.getRotationMatrix().data);
     for (int with_ddq = 0; with_ddq < 2; ++with_ddq) {
       const Eigen::VectorXd ddq = with_ddq ? s.ddq : Eigen::VectorXd::Zero(model.nq());
       auto pose = [&](double tau) { return model.computeCameraPose(s.q + tau * s.dq + 0.5 * tau * tau * ddq); };

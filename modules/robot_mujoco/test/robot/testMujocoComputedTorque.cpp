@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <visp3/core/vpException.h>
+#include <visp3/core/vpThetaUVector.h>
 #include <visp3/robot_mujoco/vpMujocoArmModel.h>
 #include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
 #include <visp3/sovs/vpComputedTorque.h>
@@ -31,6 +32,35 @@ void drawState(const vpMujocoArmModel &model, std::mt19937 &rng, Eigen::VectorXd
     q(i) = std::isfinite(lo) ? 0.5 * (hi + lo) + (0.5 * (hi - lo) - 0.1) * unit(rng) : M_PI * unit(rng);
     dq(i) = unit(rng);
   }
+}
+
+Eigen::Vector3d thetaU(const vpRotationMatrix &R)
+{
+  const vpThetaUVector tu(R);
+  return Eigen::Vector3d(tu[0], tu[1], tu[2]);
+}
+
+// Classical camera acceleration (camera frame) along q(t) = q + dq t + ddq t^2 / 2, from central differences of the
+// forward kinematics (see testMujocoArmModel: truncation and rounding errors ~1e-8 for t = 1e-4).
+vpArmModel::Vector6 cameraAccelerationByFiniteDifferences(vpMujocoArmModel &model, const Eigen::VectorXd &q,
+                                                          const Eigen::VectorXd &dq, const Eigen::VectorXd &ddq)
+{
+  const double t = 1e-4;
+  auto pose = [&](double tau) { return model.computeCameraPose(q + tau * dq + 0.5 * tau * tau * ddq); };
+  const vpHomogeneousMatrix M0 = pose(0.0), Mp = pose(t), Mm = pose(-t), Mpp = pose(2 * t), Mmm = pose(-2 * t);
+  auto position = [](const vpHomogeneousMatrix &M) {
+    return Eigen::Vector3d(M.getTranslationVector()[0], M.getTranslationVector()[1], M.getTranslationVector()[2]);
+  };
+  const Eigen::Vector3d p_dd = (position(Mp) - 2.0 * position(M0) + position(Mm)) / (t * t);
+  const Eigen::Vector3d w_d = (thetaU(Mpp.getRotationMatrix() * M0.getRotationMatrix().t()) -
+                               thetaU(M0.getRotationMatrix() * Mmm.getRotationMatrix().t())) /
+                              (4.0 * t * t);
+  const Eigen::Matrix3d fRc =
+      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(M0.getRotationMatrix().data);
+  vpArmModel::Vector6 a;
+  a.head<3>() = fRc.transpose() * p_dd;
+  a.tail<3>() = fRc.transpose() * w_d;
+  return a;
 }
 
 vpColVector toVisp(const Eigen::VectorXd &x)
@@ -57,7 +87,7 @@ TEST(vpComputedTorque, IdealModelRealisesTheCommandedAcceleration)
   std::mt19937 rng(2024);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   Eigen::VectorXd q, dq, tau;
-  double worst_a = 0.0, worst_tau = 0.0;
+  double worst_a = 0.0, worst_tau = 0.0, worst_fd = 0.0;
   int checked = 0;
   for (int k = 0; k < n_states; ++k) {
     drawState(model, rng, q, dq);
@@ -83,6 +113,11 @@ TEST(vpComputedTorque, IdealModelRealisesTheCommandedAcceleration)
     worst_a = std::max(worst_a, err_a);
     EXPECT_LT(err_a, 1e-8) << "state " << k << "\na       = " << a.transpose() << "\na_plant = " << a_plant.transpose();
     EXPECT_LT((ddq_p - ct.getJointAcceleration()).cwiseAbs().maxCoeff(), 1e-8);
+    // The same without the model's drift: the camera acceleration along the plant's motion by finite differences.
+    const vpArmModel::Vector6 a_fd = cameraAccelerationByFiniteDifferences(model, q, dq, ddq_p);
+    const double err_fd = (a_fd - a).cwiseAbs().maxCoeff();
+    worst_fd = std::max(worst_fd, err_fd);
+    EXPECT_LT(err_fd, 1e-5) << "state " << k << "\na    = " << a.transpose() << "\na_fd = " << a_fd.transpose();
 
     // mj_inverse at the plant's acceleration gives back the torque, once the plant's explicit friction is added.
     for (int i = 0; i < 7; ++i) {
@@ -97,8 +132,9 @@ TEST(vpComputedTorque, IdealModelRealisesTheCommandedAcceleration)
     EXPECT_LT(err_tau, 1e-8) << "state " << k;
   }
   EXPECT_GE(checked, 50);
-  std::cout << "CT: worst |a_plant - a| = " << worst_a << ", worst |tau - mj_inverse| = " << worst_tau << " N·m over "
-            << checked << " states" << std::endl;
+  std::cout << "CT: worst |a_plant - a| = " << worst_a << " (model drift), " << worst_fd
+            << " (finite differences); worst |tau - mj_inverse| = " << worst_tau << " N·m over " << checked << " states"
+            << std::endl;
   mj_deleteData(d_inv);
 }
 

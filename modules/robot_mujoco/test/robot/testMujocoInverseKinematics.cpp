@@ -17,8 +17,7 @@ namespace
 const std::string arm_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
 const char *camera_site = "camera_color_optical";
 
-struct PaperPose
-{
+struct PaperPose {
   const char *name;
   double x, y, z, theta_x, theta_y, theta_z; // m, deg
 };

@@ -39,7 +39,7 @@ template <typename Derived> void checkFinite(const char *name, const Eigen::Matr
 } // namespace
 
 vpComputedTorque::vpComputedTorque(vpArmModel &arm_model)
-  : model(arm_model), k_null(10.0), k_posture(0.0), lambda(1e-4), q_rest(), ddq(), ddq0(), v(), Jp(), N()
+    : model(arm_model), k_null(10.0), k_posture(0.0), lambda(1e-4), q_rest(), ddq(), ddq0(), v(), Jp(), N()
 {
   const Eigen::Index n = static_cast<Eigen::Index>(model.nq());
   ddq = Eigen::VectorXd::Zero(n);
@@ -94,6 +94,25 @@ void vpComputedTorque::compute(const Eigen::VectorXd &q, const Eigen::VectorXd &
   checkFinite("a", a);
 
   model.update(q, dq);
+  resolve(q, dq, a, tau);
+}
+
+void vpComputedTorque::computeFromUpdatedModel(const Eigen::VectorXd &q, const Eigen::VectorXd &dq,
+                                               const vpArmModel::Vector6 &a, Eigen::VectorXd &tau)
+{
+  const unsigned int n = model.nq();
+  checkSize("q", q.size(), n);
+  checkSize("dq", dq.size(), n);
+  checkFinite("q", q);
+  checkFinite("dq", dq);
+  checkFinite("a", a);
+  resolve(q, dq, a, tau);
+}
+
+void vpComputedTorque::resolve(const Eigen::VectorXd &q, const Eigen::VectorXd &dq, const vpArmModel::Vector6 &a,
+                               Eigen::VectorXd &tau)
+{
+  const unsigned int n = model.nq();
   const vpArmModel::Matrix6X &cJc = model.get_cJc();
   v.noalias() = cJc * dq;
 
@@ -113,8 +132,7 @@ void vpComputedTorque::compute(const Eigen::VectorXd &q, const Eigen::VectorXd &
     const double den = s2 + l2;
     inv_s2(i) = den > 0.0 ? 1.0 / den : 0.0;
   }
-  const Eigen::Matrix<double, 6, 6> JJt_inv =
-      eig.eigenvectors() * inv_s2.asDiagonal() * eig.eigenvectors().transpose();
+  const Eigen::Matrix<double, 6, 6> JJt_inv = eig.eigenvectors() * inv_s2.asDiagonal() * eig.eigenvectors().transpose();
   Jp.noalias() = cJc.transpose() * JJt_inv;
 
   // (23) with the drift, plus the self-motion damping projected onto the null space of cJc.

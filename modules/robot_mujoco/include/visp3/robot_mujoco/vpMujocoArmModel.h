@@ -70,8 +70,7 @@ class VISP_EXPORT vpMujocoArmModel : public vpArmModel
 {
 public:
   //! Options of inverseKinematics().
-  struct IkParameters
-  {
+  struct IkParameters {
     double tolerance_translation = 1e-9; //!< in [m], on \f$\|{^c}{\bf t}_{c^*}\|\f$
     double tolerance_rotation = 1e-9;    //!< in [rad], on the angle of \f${^c}{\bf R}_{c^*}\f$
     unsigned int max_iterations = 200;   //!< Gauss-Newton iterations per start

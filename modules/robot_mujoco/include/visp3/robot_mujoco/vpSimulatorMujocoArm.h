@@ -70,11 +70,10 @@ public:
   };
 
   //! Counters and flags of limit enforcement. The \c *_active flags describe the last step only.
-  struct vpLimitStatus
-  {
-    bool torque_active = false;            //!< a torque was clamped at the last step
-    bool velocity_active = false;          //!< a joint speed was clamped at the last step
-    bool joint_limit_active = false;       //!< a joint was stopped on its range at the last step
+  struct vpLimitStatus {
+    bool torque_active = false;             //!< a torque was clamped at the last step
+    bool velocity_active = false;           //!< a joint speed was clamped at the last step
+    bool joint_limit_active = false;        //!< a joint was stopped on its range at the last step
     unsigned long torque_clamp_steps = 0;   //!< steps with at least one torque clamped
     unsigned long velocity_clamp_steps = 0; //!< steps with a speed clamped (command or state)
     unsigned long joint_limit_steps = 0;    //!< steps with a joint stopped on its range

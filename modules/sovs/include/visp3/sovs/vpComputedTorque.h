@@ -51,6 +51,14 @@ public:
     \param tau [out] : Joint torques (N·m).
   */
   void compute(const Eigen::VectorXd &q, const Eigen::VectorXd &dq, const vpArmModel::Vector6 &a, Eigen::VectorXd &tau);
+  /*!
+    Same as compute(), without the model update: for a control step that has already called
+    getModel().update(q, dq) to evaluate its control law on \f${^f}{\bf M}_c\f$ and \f${^c}{\bf J}_c\f$, so that the
+    model is evaluated once per step.
+    \warning The model must have been updated at this \e q, \e dq; only the sizes and finiteness are checked.
+  */
+  void computeFromUpdatedModel(const Eigen::VectorXd &q, const Eigen::VectorXd &dq, const vpArmModel::Vector6 &a,
+                               Eigen::VectorXd &tau);
   //! vpColVector front end of compute(); throws on size mismatch.
   vpColVector compute(const vpColVector &q, const vpColVector &dq, const vpColVector &a);
 
@@ -61,6 +69,8 @@ public:
   vpArmModel &getModel() { return model; }
 
 private:
+  void resolve(const Eigen::VectorXd &q, const Eigen::VectorXd &dq, const vpArmModel::Vector6 &a, Eigen::VectorXd &tau);
+
   vpArmModel &model;
   double k_null, k_posture, lambda;
   Eigen::VectorXd q_rest, ddq, ddq0;
