@@ -4,8 +4,12 @@
 #define sovsTestSupport_h
 
 #include <cmath>
+#include <initializer_list>
 #include <random>
 #include <string>
+#include <typeinfo>
+
+#include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 
@@ -260,6 +264,29 @@ inline bool allFinite(const vpColVector &x)
 inline bool contains(const std::string &haystack, const std::string &needle)
 {
   return haystack.find(needle) != std::string::npos;
+}
+/*!
+  Succeeds when f() throws exactly the type Exception with the given code, and its message contains every one of
+  parts (the offending value, the size, the name of the parameter).
+*/
+template <typename Exception, typename F>
+::testing::AssertionResult throwsWith(F &&f, int code, std::initializer_list<std::string> parts)
+{
+  try {
+    f();
+  } catch (const Exception &e) {
+    if (typeid(e) != typeid(Exception))
+      return ::testing::AssertionFailure() << "threw the derived " << typeid(e).name() << ": " << e.what();
+    if (e.getCode() != code)
+      return ::testing::AssertionFailure() << "code " << e.getCode() << " instead of " << code << ": " << e.what();
+    for (const std::string &p : parts)
+      if (!contains(e.getStringMessage(), p))
+        return ::testing::AssertionFailure() << "the message \"" << e.what() << "\" does not contain \"" << p << "\"";
+    return ::testing::AssertionSuccess();
+  } catch (const std::exception &e) {
+    return ::testing::AssertionFailure() << "threw another type: " << e.what();
+  }
+  return ::testing::AssertionFailure() << "did not throw";
 }
 } // namespace sovs_test
 
