@@ -188,3 +188,28 @@ TEST(vpComputedTorque, BadInputsThrow)
   const vpColVector tau_v = ct.compute(vpColVector(7, 0.0), vpColVector(7, 0.0), vpColVector(6, 0.0));
   EXPECT_EQ(tau_v.size(), 7u);
 }
+
+// The controller's model can differ from the plant: with 10 % too much mass the realised camera acceleration is off
+// by a visible amount (gravity alone is ~1 m/s² of error), the situation a mismatch study is about.
+TEST(vpComputedTorque, PerturbedModelMissesTheCommandedAcceleration)
+{
+  vpMujocoArmModel model(arm_file, camera_site), exact(arm_file, camera_site);
+  model.setMassScale(1.1);
+  model.setFrictionScale(0.5);
+  vpSimulatorMujocoArm plant(arm_file, camera_site);
+  plant.setTorqueLimits(vpColVector(7, 1e6));
+  vpComputedTorque ct(model);
+  std::mt19937 rng(99);
+  Eigen::VectorXd q, dq, tau;
+  drawState(model, rng, q, dq);
+  const vpArmModel::Vector6 a = vpArmModel::Vector6::Zero();
+  ct.compute(q, dq, a, tau);
+  plant.setState(toVisp(q), toVisp(dq));
+  plant.setTorque(toVisp(tau));
+  plant.step();
+  const vpColVector ddq_plant = plant.getJointAccelerations();
+  exact.update(q, dq);
+  const vpArmModel::Vector6 a_plant =
+      exact.get_cJc() * Eigen::Map<const Eigen::VectorXd>(ddq_plant.data, 7) + exact.get_c_a_drift();
+  EXPECT_GT((a_plant - a).norm(), 0.1);
+}
