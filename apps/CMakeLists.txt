@@ -1,3 +1,3 @@
-if(BUILD_ROBOT_MUJOCO)
+if(BUILD_ROBOT_MUJOCO AND BUILD_VISION_SIM)
   add_subdirectory(sovs-experiments)
 endif()

@@ -50,7 +50,13 @@ Rates (Hz):
 Noise (section III): --sigma-t M (0.005), --sigma-r DEG (0.5), --sigma-px PX (2)
 Gains (the paper's): --so-kp 11.56 --so-kd 6.8 --fo-kp 2.35 --fo-mu 2.35 --fo-gamma 8
 Model: --model FILE (plant MJCF, default the built-in Gen3), --controller-model FILE,
-       --mass-scale S and --friction-scale S (the controller's model against the plant's)
+       --mass-scale S and --friction-scale S (the controller's model against the plant's),
+       --velocity-limits nominal|hard|none: the plant's joint speed limits: the model file's (for the Gen3 the
+       URDF's 1.40 / 1.22 rad/s), the Gen3 User Guide hard limits (150 / 250 deg/s, the default), or none
+
+Section IV (vision in the loop): --real-fo-kp K (0.4), --real-so-kp K (the paper's per run: 6, 4.5, 5),
+       --real-so-kd K (default 2 sqrt(kp); the paper prints 0.5), --occlusion T (hide the marker from T s),
+       --occlusion-duration T (1 s), --free-camera (vpSimulatorCamera instead of the Gen3)
 
 Output:
   --out DIR           output folder (default ./results)
@@ -195,7 +201,24 @@ int main(int argc, char **argv)
         opt.fo_mu = toNumber(a, value(), true);
       else if (a == "--fo-gamma")
         opt.fo_gamma = toNumber(a, value(), true);
-      else if (a == "--model")
+      else if (a == "--real-so-kp")
+        opt.real_so_kp = toNumber(a, value(), true);
+      else if (a == "--real-so-kd")
+        opt.real_so_kd = toNumber(a, value(), false);
+      else if (a == "--real-fo-kp")
+        opt.real_fo_kp = toNumber(a, value(), true);
+      else if (a == "--occlusion")
+        opt.occlusion_start = toNumber(a, value(), false);
+      else if (a == "--occlusion-duration")
+        opt.occlusion_duration = toNumber(a, value(), true);
+      else if (a == "--free-camera")
+        opt.real_free_camera = true;
+      else if (a == "--velocity-limits") {
+        opt.velocity_limits = value();
+        if (opt.velocity_limits != "nominal" && opt.velocity_limits != "hard" && opt.velocity_limits != "none")
+          throw vpException(vpException::badValue, "--velocity-limits: unknown value '%s' (expected nominal, hard or "
+                            "none)", opt.velocity_limits.c_str());
+      } else if (a == "--model")
         opt.model_file = value();
       else if (a == "--controller-model")
         opt.controller_model_file = value();

@@ -85,8 +85,7 @@ std::vector<RunSpec> planRuns(const std::set<std::string> &scenarios, const std:
 RunResult runOne(const RunSpec &spec, const Options &options, const std::atomic<bool> &stop, const Progress &progress)
 {
   if (spec.scenario.rfind("real-", 0) == 0)
-    throw vpException(vpException::notImplementedError, "run %s: the vision-in-the-loop scenarios are not built in",
-                      spec.id().c_str());
+    return runVision(spec, options, stop, progress);
   return runTorque(spec, options, stop, progress);
 }
 
@@ -95,7 +94,7 @@ MetricsFile::MetricsFile(const std::string &path) : f(path)
   if (!f)
     throw vpException(vpException::ioError, "cannot write '%s'", path.c_str());
   f << "scenario,controller,feature,edot,noise,seed,t_conv,err_t_final,err_r_final,rms_err_t,rms_err_r,path_ratio,"
-       "img_path_ratio,tau_tv,tau_max,min_margin_px,ok,note,csv\n";
+       "img_path_ratio,tau_tv,tau_max,min_margin_px,est_err_t,est_err_r,lost_frames,ok,note,csv\n";
   f.flush();
 }
 
@@ -107,7 +106,8 @@ std::string metricsRow(const RunResult &r)
     << ',' << (r.spec.noise ? 1 : 0) << ',' << r.spec.seed << ',' << optional(m.t_conv) << ',' << number(m.err_t_final)
     << ',' << number(m.err_r_final) << ',' << number(m.rms_err_t) << ',' << number(m.rms_err_r) << ','
     << optional(m.path_ratio) << ',' << optional(m.img_path_ratio) << ',' << number(m.tau_tv) << ','
-    << number(m.tau_max) << ',' << number(m.min_margin_px, 4) << ',' << (m.ok ? 1 : 0) << ",\"" << m.note << "\","
+    << number(m.tau_max) << ',' << number(m.min_margin_px, 4) << ',' << optional(m.est_err_t) << ','
+    << optional(m.est_err_r) << ',' << m.lost_frames << ',' << (m.ok ? 1 : 0) << ",\"" << m.note << "\","
     << r.csv;
   return s.str();
 }

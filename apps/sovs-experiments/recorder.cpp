@@ -49,7 +49,7 @@ std::array<double, 8> project(const Scene &scene, const vpCameraParameters &cam,
 } // namespace
 
 Recorder::Recorder(const Scene &scene_, const std::string &csv_path, unsigned int n_s_, unsigned int n_joints_)
-  : scene(scene_), csv(csv_path), n_s(n_s_), n_joints(n_joints_), rows(0), cam(paperCamera()), path_length(0.),
+  : scene(scene_), csv(csv_path), n_s(n_s_), n_joints(n_joints_), rows(0), cam(scene_.cam), path_length(0.),
     tau_tv(0.), tau_max(0.), sum_t2(0.), sum_r2(0.), last_t(0.), has_prev(false), img_start(), img_prev(),
     img_length(), has_img(false), min_margin(1e9)
 {

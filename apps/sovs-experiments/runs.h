@@ -7,13 +7,22 @@
 
 #include "study.h"
 
+class vpSimulatorMujocoArm;
+
 namespace study
 {
 //! Called with the fraction of the run done, in [0, 1].
 typedef std::function<void(double)> Progress;
 
+//! Sets the plant's joint speed limits as Options::velocity_limits asks.
+void applyVelocityLimits(vpSimulatorMujocoArm &plant, const Options &options);
+
 //! The Gen3 in MuJoCo under computed torque, the controller of \e spec at the servo rate (section III).
 RunResult runTorque(const RunSpec &spec, const Options &options, const std::atomic<bool> &stop,
+                    const Progress &progress);
+//! A rendered tag36h11 marker, ViSP's detection and pose, velocity-level PBVS on the Gen3 or vpSimulatorCamera
+//! (section IV).
+RunResult runVision(const RunSpec &spec, const Options &options, const std::atomic<bool> &stop,
                     const Progress &progress);
 } // namespace study
 

@@ -29,6 +29,8 @@ void toPaperPose(const vpHomogeneousMatrix &M, double p[6])
 
 vpCameraParameters paperCamera() { return vpCameraParameters(1297., 1298., 620.9, 238.2); }
 
+vpCameraParameters gen3Camera() { return vpCameraParameters(1297.672904, 1298.631344, 620.914026, 238.280325); }
+
 double quinticPhase(double t, double tf)
 {
   const double tau = std::min(1., std::max(0., t / tf));
@@ -88,6 +90,7 @@ Scene makeScene(const std::string &scenario)
     s.bMc0 = paperPose(-0.406, 0.206, 0.700, -15., 0., -50.);
     s.bMcd0 = paperPose(0.106, 0.006, 1.000, 0., 15., 20.);
     s.marker_side = 0.2;
+    s.cam = paperCamera();
     if (scenario == "tracking-L2") {
       // The camera starts on the trajectory, at rest, so the error measures tracking alone.
       s.tracking = true;
@@ -98,7 +101,8 @@ Scene makeScene(const std::string &scenario)
     s.bMo = paperPose(0.39, 0.10, -0.01, 0., 0., 180.);
     s.bMc0 = paperPose(0.426, -0.180, 0.189, 156., -21., 149.);
     s.bMcd0 = paperPose(0.372, 0.183, 0.340, 180., 0., 90.);
-    s.marker_side = 0.08;
+    s.marker_side = real_tag_size;
+    s.cam = gen3Camera();
   } else {
     throw vpException(vpException::badValue,
                       "unknown scenario '%s' (expected fixed-L1, fixed-L2, fixed-ibvs, tracking-L2, real-L1 or "

@@ -17,6 +17,7 @@ struct Scene {
   vpHomogeneousMatrix bMc0;  //!< initial camera pose
   vpHomogeneousMatrix bMcd0; //!< desired camera pose at t = 0
   double marker_side = 0.2;  //!< in [m]: side of the square whose corners are the four points
+  vpCameraParameters cam;    //!< intrinsics of the camera that sees the marker (1280 x 720)
   bool tracking = false;     //!< the desired pose follows the circle (30)-(31)
   double tf = 5.;            //!< in [s]: duration of the circle
   double lambda = 0.1;       //!< in [m]: radius of the circle
@@ -36,6 +37,12 @@ Scene makeScene(const std::string &scenario);
 //! The simulated camera of section III: OV5640 at 1280x720, principal point (620.9, 238.2), focal (1297, 1298) px.
 vpCameraParameters paperCamera();
 const unsigned int image_width = 1280, image_height = 720;
+//! The Gen3 colour camera at 1280x720 (ros_kortex_vision calibration), for the rendered images of section IV.
+vpCameraParameters gen3Camera();
+//! in [m]: side of the black square of the tag36h11 marker of section IV. The paper does not give its size; at the
+//! Table II start the marker centre projects 63 px above the bottom edge of the 1280x720 image (cy = 238 px), so a
+//! tag wider than 0.028 m starts partly out of view. 0.025 m keeps about 11 px of margin there.
+const double real_tag_size = 0.025;
 
 //! The quintic p(t) from 0 to 2 pi over [0, tf] with zero end velocities and accelerations.
 double quinticPhase(double t, double tf);

@@ -49,6 +49,12 @@ struct Options {
   double so_kp = 11.56, so_kd = 6.8;    //!< SO gains (the paper's)
   double fo_kp = 2.35, fo_mu = 2.35;    //!< FO gain lambda and the mu of (26)
   double fo_gamma = 8.;                 //!< in [1/s]: the gamma of (27)-(28)
+  double real_fo_kp = 0.4;              //!< section IV FO gain (the paper's)
+  double real_so_kp = -1., real_so_kd = -1.; //!< section IV SO gains; < 0: the paper's per run (see vision_run.cpp)
+  double occlusion_start = -1.;         //!< in [s]: section IV, hide the marker from this time (< 0: never)
+  double occlusion_duration = 1.;       //!< in [s]
+  bool real_free_camera = false;
+  std::string velocity_limits = "hard"; //!< plant joint speed limits: nominal (the model file's), hard, none        //!< section IV on vpSimulatorCamera instead of the Gen3 velocity mode
   bool plots = true;
   bool quiet = false;
 };
@@ -65,6 +71,9 @@ struct Metrics {
   double tau_tv = 0.;       //!< in [N·m/s]: sum of |tau_k - tau_(k-1)| over joints and samples, per second
   double tau_max = 0.;      //!< in [N·m]
   double min_margin_px = 0.; //!< smallest distance of a marker corner to the image border (negative: outside)
+  double est_err_t = -1.;   //!< in [m]: RMS error of the detected pose (section IV; < 0 otherwise)
+  double est_err_r = -1.;   //!< in [deg]
+  int lost_frames = 0;      //!< images without an accepted pose (section IV)
   bool ok = true;           //!< no limit was hit and the state stayed finite and bounded
   std::string note;         //!< why ok is false, if it is
 };

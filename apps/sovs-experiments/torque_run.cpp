@@ -71,6 +71,22 @@ vpColVector toVisp(const Eigen::VectorXd &x)
 }
 } // namespace
 
+void applyVelocityLimits(vpSimulatorMujocoArm &plant, const Options &opt)
+{
+  if (opt.velocity_limits == "nominal")
+    return;
+  vpColVector dq_max(plant.nq(), 1e6);
+  if (opt.velocity_limits == "hard") {
+    if (plant.nq() != 7)
+      throw vpException(vpException::badValue, "--velocity-limits hard holds for the 7-joint Gen3, not %u joints",
+                        plant.nq());
+    // Gen3 User Guide, actuator safety table: hard limits 150 deg/s (joints 1-4) and 250 deg/s (joints 5-7).
+    for (unsigned int i = 0; i < 7; ++i)
+      dq_max[i] = vpMath::rad(i < 4 ? 150. : 250.);
+  }
+  plant.setVelocityLimits(dq_max);
+}
+
 RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<bool> &stop, const Progress &progress)
 {
   const Scene scene = makeScene(spec.scenario);
@@ -97,7 +113,16 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
     model.setFrictionScale(opt.friction_scale);
   vpComputedTorque ct(model);
   const unsigned int n = plant.nq();
-  plant.setCameraPose(scene.bMc0, ikGuess());
+  applyVelocityLimits(plant, opt);
+  const vpColVector q0 = plant.setCameraPose(scene.bMc0, ikGuess());
+  // The seventh degree of freedom: its self-motion is damped (10 1/s) and pulled back to the initial posture with
+  // a critically damped spring (25 1/s^2), in the null space of the camera Jacobian so the camera never feels it.
+  // Without the spring, long tracking runs let the elbow drift into a joint range.
+  Eigen::VectorXd q_rest(q0.size());
+  for (unsigned int i = 0; i < q0.size(); ++i)
+    q_rest[i] = q0[i];
+  ct.setNullSpaceDamping(10.);
+  ct.setRestPosture(q_rest, 25.);
 
   // Features. The translation is c*t_c (L1) or c t_o (L2); the orientation the quaternion of c*Rc.
   vpFeatureTranslationSecondOrder t(spec.feature == Feature::L2 ? vpFeatureTranslationSecondOrder::cMo

@@ -1,0 +1,206 @@
+// Section IV with the camera in the loop: at each servo period the marker is rendered from the true camera pose,
+// detected and its pose estimated by ViSP; PBVS turns that pose into a camera velocity command for the robot's own
+// velocity controller (the Gen3 in MuJoCo, or ViSP's vpSimulatorCamera).
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include <visp3/core/vpMath.h>
+#include <visp3/core/vpThetaUVector.h>
+#include <visp3/robot/vpSimulatorCamera.h>
+#include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
+#include <visp3/sovs/vpPBVSVelocityController.h>
+#include <visp3/vision_sim/vpSimulatedTagCamera.h>
+#include <visp3/vision_sim/vpTagPoseEstimator.h>
+
+#include "recorder.h"
+#include "runs.h"
+#include "scenarios.h"
+
+namespace study
+{
+namespace
+{
+// A joint configuration with the camera looking down at the table, near the Table II poses (rad).
+vpColVector ikGuessTable()
+{
+  const double q[7] = {0., 0.26, 3.14, -2.27, 0., 0.96, 1.57};
+  vpColVector g(7);
+  for (unsigned int i = 0; i < 7; ++i)
+    g[i] = q[i];
+  return g;
+}
+
+// The paper's section IV gains: FO kp = 0.4; with L1, SO (finite difference) kp = 6 and SO (L v) kp = 4.5; with L2,
+// kp = 5 for both SO variants.
+void gains(const RunSpec &spec, const Options &opt, double &kp, double &kd)
+{
+  if (spec.controller != Controller::SO) {
+    kp = opt.real_fo_kp;
+    kd = 0.;
+    return;
+  }
+  kp = spec.feature == Feature::L2 ? 5. : (spec.edot == EDot::Fd ? 6. : 4.5);
+  if (opt.real_so_kp >= 0.)
+    kp = opt.real_so_kp;
+  // The paper prints "kp = 6/kd = 0.5". Read as kd = 0.5, the loop has a damping ratio of 0.1: the marker leaves the
+  // image within the first seconds (measured), which contradicts the paper's own figures, so the printed kd is
+  // ambiguous. The default is the critically damped kd = 2 sqrt(kp); --real-so-kd 0.5 gives the literal reading.
+  kd = opt.real_so_kd >= 0. ? opt.real_so_kd : 2. * std::sqrt(kp);
+}
+} // namespace
+
+RunResult runVision(const RunSpec &spec, const Options &opt, const std::atomic<bool> &stop, const Progress &progress)
+{
+  const Scene scene = makeScene(spec.scenario);
+  if (spec.controller == Controller::FOFF)
+    throw vpException(vpException::badValue, "run %s: section IV compares FO and SO only", spec.id().c_str());
+  const double dt = 1. / opt.servo_rate;
+  const unsigned int physics_per_servo = static_cast<unsigned int>(std::lround(opt.physics_rate / opt.servo_rate));
+  if (physics_per_servo < 1 || std::fabs(physics_per_servo * opt.servo_rate - opt.physics_rate) > 1e-6)
+    throw vpException(vpException::badValue, "the physics rate (%g Hz) must be a multiple of the servo rate (%g Hz)",
+                      opt.physics_rate, opt.servo_rate);
+  const unsigned int physics_per_log =
+      std::max(1u, static_cast<unsigned int>(std::lround(opt.physics_rate / std::min(opt.log_rate, opt.physics_rate))));
+
+  // The robot: the Gen3 behind its velocity controller, or a free-flying camera.
+  std::unique_ptr<vpSimulatorMujocoArm> arm;
+  std::unique_ptr<vpSimulatorCamera> free_camera;
+  if (opt.real_free_camera) {
+    free_camera.reset(new vpSimulatorCamera);
+    free_camera->setSamplingTime(1. / opt.physics_rate);
+    free_camera->setMaxRotationVelocity(vpMath::rad(360));
+    free_camera->setMaxTranslationVelocity(5.);
+    free_camera->setPosition(scene.bMc0);
+  } else {
+    arm.reset(new vpSimulatorMujocoArm(opt.model_file, "camera_color_optical"));
+    arm->setTimeStep(1. / opt.physics_rate);
+    applyVelocityLimits(*arm, opt);
+    arm->setCameraPose(scene.bMc0, ikGuessTable());
+    arm->setVelocity(vpRobot::CAMERA_FRAME, vpColVector(6, 0.));
+  }
+  auto pose = [&]() { return arm ? arm->get_fMc() : free_camera->getPosition(); };
+  // vpSimulatorCamera realises its command exactly, so the command is its measured velocity.
+  vpColVector v_command(6, 0.);
+  auto velocity = [&]() { return arm ? arm->getCameraVelocity() : v_command; };
+
+  // The paper's marker frame has z out of the marker face, towards the viewer (OpenCV's ArUco convention); the
+  // rendered tag's frame has z into the face (ViSP's with setZAlignedWithCameraAxis(true)): a half turn about x.
+  const vpHomogeneousMatrix oMtag(0., 0., 0., M_PI, 0., 0.);
+  vpSimulatedTagCamera camera(scene.cam, image_width, image_height, scene.marker_side);
+  vpTagPoseEstimator estimator(scene.marker_side, 0, scene.cam);
+  vpImage<unsigned char> I;
+
+  const vpHomogeneousMatrix cdMo = scene.bMcd0.inverse() * scene.bMo;
+  vpPBVSVelocityController servo(spec.controller == Controller::SO ? vpPBVSVelocityController::SECOND_ORDER
+                                                                   : vpPBVSVelocityController::FIRST_ORDER,
+                                 spec.feature == Feature::L2 ? vpPBVSVelocityController::TRANSLATION_CMO
+                                                             : vpPBVSVelocityController::TRANSLATION_CDMC,
+                                 cdMo);
+  double kp = 0., kd = 0.;
+  gains(spec, opt, kp, kd);
+  servo.setGains(kp, kd);
+  if (spec.controller == Controller::SO)
+    servo.setErrorDerivative(spec.edot == EDot::Fd ? vpServoSecondOrder::ERROR_DERIVATIVE_FINITE_DIFFERENCE
+                                                   : vpServoSecondOrder::ERROR_DERIVATIVE_LV,
+                             opt.fd_dt);
+
+  const unsigned int n_joints = arm ? arm->nq() : 0;
+  Recorder rec(scene, opt.out_dir + "/" + spec.id() + ".csv", 6, n_joints);
+  ServoState state;
+  state.s = vpColVector(6, 0.);
+  state.s_star = vpColVector(6, 0.);
+  state.e = vpColVector(6, 0.);
+  state.e_dot = vpColVector(6, 0.);
+  state.a = vpColVector(6, 0.);
+  state.v = vpColVector(6, 0.);
+  const vpColVector empty;
+  bool ok = true;
+  std::ostringstream note;
+  double sum_t2 = 0., sum_r2 = 0.;
+  int detected = 0, lost = 0;
+  vpColVector e_prev(6, 0.);
+
+  const unsigned long total = static_cast<unsigned long>(std::lround(spec.duration * opt.servo_rate));
+  for (unsigned long k = 0; k <= total && !stop; ++k) {
+    const double time = k * dt;
+    const vpHomogeneousMatrix bMc = pose();
+    const vpHomogeneousMatrix cMo_true = bMc.inverse() * scene.bMo;
+    const bool hidden =
+        opt.occlusion_start >= 0. && time >= opt.occlusion_start && time < opt.occlusion_start + opt.occlusion_duration;
+    try {
+      if (hidden) {
+        I.resize(image_height, image_width, 128);
+      } else {
+        camera.acquire(I, cMo_true * oMtag);
+      }
+    } catch (const vpException &) {
+      // The tag behind the camera or degenerate: nothing to see.
+      I.resize(image_height, image_width, 128);
+    }
+    const vpTagPoseEstimator::vpTagStatus status = estimator.track(I);
+    const vpColVector v_meas = velocity();
+    if (status == vpTagPoseEstimator::TAG_DETECTED) {
+      const vpHomogeneousMatrix cMo_est = estimator.get_cMo() * oMtag.inverse();
+      const vpHomogeneousMatrix dM = cMo_true.inverse() * cMo_est;
+      const double et = dM.getTranslationVector().frobeniusNorm();
+      const double er = vpMath::deg(vpThetaUVector(dM.getRotationMatrix()).getTheta());
+      sum_t2 += et * et;
+      sum_r2 += er * er;
+      ++detected;
+      state.v = servo.update(cMo_est, v_meas, dt);
+      state.e = servo.getError();
+      if (spec.controller == Controller::SO && spec.edot == EDot::Fd && k > 0)
+        state.e_dot = (state.e - e_prev) / dt;
+      e_prev = state.e;
+    } else {
+      ++lost;
+      state.v = servo.updateWithoutMeasurement(dt);
+    }
+    state.a = servo.getAcceleration();
+    v_command = state.v;
+    if (arm)
+      arm->setVelocity(vpRobot::CAMERA_FRAME, state.v);
+
+    for (unsigned int j = 0; j < physics_per_servo; ++j) {
+      const double tj = time + j / opt.physics_rate;
+      const vpHomogeneousMatrix bMcj = pose();
+      const vpColVector tau = arm ? arm->getAppliedTorques() : empty;
+      rec.sample(tj, bMcj, tau);
+      if ((k * physics_per_servo + j) % physics_per_log == 0)
+        rec.log(tj, bMcj, state, arm ? arm->getJointPositions() : empty, arm ? arm->getJointVelocities() : empty,
+                tau);
+      if (k == total)
+        break;
+      if (arm)
+        arm->step();
+      else
+        free_camera->setVelocity(vpRobot::CAMERA_FRAME, state.v);
+    }
+    if (progress && k % 20 == 0)
+      progress(static_cast<double>(k) / static_cast<double>(total));
+  }
+  if (arm) {
+    const vpSimulatorMujocoArm::vpLimitStatus &limits = arm->getLimitStatus();
+    if (limits.torque_clamp_steps + limits.velocity_clamp_steps + limits.joint_limit_steps > 0) {
+      ok = false;
+      note << "limits hit (torque " << limits.torque_clamp_steps << ", velocity " << limits.velocity_clamp_steps
+           << ", range " << limits.joint_limit_steps << " steps); ";
+    }
+  }
+  if (stop) {
+    ok = false;
+    note << "interrupted; ";
+  }
+  RunResult r;
+  r.spec = spec;
+  r.csv = spec.id() + ".csv";
+  r.metrics = rec.finish(ok, note.str());
+  if (detected > 0) {
+    r.metrics.est_err_t = std::sqrt(sum_t2 / detected);
+    r.metrics.est_err_r = std::sqrt(sum_r2 / detected);
+  }
+  r.metrics.lost_frames = lost;
+  return r;
+}
+} // namespace study

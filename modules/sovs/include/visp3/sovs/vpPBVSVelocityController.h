@@ -1,0 +1,112 @@
+/*!
+  \file vpPBVSVelocityController.h
+  \brief PBVS for a velocity-controlled robot, first or second order, from a measured pose that may be missing.
+*/
+#ifndef vpPBVSVelocityController_h
+#define vpPBVSVelocityController_h
+
+#include <visp3/core/vpColVector.h>
+#include <visp3/core/vpHomogeneousMatrix.h>
+#include <visp3/sovs/vpCameraVelocityIntegrator.h>
+#include <visp3/sovs/vpFeatureQuaternion.h>
+#include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
+#include <visp3/sovs/vpServoSecondOrder.h>
+#include <visp3/vs/vpServo.h>
+
+/*!
+  \class vpPBVSVelocityController
+  \ingroup group_sovs_servo
+
+  \brief The paper's section IV: PBVS of a robot that takes camera velocity commands, from the pose
+  \f${^c}{\bf M}_o\f$ of a marker measured in each image.
+
+  - FIRST_ORDER: ViSP's vpServo with the quaternion features, \f${\bf v} = -k_p \widehat{\bf L}_s^+ {\bf e}\f$ (25).
+  - SECOND_ORDER: vpServoSecondOrder's acceleration (20), integrated into the velocity command by
+    vpCameraVelocityIntegrator (the twist-rate term included).
+
+  The features are those of \f${\bf L}_s^1\f$ (translation \f${^{c^*}}{\bf t}_c\f$, TRANSLATION_CDMC) or
+  \f${\bf L}_s^2\f$ (translation \f${^{c}}{\bf t}_o\f$, TRANSLATION_CMO), with the quaternion of
+  \f${^{c^*}}{\bf R}_c\f$; both follow from the measured \f${^c}{\bf M}_o\f$ and the desired \f${^{c^*}}{\bf M}_o\f$.
+
+  \b Lost \b measurement. When an image gives no pose (the marker is hidden, or a pose was rejected as a jump),
+  updateWithoutMeasurement() brings the command to rest smoothly: \f${\bf v} \leftarrow {\bf v}\,
+  e^{-\delta t/\tau}\f$, continuous in time. When the pose comes back the law resumes from the current command;
+  the finite-difference estimate of \f$\dot{\bf e}\f$ restarts, so the gap never appears as a derivative spike.
+
+  \code
+  vpPBVSVelocityController servo(vpPBVSVelocityController::SECOND_ORDER, vpPBVSVelocityController::TRANSLATION_CDMC,
+                                 cdMo);
+  servo.setGains(4.5, 0.5);
+  while (running) {
+    grabber.acquire(I);
+    if (estimator.track(I) == vpTagPoseEstimator::TAG_DETECTED)
+      v = servo.update(estimator.get_cMo(), v_measured, dt);
+    else
+      v = servo.updateWithoutMeasurement(dt);
+    robot.setVelocity(vpRobot::CAMERA_FRAME, v);
+  }
+  \endcode
+*/
+class VISP_EXPORT vpPBVSVelocityController
+{
+public:
+  typedef enum { FIRST_ORDER, SECOND_ORDER } vpLawType;
+  typedef enum {
+    TRANSLATION_CDMC, //!< \f${^{c^*}}{\bf t}_c\f$: the paper's \f${\bf L}_s^1\f$
+    TRANSLATION_CMO   //!< \f${^{c}}{\bf t}_o\f$: the paper's \f${\bf L}_s^2\f$
+  } vpTranslationType;
+
+  /*!
+    \param law [in] : First or second order.
+    \param translation [in] : Which translation feature.
+    \param cdMo [in] : Desired pose of the marker in the camera frame.
+  */
+  vpPBVSVelocityController(vpLawType law, vpTranslationType translation, const vpHomogeneousMatrix &cdMo);
+  vpPBVSVelocityController(const vpPBVSVelocityController &) = delete;
+  vpPBVSVelocityController &operator=(const vpPBVSVelocityController &) = delete;
+
+  //! \param kp [in] : Proportional gain (1/s for FO, 1/s² for SO). \param kd [in] : Derivative gain (1/s, SO only).
+  void setGains(double kp, double kd = 0.);
+  //! Estimator of \f$\dot{\bf e}\f$ of the SO law (see vpServoSecondOrder::setErrorDerivative()).
+  void setErrorDerivative(vpServoSecondOrder::vpErrorDerivativeType type, double dt = 0.);
+  //! Time constant \f$\tau > 0\f$ (s) of the decay to rest while the measurement is missing (default 0.2 s).
+  void setStopTimeConstant(double tau);
+  void setDesiredPose(const vpHomogeneousMatrix &cdMo);
+
+  /*!
+    One control period with a measurement.
+    \param cMo [in] : Measured pose of the marker in the camera frame.
+    \param v_measured [in] : Measured camera twist (6 values, camera frame), for the SO law.
+    \param dt [in] : Control period (s).
+    \return The camera velocity command.
+  */
+  const vpColVector &update(const vpHomogeneousMatrix &cMo, const vpColVector &v_measured, double dt);
+  //! One control period without a measurement: the command decays towards zero.
+  const vpColVector &updateWithoutMeasurement(double dt);
+
+  const vpColVector &getVelocity() const { return v; }
+  //! Error of the last update with a measurement (6 values).
+  const vpColVector &getError() const { return e; }
+  //! Commanded acceleration of the last SO update (zero for FO).
+  const vpColVector &getAcceleration() const { return a; }
+  //! True while the last update had no measurement.
+  bool isBraking() const { return braking; }
+  vpLawType getLawType() const { return law; }
+
+private:
+  void buildFeatures(const vpHomogeneousMatrix &cMo);
+
+  vpLawType law;
+  vpTranslationType translation;
+  vpHomogeneousMatrix cdMo;
+  vpFeatureTranslationSecondOrder t, t_star;
+  vpFeatureQuaternion q, q_star;
+  vpServo fo;
+  vpServoSecondOrder so;
+  vpCameraVelocityIntegrator integrator;
+  double tau_stop;
+  bool braking;
+  vpColVector v, e, a;
+};
+
+#endif

@@ -1,0 +1,99 @@
+#include <cmath>
+
+#include <visp3/sovs/vpPBVSVelocityController.h>
+#include <visp3/vs/vpServoException.h>
+
+vpPBVSVelocityController::vpPBVSVelocityController(vpLawType law_, vpTranslationType translation_,
+                                                   const vpHomogeneousMatrix &cdMo_)
+  : law(law_), translation(translation_),
+    t(translation_ == TRANSLATION_CMO ? vpFeatureTranslationSecondOrder::cMo : vpFeatureTranslationSecondOrder::cdMc),
+    t_star(t.getFeatureTranslationType()), q(vpFeatureQuaternion::cdRc), q_star(vpFeatureQuaternion::cdRc),
+    tau_stop(0.2), braking(false), v(6, 0.), e(6, 0.), a(6, 0.)
+{
+  setDesiredPose(cdMo_);
+  buildFeatures(cdMo_); // at the goal until the first measurement
+  if (law == FIRST_ORDER) {
+    fo.setServo(vpServo::EYEINHAND_CAMERA);
+    fo.setInteractionMatrixType(vpServo::CURRENT);
+    fo.addFeature(t, t_star);
+    fo.addFeature(q, q_star);
+  } else {
+    so.addFeature(t, t_star);
+    so.addFeature(q, q_star);
+  }
+}
+
+void vpPBVSVelocityController::setDesiredPose(const vpHomogeneousMatrix &cdMo_)
+{
+  cdMo = cdMo_;
+  q_star.buildFrom(1., 0., 0., 0.);
+  if (translation == TRANSLATION_CMO)
+    t_star.buildFrom(cdMo);
+  else
+    t_star.buildFrom(vpHomogeneousMatrix());
+}
+
+void vpPBVSVelocityController::setGains(double kp, double kd)
+{
+  if (law == FIRST_ORDER) {
+    if (!std::isfinite(kp) || kp < 0.)
+      throw vpServoException(vpServoException::servoError, "vpPBVSVelocityController: kp = %g must be >= 0", kp);
+    fo.setLambda(kp);
+  } else {
+    so.setGains(kp, kd);
+  }
+}
+
+void vpPBVSVelocityController::setErrorDerivative(vpServoSecondOrder::vpErrorDerivativeType type, double dt)
+{
+  so.setErrorDerivative(type, dt);
+}
+
+void vpPBVSVelocityController::setStopTimeConstant(double tau)
+{
+  if (!std::isfinite(tau) || tau <= 0.)
+    throw vpServoException(vpServoException::servoError,
+                           "vpPBVSVelocityController: the stop time constant %g s must be > 0", tau);
+  tau_stop = tau;
+}
+
+void vpPBVSVelocityController::buildFeatures(const vpHomogeneousMatrix &cMo)
+{
+  const vpHomogeneousMatrix cdMc = cdMo * cMo.inverse();
+  if (translation == TRANSLATION_CMO)
+    t.buildFrom(cMo);
+  else
+    t.buildFrom(cdMc);
+  q.buildFrom(cdMc);
+}
+
+const vpColVector &vpPBVSVelocityController::update(const vpHomogeneousMatrix &cMo, const vpColVector &v_measured,
+                                                    double dt)
+{
+  if (!std::isfinite(dt) || dt <= 0.)
+    throw vpServoException(vpServoException::servoError, "vpPBVSVelocityController: dt = %g s must be > 0", dt);
+  buildFeatures(cMo);
+  if (law == FIRST_ORDER) {
+    v = fo.computeControlLaw();
+    e = fo.getError();
+  } else {
+    if (braking)
+      so.resetErrorDerivative();
+    so.computeControlLaw(v_measured, a);
+    e = so.getError();
+    v = integrator.integrate(a, dt);
+  }
+  braking = false;
+  return v;
+}
+
+const vpColVector &vpPBVSVelocityController::updateWithoutMeasurement(double dt)
+{
+  if (!std::isfinite(dt) || dt <= 0.)
+    throw vpServoException(vpServoException::servoError, "vpPBVSVelocityController: dt = %g s must be > 0", dt);
+  v *= std::exp(-dt / tau_stop);
+  a = 0.;
+  integrator.reset(v);
+  braking = true;
+  return v;
+}

@@ -1,0 +1,61 @@
+//! \example tutorial-03-so-pbvs-gen3-torque.cpp
+//! Second-order PBVS at torque level on the simulated Kinova Gen3: the camera acceleration of (20) becomes joint
+//! accelerations (23) and joint torques by computed torque (24), which MuJoCo applies to the arm.
+#include <iostream>
+
+#include <visp3/core/vpRzyxVector.h>
+#include <visp3/robot_mujoco/vpMujocoArmModel.h>
+#include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
+#include <visp3/sovs/vpComputedTorque.h>
+#include <visp3/sovs/vpFeatureQuaternion.h>
+#include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
+#include <visp3/sovs/vpServoSecondOrder.h>
+
+int main()
+{
+  try {
+    const std::string gen3 = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
+    vpSimulatorMujocoArm robot(gen3, "camera_color_optical"); // the plant, stepped at 1 kHz
+    vpMujocoArmModel model(gen3, "camera_color_optical");     // the controller's model of it
+    vpComputedTorque torque(model);
+
+    // Table I: camera start and goal in the base frame (R = Rz Ry Rx).
+    const vpHomogeneousMatrix bMc0(vpTranslationVector(-0.406, 0.206, 0.700),
+                                   vpRotationMatrix(vpRzyxVector(vpMath::rad(-50), 0, vpMath::rad(-15))));
+    const vpHomogeneousMatrix bMcd(vpTranslationVector(0.106, 0.006, 1.000),
+                                   vpRotationMatrix(vpRzyxVector(vpMath::rad(20), vpMath::rad(15), 0)));
+    vpColVector q_guess(7, 0.);
+    q_guess[1] = 0.26, q_guess[2] = 3.14, q_guess[3] = -2.27, q_guess[5] = 0.96, q_guess[6] = 1.57;
+    robot.setCameraPose(bMc0, q_guess);
+
+    vpFeatureTranslationSecondOrder t(vpFeatureTranslationSecondOrder::cdMc);
+    vpFeatureQuaternion q(vpFeatureQuaternion::cdRc);
+    vpServoSecondOrder task;
+    task.addFeature(t);
+    task.addFeature(q);
+    task.setGains(11.56, 6.8);
+
+    vpColVector tau(7), a(6);
+    for (unsigned int k = 0; k <= 6000; ++k) { // 6 s at 1 kHz
+      const vpColVector q_j = robot.getJointPositions(), dq_j = robot.getJointVelocities();
+      if (k % 50 == 0) { // the visual law at 20 Hz, its acceleration held in between
+        const vpHomogeneousMatrix cdMc = bMcd.inverse() * robot.get_fMc();
+        t.buildFrom(cdMc);
+        q.buildFrom(cdMc);
+        task.computeControlLaw(robot.getCameraVelocity(), a);
+      }
+      tau = torque.compute(q_j, dq_j, a);
+      robot.setTorque(tau);
+      robot.step();
+      if (k % 1000 == 0)
+        std::cout << "t = " << k / 1000. << " s  |e| = " << task.getError().frobeniusNorm() << "  |tau| = "
+                  << tau.frobeniusNorm() << " N m" << std::endl;
+    }
+    const double residual = task.getError().frobeniusNorm();
+    std::cout << "final error norm: " << residual << std::endl;
+    return residual < 1e-3 ? EXIT_SUCCESS : EXIT_FAILURE;
+  } catch (const vpException &e) {
+    std::cerr << "Catch an exception: " << e.getMessage() << std::endl;
+    return EXIT_FAILURE;
+  }
+}
