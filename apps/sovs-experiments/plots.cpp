@@ -134,6 +134,77 @@ void writeFigure(const std::string &file, const std::string &title, const std::v
   else
     vpIoTools::remove(opt.out_dir + "/" + file + ".log");
 }
+// Figs. 5-8: the section IV runs of one feature: 3D path, error and velocity command side by side, and the image
+// trajectories of the tag corners, one panel per controller, with the polygon seen at the start.
+void writeRealFigures(const std::string &path_file, const std::string &image_file, const std::string &title,
+                      const std::vector<const RunResult *> &runs, const Options &opt)
+{
+  if (runs.empty())
+    return;
+  const char *colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b"};
+  {
+    std::ofstream gp(opt.out_dir + "/" + path_file + ".gp");
+    gp << "set terminal pngcairo size 1800,550 font 'Sans,10'\nset output '" << opt.out_dir << "/" << path_file
+       << ".png'\nset datafile separator ','\nset multiplot layout 1,3 title '" << title
+       << "' font 'Sans,13'\nset grid\nset key top right font 'Sans,8'\n";
+    gp << "set title '3D camera path'; set xlabel 'x (m)'; set ylabel 'y (m)'; set zlabel 'z (m)'; set view 60,30\n"
+       << "splot ";
+    for (size_t i = 0; i < runs.size(); ++i) {
+      const std::string csv = opt.out_dir + "/" + runs[i]->csv;
+      std::map<std::string, int> c = columns(csv);
+      gp << (i ? ", " : "") << "'" << csv << "' every ::1 using " << c["x"] << ":" << c["y"] << ":" << c["z"]
+         << " with lines lw 2 lc rgb '" << colors[i % 6] << "' title '" << label(runs[i]->spec) << "'";
+    }
+    gp << "\nset xlabel 't (s)'\n";
+    const char *panels[2][5] = {{"error (solid: position, dashed: rotation)", "m", "deg", "err_t", "err_r"},
+                                {"velocity command (solid: |v|, dashed: |w|)", "m/s", "rad/s", "v_norm", "w_norm"}};
+    for (const auto &p : panels) {
+      gp << "set title '" << p[0] << "'; set ylabel '" << p[1] << "'; set y2tics; set ytics nomirror; set y2label '"
+         << p[2] << "'\nplot ";
+      for (size_t i = 0; i < runs.size(); ++i) {
+        const std::string csv = opt.out_dir + "/" + runs[i]->csv;
+        std::map<std::string, int> c = columns(csv);
+        gp << (i ? ", " : "") << "'" << csv << "' every ::1 using " << c["time"] << ":" << c[p[3]]
+           << " with lines lw 1.5 lc rgb '" << colors[i % 6] << "' title '" << label(runs[i]->spec) << "', '" << csv
+           << "' every ::1 using " << c["time"] << ":" << c[p[4]] << " axes x1y2 with lines dt 2 lc rgb '"
+           << colors[i % 6] << "' notitle";
+      }
+      gp << "\n";
+    }
+    gp << "unset multiplot\n";
+  }
+  {
+    std::ofstream gp(opt.out_dir + "/" + image_file + ".gp");
+    gp << "set terminal pngcairo size 1800,450 font 'Sans,10'\nset output '" << opt.out_dir << "/" << image_file
+       << ".png'\nset datafile separator ','\nset multiplot layout 1," << runs.size() << " title '" << title
+       << ": tag corners in the image (grey: the tag at the start)' font 'Sans,13'\n"
+       << "set xrange [0:1280]; set yrange [720:0]; set size ratio -1; set xlabel 'u (px)'; set ylabel 'v (px)'\n";
+    for (const RunResult *r : runs) {
+      const std::string csv = opt.out_dir + "/" + r->csv;
+      std::map<std::string, int> c = columns(csv);
+      gp << "set title '" << label(r->spec) << "'\nplot ";
+      for (int k = 0; k < 4; ++k) {
+        const std::string u0 = std::to_string(c["px_u" + std::to_string(k)]);
+        const std::string v0 = std::to_string(c["px_v" + std::to_string(k)]);
+        const std::string u1 = std::to_string(c["px_u" + std::to_string((k + 1) % 4)]);
+        const std::string v1 = std::to_string(c["px_v" + std::to_string((k + 1) % 4)]);
+        // One side of the polygon at the start, then the corner's trajectory.
+        gp << (k ? ", " : "") << "'" << csv << "' every ::1::1 using " << u0 << ":" << v0 << ":($" << u1 << "-$" << u0
+           << "):($" << v1 << "-$" << v0 << ") with vectors nohead lc rgb 'grey' lw 2 notitle, '" << csv
+           << "' every ::1 using " << u0 << ":" << v0 << " with lines lw 1.5 lc rgb '" << colors[k] << "' notitle";
+      }
+      gp << "\n";
+    }
+    gp << "unset multiplot\n";
+  }
+  for (const std::string &f : {path_file, image_file}) {
+    const std::string cmd = "gnuplot '" + opt.out_dir + "/" + f + ".gp' 2> '" + opt.out_dir + "/" + f + ".log'";
+    if (std::system(cmd.c_str()) != 0)
+      std::cerr << "sovs-experiments: gnuplot failed on " << f << ".gp (see " << f << ".log)" << std::endl;
+    else
+      vpIoTools::remove(opt.out_dir + "/" + f + ".log");
+  }
+}
 } // namespace
 
 void writeFigures(const std::vector<RunResult> &runs, const Options &opt)
@@ -163,5 +234,9 @@ void writeFigures(const std::vector<RunResult> &runs, const Options &opt)
               opt);
   writeFigure("fig4-tracking", "Tracking with L_s^2: FO, FOFF and SO with three e-dot estimates (cf. Fig. 4)",
               select([](const RunSpec &s) { return s.scenario == "tracking-L2"; }), opt);
+  writeRealFigures("fig5-real-L1", "fig7-real-L1-image", "Rendered tag, velocity-level PBVS on the Gen3, L_s^1 (cf. Figs. 5, 7)",
+                   select([](const RunSpec &s) { return s.scenario == "real-L1"; }), opt);
+  writeRealFigures("fig6-real-L2", "fig8-real-L2-image", "Rendered tag, velocity-level PBVS on the Gen3, L_s^2 (cf. Figs. 6, 8)",
+                   select([](const RunSpec &s) { return s.scenario == "real-L2"; }), opt);
 }
 } // namespace study

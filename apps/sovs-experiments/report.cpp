@@ -245,6 +245,38 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt)
                            }));
   }
 
+  // Section IV, vision in the loop at velocity level.
+  for (Feature f : {Feature::L1, Feature::L2}) {
+    const std::string sc = f == Feature::L1 ? "real-L1" : "real-L2";
+    const Metrics *fo = L.get(sc, FO, f, None, false), *s1 = L.get(sc, SO, f, Fd, false),
+                  *s2 = L.get(sc, SO, f, Lv, false);
+    claims.push_back(claim("IV", std::string("With ") + name(f) + ", SO converges to the desired pose faster than FO",
+                           {fo, s1, s2}, [&](std::ostringstream &ev) {
+                             ev << "t_conv FO " << fmt(fo->t_conv) << " s, SO fd " << fmt(s1->t_conv) << " s, SO Lv "
+                                << fmt(s2->t_conv) << " s";
+                             return fo->t_conv >= 0. && s1->t_conv >= 0. && s2->t_conv >= 0. &&
+                                    s1->t_conv < fo->t_conv && s2->t_conv < fo->t_conv;
+                           }));
+    claims.push_back(claim("IV", std::string("With ") + name(f) +
+                                     ", SO with e-dot by finite difference is the noisiest command (largest torque "
+                                     "total variation of the velocity loop), SO with L v smooth",
+                           {fo, s1, s2}, [&](std::ostringstream &ev) {
+                             ev << "tau_tv SO fd " << fmt(s1->tau_tv) << ", SO Lv " << fmt(s2->tau_tv) << ", FO "
+                                << fmt(fo->tau_tv) << " N m/s";
+                             return s1->tau_tv > s2->tau_tv && s1->tau_tv > fo->tau_tv;
+                           }));
+  }
+  {
+    const Metrics *fo = L.get("real-L2", FO, Feature::L2, None, false), *s1 = L.get("real-L2", SO, Feature::L2, Fd, false),
+                  *s2 = L.get("real-L2", SO, Feature::L2, Lv, false);
+    claims.push_back(claim("IV", "With L2, the SO formulations give a better 3D path than FO (smaller path ratio)",
+                           {fo, s1, s2}, [&](std::ostringstream &ev) {
+                             ev << "path ratio FO " << fmt(fo->path_ratio, 4) << ", SO fd " << fmt(s1->path_ratio, 4)
+                                << ", SO Lv " << fmt(s2->path_ratio, 4);
+                             return s1->path_ratio < fo->path_ratio && s2->path_ratio < fo->path_ratio;
+                           }));
+  }
+
   md << "# sovs-experiments report\n\n"
      << "The simulation study of Ribeiro et al., *Second-Order Position-Based Visual Servoing of a Robot "
         "Manipulator*, reproduced on a simulated Kinova Gen3 (MuJoCo, computed torque). Every figure below was "

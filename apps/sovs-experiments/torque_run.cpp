@@ -268,7 +268,7 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
     } catch (const vpException &e) {
       // A feature that can no longer be measured (a point behind the camera, say) ends this run, not the study.
       ok = false;
-      note << "stopped at t = " << time << " s: " << e.getMessage() << "; ";
+      note << "stopped at t = " << time << " s: " << e.getMessage() << ". ";
       break;
     }
 
@@ -287,7 +287,7 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
       e0_t = et;
     if (!std::isfinite(tau.frobeniusNorm()) || !std::isfinite(et) || et > e0_t + 1.) {
       ok = false;
-      note << "diverged at t = " << time << " s; ";
+      note << "diverged at t = " << time << " s. ";
       break;
     }
     if (k == total || stop)
@@ -301,19 +301,19 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
   const vpSimulatorMujocoArm::vpLimitStatus &limits = plant.getLimitStatus();
   if (limits.torque_clamp_steps > 0) {
     ok = false;
-    note << "torque limit on " << limits.torque_clamp_steps << " steps; ";
+    note << "torque limit on " << limits.torque_clamp_steps << " steps. ";
   }
   if (limits.velocity_clamp_steps > 0) {
     ok = false;
-    note << "velocity limit on " << limits.velocity_clamp_steps << " steps; ";
+    note << "velocity limit on " << limits.velocity_clamp_steps << " steps. ";
   }
   if (limits.joint_limit_steps > 0) {
     ok = false;
-    note << "joint range on " << limits.joint_limit_steps << " steps; ";
+    note << "joint range on " << limits.joint_limit_steps << " steps. ";
   }
   if (stop) {
     ok = false;
-    note << "interrupted; ";
+    note << "interrupted. ";
   }
   RunResult r;
   r.spec = spec;

@@ -185,12 +185,12 @@ RunResult runVision(const RunSpec &spec, const Options &opt, const std::atomic<b
     if (limits.torque_clamp_steps + limits.velocity_clamp_steps + limits.joint_limit_steps > 0) {
       ok = false;
       note << "limits hit (torque " << limits.torque_clamp_steps << ", velocity " << limits.velocity_clamp_steps
-           << ", range " << limits.joint_limit_steps << " steps); ";
+           << ", range " << limits.joint_limit_steps << " steps). ";
     }
   }
   if (stop) {
     ok = false;
-    note << "interrupted; ";
+    note << "interrupted. ";
   }
   RunResult r;
   r.spec = spec;
