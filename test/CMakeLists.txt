@@ -8,3 +8,6 @@ add_test(NAME testInstalledPackage
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream-check -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/check.cmake)
 set_tests_properties(testInstalledPackage PROPERTIES LABELS integration TIMEOUT 900 RUN_SERIAL TRUE)
+if(BUILD_ROBOT_MUJOCO)
+  sovs_add_gtest(testGen3SecondOrderPD testGen3SecondOrderPD.cpp LIBS visp_sovs visp_robot_mujoco LABELS integration)
+endif()

@@ -1,7 +1,8 @@
 /*
-  Cost of one 1 kHz torque-control step on the Gen3 (model update, joint mapping (23), computed torque (24)) and
-  speed of the MuJoCo plant. Each benchmark reports the mean (Google Benchmark's time) and, as counters, the mean
-  and worst single step in microseconds: a real-time loop is bounded by its worst case.
+  Cost of one 1 kHz torque-control step on the Gen3 (model update, SO-PBVS law (20), joint mapping (23), computed
+  torque (24)) and speed of the closed loop with the MuJoCo plant. Each benchmark reports the mean (Google
+  Benchmark's time) and, as counters, the mean, 99.9th percentile and worst single step in microseconds: a real-time
+  loop is bounded by its worst case.
 
   Run: ./benchmarkMujocoTorqueLoop --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 */
@@ -12,9 +13,14 @@
 
 #include <benchmark/benchmark.h>
 
+#include <visp3/core/vpMath.h>
+#include <visp3/core/vpRzyxVector.h>
 #include <visp3/robot_mujoco/vpMujocoArmModel.h>
 #include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
 #include <visp3/sovs/vpComputedTorque.h>
+#include <visp3/sovs/vpFeatureQuaternion.h>
+#include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
+#include <visp3/sovs/vpServoSecondOrder.h>
 
 namespace
 {
@@ -62,50 +68,93 @@ private:
   std::vector<double> samples;
 };
 
-// The controller side of one control period. cameraAcceleration() is the control law: a Cartesian PD on the
-// camera pose stands in for it until the SO-PBVS law of vpServoSecondOrder (20) takes its place; everything after
-// it, (23) and (24), is what this benchmark measures.
+// The controller side of one control period: the model evaluated once at the measured state, the SO-PBVS law (20)
+// on the camera pose and twist it gives (L_s^1: translation cdMc and quaternion cdRc, s* = 0), then the joint mapping
+// (23) and computed torque (24) on the same model evaluation. The null-space terms are those of sovs-experiments.
 class TorqueLoop
 {
 public:
-  TorqueLoop() : model(arm_file, camera_site), ct(model), q(7), dq(7), tau(7)
+  TorqueLoop(const Eigen::VectorXd &q0, const Eigen::VectorXd &dq0)
+    : model(arm_file, camera_site), ct(model), t(vpFeatureTranslationSecondOrder::cdMc),
+      r(vpFeatureQuaternion::cdRc), q(q0), dq(dq0), tau(7), v(6, 0.0), a(6, 0.0)
   {
-    for (int i = 0; i < 7; ++i) {
-      q(i) = home[i];
+    task.addFeature(t);
+    task.addFeature(r);
+    task.setGains(11.56, 6.8); // the paper's gains, 1/s² and 1/s
+    ct.setNullSpaceDamping(10.0);
+    ct.setRestPosture(q0, 25.0);
+    a_e.setZero();
+  }
+
+  void setDesiredPose(const vpHomogeneousMatrix &fMcd) { cdMf = fMcd.inverse(); }
+
+  // The visual law alone, on the state of the last model update.
+  void servoLaw()
+  {
+    const vpHomogeneousMatrix cdMc = cdMf * model.get_fMc();
+    t.buildFrom(cdMc);
+    r.buildFrom(cdMc);
+    v_e.noalias() = model.get_cJc() * dq;
+    for (unsigned int i = 0; i < 6; ++i) {
+      v[i] = v_e[static_cast<Eigen::Index>(i)];
     }
-    dq << 0.1, -0.2, 0.3, 0.1, -0.3, 0.2, 0.1;
-    model.update(q, dq);
-    fMcd = model.get_fMc() * vpHomogeneousMatrix(0.05, -0.02, 0.1, 0.1, 0.0, 0.2);
+    task.computeControlLaw(v, a);
+    for (unsigned int i = 0; i < 6; ++i) {
+      a_e[static_cast<Eigen::Index>(i)] = a[i];
+    }
   }
 
-  vpArmModel::Vector6 cameraAcceleration()
-  {
-    const vpHomogeneousMatrix cMcd = model.get_fMc().inverse() * fMcd;
-    const vpTranslationVector t = cMcd.getTranslationVector();
-    const vpThetaUVector tu(cMcd.getRotationMatrix());
-    const vpArmModel::Vector6 v = model.get_cJc() * dq;
-    vpArmModel::Vector6 a;
-    a << t[0], t[1], t[2], tu[0], tu[1], tu[2];
-    return kp * a - kd * v;
-  }
-
-  void step()
+  // One torque step; with update_law false the last camera acceleration is held, as at a slower servo rate.
+  void step(bool update_law = true)
   {
     model.update(q, dq);
-    const vpArmModel::Vector6 a = cameraAcceleration();
-    ct.computeFromUpdatedModel(q, dq, a, tau);
+    if (update_law) {
+      servoLaw();
+    }
+    ct.computeFromUpdatedModel(q, dq, a_e, tau);
   }
 
   vpMujocoArmModel model;
   vpComputedTorque ct;
+  vpFeatureTranslationSecondOrder t;
+  vpFeatureQuaternion r;
+  vpServoSecondOrder task;
+  vpHomogeneousMatrix cdMf;
   Eigen::VectorXd q, dq, tau;
-  vpHomogeneousMatrix fMcd;
-  double kp = 11.56, kd = 6.8; // the paper's SO-PBVS gains, 1/s² and 1/s
+  vpColVector v, a;
+  vpArmModel::Vector6 v_e, a_e;
+};
+
+// A moving state near the Table I postures, its goal a few centimetres and degrees away.
+Eigen::VectorXd homePosture()
+{
+  Eigen::VectorXd q(7);
+  for (int i = 0; i < 7; ++i) {
+    q(i) = home[i];
+  }
+  return q;
+}
+
+Eigen::VectorXd movingVelocity()
+{
+  Eigen::VectorXd dq(7);
+  dq << 0.1, -0.2, 0.3, 0.1, -0.3, 0.2, 0.1;
+  return dq;
+}
+
+class MovingLoop : public TorqueLoop
+{
+public:
+  MovingLoop() : TorqueLoop(homePosture(), movingVelocity())
+  {
+    setDesiredPose(model.computeCameraPose(q) * vpHomogeneousMatrix(0.05, -0.02, 0.1, 0.1, 0.0, 0.2));
+    model.update(q, dq);
+  }
 };
 
 void BM_ModelUpdate(benchmark::State &state)
 {
-  TorqueLoop loop;
+  MovingLoop loop;
   StepTimer timer;
   for (auto _ : state) {
     timer.start();
@@ -117,10 +166,25 @@ void BM_ModelUpdate(benchmark::State &state)
 }
 BENCHMARK(BM_ModelUpdate);
 
+// The SO-PBVS law on an updated model: feature updates from the pose, then vpServoSecondOrder (20).
+void BM_ServoLaw(benchmark::State &state)
+{
+  MovingLoop loop;
+  StepTimer timer;
+  for (auto _ : state) {
+    timer.start();
+    loop.servoLaw();
+    timer.stop();
+    benchmark::DoNotOptimize(loop.a_e.data());
+  }
+  timer.report(state);
+}
+BENCHMARK(BM_ServoLaw);
+
 // vpComputedTorque::compute() updates the model itself; this is the whole joint-space side of a control step.
 void BM_ComputedTorque(benchmark::State &state)
 {
-  TorqueLoop loop;
+  MovingLoop loop;
   vpArmModel::Vector6 a;
   a << 0.1, -0.2, 0.3, 0.2, -0.1, 0.3;
   StepTimer timer;
@@ -134,10 +198,10 @@ void BM_ComputedTorque(benchmark::State &state)
 }
 BENCHMARK(BM_ComputedTorque);
 
-// One controller period with the stand-in law: model update, law, (23) and (24), the model evaluated once.
+// One 1 kHz torque-loop step with the law at the same rate: model update, SO-PBVS (20), (23) and (24).
 void BM_TorqueLoopStep(benchmark::State &state)
 {
-  TorqueLoop loop;
+  MovingLoop loop;
   StepTimer timer;
   for (auto _ : state) {
     timer.start();
@@ -165,39 +229,59 @@ void BM_PlantStep(benchmark::State &state)
 }
 BENCHMARK(BM_PlantStep);
 
-// A 10 s closed-loop run at 1 kHz: controller step + plant step. real_time_factor = 10 s / wall-clock time.
+// The paper's pose convention: (x, y, z) in m, R = Rz(tz) Ry(ty) Rx(tx), angles in degrees, in the base frame.
+vpHomogeneousMatrix paperPose(double x, double y, double z, double tx, double ty, double tz)
+{
+  return vpHomogeneousMatrix(vpTranslationVector(x, y, z),
+                             vpRotationMatrix(vpRzyxVector(vpMath::rad(tz), vpMath::rad(ty), vpMath::rad(tx))));
+}
+
+// A 10 s closed-loop run at 1 kHz from the Table I start to its goal: controller step + plant step, the law every
+// range(0) torque steps (1: 1 kHz; 50: the study's default 20 Hz). real_time_factor = 10 s / wall-clock time;
+// e_final = |e| at the end, to show that the loop timed is the converging one.
 void BM_ClosedLoop10s(benchmark::State &state)
 {
-  const unsigned int steps = 10000;
+  const unsigned int steps = 10000, torque_per_servo = static_cast<unsigned int>(state.range(0));
+  vpColVector q_guess(7);
+  for (unsigned int i = 0; i < 7; ++i) {
+    q_guess[i] = home[i];
+  }
+  vpColVector dq_max(7);
+  for (unsigned int i = 0; i < 7; ++i) {
+    dq_max[i] = vpMath::rad(i < 4 ? 150.0 : 250.0); // Gen3 User Guide hard limits, as sovs-experiments by default
+  }
   StepTimer timer, run_timer;
+  double e_final = 0.0;
   for (auto _ : state) {
-    TorqueLoop loop;
+    state.PauseTiming();
     vpSimulatorMujocoArm plant(arm_file, camera_site);
-    vpColVector q(7), dq(7), tau(7);
-    for (unsigned int i = 0; i < 7; ++i) {
-      q[i] = home[i];
-      dq[i] = loop.dq(static_cast<Eigen::Index>(i));
-    }
-    plant.setState(q, dq);
+    plant.setVelocityLimits(dq_max);
+    const vpColVector q0 = plant.setCameraPose(paperPose(-0.406, 0.206, 0.700, -15, 0, -50), q_guess);
+    TorqueLoop loop(Eigen::Map<const Eigen::VectorXd>(q0.data, 7), Eigen::VectorXd::Zero(7));
+    loop.setDesiredPose(paperPose(0.106, 0.006, 1.000, 0, 15, 20));
+    vpColVector tau(7);
+    state.ResumeTiming();
     run_timer.start();
     for (unsigned int k = 0; k < steps; ++k) {
       timer.start();
       const vpColVector q_meas = plant.getJointPositions(), dq_meas = plant.getJointVelocities();
       loop.q = Eigen::Map<const Eigen::VectorXd>(q_meas.data, 7);
       loop.dq = Eigen::Map<const Eigen::VectorXd>(dq_meas.data, 7);
-      loop.step();
+      loop.step(k % torque_per_servo == 0);
       Eigen::Map<Eigen::VectorXd>(tau.data, 7) = loop.tau;
       plant.setTorque(tau);
       plant.step();
       timer.stop();
     }
     run_timer.stop();
+    e_final = loop.task.getError().frobeniusNorm();
     benchmark::DoNotOptimize(plant.getJointPositions().data);
   }
   timer.report(state);
   state.counters["real_time_factor"] = 10.0e6 / run_timer.mean();
+  state.counters["e_final"] = e_final;
 }
-BENCHMARK(BM_ClosedLoop10s)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ClosedLoop10s)->Arg(1)->Arg(50)->Unit(benchmark::kMillisecond);
 } // namespace
 
 BENCHMARK_MAIN();

@@ -1,0 +1,198 @@
+// SO-PBVS (20) through the joint mapping (23) and computed torque (24) on the simulated Gen3, from the Table I
+// start: with the ideal model (controller model = plant file) and no noise, the task error must follow the closed-form
+// solution of the PD dynamics (19), as it does on a free-flying camera, up to the discretisation. With every rate at
+// 1 kHz it follows within 2 % of |e(0)|; with the servo at 20 Hz it still converges, further from the closed form.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include <visp3/core/vpMath.h>
+#include <visp3/core/vpRzyxVector.h>
+#include <visp3/robot_mujoco/vpMujocoArmModel.h>
+#include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
+#include <visp3/sovs/vpComputedTorque.h>
+#include <visp3/sovs/vpFeatureQuaternion.h>
+#include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
+#include <visp3/sovs/vpServoSecondOrder.h>
+
+namespace
+{
+const std::string arm_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
+const char *camera_site = "camera_color_optical";
+const double kp = 11.56, kd = 6.8; // the paper's gains (1/s², 1/s), critically damped: kd² = 4 kp
+const double torque_rate = 1000.;  // Hz, the torque loop and the physics step
+const double duration = 6.;        // s
+
+// The paper's pose convention: (x, y, z) in m, R = Rz(tz) Ry(ty) Rx(tx), angles in degrees, in the base frame.
+vpHomogeneousMatrix paperPose(double x, double y, double z, double tx, double ty, double tz)
+{
+  return vpHomogeneousMatrix(vpTranslationVector(x, y, z),
+                             vpRotationMatrix(vpRzyxVector(vpMath::rad(tz), vpMath::rad(ty), vpMath::rad(tx))));
+}
+
+// e(t) = (e0 + (e0_dot + lambda e0) t) exp(-lambda t), lambda = kd / 2, the solution of (19) at critical damping.
+double criticallyDamped(double e0, double e0_dot, double t)
+{
+  const double lambda = kd / 2.;
+  return (e0 + (e0_dot + lambda * e0) * t) * std::exp(-lambda * t);
+}
+
+struct Outcome {
+  double deviation;   // largest |e_i(t) - e_PD,i(t)| over the run and the 6 components, over |e(0)|
+  double final_error; // |e| at the end
+  double peak_speed;  // largest |dq_i| / dq_max,i over the run
+  double peak_dq[7];  // largest |dq_i| over the run (rad/s)
+  vpSimulatorMujocoArm::vpLimitStatus limits;
+};
+
+// One run: the servo law every `torque_per_servo` torque steps (its acceleration held in between), the joint mapping
+// and computed torque every 1 ms step, physics at 1 ms.
+Outcome run(bool use_cMo, unsigned int torque_per_servo)
+{
+  const vpHomogeneousMatrix bMo = paperPose(0., 0., 2.5, 180., 0., 0.);
+  const vpHomogeneousMatrix bMc0 = paperPose(-0.406, 0.206, 0.700, -15., 0., -50.);
+  const vpHomogeneousMatrix bMcd = paperPose(0.106, 0.006, 1.000, 0., 15., 20.);
+
+  vpSimulatorMujocoArm plant(arm_file, camera_site);
+  plant.setTimeStep(1. / torque_rate);
+  // Gen3 User Guide hard limits, 150 deg/s (joints 1-4) and 250 deg/s (joints 5-7): the URDF's nominal 80 / 70 deg/s
+  // would clip the Table I motion at the paper's gains (500-700 clamped steps, 14-25 % off the closed form), and the
+  // test would measure the clamp, not the law.
+  vpColVector dq_max(7);
+  for (unsigned int i = 0; i < 7; ++i)
+    dq_max[i] = vpMath::rad(i < 4 ? 150. : 250.);
+  plant.setVelocityLimits(dq_max);
+
+  vpColVector q_guess(7, 0.); // near the Table I postures, so the IK lands on the same branch as the study
+  q_guess[1] = 0.26, q_guess[2] = 3.14, q_guess[3] = -2.27, q_guess[5] = 0.96, q_guess[6] = 1.57;
+  const vpColVector q0 = plant.setCameraPose(bMc0, q_guess);
+
+  vpMujocoArmModel model(arm_file, camera_site);
+  vpComputedTorque ct(model);
+  // The seventh DoF: damped and held at the start posture in the null space of cJc, invisible to the camera.
+  ct.setNullSpaceDamping(10.);
+  ct.setRestPosture(Eigen::Map<const Eigen::VectorXd>(q0.data, 7), 25.);
+
+  vpFeatureTranslationSecondOrder t(use_cMo ? vpFeatureTranslationSecondOrder::cMo
+                                            : vpFeatureTranslationSecondOrder::cdMc);
+  vpFeatureTranslationSecondOrder t_star(t.getFeatureTranslationType());
+  t_star.buildFrom(use_cMo ? bMcd.inverse() * bMo : vpHomogeneousMatrix()); // L_s^2: s* = c*t_o; L_s^1: s* = 0
+  vpFeatureQuaternion q(vpFeatureQuaternion::cdRc);
+  vpServoSecondOrder task;
+  task.addFeature(t, t_star);
+  task.addFeature(q);
+  task.setGains(kp, kd);
+
+  Eigen::VectorXd q_j(7), dq_j(7), tau_j(7);
+  vpColVector v(6), a(6, 0.), tau(7), e0;
+  vpArmModel::Vector6 a_j = vpArmModel::Vector6::Zero();
+  Outcome out{0., 0., 0., {}, {}};
+  const unsigned int steps = static_cast<unsigned int>(std::lround(duration * torque_rate));
+  for (unsigned int k = 0; k <= steps; ++k) {
+    const vpColVector qv = plant.getJointPositions(), dqv = plant.getJointVelocities();
+    q_j = Eigen::Map<const Eigen::VectorXd>(qv.data, 7);
+    dq_j = Eigen::Map<const Eigen::VectorXd>(dqv.data, 7);
+    for (unsigned int i = 0; i < 7; ++i) {
+      out.peak_dq[i] = std::max(out.peak_dq[i], std::fabs(dqv[i]));
+      out.peak_speed = std::max(out.peak_speed, std::fabs(dqv[i]) / dq_max[i]);
+    }
+
+    model.update(q_j, dq_j);
+    if (k % torque_per_servo == 0) {
+      // The ideal measurement: the pose and twist of the camera from the encoders through the exact model.
+      const vpHomogeneousMatrix bMc = model.get_fMc();
+      const vpArmModel::Vector6 v_j = model.get_cJc() * dq_j;
+      for (unsigned int i = 0; i < 6; ++i)
+        v[i] = v_j[i];
+      const vpHomogeneousMatrix cdMc = bMcd.inverse() * bMc;
+      t.buildFrom(use_cMo ? bMc.inverse() * bMo : cdMc);
+      q.buildFrom(cdMc);
+      task.computeControlLaw(v, a);
+
+      const vpColVector e = task.getError();
+      if (k == 0)
+        e0 = e;
+      // The arm starts at rest, so e_dot(0) = L v(0) = 0.
+      for (unsigned int i = 0; i < 6; ++i)
+        out.deviation = std::max(out.deviation, std::fabs(e[i] - criticallyDamped(e0[i], 0., k / torque_rate)));
+      out.final_error = e.frobeniusNorm();
+      for (unsigned int i = 0; i < 6; ++i)
+        a_j[i] = a[i];
+    }
+    if (k == steps)
+      break;
+    ct.computeFromUpdatedModel(q_j, dq_j, a_j, tau_j);
+    Eigen::Map<Eigen::VectorXd>(tau.data, 7) = tau_j;
+    plant.setTorque(tau);
+    plant.step();
+  }
+  out.deviation /= e0.frobeniusNorm();
+  out.limits = plant.getLimitStatus();
+  return out;
+}
+
+void expectNoLimitHit(const Outcome &o)
+{
+  EXPECT_EQ(o.limits.torque_clamp_steps, 0u);
+  EXPECT_EQ(o.limits.velocity_clamp_steps, 0u);
+  EXPECT_EQ(o.limits.joint_limit_steps, 0u);
+}
+
+void report(const char *what, const char *rate, const Outcome &o)
+{
+  std::printf("SO-PBVS %s, servo %s: max |e - e_PD| over %.0f s = %.3f %% of |e(0)|, |e(end)| = %.2e\n", what, rate,
+              duration, 100. * o.deviation, o.final_error);
+  std::printf("  peak joint speeds (rad/s):");
+  for (double dq : o.peak_dq)
+    std::printf(" %.2f", dq);
+  std::printf(", %.0f %% of the hard limit at most\n", 100. * o.peak_speed);
+}
+} // namespace
+
+// The ideal model, every rate at 1 kHz: the law imposes (19) exactly at each sample; what remains is the torque held
+// over the 1 ms physics step and the semi-implicit Euler step of the plant, both O(dt) on a response of rate lambda.
+// Measured 0.07 % (L_s^1) and 0.08 % (L_s^2), of the order of the 0.045 % of the free-flying camera at the same period
+// (testServoSecondOrderPbvs). The friction term of (24) matters most: without it in the controller's model, joint 1
+// hardly breaks away from its 0.6 N·m Coulomb friction and the error stalls at |e| = 0.62 after 6 s.
+TEST(Gen3SecondOrderPD, FollowsClosedFormWithLs1At1kHz)
+{
+  const Outcome o = run(false, 1);
+  report("L_s^1 (cdMc, cdRc)", "1 kHz", o);
+  EXPECT_LT(o.deviation, 0.02);
+  EXPECT_LT(o.final_error, 1e-4);
+  expectNoLimitHit(o);
+}
+
+TEST(Gen3SecondOrderPD, FollowsClosedFormWithLs2At1kHz)
+{
+  const Outcome o = run(true, 1);
+  report("L_s^2 (cMo, cdRc)", "1 kHz", o);
+  EXPECT_LT(o.deviation, 0.02);
+  EXPECT_LT(o.final_error, 1e-4);
+  expectNoLimitHit(o);
+}
+
+// The study's default servo rate: the acceleration of (20) is held for 50 ms while the torque loop runs at 1 kHz, so
+// the error leaves the closed form between servo samples and the next sample corrects it. Measured at the servo
+// samples (getError() is updated there), for both feature sets: 0.07-0.08 % of |e(0)| with a 1 ms servo period,
+// 2.4 % with 50 ms; 5 % leaves a margin.
+TEST(Gen3SecondOrderPD, ConvergesNearClosedFormWithLs1At20Hz)
+{
+  const Outcome o = run(false, 50);
+  report("L_s^1 (cdMc, cdRc)", "20 Hz", o);
+  EXPECT_LT(o.deviation, 0.05);
+  EXPECT_LT(o.final_error, 1e-4);
+  expectNoLimitHit(o);
+}
+
+TEST(Gen3SecondOrderPD, ConvergesNearClosedFormWithLs2At20Hz)
+{
+  const Outcome o = run(true, 50);
+  report("L_s^2 (cMo, cdRc)", "20 Hz", o);
+  EXPECT_LT(o.deviation, 0.05);
+  EXPECT_LT(o.final_error, 1e-4);
+  expectNoLimitHit(o);
+}
