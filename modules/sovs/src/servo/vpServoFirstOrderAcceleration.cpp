@@ -42,8 +42,23 @@ void vpServoFirstOrderAcceleration::reset()
   a_ff = 0.;
 }
 
+namespace
+{
+void checkTwist(const vpColVector &v_c)
+{
+  if (v_c.size() != 6)
+    throw vpException(vpException::dimensionError,
+                      "vpServoFirstOrderAcceleration: the camera twist must have 6 values, got %u", v_c.size());
+  for (unsigned int i = 0; i < 6; ++i)
+    if (!std::isfinite(v_c[i]))
+      throw vpServoException(vpServoException::servoError,
+                             "vpServoFirstOrderAcceleration: v_c[%u] is not finite (%g)", i, v_c[i]);
+}
+} // namespace
+
 vpColVector vpServoFirstOrderAcceleration::computeControlLaw(const vpColVector &v_c)
 {
+  checkTwist(v_c);
   v = task->computeControlLaw();
   return accelerationFrom(v_c);
 }
@@ -53,19 +68,13 @@ vpColVector vpServoFirstOrderAcceleration::computeControlLaw(const vpColVector &
   if (!std::isfinite(t) || t < 0.)
     throw vpServoException(vpServoException::servoError,
                            "vpServoFirstOrderAcceleration: the time t = %g s must be finite and >= 0", t);
+  checkTwist(v_c);
   v = task->computeControlLaw(t);
   return accelerationFrom(v_c);
 }
 
 vpColVector vpServoFirstOrderAcceleration::accelerationFrom(const vpColVector &v_c)
 {
-  if (v_c.size() != 6)
-    throw vpException(vpException::dimensionError,
-                      "vpServoFirstOrderAcceleration: the camera twist must have 6 values, got %u", v_c.size());
-  for (unsigned int i = 0; i < 6; ++i)
-    if (!std::isfinite(v_c[i]))
-      throw vpServoException(vpServoException::servoError,
-                             "vpServoFirstOrderAcceleration: v_c[%u] is not finite (%g)", i, v_c[i]);
   if (v.size() != 6)
     throw vpException(vpException::dimensionError,
                       "vpServoFirstOrderAcceleration: the vpServo task gives %u velocities, not a 6-DoF camera twist",
