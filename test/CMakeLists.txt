@@ -1,6 +1,10 @@
 # Cross-module tests: comparisons with ViSP's first-order PBVS, allocation checks, the installed package.
 sovs_add_gtest(testCompareFirstOrderPBVS testCompareFirstOrderPBVS.cpp LIBS visp_sovs visp_robot LABELS integration)
 sovs_add_gtest(testNoAllocation testNoAllocation.cpp LIBS visp_sovs LABELS integration)
+if(BUILD_ROBOT_MUJOCO AND BUILD_VISION_SIM)
+  sovs_add_gtest(testVisionInTheLoop testVisionInTheLoop.cpp LIBS visp_sovs visp_vision_sim visp_robot_mujoco visp_robot
+                 LABELS integration)
+endif()
 
 # Installs sovs into a scratch prefix and builds a downstream project against it with find_package(sovs).
 add_test(NAME testInstalledPackage

@@ -1,0 +1,351 @@
+// Position-based visual servoing on an AprilTag for a robot that takes camera-frame velocity commands, with the
+// first- or second-order law of vpPBVSVelocityController (the paper's section IV). The loop is that of ViSP's
+// servoFrankaPBVS and servoAfma6AprilTagPBVS examples: grab, detect, estimate cMo, compute v, send it, log.
+// By default everything is simulated (the tag rendered from the pose of the simulated Gen3, or of ViSP's
+// free-flying camera), so the program runs end to end without hardware.
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <string>
+
+#include <visp3/core/vpImagePoint.h>
+#include <visp3/core/vpRzyxVector.h>
+#include <visp3/core/vpThetaUVector.h>
+#include <visp3/core/vpTime.h>
+#include <visp3/core/vpXmlParserCamera.h>
+#include <visp3/gui/vpDisplayX.h>
+#include <visp3/io/vpVideoReader.h>
+#include <visp3/robot/vpSimulatorCamera.h>
+#include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
+#include <visp3/sovs/vpPBVSVelocityController.h>
+#include <visp3/vision_sim/vpSimulatedTagCamera.h>
+#include <visp3/vision_sim/vpTagPoseEstimator.h>
+#ifdef VISP_HAVE_V4L2
+#include <visp3/sensor/vpV4l2Grabber.h>
+#endif
+#ifdef SOVS_HAVE_OPENCV_VIDEOIO
+#include <opencv2/videoio.hpp>
+#include <visp3/core/vpImageConvert.h>
+#endif
+
+namespace
+{
+// R = Rz(tz) Ry(ty) Rx(tx), angles in degrees: the convention of the paper's tables.
+vpHomogeneousMatrix paperPose(double x, double y, double z, double tx, double ty, double tz)
+{
+  return vpHomogeneousMatrix(vpTranslationVector(x, y, z),
+                             vpRotationMatrix(vpRzyxVector(vpMath::rad(tz), vpMath::rad(ty), vpMath::rad(tx))));
+}
+
+// Table II and the marker of section IV, in the Gen3 base frame. The paper's marker has z out of its face; the tag
+// frame of vpTagPoseEstimator has z into it, hence the half turn about x.
+const vpHomogeneousMatrix bMtag =
+    paperPose(0.39, 0.10, -0.01, 0., 0., 180.) * vpHomogeneousMatrix(0., 0., 0., M_PI, 0., 0.);
+const vpHomogeneousMatrix bMc0 = paperPose(0.426, -0.180, 0.189, 156., -21., 149.);
+const vpHomogeneousMatrix bMcd = paperPose(0.372, 0.183, 0.340, 180., 0., 90.);
+
+struct Options {
+  std::string source = "sim", robot = "gen3-sim", intrinsics, camera_name = "Camera", law = "SO-Lv", feature = "L1";
+  std::string csv = "servo-pbvs-apriltag.csv", model = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
+  double tag_size = 0.025; // in [m]: black border; the Table II start keeps a 0.025 m tag in view
+  int tag_id = 0;
+  double kp = -1., kd = -1.; // negative: the paper's gains
+  double duration = 10.;     // in [s]
+  double rate = 20.;         // in [Hz]: the simulated camera's frame rate
+  vpHomogeneousMatrix cdMo = bMcd.inverse() * bMtag;
+  bool no_display = false, check = false, help = false;
+};
+
+void usage(const char *name)
+{
+  std::cout << "Usage: " << name << " [options]\n"
+            << "  --source sim | v4l2:/dev/videoN | opencv:N | seq:path/%04d.png   image source (sim)\n"
+            << "  --robot gen3-sim | camera-sim        simulated Gen3 in camera-velocity mode, or vpSimulatorCamera\n"
+            << "  --tag-size <m> (0.025)  --tag-id <id> (0)\n"
+            << "  --intrinsics <file.xml> [--camera-name <name>]   default: Gen3 colour 1280x720\n"
+            << "  --law FO | SO-fd | SO-Lv (SO-Lv)  --feature L1 | L2 (L1)\n"
+            << "  --kp <gain> --kd <gain>   default FO 0.4; SO kp 6 (fd) / 4.5 (Lv) with L1, 5 with L2; kd 2 sqrt(kp)\n"
+            << "  --cdMo x y z rx ry rz     desired tag pose in the camera, m and deg, R = Rz Ry Rx (Table II)\n"
+            << "  --duration <s> (10)  --csv <file>  --no-display\n"
+            << "  --check                   exit 1 unless the final error is below 2 mm and 0.5 deg\n";
+}
+
+bool parseOptions(int argc, char **argv, Options &o)
+{
+  const std::map<std::string, std::string *> text = {{"--source", &o.source},
+                                                     {"--robot", &o.robot},
+                                                     {"--intrinsics", &o.intrinsics},
+                                                     {"--camera-name", &o.camera_name},
+                                                     {"--law", &o.law},
+                                                     {"--feature", &o.feature},
+                                                     {"--csv", &o.csv}};
+  const std::map<std::string, double *> number = {
+      {"--tag-size", &o.tag_size}, {"--kp", &o.kp}, {"--kd", &o.kd}, {"--duration", &o.duration}};
+  const std::map<std::string, bool *> flag = {
+      {"--no-display", &o.no_display}, {"--check", &o.check}, {"--help", &o.help}};
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const int values = a == "--cdMo" ? 6 : (text.count(a) || number.count(a) || a == "--tag-id" ? 1 : 0);
+    if (i + values >= argc)
+      throw vpException(vpException::badValue, "option %s needs %d value(s)", a.c_str(), values);
+    if (text.count(a)) {
+      *text.at(a) = argv[++i];
+    } else if (number.count(a)) {
+      *number.at(a) = std::stod(argv[++i]);
+    } else if (a == "--tag-id") {
+      o.tag_id = std::stoi(argv[++i]);
+    } else if (a == "--cdMo") {
+      double p[6];
+      for (double &pi : p)
+        pi = std::stod(argv[++i]);
+      o.cdMo = paperPose(p[0], p[1], p[2], p[3], p[4], p[5]);
+    } else if (flag.count(a)) {
+      *flag.at(a) = true;
+    } else {
+      return false;
+    }
+  }
+  return (o.law == "FO" || o.law == "SO-fd" || o.law == "SO-Lv") && (o.feature == "L1" || o.feature == "L2") &&
+         (o.robot == "gen3-sim" || o.robot == "camera-sim") && o.tag_size > 0. && o.duration > 0.;
+}
+
+// What the loop needs from a robot: camera-frame velocity control. A real robot plugs in here: derive from this
+// class around a vpRobot (vpRobotFranka, vpRobotAfma6, ...) whose eMc is set, call
+// setRobotState(vpRobot::STATE_VELOCITY_CONTROL) in its constructor, forward setVelocity() to
+// robot.setVelocity(vpRobot::CAMERA_FRAME, v), return its measured camera twist (or the last command) from
+// getVelocity(), let advance() do nothing (the robot moves by itself, the grabber paces the loop) and stop it with
+// setRobotState(vpRobot::STATE_STOP) in the destructor.
+class CameraVelocityRobot
+{
+public:
+  virtual ~CameraVelocityRobot() = default;
+  virtual void setVelocity(const vpColVector &v) = 0; // camera twist (m/s, rad/s), held until the next call
+  virtual vpColVector getVelocity() = 0;              // measured camera twist
+  virtual void advance(double dt) = 0;                // a simulated robot moves for dt seconds
+  virtual vpHomogeneousMatrix get_fMc() = 0;          // to render the simulated image
+};
+
+class FreeCameraRobot : public CameraVelocityRobot
+{
+public:
+  FreeCameraRobot()
+  {
+    camera.setMaxTranslationVelocity(5.);
+    camera.setMaxRotationVelocity(vpMath::rad(360.));
+    camera.setPosition(bMc0);
+  }
+  void setVelocity(const vpColVector &v) override { v_cmd = v; }
+  vpColVector getVelocity() override { return v_cmd; } // realised exactly
+  void advance(double dt) override
+  {
+    camera.setSamplingTime(dt);
+    static_cast<vpRobot &>(camera).setVelocity(vpRobot::CAMERA_FRAME, v_cmd);
+  }
+  vpHomogeneousMatrix get_fMc() override { return camera.getPosition(); }
+
+private:
+  vpSimulatorCamera camera;
+  vpColVector v_cmd = vpColVector(6, 0.);
+};
+
+class Gen3SimRobot : public CameraVelocityRobot
+{
+public:
+  explicit Gen3SimRobot(const std::string &model) : arm(model, "camera_color_optical")
+  {
+    vpColVector dq_max(7), q_guess(7);
+    const double q[7] = {0., 0.26, 3.14, -2.27, 0., 0.96, 1.57}; // camera looking down at the table (rad)
+    for (unsigned int i = 0; i < 7; ++i) {
+      dq_max[i] = vpMath::rad(i < 4 ? 150. : 250.); // Gen3 hard speed limits
+      q_guess[i] = q[i];
+    }
+    arm.setVelocityLimits(dq_max);
+    arm.setCameraPose(bMc0, q_guess);
+    setVelocity(vpColVector(6, 0.));
+  }
+  void setVelocity(const vpColVector &v) override { arm.setVelocity(vpRobot::CAMERA_FRAME, v); }
+  vpColVector getVelocity() override { return arm.getCameraVelocity(); }
+  void advance(double dt) override { arm.step(static_cast<unsigned int>(std::lround(dt / arm.getTimeStep()))); }
+  vpHomogeneousMatrix get_fMc() override { return arm.get_fMc(); }
+
+private:
+  vpSimulatorMujocoArm arm;
+};
+
+// Returns a function filling I with the next image, false at the end of a sequence.
+std::function<bool(vpImage<unsigned char> &)> openSource(const Options &o, CameraVelocityRobot &robot,
+                                                         const vpCameraParameters &cam)
+{
+  const std::string kind = o.source.substr(0, o.source.find(':'));
+  const std::string arg = o.source.find(':') == std::string::npos ? "" : o.source.substr(o.source.find(':') + 1);
+  if (kind == "sim") {
+    auto camera = std::make_shared<vpSimulatedTagCamera>(cam, vpSimulatedTagCamera::gen3Width,
+                                                         vpSimulatedTagCamera::gen3Height, o.tag_size, o.tag_id);
+    return [camera, &robot](vpImage<unsigned char> &I) {
+      camera->acquire(I, robot.get_fMc().inverse() * bMtag);
+      return true;
+    };
+  }
+#ifdef VISP_HAVE_V4L2
+  if (kind == "v4l2") {
+    auto g = std::make_shared<vpV4l2Grabber>();
+    g->setDevice(arg);
+    g->setScale(1);
+    return [g](vpImage<unsigned char> &I) {
+      if (I.getSize() == 0)
+        g->open(I);
+      g->acquire(I);
+      return true;
+    };
+  }
+#endif
+#ifdef SOVS_HAVE_OPENCV_VIDEOIO
+  if (kind == "opencv") {
+    auto cap = std::make_shared<cv::VideoCapture>(std::stoi(arg));
+    if (!cap->isOpened())
+      throw vpException(vpException::ioError, "cannot open camera %s", arg.c_str());
+    return [cap](vpImage<unsigned char> &I) {
+      cv::Mat frame;
+      if (!cap->read(frame))
+        return false;
+      vpImageConvert::convert(frame, I);
+      return true;
+    };
+  }
+#endif
+  if (kind == "seq") {
+    auto reader = std::make_shared<vpVideoReader>();
+    reader->setFileName(arg);
+    return [reader](vpImage<unsigned char> &I) {
+      if (I.getSize() == 0)
+        reader->open(I);
+      else if (reader->end())
+        return false;
+      reader->acquire(I);
+      return true;
+    };
+  }
+  throw vpException(vpException::badValue, "image source '%s' unknown or not built in", o.source.c_str());
+}
+// Draws the detection; false when the user clicked to stop.
+bool show(const vpImage<unsigned char> &I, const vpTagPoseEstimator &estimator, const vpCameraParameters &cam,
+          const Options &o, bool detected)
+{
+  vpDisplay::display(I);
+  if (detected) {
+    for (const vpImagePoint &c : estimator.getCorners())
+      vpDisplay::displayCross(I, c, 15, vpColor::green, 2);
+    vpDisplay::displayFrame(I, estimator.get_cMo(), cam, o.tag_size, vpColor::none, 2);
+  }
+  vpDisplay::displayText(I, 20, 20, detected ? o.law + " " + o.feature : "tag lost: braking",
+                         detected ? vpColor::green : vpColor::red);
+  vpDisplay::displayText(I, 40, 20, "Click to stop", vpColor::red);
+  vpDisplay::flush(I);
+  return !vpDisplay::getClick(I, false);
+}
+} // namespace
+
+int main(int argc, char **argv)
+{
+  Options o;
+  try {
+    if (!parseOptions(argc, argv, o) || o.help) {
+      usage(argv[0]);
+      return o.help ? EXIT_SUCCESS : EXIT_FAILURE;
+    }
+    vpCameraParameters cam = vpSimulatedTagCamera::getGen3ColorCamera720p();
+    vpXmlParserCamera parser;
+    if (!o.intrinsics.empty() &&
+        parser.parse(cam, o.intrinsics, o.camera_name, vpCameraParameters::perspectiveProjWithoutDistortion) !=
+            vpXmlParserCamera::SEQUENCE_OK)
+      throw vpException(vpException::ioError, "no camera '%s' in %s", o.camera_name.c_str(), o.intrinsics.c_str());
+
+    std::unique_ptr<CameraVelocityRobot> robot;
+    if (o.robot == "gen3-sim")
+      robot.reset(new Gen3SimRobot(o.model));
+    else
+      robot.reset(new FreeCameraRobot);
+    auto acquire = openSource(o, *robot, cam);
+    const bool simulated = o.source == "sim";
+
+    const bool fo = o.law == "FO";
+    vpPBVSVelocityController servo(fo ? vpPBVSVelocityController::FIRST_ORDER : vpPBVSVelocityController::SECOND_ORDER,
+                                   o.feature == "L1" ? vpPBVSVelocityController::TRANSLATION_CDMC
+                                                     : vpPBVSVelocityController::TRANSLATION_CMO,
+                                   o.cdMo);
+    // The paper's gains; its printed kd = 0.5 lets the tag leave the image, so kd defaults to critical damping.
+    const double kp = o.kp >= 0. ? o.kp : (fo ? 0.4 : (o.feature == "L2" ? 5. : (o.law == "SO-fd" ? 6. : 4.5)));
+    servo.setGains(kp, o.kd >= 0. ? o.kd : 2. * std::sqrt(kp));
+    if (!fo)
+      servo.setErrorDerivative(o.law == "SO-fd" ? vpServoSecondOrder::ERROR_DERIVATIVE_FINITE_DIFFERENCE
+                                                : vpServoSecondOrder::ERROR_DERIVATIVE_LV,
+                               1. / o.rate);
+    vpTagPoseEstimator estimator(o.tag_size, o.tag_id, cam);
+
+    vpImage<unsigned char> I;
+    std::unique_ptr<vpDisplay> display;
+    std::ofstream csv(o.csv);
+    if (!csv)
+      throw vpException(vpException::ioError, "cannot write %s", o.csv.c_str());
+    csv << "t,detected,e0,e1,e2,e3,e4,e5,v0,v1,v2,v3,v4,v5\n";
+    const double t0 = vpTime::measureTimeMs();
+    double t = 0., t_prev = 0.;
+    bool detected = false;
+    for (unsigned long k = 0;; ++k) {
+      // A simulated robot runs on simulated time; a real one on the clock, the grabber setting the pace.
+      const double t_loop_ms = vpTime::measureTimeMs();
+      t = simulated ? k / o.rate : 1e-3 * (t_loop_ms - t0);
+      if (t >= o.duration || !acquire(I))
+        break;
+#ifdef VISP_HAVE_X11
+      if (!o.no_display && !display && std::getenv("DISPLAY"))
+        display.reset(new vpDisplayX(I, 0, 0, "servo-pbvs-apriltag"));
+#endif
+      const double dt = k == 0 ? 1. / o.rate : std::max(t - t_prev, 1e-3);
+      t_prev = t;
+      detected = estimator.track(I) == vpTagPoseEstimator::TAG_DETECTED;
+      const vpColVector v = detected ? servo.update(estimator.get_cMo(), robot->getVelocity(), dt)
+                                     : servo.updateWithoutMeasurement(dt); // brake smoothly while the tag is lost
+      robot->setVelocity(v);
+
+      csv << t << "," << detected;
+      for (unsigned int i = 0; i < 12; ++i)
+        csv << "," << (i < 6 ? servo.getError()[i] : v[i - 6]);
+      csv << "\n";
+      if (display && !show(I, estimator, cam, o, detected))
+        break;
+      if (simulated) {
+        robot->advance(1. / o.rate);
+        if (display) // at the camera's rate, to be watched
+          vpTime::wait(t_loop_ms, 1e3 / o.rate);
+      }
+    }
+    robot->setVelocity(vpColVector(6, 0.));
+
+    // The error a real program knows: the last measured pose against the desired one.
+    const vpHomogeneousMatrix cdMc = o.cdMo * estimator.get_cMo().inverse();
+    const double et = cdMc.getTranslationVector().frobeniusNorm();
+    const double er = vpMath::deg(vpThetaUVector(cdMc.getRotationMatrix()).getTheta());
+    std::cout << o.law << " " << o.feature << " after " << t << " s: measured error " << 1e3 * et << " mm, " << er
+              << " deg" << (detected ? "" : " (tag not seen in the last image)");
+    if (simulated) {
+      const vpHomogeneousMatrix cdMc_true = o.cdMo * bMtag.inverse() * robot->get_fMc();
+      std::cout << "; true " << 1e3 * cdMc_true.getTranslationVector().frobeniusNorm() << " mm, "
+                << vpMath::deg(vpThetaUVector(cdMc_true.getRotationMatrix()).getTheta()) << " deg";
+    }
+    std::cout << "; log in " << o.csv << std::endl;
+    if (o.check && !(detected && et < 2e-3 && er < 0.5))
+      return EXIT_FAILURE;
+    return EXIT_SUCCESS;
+  } catch (const vpException &e) {
+    std::cerr << "servo-pbvs-apriltag: " << e.getStringMessage() << std::endl;
+  } catch (const std::exception &e) {
+    std::cerr << "servo-pbvs-apriltag: " << e.what() << std::endl;
+  }
+  return EXIT_FAILURE;
+}
