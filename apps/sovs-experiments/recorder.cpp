@@ -174,8 +174,9 @@ Metrics Recorder::finish(bool ok, const std::string &note)
   if (last_violation + 1 < static_cast<long>(n))
     m.t_conv = time[static_cast<size_t>(last_violation + 1)];
 
+  // Tracking starts and ends at the same desired pose: its path ratio would only measure the final error.
   const double straight = (p_prev - p_start).frobeniusNorm();
-  if (straight > 1e-3)
+  if (!scene.tracking && straight > 1e-3)
     m.path_ratio = path_length / straight;
   double ratio_sum = 0.;
   int ratio_count = 0;
