@@ -4,6 +4,9 @@
 
 #include <atomic>
 #include <functional>
+#include <string>
+
+#include <visp3/core/vpColVector.h>
 
 #include "study.h"
 
@@ -13,6 +16,12 @@ namespace study
 {
 //! Called with the fraction of the run done, in [0, 1].
 typedef std::function<void(double)> Progress;
+
+//! A Gen3 joint configuration near the Table I and II poses, where inverse kinematics starts for every run (rad).
+vpColVector gen3IkGuess();
+
+//! "" when the plant never hit a limit, otherwise which limits and on how many steps.
+std::string limitNote(const vpSimulatorMujocoArm &plant);
 
 //! Sets the plant's joint speed limits as Options::velocity_limits asks.
 void applyVelocityLimits(vpSimulatorMujocoArm &plant, const Options &options);

@@ -27,17 +27,6 @@ namespace
 {
 const char *camera_site = "camera_color_optical";
 
-// A joint configuration close to the Table I poses, so that inverse kinematics starts near the same branch for
-// every run (rad).
-vpColVector ikGuess()
-{
-  const double q[7] = {0., 0.26, 3.14, -2.27, 0., 0.96, 1.57};
-  vpColVector g(7);
-  for (unsigned int i = 0; i < 7; ++i)
-    g[i] = q[i];
-  return g;
-}
-
 unsigned int stepsPer(double slow_rate, double fast_rate, const char *what)
 {
   const double r = fast_rate / slow_rate;
@@ -70,6 +59,28 @@ vpColVector toVisp(const Eigen::VectorXd &x)
   return out;
 }
 } // namespace
+
+vpColVector gen3IkGuess()
+{
+  const double q[7] = {0., 0.26, 3.14, -2.27, 0., 0.96, 1.57};
+  vpColVector g(7);
+  for (unsigned int i = 0; i < 7; ++i)
+    g[i] = q[i];
+  return g;
+}
+
+std::string limitNote(const vpSimulatorMujocoArm &plant)
+{
+  const vpSimulatorMujocoArm::vpLimitStatus &limits = plant.getLimitStatus();
+  std::ostringstream note;
+  if (limits.torque_clamp_steps > 0)
+    note << "torque limit on " << limits.torque_clamp_steps << " steps. ";
+  if (limits.velocity_clamp_steps > 0)
+    note << "velocity limit on " << limits.velocity_clamp_steps << " steps. ";
+  if (limits.joint_limit_steps > 0)
+    note << "joint range on " << limits.joint_limit_steps << " steps. ";
+  return note.str();
+}
 
 void applyVelocityLimits(vpSimulatorMujocoArm &plant, const Options &opt)
 {
@@ -114,7 +125,7 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
   vpComputedTorque ct(model);
   const unsigned int n = plant.nq();
   applyVelocityLimits(plant, opt);
-  const vpColVector q0 = plant.setCameraPose(scene.bMc0, ikGuess());
+  const vpColVector q0 = plant.setCameraPose(scene.bMc0, gen3IkGuess());
   // The seventh degree of freedom: its self-motion is damped (10 1/s) and pulled back to the initial posture with
   // a critically damped spring (25 1/s^2), in the null space of the camera Jacobian so the camera never feels it.
   // Without the spring, long tracking runs let the elbow drift into a joint range.
@@ -298,18 +309,10 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
       progress(static_cast<double>(k) / static_cast<double>(total));
   }
 
-  const vpSimulatorMujocoArm::vpLimitStatus &limits = plant.getLimitStatus();
-  if (limits.torque_clamp_steps > 0) {
+  const std::string limits = limitNote(plant);
+  if (!limits.empty()) {
     ok = false;
-    note << "torque limit on " << limits.torque_clamp_steps << " steps. ";
-  }
-  if (limits.velocity_clamp_steps > 0) {
-    ok = false;
-    note << "velocity limit on " << limits.velocity_clamp_steps << " steps. ";
-  }
-  if (limits.joint_limit_steps > 0) {
-    ok = false;
-    note << "joint range on " << limits.joint_limit_steps << " steps. ";
+    note << limits;
   }
   if (stop) {
     ok = false;

@@ -21,16 +21,6 @@ namespace study
 {
 namespace
 {
-// A joint configuration with the camera looking down at the table, near the Table II poses (rad).
-vpColVector ikGuessTable()
-{
-  const double q[7] = {0., 0.26, 3.14, -2.27, 0., 0.96, 1.57};
-  vpColVector g(7);
-  for (unsigned int i = 0; i < 7; ++i)
-    g[i] = q[i];
-  return g;
-}
-
 // The paper's section IV gains: FO kp = 0.4; with L1, SO (finite difference) kp = 6 and SO (L v) kp = 4.5; with L2,
 // kp = 5 for both SO variants.
 void gains(const RunSpec &spec, const Options &opt, double &kp, double &kd)
@@ -76,7 +66,7 @@ RunResult runVision(const RunSpec &spec, const Options &opt, const std::atomic<b
     arm.reset(new vpSimulatorMujocoArm(opt.model_file, "camera_color_optical"));
     arm->setTimeStep(1. / opt.physics_rate);
     applyVelocityLimits(*arm, opt);
-    arm->setCameraPose(scene.bMc0, ikGuessTable());
+    arm->setCameraPose(scene.bMc0, gen3IkGuess());
     arm->setVelocity(vpRobot::CAMERA_FRAME, vpColVector(6, 0.));
   }
   auto pose = [&]() { return arm ? arm->get_fMc() : free_camera->getPosition(); };
@@ -180,13 +170,9 @@ RunResult runVision(const RunSpec &spec, const Options &opt, const std::atomic<b
     if (progress && k % 20 == 0)
       progress(static_cast<double>(k) / static_cast<double>(total));
   }
-  if (arm) {
-    const vpSimulatorMujocoArm::vpLimitStatus &limits = arm->getLimitStatus();
-    if (limits.torque_clamp_steps + limits.velocity_clamp_steps + limits.joint_limit_steps > 0) {
-      ok = false;
-      note << "limits hit (torque " << limits.torque_clamp_steps << ", velocity " << limits.velocity_clamp_steps
-           << ", range " << limits.joint_limit_steps << " steps). ";
-    }
+  if (arm && !limitNote(*arm).empty()) {
+    ok = false;
+    note << limitNote(*arm);
   }
   if (stop) {
     ok = false;
