@@ -10,6 +10,7 @@ endif()
 add_test(NAME testInstalledPackage
          COMMAND ${CMAKE_COMMAND} -DSOVS_BINARY_DIR=${CMAKE_BINARY_DIR} -DDOWNSTREAM_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/downstream
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream-check -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
+                 -DSANITIZE=${SOVS_SANITIZE}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/check.cmake)
 set_tests_properties(testInstalledPackage PROPERTIES LABELS integration TIMEOUT 900 RUN_SERIAL TRUE)
 if(BUILD_ROBOT_MUJOCO)
