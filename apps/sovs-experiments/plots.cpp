@@ -1,6 +1,8 @@
 // Figures in the manner of the paper's Figs. 2-4: for each comparison, noise-free and noisy side by side; in each,
 // torque norm, image-plane trajectories and 3D camera path (first column), error, camera velocity and acceleration
 // (second column). Drawn by gnuplot from the per-run CSV files.
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -27,6 +29,34 @@ std::map<std::string, int> columns(const std::string &path)
   while (std::getline(ss, name, ','))
     c[name] = k++;
   return c;
+}
+
+// Largest value of a column of a run's time series.
+double columnMax(const std::string &path, const std::string &name)
+{
+  const int col = columns(path)[name];
+  std::ifstream f(path);
+  std::string line;
+  std::getline(f, line);
+  double m = 0.;
+  while (std::getline(f, line)) {
+    std::stringstream ss(line);
+    std::string cell;
+    for (int k = 1; std::getline(ss, cell, ','); ++k)
+      if (k == col) {
+        const double x = std::atof(cell.c_str());
+        if (std::isfinite(x))
+          m = std::max(m, x);
+        break;
+      }
+  }
+  return m;
+}
+
+// A run that ended on a diverging state or an unmeasurable feature.
+bool bounded(const RunResult &r)
+{
+  return r.metrics.note.find("diverged") == std::string::npos && r.metrics.note.find("stopped") == std::string::npos;
 }
 
 std::string label(const RunSpec &s)
@@ -77,7 +107,7 @@ void writeFigure(const std::string &file, const std::string &title, const std::v
         for (const RunResult *r : group)
           if (r->spec.noise == (noise == 1))
             runs.push_back(r);
-        gp << "unset y2tics; unset y2label; set ytics mirror; unset yrange; unset xrange\n";
+        gp << "unset y2tics; unset y2label; set ytics mirror; set autoscale y; set autoscale y2; set autoscale x\n";
         gp << "set title '" << p.title << (noise ? " - noisy" : " - noise-free") << "'\n";
         if (runs.empty()) {
           gp << "set multiplot next\n";
@@ -114,12 +144,26 @@ void writeFigure(const std::string &file, const std::string &title, const std::v
         }
         if (!p.y2.empty())
           gp << "set y2tics; set ytics nomirror; set y2label '" << p.y2label << "'\n";
+        // A diverged run would flatten the others: the axes are scaled on the bounded runs, the diverged ones are
+        // drawn clipped.
+        double ymax = 0., y2max = 0.;
+        for (const RunResult *r : runs)
+          if (bounded(*r)) {
+            ymax = std::max(ymax, columnMax(opt.out_dir + "/" + r->csv, p.y));
+            if (!p.y2.empty())
+              y2max = std::max(y2max, columnMax(opt.out_dir + "/" + r->csv, p.y2));
+          }
+        if (ymax > 0.)
+          gp << "set yrange [0:" << 1.1 * ymax << "]\n";
+        if (y2max > 0.)
+          gp << "set y2range [0:" << 1.1 * y2max << "]\n";
         gp << "plot ";
         for (size_t i = 0; i < runs.size(); ++i) {
           const std::string csv = opt.out_dir + "/" + runs[i]->csv;
           std::map<std::string, int> c = columns(csv);
           gp << (i ? ", " : "") << "'" << csv << "' every ::1 using " << c["time"] << ":" << c[p.y]
-             << " with lines lw 1.5 lc rgb '" << colors[i % 6] << "' title '" << label(runs[i]->spec) << "'";
+             << " with lines lw 1.5 lc rgb '" << colors[i % 6] << "' title '" << label(runs[i]->spec)
+             << (bounded(*runs[i]) ? "" : " (diverged, clipped)") << "'";
           if (!p.y2.empty())
             gp << ", '" << csv << "' every ::1 using " << c["time"] << ":" << c[p.y2] << " axes x1y2 with lines dt 2 lc rgb '"
                << colors[i % 6] << "' notitle";
