@@ -47,7 +47,8 @@ Rates (Hz):
   --log-rate R        rows of the per-run CSV (default 100)
   --fd-dt T           finite-difference step of e-dot in s (default 0.05)
 
-Noise (section III): --sigma-t M (0.005), --sigma-r DEG (0.5), --sigma-px PX (2)
+Noise (section III): --sigma-t M (0.005), --sigma-r DEG (0.5), --sigma-px PX (2); the noisy pose also enters
+       the adjoint of the joint mapping (21)-(23), as in the paper, unless --exact-mapping
 Gains (the paper's): --so-kp 11.56 --so-kd 6.8 --fo-kp 2.35 --fo-mu 2.35 --fo-gamma 8
 Model: --model FILE (plant MJCF, default the built-in Gen3), --controller-model FILE,
        --mass-scale S and --friction-scale S (the controller's model against the plant's),
@@ -191,6 +192,8 @@ int main(int argc, char **argv)
         opt.sigma_r_deg = toNumber(a, value(), false);
       else if (a == "--sigma-px")
         opt.sigma_px = toNumber(a, value(), false);
+      else if (a == "--exact-mapping")
+        opt.noisy_mapping = false;
       else if (a == "--so-kp")
         opt.so_kp = toNumber(a, value(), true);
       else if (a == "--so-kd")

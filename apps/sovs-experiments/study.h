@@ -46,6 +46,7 @@ struct Options {
   double sigma_t = 0.005;               //!< in [m]: pose noise, per axis
   double sigma_r_deg = 0.5;             //!< in [deg]: orientation noise, per axis of a rotation vector
   double sigma_px = 2.;                 //!< in [px]: image-point noise (IBVS)
+  bool noisy_mapping = true;            //!< the noisy pose also enters the adjoint of (21)-(23), as in the paper
   double so_kp = 11.56, so_kd = 6.8;    //!< SO gains (the paper's)
   double fo_kp = 2.35, fo_mu = 2.35;    //!< FO gain lambda and the mu of (26)
   double fo_gamma = 8.;                 //!< in [1/s]: the gamma of (27)-(28)

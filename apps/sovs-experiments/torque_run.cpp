@@ -5,6 +5,8 @@
 #include <random>
 #include <sstream>
 
+#include <Eigen/LU>
+
 #include <visp3/core/vpExponentialMap.h>
 #include <visp3/core/vpMath.h>
 #include <visp3/robot_mujoco/vpMujocoArmModel.h>
@@ -50,6 +52,54 @@ vpHomogeneousMatrix noisyPose(const vpHomogeneousMatrix &bMc, double sigma_t, do
     M[i][3] += sigma_t * n(rng);
   return M;
 }
+
+// The paper computes the adjoint of (21)-(23) from the same noisy pose as the features. This model wraps the
+// controller's: its camera Jacobian and drift are those of the true kinematics seen through the measured camera
+// frame, T = A(bMc_meas) A(bMc)^-1 with A the adjoint of (21). Dynamics pass through unchanged.
+class MeasuredFrameModel : public vpArmModel
+{
+public:
+  explicit MeasuredFrameModel(vpArmModel &model_) : model(model_), T(Eigen::Matrix<double, 6, 6>::Identity()) {}
+  //! The transform of twists from the true to the measured camera frame, for the next updates.
+  void setMeasuredFrame(const vpHomogeneousMatrix &bMc, const vpHomogeneousMatrix &bMc_meas)
+  {
+    T = adjoint(bMc_meas) * adjoint(bMc).inverse();
+  }
+  unsigned int nq() const override { return model.nq(); }
+  void update(const Eigen::VectorXd &q, const Eigen::VectorXd &dq) override
+  {
+    model.update(q, dq);
+    cJc = T * model.get_cJc();
+    drift = T * model.get_c_a_drift();
+  }
+  vpHomogeneousMatrix get_fMc() const override { return model.get_fMc(); }
+  const Matrix6X &get_cJc() const override { return cJc; }
+  const Vector6 &get_c_a_drift() const override { return drift; }
+  const Eigen::MatrixXd &get_M() const override { return model.get_M(); }
+  const Eigen::VectorXd &get_h() const override { return model.get_h(); }
+  const Eigen::VectorXd &get_friction() const override { return model.get_friction(); }
+
+private:
+  // The matrix of (21): base-frame twist to camera-frame twist.
+  static Eigen::Matrix<double, 6, 6> adjoint(const vpHomogeneousMatrix &bMc)
+  {
+    Eigen::Matrix3d R, S;
+    for (unsigned int i = 0; i < 3; ++i)
+      for (unsigned int j = 0; j < 3; ++j)
+        R(i, j) = bMc[i][j];
+    S << 0, -bMc[2][3], bMc[1][3], bMc[2][3], 0, -bMc[0][3], -bMc[1][3], bMc[0][3], 0;
+    Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
+    A.topLeftCorner<3, 3>() = R.transpose();
+    A.topRightCorner<3, 3>() = -R.transpose() * S;
+    A.bottomRightCorner<3, 3>() = R.transpose();
+    return A;
+  }
+
+  vpArmModel &model;
+  Eigen::Matrix<double, 6, 6> T;
+  Matrix6X cJc;
+  Vector6 drift;
+};
 
 vpColVector toVisp(const Eigen::VectorXd &x)
 {
@@ -122,7 +172,8 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
     model.setMassScale(opt.mass_scale);
   if (opt.friction_scale != 1.)
     model.setFrictionScale(opt.friction_scale);
-  vpComputedTorque ct(model);
+  MeasuredFrameModel mapping_model(model);
+  vpComputedTorque ct(mapping_model);
   const unsigned int n = plant.nq();
   applyVelocityLimits(plant, opt);
   const vpColVector q0 = plant.setCameraPose(scene.bMc0, gen3IkGuess());
@@ -230,6 +281,8 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
       // Measurement: the pose (noisy or not), the camera twist from the encoders through the controller's model.
       const vpHomogeneousMatrix bMc_meas =
           (spec.noise && pbvs) ? noisyPose(bMc, opt.sigma_t, vpMath::rad(opt.sigma_r_deg), rng) : bMc;
+      if (opt.noisy_mapping)
+        mapping_model.setMeasuredFrame(bMc, bMc_meas);
       model.update(q_e, dq_e);
       const Eigen::Matrix<double, 6, 1> v_e = model.get_cJc() * dq_e;
       servo.v = toVisp(v_e);
