@@ -36,7 +36,7 @@ Selection (each option takes a comma-separated list; by default the whole study 
   --feature LIST      L1, L2, G1, G2, G3 (the scenario fixes L1/L2; fixed-ibvs uses G1, G2, G3)
   --edot LIST         Lv, Lv-sd, fd (SO only)
   --noise LIST        0, 1
-  --seeds N           seeds 1..N for every run (default 1)
+  --seeds N           seeds 1..N for the noisy runs (default 5); noise-free runs do not depend on it
   --seed S            a single seed S
   --duration T        run length in s (default 10 for section III, 15 for section IV)
 
@@ -137,7 +137,8 @@ int main(int argc, char **argv)
     std::vector<Feature> features = {Feature::L1, Feature::L2, Feature::G1, Feature::G2, Feature::G3};
     std::vector<EDot> edots = {EDot::Lv, EDot::LvSd, EDot::Fd};
     std::vector<bool> noises = {false, true};
-    std::vector<unsigned int> seeds = {1};
+    // Noisy runs are repeated over 5 seeds so that a claim does not rest on one draw of the noise.
+    std::vector<unsigned int> seeds = {1, 2, 3, 4, 5};
     double duration = -1.;
     bool list_only = false;
 

@@ -63,6 +63,8 @@ std::vector<RunSpec> planRuns(const std::set<std::string> &scenarios, const std:
       for (bool noise : noises) {
         if (real && noise)
           continue; // section IV: the noise is the detector's
+        if (!noise && seed != seeds.front())
+          continue; // a noise-free run does not depend on the seed
         for (const auto &p : pairs) {
           std::vector<EDot> es = p.first == Controller::SO ? scenario_edots : std::vector<EDot>{EDot::None};
           for (EDot e : es) {
@@ -93,7 +95,7 @@ MetricsFile::MetricsFile(const std::string &path) : f(path)
 {
   if (!f)
     throw vpException(vpException::ioError, "cannot write '%s'", path.c_str());
-  f << "scenario,controller,feature,edot,noise,seed,t_conv,err_t_final,err_r_final,rms_err_t,rms_err_r,path_ratio,"
+  f << "scenario,controller,feature,edot,noise,seed,t_conv,err_t_final,err_r_final,rms_err_t,rms_err_r,ss_err_t,path_ratio,"
        "img_path_ratio,tau_tv,tau_max,min_margin_px,est_err_t,est_err_r,lost_frames,ok,note,csv\n";
   f.flush();
 }
@@ -105,7 +107,7 @@ std::string metricsRow(const RunResult &r)
   s << r.spec.scenario << ',' << name(r.spec.controller) << ',' << name(r.spec.feature) << ',' << name(r.spec.edot)
     << ',' << (r.spec.noise ? 1 : 0) << ',' << r.spec.seed << ',' << optional(m.t_conv) << ',' << number(m.err_t_final)
     << ',' << number(m.err_r_final) << ',' << number(m.rms_err_t) << ',' << number(m.rms_err_r) << ','
-    << optional(m.path_ratio) << ',' << optional(m.img_path_ratio) << ',' << number(m.tau_tv) << ','
+    << number(m.ss_err_t) << ',' << optional(m.path_ratio) << ',' << optional(m.img_path_ratio) << ',' << number(m.tau_tv) << ','
     << number(m.tau_max) << ',' << number(m.min_margin_px, 4) << ',' << optional(m.est_err_t) << ','
     << optional(m.est_err_r) << ',' << m.lost_frames << ',' << (m.ok ? 1 : 0) << ",\"" << m.note << "\","
     << r.csv;

@@ -189,6 +189,15 @@ Metrics Recorder::finish(bool ok, const std::string &note)
   }
   if (ratio_count == 4)
     m.img_path_ratio = ratio_sum / 4.;
+  double sum_ss = 0.;
+  size_t n_ss = 0;
+  const double t_ss = time.front() + 0.8 * (time.back() - time.front());
+  for (size_t k = 0; k < n; ++k)
+    if (time[k] >= t_ss) {
+      sum_ss += err_t[k] * err_t[k];
+      ++n_ss;
+    }
+  m.ss_err_t = n_ss ? std::sqrt(sum_ss / static_cast<double>(n_ss)) : 0.;
   const double duration = time.back() - time.front();
   m.tau_tv = duration > 0. ? tau_tv / duration : 0.;
   m.tau_max = tau_max;

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <functional>
 #include <iomanip>
+#include <map>
 #include <sstream>
 
 #include <visp3/core/vpException.h>
@@ -19,22 +20,55 @@ struct Claim {
   int verdict; // 1 reproduced, 0 not reproduced, -1 not run
 };
 
+// The metrics of a run, averaged over the seeds that were run (noise-free runs have one). t_conv is "never" if it is
+// for any seed; ok is the conjunction.
 class Lookup
 {
 public:
-  Lookup(const std::vector<RunResult> &runs_) : runs(runs_), seed(runs_.empty() ? 1 : runs_.front().spec.seed) {}
-  const Metrics *get(const std::string &scenario, Controller c, Feature f, EDot e, bool noise) const
+  explicit Lookup(const std::vector<RunResult> &runs_) : runs(runs_) {}
+  const Metrics *get(const std::string &scenario, Controller c, Feature f, EDot e, bool noise)
   {
+    std::ostringstream key;
+    key << scenario << name(c) << name(f) << name(e) << noise;
+    auto found = cache.find(key.str());
+    if (found != cache.end())
+      return &found->second;
+    std::vector<const Metrics *> seeds;
     for (const RunResult &r : runs)
       if (r.spec.scenario == scenario && r.spec.controller == c && r.spec.feature == f && r.spec.edot == e &&
-          r.spec.noise == noise && r.spec.seed == seed)
-        return &r.metrics;
-    return nullptr;
+          r.spec.noise == noise)
+        seeds.push_back(&r.metrics);
+    if (seeds.empty())
+      return nullptr;
+    // Mean of one field; for the optional ones, undefined (< 0) if it is for any seed.
+    auto mean = [&](double Metrics::*field, bool optional) {
+      double sum = 0.;
+      for (const Metrics *x : seeds) {
+        if (optional && x->*field < 0.)
+          return -1.;
+        sum += x->*field;
+      }
+      return sum / static_cast<double>(seeds.size());
+    };
+    Metrics m;
+    m.t_conv = mean(&Metrics::t_conv, true);
+    m.path_ratio = mean(&Metrics::path_ratio, true);
+    m.img_path_ratio = mean(&Metrics::img_path_ratio, true);
+    m.err_t_final = mean(&Metrics::err_t_final, false);
+    m.err_r_final = mean(&Metrics::err_r_final, false);
+    m.rms_err_t = mean(&Metrics::rms_err_t, false);
+    m.rms_err_r = mean(&Metrics::rms_err_r, false);
+    m.ss_err_t = mean(&Metrics::ss_err_t, false);
+    m.tau_tv = mean(&Metrics::tau_tv, false);
+    m.tau_max = mean(&Metrics::tau_max, false);
+    for (const Metrics *x : seeds)
+      m.ok = m.ok && x->ok;
+    return &(cache[key.str()] = m);
   }
 
 private:
   const std::vector<RunResult> &runs;
-  unsigned int seed;
+  std::map<std::string, Metrics> cache;
 };
 
 std::string fmt(double x, int p = 3)
@@ -70,7 +104,7 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt)
   std::ofstream md(path);
   if (!md)
     throw vpException(vpException::ioError, "cannot write '%s'", path.c_str());
-  const Lookup L(runs);
+  Lookup L(runs);
   std::vector<Claim> claims;
 
   // Section III-A-1, L_s^1.
@@ -126,11 +160,12 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt)
                            }));
     claims.push_back(claim("III-A-1",
                            std::string("With noise (") + name(f) +
-                               "), FOFF ends farthest from the goal (largest final position error)",
+                               "), FOFF stays farthest from the goal (largest RMS position error over the last 20 % "
+                               "of the run)",
                            {fo, ff, so}, [&](std::ostringstream &ev) {
-                             ev << "final error FOFF " << fmt(1000 * ff->err_t_final) << " mm, FO "
-                                << fmt(1000 * fo->err_t_final) << " mm, SO " << fmt(1000 * so->err_t_final) << " mm";
-                             return ff->err_t_final > fo->err_t_final && ff->err_t_final > so->err_t_final;
+                             ev << "steady-state error FOFF " << fmt(1000 * ff->ss_err_t) << " mm, FO "
+                                << fmt(1000 * fo->ss_err_t) << " mm, SO " << fmt(1000 * so->ss_err_t) << " mm";
+                             return ff->ss_err_t > fo->ss_err_t && ff->ss_err_t > so->ss_err_t;
                            }));
   }
 
@@ -285,7 +320,8 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt)
      << opt.physics_rate << " Hz; SO kp = " << opt.so_kp << ", kd = " << opt.so_kd << "; FO kp = mu = " << opt.fo_kp
      << "/" << opt.fo_mu << ", gamma = " << opt.fo_gamma << " 1/s; finite-difference step " << opt.fd_dt
      << " s; noise sigma_t = " << opt.sigma_t << " m, sigma_r = " << opt.sigma_r_deg << " deg, " << opt.sigma_px
-     << " px (IBVS). Controller model: mass x" << opt.mass_scale << ", friction x" << opt.friction_scale << ".\n\n";
+     << " px (IBVS). Controller model: mass x" << opt.mass_scale << ", friction x" << opt.friction_scale
+     << ". Noisy runs are made once per seed; the claims use their mean over the seeds.\n\n";
 
   int reproduced = 0, refuted = 0, missing = 0;
   for (const Claim &c : claims)
@@ -301,19 +337,19 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt)
   md << "\n## Metrics\n\n"
      << "t_conv: first time after which the true position and rotation errors both stay below 2 % of their initial "
         "values (- if never, and for tracking, which starts on the trajectory). Errors are the true camera pose "
-        "against the desired one. path ratio: camera path length over the start-end distance (- for tracking, and "
+        "against the desired one; steady: RMS position error over the last 20 % of the run. path ratio: camera path length over the start-end distance (- for tracking, and "
         "when that distance is below 1 mm). image path: the same for the marker corners in the image. tau_tv: sum over joints of "
         "|tau_k - tau_(k-1)| per second. margin: smallest distance of a corner to the image border (negative: "
         "outside; the simulated camera of section III has no field-of-view limit).\n\n"
-     << "| scenario | controller | feature | edot | noise | t_conv (s) | final (mm) | final (deg) | RMS (mm) | "
-        "RMS (deg) | path ratio | image path | tau_tv (N m/s) | tau_max (N m) | margin (px) | ok |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+     << "| scenario | controller | feature | edot | noise | seed | t_conv (s) | final (mm) | final (deg) | RMS (mm) | "
+        "RMS (deg) | steady (mm) | path ratio | image path | tau_tv (N m/s) | tau_max (N m) | margin (px) | ok |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const RunResult &r : runs) {
     const Metrics &m = r.metrics;
     md << "| " << r.spec.scenario << " | " << name(r.spec.controller) << " | " << name(r.spec.feature) << " | "
-       << name(r.spec.edot) << " | " << (r.spec.noise ? 1 : 0) << " | " << fmt(m.t_conv) << " | "
-       << fmt(1000 * m.err_t_final) << " | " << fmt(m.err_r_final) << " | " << fmt(1000 * m.rms_err_t) << " | "
-       << fmt(m.rms_err_r) << " | " << fmt(m.path_ratio, 4) << " | " << fmt(m.img_path_ratio, 4) << " | "
+       << name(r.spec.edot) << " | " << (r.spec.noise ? 1 : 0) << " | " << r.spec.seed << " | " << fmt(m.t_conv)
+       << " | " << fmt(1000 * m.err_t_final) << " | " << fmt(m.err_r_final) << " | " << fmt(1000 * m.rms_err_t)
+       << " | " << fmt(m.rms_err_r) << " | " << fmt(1000 * m.ss_err_t) << " | " << fmt(m.path_ratio, 4) << " | " << fmt(m.img_path_ratio, 4) << " | "
        << fmt(m.tau_tv) << " | " << fmt(m.tau_max) << " | " << std::setprecision(4) << m.min_margin_px << " | "
        << (m.ok ? "1" : "0 (" + m.note + ")") << " |\n";
   }

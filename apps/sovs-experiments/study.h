@@ -67,6 +67,7 @@ struct Metrics {
   double err_r_final = 0.;  //!< in [deg]
   double rms_err_t = 0.;    //!< in [m]
   double rms_err_r = 0.;    //!< in [deg]
+  double ss_err_t = 0.;     //!< in [m]: RMS position error over the last 20 % of the run (steady state)
   double path_ratio = -1.;  //!< camera path length over the start-end distance; < 0 when that distance is < 1 mm
   double img_path_ratio = -1.; //!< mean over the 4 corners of the image path length over the start-end distance
   double tau_tv = 0.;       //!< in [N·m/s]: sum of |tau_k - tau_(k-1)| over joints and samples, per second
