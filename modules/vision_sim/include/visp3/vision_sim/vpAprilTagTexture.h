@@ -45,8 +45,8 @@
 class vpAprilTagTexture
 {
 public:
-  static const unsigned int nbDataBits = 36;       //!< Payload bits of a tag36h11 code.
-  static const unsigned int blackBorderCells = 8;  //!< Cells spanned by the black border, data included.
+  static constexpr unsigned int nbDataBits = 36;      //!< Payload bits of a tag36h11 code.
+  static constexpr unsigned int blackBorderCells = 8; //!< Cells spanned by the black border, data included.
 
   explicit vpAprilTagTexture(int tagId = 0, unsigned int pixelsPerBit = 8, unsigned int marginCells = 1);
 

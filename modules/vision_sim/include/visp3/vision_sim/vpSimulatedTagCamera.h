@@ -73,8 +73,8 @@
 class vpSimulatedTagCamera
 {
 public:
-  static const unsigned int gen3Width = 1280; //!< Gen3 colour stream width used by default, in px.
-  static const unsigned int gen3Height = 720; //!< Gen3 colour stream height used by default, in px.
+  static constexpr unsigned int gen3Width = 1280; //!< Gen3 colour stream width used by default, in px.
+  static constexpr unsigned int gen3Height = 720; //!< Gen3 colour stream height used by default, in px.
 
   vpSimulatedTagCamera();
   vpSimulatedTagCamera(const vpCameraParameters &cam, unsigned int width, unsigned int height, double tagSize,

@@ -37,8 +37,8 @@
   Defaults: \f$ \theta_{\max} = 10^\circ \f$ and \f$ t_{\max} = 0.05 \f$ m per frame, i.e. 200 deg/s and 1 m/s at
   the paper's 20 Hz, several times what the Gen3 reaches in the Table II motions, while a tilt flip of a 20 deg tilted
   tag already moves the rotation by about 40 deg. After setMaxConsecutiveRejections() rejections in a row (default
-  10, 0.5 s at 20 Hz; 0 never gives in) the next measurement is accepted anyway: a stable pose that the guard keeps refusing means the
-  reference itself was wrong, and holding it forever would be worse.
+  10, 0.5 s at 20 Hz; 0 never gives in) the next measurement is accepted anyway: a stable pose that the guard keeps
+  refusing means the reference itself was wrong, and holding it forever would be worse.
 
   <b>Pose method.</b> Measured by testTagPoseAccuracy over 0.2 to 0.8 m, tilts 0 to 40 deg, 0.06 m tag, Gen3
   1280x720 (max / mean over the sweep):
