@@ -42,8 +42,8 @@ template <typename Law> Outcome run(Law law, double dt, double duration)
 {
   vpSimulatorCamera robot;
   robot.setSamplingTime(dt);
-  // FO asks 1.5 m/s and 1.6 rad/s at the start; lift the simulator's default pi/2 rad/s and 1 m/s saturations, which would
-  // otherwise bend the path.
+  // FO asks 1.5 m/s and 1.6 rad/s at the start; lift the simulator's default pi/2 rad/s and 1 m/s saturations, which
+  // would otherwise bend the path.
   robot.setMaxRotationVelocity(vpMath::rad(360));
   robot.setMaxTranslationVelocity(5.);
   robot.setPosition(bMc0);

@@ -25,11 +25,26 @@ void *operator new(std::size_t n)
     return p;
   throw std::bad_alloc();
 }
-void *operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void *p) noexcept { std::free(p); }
-void operator delete[](void *p) noexcept { std::free(p); }
-void operator delete(void *p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void *p, std::size_t) noexcept { std::free(p); }
+void *operator new[](std::size_t n)
+{
+  return operator new(n);
+}
+void operator delete(void *p) noexcept
+{
+  std::free(p);
+}
+void operator delete[](void *p) noexcept
+{
+  std::free(p);
+}
+void operator delete(void *p, std::size_t) noexcept
+{
+  std::free(p);
+}
+void operator delete[](void *p, std::size_t) noexcept
+{
+  std::free(p);
+}
 
 namespace
 {

@@ -62,9 +62,18 @@ const vpHomogeneousMatrix bMcd = paperPose(0.372, 0.183, 0.340, 180., 0., 90.);
 // The paper's marker has z out of its face, the rendered tag z into it: a half turn about x.
 const vpHomogeneousMatrix oMtag(0., 0., 0., M_PI, 0., 0.);
 
-std::string name(Robot r) { return r == Robot::Gen3 ? "gen3" : "camera"; }
-std::string name(Law l) { return l == Law::FO ? "FO" : (l == Law::SOfd ? "SO-fd" : "SO-Lv"); }
-std::string name(Feature f) { return f == Feature::L1 ? "L1" : "L2"; }
+std::string name(Robot r)
+{
+  return r == Robot::Gen3 ? "gen3" : "camera";
+}
+std::string name(Law l)
+{
+  return l == Law::FO ? "FO" : (l == Law::SOfd ? "SO-fd" : "SO-Lv");
+}
+std::string name(Feature f)
+{
+  return f == Feature::L1 ? "L1" : "L2";
+}
 
 // A robot taking camera-frame velocity commands, held for one servo period.
 class VelocityRobot
@@ -238,7 +247,10 @@ std::unique_ptr<VelocityRobot> makeRobot(Robot robot)
 }
 
 // in [s]: FO's error decays as exp(-0.4 t); from 0.4 m, 2 mm needs 13 s. The critically damped SO needs about 3 s.
-double runDuration(Law law) { return law == Law::FO ? 15. : 6.; }
+double runDuration(Law law)
+{
+  return law == Law::FO ? 15. : 6.;
+}
 
 // The tag's black border stays this far inside the 1280x720 image (px); the start has about 11 px.
 const double minCornerMargin = 5.;

@@ -48,7 +48,8 @@ int main()
         robot.setVelocity(vpRobot::CAMERA_FRAME, integrator.integrate(a, dt));
       }
       const double residual = task.getError().frobeniusNorm();
-      const char *name = type == vpServo::CURRENT ? "G1 (current)" : (type == vpServo::DESIRED ? "G2 (desired)" : "G3 (mean)");
+      const char *name =
+          type == vpServo::CURRENT ? "G1 (current)" : (type == vpServo::DESIRED ? "G2 (desired)" : "G3 (mean)");
       std::cout << name << ": image error norm after 8 s = " << residual << std::endl;
       failures += residual < 1e-4 ? 0 : 1;
     }

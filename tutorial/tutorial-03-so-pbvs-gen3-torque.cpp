@@ -48,8 +48,8 @@ int main()
       robot.setTorque(tau);
       robot.step();
       if (k % 1000 == 0)
-        std::cout << "t = " << k / 1000. << " s  |e| = " << task.getError().frobeniusNorm() << "  |tau| = "
-                  << tau.frobeniusNorm() << " N m" << std::endl;
+        std::cout << "t = " << k / 1000. << " s  |e| = " << task.getError().frobeniusNorm()
+                  << "  |tau| = " << tau.frobeniusNorm() << " N m" << std::endl;
     }
     const double residual = task.getError().frobeniusNorm();
     std::cout << "final error norm: " << residual << std::endl;

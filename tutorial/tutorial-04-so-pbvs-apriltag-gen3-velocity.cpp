@@ -32,8 +32,8 @@ int main()
     vpTagPoseEstimator estimator(tag_size, 0, cam);
 
     const vpHomogeneousMatrix cdMo = pose(0.372, 0.183, 0.340, 180, 0, 90).inverse() * bMo; // Table II goal
-    vpPBVSVelocityController servo(vpPBVSVelocityController::SECOND_ORDER,
-                                   vpPBVSVelocityController::TRANSLATION_CDMC, cdMo);
+    vpPBVSVelocityController servo(vpPBVSVelocityController::SECOND_ORDER, vpPBVSVelocityController::TRANSLATION_CDMC,
+                                   cdMo);
     servo.setGains(4.5, 2 * std::sqrt(4.5)); // the paper's kp, critically damped
 
     const double dt = 0.05; // 20 Hz vision

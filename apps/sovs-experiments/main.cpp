@@ -23,7 +23,10 @@ namespace
 {
 std::atomic<bool> stop_requested{false};
 
-extern "C" void onSignal(int) { stop_requested = true; }
+extern "C" void onSignal(int)
+{
+  stop_requested = true;
+}
 
 const char *usage = R"(sovs-experiments: the simulation study of Ribeiro et al., "Second-Order Position-Based Visual
 Servoing of a Robot Manipulator", on a simulated Kinova Gen3 (MuJoCo) under computed torque.
@@ -93,7 +96,7 @@ double toNumber(const std::string &option, const std::string &value, bool positi
 
 template <typename T>
 std::vector<T> parseList(const std::string &option, const std::string &value,
-                         const std::vector<std::pair<std::string, T> > &names)
+                         const std::vector<std::pair<std::string, T>> &names)
 {
   std::vector<T> out;
   for (const std::string &item : split(value)) {
@@ -153,17 +156,21 @@ int main(int argc, char **argv)
         std::cout << usage;
         return EXIT_SUCCESS;
       } else if (a == "--scenario") {
-        const std::vector<std::string> v = parseList<std::string>(
-            a, value(),
-            {{"fixed-L1", "fixed-L1"}, {"fixed-L2", "fixed-L2"}, {"fixed-ibvs", "fixed-ibvs"},
-             {"tracking-L2", "tracking-L2"}, {"real-L1", "real-L1"}, {"real-L2", "real-L2"}});
+        const std::vector<std::string> v = parseList<std::string>(a, value(),
+                                                                  {{"fixed-L1", "fixed-L1"},
+                                                                   {"fixed-L2", "fixed-L2"},
+                                                                   {"fixed-ibvs", "fixed-ibvs"},
+                                                                   {"tracking-L2", "tracking-L2"},
+                                                                   {"real-L1", "real-L1"},
+                                                                   {"real-L2", "real-L2"}});
         scenarios = std::set<std::string>(v.begin(), v.end());
       } else if (a == "--controller")
-        controllers = parseList<Controller>(a, value(), {{"FO", Controller::FO}, {"FOFF", Controller::FOFF},
-                                                         {"SO", Controller::SO}});
+        controllers = parseList<Controller>(
+            a, value(), {{"FO", Controller::FO}, {"FOFF", Controller::FOFF}, {"SO", Controller::SO}});
       else if (a == "--feature")
-        features = parseList<Feature>(a, value(), {{"L1", Feature::L1}, {"L2", Feature::L2}, {"G1", Feature::G1},
-                                                   {"G2", Feature::G2}, {"G3", Feature::G3}});
+        features = parseList<Feature>(
+            a, value(),
+            {{"L1", Feature::L1}, {"L2", Feature::L2}, {"G1", Feature::G1}, {"G2", Feature::G2}, {"G3", Feature::G3}});
       else if (a == "--edot")
         edots = parseList<EDot>(a, value(), {{"Lv", EDot::Lv}, {"Lv-sd", EDot::LvSd}, {"fd", EDot::Fd}});
       else if (a == "--noise")
@@ -220,8 +227,10 @@ int main(int argc, char **argv)
       else if (a == "--velocity-limits") {
         opt.velocity_limits = value();
         if (opt.velocity_limits != "nominal" && opt.velocity_limits != "hard" && opt.velocity_limits != "none")
-          throw vpException(vpException::badValue, "--velocity-limits: unknown value '%s' (expected nominal, hard or "
-                            "none)", opt.velocity_limits.c_str());
+          throw vpException(vpException::badValue,
+                            "--velocity-limits: unknown value '%s' (expected nominal, hard or "
+                            "none)",
+                            opt.velocity_limits.c_str());
       } else if (a == "--model")
         opt.model_file = value();
       else if (a == "--controller-model")
@@ -268,8 +277,8 @@ int main(int argc, char **argv)
         std::cout << "[" << std::setw(2) << i + 1 << "/" << runs.size() << "] " << r.id() << std::flush;
       auto progress = [&](double f) {
         if (tty)
-          std::cout << "\r[" << std::setw(2) << i + 1 << "/" << runs.size() << "] " << r.id() << "  "
-                    << std::setw(3) << static_cast<int>(100 * f) << " %" << std::flush;
+          std::cout << "\r[" << std::setw(2) << i + 1 << "/" << runs.size() << "] " << r.id() << "  " << std::setw(3)
+                    << static_cast<int>(100 * f) << " %" << std::flush;
       };
       const RunResult res = runOne(r, opt, stop_requested, progress);
       if (stop_requested)
@@ -279,8 +288,8 @@ int main(int argc, char **argv)
       if (!opt.quiet) {
         std::cout << (tty ? "\r" : "  ") << "[" << std::setw(2) << i + 1 << "/" << runs.size() << "] " << r.id()
                   << "  t_conv " << (res.metrics.t_conv >= 0 ? std::to_string(res.metrics.t_conv) + " s" : "-")
-                  << ", final " << res.metrics.err_t_final * 1000 << " mm / " << res.metrics.err_r_final
-                  << " deg" << (res.metrics.ok ? "" : "  [not ok: " + res.metrics.note + "]") << std::endl;
+                  << ", final " << res.metrics.err_t_final * 1000 << " mm / " << res.metrics.err_r_final << " deg"
+                  << (res.metrics.ok ? "" : "  [not ok: " + res.metrics.note + "]") << std::endl;
       }
     }
     if (stop_requested)

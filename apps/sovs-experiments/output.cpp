@@ -14,8 +14,14 @@ namespace study
 {
 namespace
 {
-bool has(const std::vector<Controller> &v, Controller c) { return std::find(v.begin(), v.end(), c) != v.end(); }
-bool has(const std::vector<Feature> &v, Feature f) { return std::find(v.begin(), v.end(), f) != v.end(); }
+bool has(const std::vector<Controller> &v, Controller c)
+{
+  return std::find(v.begin(), v.end(), c) != v.end();
+}
+bool has(const std::vector<Feature> &v, Feature f)
+{
+  return std::find(v.begin(), v.end(), f) != v.end();
+}
 
 std::string number(double x, int precision = 6)
 {
@@ -25,13 +31,15 @@ std::string number(double x, int precision = 6)
 }
 
 // Empty for "not defined" (negative sentinel), as metrics.csv asks.
-std::string optional(double x, int precision = 6) { return x < 0. ? std::string() : number(x, precision); }
+std::string optional(double x, int precision = 6)
+{
+  return x < 0. ? std::string() : number(x, precision);
+}
 } // namespace
 
 std::vector<RunSpec> planRuns(const std::set<std::string> &scenarios, const std::vector<Controller> &controllers,
                               const std::vector<Feature> &features, const std::vector<EDot> &edots,
-                              const std::vector<bool> &noises, const std::vector<unsigned int> &seeds,
-                              double duration)
+                              const std::vector<bool> &noises, const std::vector<unsigned int> &seeds, double duration)
 {
   std::vector<RunSpec> runs;
   const std::vector<std::string> order = {"fixed-L1", "fixed-L2", "fixed-ibvs", "tracking-L2", "real-L1", "real-L2"};
@@ -40,7 +48,7 @@ std::vector<RunSpec> planRuns(const std::set<std::string> &scenarios, const std:
       continue;
     const bool real = sc.rfind("real-", 0) == 0;
     const bool tracking = sc == "tracking-L2";
-    std::vector<std::pair<Controller, Feature> > pairs;
+    std::vector<std::pair<Controller, Feature>> pairs;
     if (sc == "fixed-ibvs") {
       for (Feature f : {Feature::G1, Feature::G2, Feature::G3})
         if (has(features, f) && has(controllers, Controller::SO))
@@ -95,7 +103,8 @@ MetricsFile::MetricsFile(const std::string &path) : f(path)
 {
   if (!f)
     throw vpException(vpException::ioError, "cannot write '%s'", path.c_str());
-  f << "scenario,controller,feature,edot,noise,seed,t_conv,err_t_final,err_r_final,rms_err_t,rms_err_r,ss_err_t,path_ratio,"
+  f << "scenario,controller,feature,edot,noise,seed,t_conv,err_t_final,err_r_final,rms_err_t,rms_err_r,ss_err_t,path_"
+       "ratio,"
        "img_path_ratio,tau_tv,tau_max,min_margin_px,est_err_t,est_err_r,lost_frames,ok,note,csv\n";
   f.flush();
 }
@@ -107,9 +116,9 @@ std::string metricsRow(const RunResult &r)
   s << r.spec.scenario << ',' << name(r.spec.controller) << ',' << name(r.spec.feature) << ',' << name(r.spec.edot)
     << ',' << (r.spec.noise ? 1 : 0) << ',' << r.spec.seed << ',' << optional(m.t_conv) << ',' << number(m.err_t_final)
     << ',' << number(m.err_r_final) << ',' << number(m.rms_err_t) << ',' << number(m.rms_err_r) << ','
-    << number(m.ss_err_t) << ',' << optional(m.path_ratio) << ',' << optional(m.img_path_ratio) << ',' << number(m.tau_tv) << ','
-    << number(m.tau_max) << ',' << number(m.min_margin_px, 4) << ',' << optional(m.est_err_t) << ','
-    << optional(m.est_err_r) << ',' << m.lost_frames << ',' << (m.ok ? 1 : 0) << ",\"" << m.note << "\","
+    << number(m.ss_err_t) << ',' << optional(m.path_ratio) << ',' << optional(m.img_path_ratio) << ','
+    << number(m.tau_tv) << ',' << number(m.tau_max) << ',' << number(m.min_margin_px, 4) << ',' << optional(m.est_err_t)
+    << ',' << optional(m.est_err_r) << ',' << m.lost_frames << ',' << (m.ok ? 1 : 0) << ",\"" << m.note << "\","
     << r.csv;
   return s.str();
 }

@@ -16,12 +16,10 @@ namespace study
 //! The runs of the study for a selection; a scenario fixes which features, controllers and estimators apply.
 std::vector<RunSpec> planRuns(const std::set<std::string> &scenarios, const std::vector<Controller> &controllers,
                               const std::vector<Feature> &features, const std::vector<EDot> &edots,
-                              const std::vector<bool> &noises, const std::vector<unsigned int> &seeds,
-                              double duration);
+                              const std::vector<bool> &noises, const std::vector<unsigned int> &seeds, double duration);
 
 //! Runs one spec with the simulation its scenario needs.
-RunResult runOne(const RunSpec &spec, const Options &options, const std::atomic<bool> &stop,
-                 const Progress &progress);
+RunResult runOne(const RunSpec &spec, const Options &options, const std::atomic<bool> &stop, const Progress &progress);
 
 //! metrics.csv, written one row per finished run and flushed at once.
 class MetricsFile

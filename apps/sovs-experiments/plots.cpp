@@ -93,11 +93,11 @@ void writeFigure(const std::string &file, const std::string &title, const std::v
   const std::vector<Panel> left = {{"torque norm", "t (s)", "|tau| (N m)", "", "tau_norm", ""},
                                    {"image plane", "u (px)", "v (px)", "", "", ""},
                                    {"3D camera path", "", "", "", "", ""}};
-  const std::vector<Panel> right = {{"error (solid: position, dashed: rotation)", "t (s)", "m", "deg", "err_t", "err_r"},
-                                    {"camera velocity (solid: |v|, dashed: |w|)", "t (s)", "m/s", "rad/s", "v_norm",
-                                     "w_norm"},
-                                    {"camera acceleration (solid: linear, dashed: angular)", "t (s)", "m/s^2",
-                                     "rad/s^2", "a_lin_norm", "a_ang_norm"}};
+  const std::vector<Panel> right = {
+      {"error (solid: position, dashed: rotation)", "t (s)", "m", "deg", "err_t", "err_r"},
+      {"camera velocity (solid: |v|, dashed: |w|)", "t (s)", "m/s", "rad/s", "v_norm", "w_norm"},
+      {"camera acceleration (solid: linear, dashed: angular)", "t (s)", "m/s^2", "rad/s^2", "a_lin_norm",
+       "a_ang_norm"}};
   // multiplot fills row by row: row r holds left[r], right[r] for noise 0, then for noise 1.
   for (int row = 0; row < 3; ++row)
     for (int noise = 0; noise < 2; ++noise)
@@ -165,8 +165,8 @@ void writeFigure(const std::string &file, const std::string &title, const std::v
              << " with lines lw 1.5 lc rgb '" << colors[i % 6] << "' title '" << label(runs[i]->spec)
              << (bounded(*runs[i]) ? "" : " (diverged, clipped)") << "'";
           if (!p.y2.empty())
-            gp << ", '" << csv << "' every ::1 using " << c["time"] << ":" << c[p.y2] << " axes x1y2 with lines dt 2 lc rgb '"
-               << colors[i % 6] << "' notitle";
+            gp << ", '" << csv << "' every ::1 using " << c["time"] << ":" << c[p.y2]
+               << " axes x1y2 with lines dt 2 lc rgb '" << colors[i % 6] << "' notitle";
         }
         gp << "\n";
       }
@@ -278,9 +278,11 @@ void writeFigures(const std::vector<RunResult> &runs, const Options &opt)
               opt);
   writeFigure("fig4-tracking", "Tracking with L_s^2: FO, FOFF and SO with three e-dot estimates (cf. Fig. 4)",
               select([](const RunSpec &s) { return s.scenario == "tracking-L2"; }), opt);
-  writeRealFigures("fig5-real-L1", "fig7-real-L1-image", "Rendered tag, velocity-level PBVS on the Gen3, L_s^1 (cf. Figs. 5, 7)",
+  writeRealFigures("fig5-real-L1", "fig7-real-L1-image",
+                   "Rendered tag, velocity-level PBVS on the Gen3, L_s^1 (cf. Figs. 5, 7)",
                    select([](const RunSpec &s) { return s.scenario == "real-L1"; }), opt);
-  writeRealFigures("fig6-real-L2", "fig8-real-L2-image", "Rendered tag, velocity-level PBVS on the Gen3, L_s^2 (cf. Figs. 6, 8)",
+  writeRealFigures("fig6-real-L2", "fig8-real-L2-image",
+                   "Rendered tag, velocity-level PBVS on the Gen3, L_s^2 (cf. Figs. 6, 8)",
                    select([](const RunSpec &s) { return s.scenario == "real-L2"; }), opt);
 }
 } // namespace study

@@ -49,9 +49,9 @@ std::array<double, 8> project(const Scene &scene, const vpCameraParameters &cam,
 } // namespace
 
 Recorder::Recorder(const Scene &scene_, const std::string &csv_path, unsigned int n_s_, unsigned int n_joints_)
-  : scene(scene_), csv(csv_path), n_s(n_s_), n_joints(n_joints_), rows(0), cam(scene_.cam), path_length(0.),
-    tau_tv(0.), tau_max(0.), sum_t2(0.), sum_r2(0.), last_t(0.), has_prev(false), img_start(), img_prev(),
-    img_length(), has_img(false), min_margin(1e9)
+    : scene(scene_), csv(csv_path), n_s(n_s_), n_joints(n_joints_), rows(0), cam(scene_.cam), path_length(0.),
+      tau_tv(0.), tau_max(0.), sum_t2(0.), sum_r2(0.), last_t(0.), has_prev(false), img_start(), img_prev(),
+      img_length(), has_img(false), min_margin(1e9)
 {
   if (!csv)
     throw vpException(vpException::ioError, "cannot write the time series file '%s'", csv_path.c_str());
@@ -65,11 +65,15 @@ Recorder::Recorder(const Scene &scene_, const std::string &csv_path, unsigned in
   header(csv, "q", n_joints);
   header(csv, "dq", n_joints);
   header(csv, "tau", n_joints);
-  csv << ",x,y,z,tx,ty,tz,xd,yd,zd,txd,tyd,tzd,err_t,err_r,px_u0,px_v0,px_u1,px_v1,px_u2,px_v2,px_u3,px_v3,tau_norm,v_norm,w_norm,"
+  csv << ",x,y,z,tx,ty,tz,xd,yd,zd,txd,tyd,tzd,err_t,err_r,px_u0,px_v0,px_u1,px_v1,px_u2,px_v2,px_u3,px_v3,tau_norm,v_"
+         "norm,w_norm,"
          "a_lin_norm,a_ang_norm\n";
 }
 
-Recorder::~Recorder() { csv.flush(); }
+Recorder::~Recorder()
+{
+  csv.flush();
+}
 
 void Recorder::errors(double t, const vpHomogeneousMatrix &bMc, double &et, double &er) const
 {
@@ -144,8 +148,8 @@ void Recorder::log(double t, const vpHomogeneousMatrix &bMc, const ServoState &s
   csv << ',' << et << ',' << er;
   for (double x : uv)
     csv << ',' << x;
-  csv << ',' << tau.frobeniusNorm() << ',' << norm3(servo.v, 0) << ',' << norm3(servo.v, 3) << ','
-      << norm3(servo.a, 0) << ',' << norm3(servo.a, 3) << '\n';
+  csv << ',' << tau.frobeniusNorm() << ',' << norm3(servo.v, 0) << ',' << norm3(servo.v, 3) << ',' << norm3(servo.a, 0)
+      << ',' << norm3(servo.a, 3) << '\n';
   // A run cut short keeps what it had written.
   if (++rows % 50 == 0)
     csv.flush();

@@ -111,8 +111,9 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt)
   for (const char *sc : {"fixed-L1"}) {
     const Metrics *fo = L.get(sc, FO, Feature::L1, None, false), *ff = L.get(sc, FOFF, Feature::L1, None, false),
                   *so = L.get(sc, SO, Feature::L1, Lv, false);
-    claims.push_back(claim("III-A-1", "With L_s^1 there is little difference between FO, FOFF and SO: convergence times "
-                                      "within 25 % of each other and path ratios within 5 %",
+    claims.push_back(claim("III-A-1",
+                           "With L_s^1 there is little difference between FO, FOFF and SO: convergence times "
+                           "within 25 % of each other and path ratios within 5 %",
                            {fo, ff, so}, [&](std::ostringstream &ev) {
                              ev << "t_conv FO " << fmt(fo->t_conv) << " s, FOFF " << fmt(ff->t_conv) << " s, SO "
                                 << fmt(so->t_conv) << " s; path ratio " << fmt(fo->path_ratio, 4) << ", "
@@ -171,7 +172,8 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt)
 
   // Section III-A-2, SO-IBVS against SO-PBVS.
   {
-    const Metrics *l1 = L.get("fixed-L1", SO, Feature::L1, Lv, false), *l2 = L.get("fixed-L2", SO, Feature::L2, Lv, false),
+    const Metrics *l1 = L.get("fixed-L1", SO, Feature::L1, Lv, false),
+                  *l2 = L.get("fixed-L2", SO, Feature::L2, Lv, false),
                   *g1 = L.get("fixed-ibvs", SO, Feature::G1, Lv, false),
                   *g2 = L.get("fixed-ibvs", SO, Feature::G2, Lv, false),
                   *g3 = L.get("fixed-ibvs", SO, Feature::G3, Lv, false);
@@ -191,22 +193,24 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt)
                              ev << "path ratio G1 " << fmt(g1->path_ratio, 4) << ", L1 " << fmt(l1->path_ratio, 4);
                              return g1->path_ratio > l1->path_ratio;
                            }));
-    claims.push_back(claim("III-A-2", "In 3D, SO-IBVS with G^3 performs well but converges more slowly than SO-PBVS "
-                                      "with L_s^1",
+    claims.push_back(claim("III-A-2",
+                           "In 3D, SO-IBVS with G^3 performs well but converges more slowly than SO-PBVS "
+                           "with L_s^1",
                            {l1, g3}, [&](std::ostringstream &ev) {
                              ev << "t_conv G3 " << fmt(g3->t_conv) << " s, L1 " << fmt(l1->t_conv)
                                 << " s; path ratio G3 " << fmt(g3->path_ratio, 4);
                              return l1->t_conv >= 0. && (g3->t_conv < 0. || g3->t_conv > l1->t_conv);
                            }));
-    claims.push_back(claim("III-A-2", "SO-IBVS with G^2 deteriorates significantly (largest RMS position error of the "
-                                      "five)",
-                           {l1, l2, g1, g2, g3}, [&](std::ostringstream &ev) {
-                             ev << "RMS position error G2 " << fmt(1000 * g2->rms_err_t) << " mm, G1 "
-                                << fmt(1000 * g1->rms_err_t) << ", G3 " << fmt(1000 * g3->rms_err_t) << ", L1 "
-                                << fmt(1000 * l1->rms_err_t) << ", L2 " << fmt(1000 * l2->rms_err_t) << " mm";
-                             return g2->rms_err_t > std::max({g1->rms_err_t, g3->rms_err_t, l1->rms_err_t,
-                                                              l2->rms_err_t});
-                           }));
+    claims.push_back(
+        claim("III-A-2",
+              "SO-IBVS with G^2 deteriorates significantly (largest RMS position error of the "
+              "five)",
+              {l1, l2, g1, g2, g3}, [&](std::ostringstream &ev) {
+                ev << "RMS position error G2 " << fmt(1000 * g2->rms_err_t) << " mm, G1 " << fmt(1000 * g1->rms_err_t)
+                   << ", G3 " << fmt(1000 * g3->rms_err_t) << ", L1 " << fmt(1000 * l1->rms_err_t) << ", L2 "
+                   << fmt(1000 * l2->rms_err_t) << " mm";
+                return g2->rms_err_t > std::max({g1->rms_err_t, g3->rms_err_t, l1->rms_err_t, l2->rms_err_t});
+              }));
   }
 
   // Section III-B, tracking.
@@ -222,9 +226,8 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt)
     claims.push_back(claim("III-B", "FO and FOFF track translation worse than every SO variant (RMS position error)",
                            {fo, ff, s1, s2, s3}, [&](std::ostringstream &ev) {
                              ev << "RMS position error FO " << fmt(1000 * fo->rms_err_t) << ", FOFF "
-                                << fmt(1000 * ff->rms_err_t) << ", SO Lv " << fmt(1000 * s1->rms_err_t)
-                                << ", SO Lv-sd " << fmt(1000 * s2->rms_err_t) << ", SO fd " << fmt(1000 * s3->rms_err_t)
-                                << " mm";
+                                << fmt(1000 * ff->rms_err_t) << ", SO Lv " << fmt(1000 * s1->rms_err_t) << ", SO Lv-sd "
+                                << fmt(1000 * s2->rms_err_t) << ", SO fd " << fmt(1000 * s3->rms_err_t) << " mm";
                              const double so_worst = std::max({s1->rms_err_t, s2->rms_err_t, s3->rms_err_t});
                              return std::min(fo->rms_err_t, ff->rms_err_t) > so_worst;
                            }));
@@ -234,48 +237,52 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt)
                                 << ", SO Lv " << fmt(s1->rms_err_r) << ", SO Lv-sd " << fmt(s2->rms_err_r) << " deg";
                              return std::max(fo->rms_err_r, ff->rms_err_r) < std::min(s1->rms_err_r, s2->rms_err_r);
                            }));
-    claims.push_back(claim("III-B", "With e-dot = L v - s*-dot the translation tracking error drops significantly "
-                                    "against e-dot = L v (by more than 30 %)",
+    claims.push_back(claim("III-B",
+                           "With e-dot = L v - s*-dot the translation tracking error drops significantly "
+                           "against e-dot = L v (by more than 30 %)",
                            {s1, s2}, [&](std::ostringstream &ev) {
                              ev << "RMS position error Lv-sd " << fmt(1000 * s2->rms_err_t) << " mm against Lv "
                                 << fmt(1000 * s1->rms_err_t) << " mm";
                              return s2->rms_err_t < 0.7 * s1->rms_err_t;
                            }));
-    claims.push_back(claim("III-B", "The orientation error is unchanged between e-dot = L v and L v - s*-dot (within "
-                                    "5 %)",
+    claims.push_back(claim("III-B",
+                           "The orientation error is unchanged between e-dot = L v and L v - s*-dot (within "
+                           "5 %)",
                            {s1, s2}, [&](std::ostringstream &ev) {
                              ev << "RMS rotation error Lv " << fmt(s1->rms_err_r, 4) << " deg, Lv-sd "
                                 << fmt(s2->rms_err_r, 4) << " deg";
                              return std::fabs(s1->rms_err_r - s2->rms_err_r) <= 0.05 * s1->rms_err_r;
                            }));
-    claims.push_back(claim("III-B", "Without noise, e-dot by finite difference tracks best (lowest RMS position and "
-                                    "rotation errors of all five)",
-                           {fo, ff, s1, s2, s3}, [&](std::ostringstream &ev) {
-                             ev << "SO fd: " << fmt(1000 * s3->rms_err_t) << " mm, " << fmt(s3->rms_err_r)
-                                << " deg; best of the others: "
-                                << fmt(1000 * std::min({fo->rms_err_t, ff->rms_err_t, s1->rms_err_t, s2->rms_err_t}))
-                                << " mm, " << fmt(std::min({fo->rms_err_r, ff->rms_err_r, s1->rms_err_r, s2->rms_err_r}))
-                                << " deg";
-                             return s3->rms_err_t < std::min({fo->rms_err_t, ff->rms_err_t, s1->rms_err_t, s2->rms_err_t}) &&
-                                    s3->rms_err_r < std::min({fo->rms_err_r, ff->rms_err_r, s1->rms_err_r, s2->rms_err_r});
-                           }));
-    claims.push_back(claim("III-B", "With noise, e-dot by finite difference behaves worst of the SO variants (largest "
-                                    "torque total variation)",
+    claims.push_back(claim(
+        "III-B",
+        "Without noise, e-dot by finite difference tracks best (lowest RMS position and "
+        "rotation errors of all five)",
+        {fo, ff, s1, s2, s3}, [&](std::ostringstream &ev) {
+          ev << "SO fd: " << fmt(1000 * s3->rms_err_t) << " mm, " << fmt(s3->rms_err_r) << " deg; best of the others: "
+             << fmt(1000 * std::min({fo->rms_err_t, ff->rms_err_t, s1->rms_err_t, s2->rms_err_t})) << " mm, "
+             << fmt(std::min({fo->rms_err_r, ff->rms_err_r, s1->rms_err_r, s2->rms_err_r})) << " deg";
+          return s3->rms_err_t < std::min({fo->rms_err_t, ff->rms_err_t, s1->rms_err_t, s2->rms_err_t}) &&
+                 s3->rms_err_r < std::min({fo->rms_err_r, ff->rms_err_r, s1->rms_err_r, s2->rms_err_r});
+        }));
+    claims.push_back(claim("III-B",
+                           "With noise, e-dot by finite difference behaves worst of the SO variants (largest "
+                           "torque total variation)",
                            {s1n, s2n, s3n}, [&](std::ostringstream &ev) {
                              ev << "tau_tv SO fd " << fmt(s3n->tau_tv) << ", Lv " << fmt(s1n->tau_tv) << ", Lv-sd "
                                 << fmt(s2n->tau_tv) << " N m/s";
                              return s3n->tau_tv > s1n->tau_tv && s3n->tau_tv > s2n->tau_tv;
                            }));
-    claims.push_back(claim("III-B", "e-dot = L v - s*-dot is the best compromise: with noise it has the lowest RMS "
-                                    "position error of all five, with a torque variation below the finite "
-                                    "difference's",
+    claims.push_back(claim("III-B",
+                           "e-dot = L v - s*-dot is the best compromise: with noise it has the lowest RMS "
+                           "position error of all five, with a torque variation below the finite "
+                           "difference's",
                            {fon, ffn, s1n, s2n, s3n}, [&](std::ostringstream &ev) {
                              ev << "noisy RMS position error SO Lv-sd " << fmt(1000 * s2n->rms_err_t) << " mm, SO fd "
                                 << fmt(1000 * s3n->rms_err_t) << ", SO Lv " << fmt(1000 * s1n->rms_err_t) << ", FO "
                                 << fmt(1000 * fon->rms_err_t) << ", FOFF " << fmt(1000 * ffn->rms_err_t)
                                 << " mm; tau_tv Lv-sd " << fmt(s2n->tau_tv) << ", fd " << fmt(s3n->tau_tv);
-                             return s2n->rms_err_t <= std::min({fon->rms_err_t, ffn->rms_err_t, s1n->rms_err_t,
-                                                                s3n->rms_err_t}) &&
+                             return s2n->rms_err_t <=
+                                        std::min({fon->rms_err_t, ffn->rms_err_t, s1n->rms_err_t, s3n->rms_err_t}) &&
                                     s2n->tau_tv < s3n->tau_tv;
                            }));
   }
@@ -292,9 +299,10 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt)
                              return fo->t_conv >= 0. && s1->t_conv >= 0. && s2->t_conv >= 0. &&
                                     s1->t_conv < fo->t_conv && s2->t_conv < fo->t_conv;
                            }));
-    claims.push_back(claim("IV", std::string("With ") + name(f) +
-                                     ", SO with e-dot by finite difference is the noisiest command (largest torque "
-                                     "total variation of the velocity loop), SO with L v smooth",
+    claims.push_back(claim("IV",
+                           std::string("With ") + name(f) +
+                               ", SO with e-dot by finite difference is the noisiest command (largest torque "
+                               "total variation of the velocity loop), SO with L v smooth",
                            {fo, s1, s2}, [&](std::ostringstream &ev) {
                              ev << "tau_tv SO fd " << fmt(s1->tau_tv) << ", SO Lv " << fmt(s2->tau_tv) << ", FO "
                                 << fmt(fo->tau_tv) << " N m/s";
@@ -302,7 +310,8 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt)
                            }));
   }
   {
-    const Metrics *fo = L.get("real-L2", FO, Feature::L2, None, false), *s1 = L.get("real-L2", SO, Feature::L2, Fd, false),
+    const Metrics *fo = L.get("real-L2", FO, Feature::L2, None, false),
+                  *s1 = L.get("real-L2", SO, Feature::L2, Fd, false),
                   *s2 = L.get("real-L2", SO, Feature::L2, Lv, false);
     claims.push_back(claim("IV", "With L2, the SO formulations give a better 3D path than FO (smaller path ratio)",
                            {fo, s1, s2}, [&](std::ostringstream &ev) {
@@ -331,14 +340,16 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt)
      << "| section | claim | verdict | measured |\n|---|---|---|---|\n";
   for (const Claim &c : claims)
     md << "| " << c.where << " | " << c.text << " | "
-       << (c.verdict == 1 ? "reproduced" : (c.verdict == 0 ? "**not reproduced**" : "not run")) << " | "
-       << c.evidence << " |\n";
+       << (c.verdict == 1 ? "reproduced" : (c.verdict == 0 ? "**not reproduced**" : "not run")) << " | " << c.evidence
+       << " |\n";
 
   md << "\n## Metrics\n\n"
      << "t_conv: first time after which the true position and rotation errors both stay below 2 % of their initial "
         "values (- if never, and for tracking, which starts on the trajectory). Errors are the true camera pose "
-        "against the desired one; steady: RMS position error over the last 20 % of the run. path ratio: camera path length over the start-end distance (- for tracking, and "
-        "when that distance is below 1 mm). image path: the same for the marker corners in the image. tau_tv: sum over joints of "
+        "against the desired one; steady: RMS position error over the last 20 % of the run. path ratio: camera path "
+        "length over the start-end distance (- for tracking, and "
+        "when that distance is below 1 mm). image path: the same for the marker corners in the image. tau_tv: sum over "
+        "joints of "
         "|tau_k - tau_(k-1)| per second. margin: smallest distance of a corner to the image border (negative: "
         "outside; the simulated camera of section III has no field-of-view limit).\n\n"
      << "| scenario | controller | feature | edot | noise | seed | t_conv (s) | final (mm) | final (deg) | RMS (mm) | "
@@ -348,14 +359,14 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt)
     const Metrics &m = r.metrics;
     md << "| " << r.spec.scenario << " | " << name(r.spec.controller) << " | " << name(r.spec.feature) << " | "
        << name(r.spec.edot) << " | " << (r.spec.noise ? 1 : 0) << " | " << r.spec.seed << " | " << fmt(m.t_conv)
-       << " | " << fmt(1000 * m.err_t_final) << " | " << fmt(m.err_r_final) << " | " << fmt(1000 * m.rms_err_t)
-       << " | " << fmt(m.rms_err_r) << " | " << fmt(1000 * m.ss_err_t) << " | " << fmt(m.path_ratio, 4) << " | " << fmt(m.img_path_ratio, 4) << " | "
-       << fmt(m.tau_tv) << " | " << fmt(m.tau_max) << " | " << std::setprecision(4) << m.min_margin_px << " | "
-       << (m.ok ? "1" : "0 (" + m.note + ")") << " |\n";
+       << " | " << fmt(1000 * m.err_t_final) << " | " << fmt(m.err_r_final) << " | " << fmt(1000 * m.rms_err_t) << " | "
+       << fmt(m.rms_err_r) << " | " << fmt(1000 * m.ss_err_t) << " | " << fmt(m.path_ratio, 4) << " | "
+       << fmt(m.img_path_ratio, 4) << " | " << fmt(m.tau_tv) << " | " << fmt(m.tau_max) << " | " << std::setprecision(4)
+       << m.min_margin_px << " | " << (m.ok ? "1" : "0 (" + m.note + ")") << " |\n";
   }
   md << "\n## Figures\n\n";
-  for (const char *f : {"fig2-fixed-L1", "fig2-fixed-L2", "fig3-ibvs", "fig4-tracking", "fig5-real-L1",
-                        "fig6-real-L2", "fig7-real-L1-image", "fig8-real-L2-image"})
+  for (const char *f : {"fig2-fixed-L1", "fig2-fixed-L2", "fig3-ibvs", "fig4-tracking", "fig5-real-L1", "fig6-real-L2",
+                        "fig7-real-L1-image", "fig8-real-L2-image"})
     md << "- [" << f << ".png](" << f << ".png)\n";
 }
 } // namespace study

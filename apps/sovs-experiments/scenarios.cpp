@@ -27,9 +27,15 @@ void toPaperPose(const vpHomogeneousMatrix &M, double p[6])
   p[5] = vpMath::deg(r[0]);
 }
 
-vpCameraParameters paperCamera() { return vpCameraParameters(1297., 1298., 620.9, 238.2); }
+vpCameraParameters paperCamera()
+{
+  return vpCameraParameters(1297., 1298., 620.9, 238.2);
+}
 
-vpCameraParameters gen3Camera() { return vpCameraParameters(1297.672904, 1298.631344, 620.914026, 238.280325); }
+vpCameraParameters gen3Camera()
+{
+  return vpCameraParameters(1297.672904, 1298.631344, 620.914026, 238.280325);
+}
 
 double quinticPhase(double t, double tf)
 {

@@ -4,7 +4,10 @@
 
 namespace study
 {
-const char *name(Controller c) { return c == Controller::FO ? "FO" : (c == Controller::FOFF ? "FOFF" : "SO"); }
+const char *name(Controller c)
+{
+  return c == Controller::FO ? "FO" : (c == Controller::FOFF ? "FOFF" : "SO");
+}
 
 const char *name(Feature f)
 {

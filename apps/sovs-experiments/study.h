@@ -34,50 +34,51 @@ struct RunSpec {
 //! Options shared by all runs (rates, noise levels, gains, model mismatch).
 struct Options {
   std::string out_dir = "results";
-  std::string model_file;               //!< MJCF of the plant
-  std::string controller_model_file;    //!< MJCF of the controller's model (the plant's unless set)
-  double mass_scale = 1.;               //!< controller model mass / plant mass
-  double friction_scale = 1.;           //!< controller model friction / plant friction
-  double servo_rate = 20.;              //!< in [Hz]: measurement and visual control law
-  double torque_rate = 1000.;           //!< in [Hz]: joint mapping and computed torque
-  double physics_rate = 1000.;          //!< in [Hz]: MuJoCo time step
-  double log_rate = 100.;               //!< in [Hz]: rows of the per-run CSV
-  double fd_dt = 0.05;                  //!< in [s]: finite-difference step of e-dot (the paper's delta t)
-  double sigma_t = 0.005;               //!< in [m]: pose noise, per axis
-  double sigma_r_deg = 0.5;             //!< in [deg]: orientation noise, per axis of a rotation vector
-  double sigma_px = 2.;                 //!< in [px]: image-point noise (IBVS)
-  bool noisy_mapping = true;            //!< the noisy pose also enters the adjoint of (21)-(23), as in the paper
-  double so_kp = 11.56, so_kd = 6.8;    //!< SO gains (the paper's)
-  double fo_kp = 2.35, fo_mu = 2.35;    //!< FO gain lambda and the mu of (26)
-  double fo_gamma = 8.;                 //!< in [1/s]: the gamma of (27)-(28)
-  double real_fo_kp = 0.4;              //!< section IV FO gain (the paper's)
+  std::string model_file;                    //!< MJCF of the plant
+  std::string controller_model_file;         //!< MJCF of the controller's model (the plant's unless set)
+  double mass_scale = 1.;                    //!< controller model mass / plant mass
+  double friction_scale = 1.;                //!< controller model friction / plant friction
+  double servo_rate = 20.;                   //!< in [Hz]: measurement and visual control law
+  double torque_rate = 1000.;                //!< in [Hz]: joint mapping and computed torque
+  double physics_rate = 1000.;               //!< in [Hz]: MuJoCo time step
+  double log_rate = 100.;                    //!< in [Hz]: rows of the per-run CSV
+  double fd_dt = 0.05;                       //!< in [s]: finite-difference step of e-dot (the paper's delta t)
+  double sigma_t = 0.005;                    //!< in [m]: pose noise, per axis
+  double sigma_r_deg = 0.5;                  //!< in [deg]: orientation noise, per axis of a rotation vector
+  double sigma_px = 2.;                      //!< in [px]: image-point noise (IBVS)
+  bool noisy_mapping = true;                 //!< the noisy pose also enters the adjoint of (21)-(23), as in the paper
+  double so_kp = 11.56, so_kd = 6.8;         //!< SO gains (the paper's)
+  double fo_kp = 2.35, fo_mu = 2.35;         //!< FO gain lambda and the mu of (26)
+  double fo_gamma = 8.;                      //!< in [1/s]: the gamma of (27)-(28)
+  double real_fo_kp = 0.4;                   //!< section IV FO gain (the paper's)
   double real_so_kp = -1., real_so_kd = -1.; //!< section IV SO gains; < 0: the paper's per run (see vision_run.cpp)
-  double occlusion_start = -1.;         //!< in [s]: section IV, hide the marker from this time (< 0: never)
-  double occlusion_duration = 1.;       //!< in [s]
+  double occlusion_start = -1.;              //!< in [s]: section IV, hide the marker from this time (< 0: never)
+  double occlusion_duration = 1.;            //!< in [s]
   bool real_free_camera = false;
-  std::string velocity_limits = "hard"; //!< plant joint speed limits: nominal (the model file's), hard, none        //!< section IV on vpSimulatorCamera instead of the Gen3 velocity mode
+  std::string velocity_limits = "hard"; //!< plant joint speed limits: nominal (the model file's), hard, none //!<
+                                        //!< section IV on vpSimulatorCamera instead of the Gen3 velocity mode
   bool plots = true;
   bool quiet = false;
 };
 
 //! The metrics of one run (metrics.csv columns).
 struct Metrics {
-  double t_conv = -1.;      //!< in [s]; < 0 when the error never stays below 2 % of its initial value
-  double err_t_final = 0.;  //!< in [m]
-  double err_r_final = 0.;  //!< in [deg]
-  double rms_err_t = 0.;    //!< in [m]
-  double rms_err_r = 0.;    //!< in [deg]
-  double ss_err_t = 0.;     //!< in [m]: RMS position error over the last 20 % of the run (steady state)
-  double path_ratio = -1.;  //!< camera path length over the start-end distance; < 0 when that distance is < 1 mm
+  double t_conv = -1.;         //!< in [s]; < 0 when the error never stays below 2 % of its initial value
+  double err_t_final = 0.;     //!< in [m]
+  double err_r_final = 0.;     //!< in [deg]
+  double rms_err_t = 0.;       //!< in [m]
+  double rms_err_r = 0.;       //!< in [deg]
+  double ss_err_t = 0.;        //!< in [m]: RMS position error over the last 20 % of the run (steady state)
+  double path_ratio = -1.;     //!< camera path length over the start-end distance; < 0 when that distance is < 1 mm
   double img_path_ratio = -1.; //!< mean over the 4 corners of the image path length over the start-end distance
-  double tau_tv = 0.;       //!< in [N·m/s]: sum of |tau_k - tau_(k-1)| over joints and samples, per second
-  double tau_max = 0.;      //!< in [N·m]
-  double min_margin_px = 0.; //!< smallest distance of a marker corner to the image border (negative: outside)
-  double est_err_t = -1.;   //!< in [m]: RMS error of the detected pose (section IV; < 0 otherwise)
-  double est_err_r = -1.;   //!< in [deg]
-  int lost_frames = 0;      //!< images without an accepted pose (section IV)
-  bool ok = true;           //!< no limit was hit and the state stayed finite and bounded
-  std::string note;         //!< why ok is false, if it is
+  double tau_tv = 0.;          //!< in [N·m/s]: sum of |tau_k - tau_(k-1)| over joints and samples, per second
+  double tau_max = 0.;         //!< in [N·m]
+  double min_margin_px = 0.;   //!< smallest distance of a marker corner to the image border (negative: outside)
+  double est_err_t = -1.;      //!< in [m]: RMS error of the detected pose (section IV; < 0 otherwise)
+  double est_err_r = -1.;      //!< in [deg]
+  int lost_frames = 0;         //!< images without an accepted pose (section IV)
+  bool ok = true;              //!< no limit was hit and the state stayed finite and bounded
+  std::string note;            //!< why ok is false, if it is
 };
 
 struct RunResult {

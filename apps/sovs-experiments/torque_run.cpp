@@ -236,9 +236,9 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
   } else {
     for (int i = 0; i < 4; ++i)
       so.addFeature(p[i], p_star[i]);
-    so.setInteractionMatrixType(spec.feature == Feature::G1 ? vpServo::CURRENT
-                                                            : (spec.feature == Feature::G2 ? vpServo::DESIRED
-                                                                                           : vpServo::MEAN));
+    so.setInteractionMatrixType(spec.feature == Feature::G1
+                                    ? vpServo::CURRENT
+                                    : (spec.feature == Feature::G2 ? vpServo::DESIRED : vpServo::MEAN));
   }
   so.setGains(opt.so_kp, opt.so_kd);
   if (spec.edot == EDot::Fd)
@@ -277,64 +277,65 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
     }
     const vpHomogeneousMatrix bMc = plant.get_fMc();
 
-    if (k % torque_per_servo == 0) try {
-      // Measurement: the pose (noisy or not), the camera twist from the encoders through the controller's model.
-      const vpHomogeneousMatrix bMc_meas =
-          (spec.noise && pbvs) ? noisyPose(bMc, opt.sigma_t, vpMath::rad(opt.sigma_r_deg), rng) : bMc;
-      if (opt.noisy_mapping)
-        mapping_model.setMeasuredFrame(bMc, bMc_meas);
-      model.update(q_e, dq_e);
-      const Eigen::Matrix<double, 6, 1> v_e = model.get_cJc() * dq_e;
-      servo.v = toVisp(v_e);
-      updateFeatures(time, bMc_meas, bMc, rng);
+    if (k % torque_per_servo == 0)
+      try {
+        // Measurement: the pose (noisy or not), the camera twist from the encoders through the controller's model.
+        const vpHomogeneousMatrix bMc_meas =
+            (spec.noise && pbvs) ? noisyPose(bMc, opt.sigma_t, vpMath::rad(opt.sigma_r_deg), rng) : bMc;
+        if (opt.noisy_mapping)
+          mapping_model.setMeasuredFrame(bMc, bMc_meas);
+        model.update(q_e, dq_e);
+        const Eigen::Matrix<double, 6, 1> v_e = model.get_cJc() * dq_e;
+        servo.v = toVisp(v_e);
+        updateFeatures(time, bMc_meas, bMc, rng);
 
-      vpColVector sd(3), sd_dot(3), sd_ddot(3);
-      scene.desiredObjectTranslation(time, sd, sd_dot, sd_ddot);
-      vpColVector s_star_dot(dim, 0.), s_star_ddot(dim, 0.);
-      if (spec.feature == Feature::L2)
-        for (unsigned int i = 0; i < 3; ++i) {
-          s_star_dot[i] = sd_dot[i];
-          s_star_ddot[i] = sd_ddot[i];
+        vpColVector sd(3), sd_dot(3), sd_ddot(3);
+        scene.desiredObjectTranslation(time, sd, sd_dot, sd_ddot);
+        vpColVector s_star_dot(dim, 0.), s_star_ddot(dim, 0.);
+        if (spec.feature == Feature::L2)
+          for (unsigned int i = 0; i < 3; ++i) {
+            s_star_dot[i] = sd_dot[i];
+            s_star_ddot[i] = sd_ddot[i];
+          }
+        if (spec.controller == Controller::SO) {
+          so.setDesiredFeatureRate(s_star_dot);
+          so.setDesiredFeatureAcceleration(s_star_ddot);
+          so.computeControlLaw(servo.v, servo.a);
+          servo.e = so.getError();
+          servo.e_dot = so.getErrorDerivative();
+        } else {
+          if (scene.tracking)
+            fo->setDesiredFeatureRate(s_star_dot);
+          servo.a = fo->computeControlLaw(servo.v, time);
+          servo.e = fo_task.getError();
+          servo.e_dot = vpColVector(dim, 0.);
         }
-      if (spec.controller == Controller::SO) {
-        so.setDesiredFeatureRate(s_star_dot);
-        so.setDesiredFeatureAcceleration(s_star_ddot);
-        so.computeControlLaw(servo.v, servo.a);
-        servo.e = so.getError();
-        servo.e_dot = so.getErrorDerivative();
-      } else {
-        if (scene.tracking)
-          fo->setDesiredFeatureRate(s_star_dot);
-        servo.a = fo->computeControlLaw(servo.v, time);
-        servo.e = fo_task.getError();
-        servo.e_dot = vpColVector(dim, 0.);
+        servo.s = vpColVector(dim);
+        servo.s_star = vpColVector(dim);
+        for (unsigned int i = 0; i < dim; ++i)
+          servo.s_star[i] = 0.;
+        if (pbvs) {
+          for (unsigned int i = 0; i < 3; ++i) {
+            servo.s[i] = t[i];
+            servo.s_star[i] = t_star[i];
+            servo.s[3 + i] = q[i];
+          }
+        } else {
+          for (unsigned int i = 0; i < 4; ++i) {
+            servo.s[2 * i] = p[i].get_x();
+            servo.s[2 * i + 1] = p[i].get_y();
+            servo.s_star[2 * i] = p_star[i].get_x();
+            servo.s_star[2 * i + 1] = p_star[i].get_y();
+          }
+        }
+        for (unsigned int i = 0; i < 6; ++i)
+          a_e[i] = servo.a[i];
+      } catch (const vpException &e) {
+        // A feature that can no longer be measured (a point behind the camera, say) ends this run, not the study.
+        ok = false;
+        note << "stopped at t = " << time << " s: " << e.getMessage() << ". ";
+        break;
       }
-      servo.s = vpColVector(dim);
-      servo.s_star = vpColVector(dim);
-      for (unsigned int i = 0; i < dim; ++i)
-        servo.s_star[i] = 0.;
-      if (pbvs) {
-        for (unsigned int i = 0; i < 3; ++i) {
-          servo.s[i] = t[i];
-          servo.s_star[i] = t_star[i];
-          servo.s[3 + i] = q[i];
-        }
-      } else {
-        for (unsigned int i = 0; i < 4; ++i) {
-          servo.s[2 * i] = p[i].get_x();
-          servo.s[2 * i + 1] = p[i].get_y();
-          servo.s_star[2 * i] = p_star[i].get_x();
-          servo.s_star[2 * i + 1] = p_star[i].get_y();
-        }
-      }
-      for (unsigned int i = 0; i < 6; ++i)
-        a_e[i] = servo.a[i];
-    } catch (const vpException &e) {
-      // A feature that can no longer be measured (a point behind the camera, say) ends this run, not the study.
-      ok = false;
-      note << "stopped at t = " << time << " s: " << e.getMessage() << ". ";
-      break;
-    }
 
     ct.compute(q_e, dq_e, a_e, tau_e);
     for (unsigned int i = 0; i < n; ++i)

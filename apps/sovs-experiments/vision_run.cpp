@@ -158,8 +158,7 @@ RunResult runVision(const RunSpec &spec, const Options &opt, const std::atomic<b
       const vpColVector tau = arm ? arm->getAppliedTorques() : empty;
       rec.sample(tj, bMcj, tau);
       if ((k * physics_per_servo + j) % physics_per_log == 0)
-        rec.log(tj, bMcj, state, arm ? arm->getJointPositions() : empty, arm ? arm->getJointVelocities() : empty,
-                tau);
+        rec.log(tj, bMcj, state, arm ? arm->getJointPositions() : empty, arm ? arm->getJointVelocities() : empty, tau);
       if (k == total)
         break;
       if (arm)

@@ -75,8 +75,8 @@ class TorqueLoop
 {
 public:
   TorqueLoop(const Eigen::VectorXd &q0, const Eigen::VectorXd &dq0)
-    : model(arm_file, camera_site), ct(model), t(vpFeatureTranslationSecondOrder::cdMc),
-      r(vpFeatureQuaternion::cdRc), q(q0), dq(dq0), tau(7), v(6, 0.0), a(6, 0.0)
+      : model(arm_file, camera_site), ct(model), t(vpFeatureTranslationSecondOrder::cdMc), r(vpFeatureQuaternion::cdRc),
+        q(q0), dq(dq0), tau(7), v(6, 0.0), a(6, 0.0)
   {
     task.addFeature(t);
     task.addFeature(r);

@@ -68,7 +68,10 @@ inline Eigen::Matrix3d rotationOf(const vpHomogeneousMatrix &M)
   return R;
 }
 
-inline Eigen::Vector3d translationOf(const vpHomogeneousMatrix &M) { return Eigen::Vector3d(M[0][3], M[1][3], M[2][3]); }
+inline Eigen::Vector3d translationOf(const vpHomogeneousMatrix &M)
+{
+  return Eigen::Vector3d(M[0][3], M[1][3], M[2][3]);
+}
 
 inline vpHomogeneousMatrix makePose(const Eigen::Matrix3d &R, const Eigen::Vector3d &t)
 {
@@ -138,7 +141,10 @@ private:
 };
 
 //! Displacement of a frame moving with the constant body twist v for dt seconds (dt may be negative).
-inline vpHomogeneousMatrix expTwist(const Vector6 &v, double dt) { return vpExponentialMap::direct(toVisp(v), dt); }
+inline vpHomogeneousMatrix expTwist(const Vector6 &v, double dt)
+{
+  return vpExponentialMap::direct(toVisp(v), dt);
+}
 
 //! Twist rate of a body with twist v and classical acceleration a: v_dot = a + [v x w; 0].
 inline Vector6 twistRate(const Vector6 &v, const Vector6 &a)

@@ -29,7 +29,7 @@ const unsigned char white = 255;
   \exception vpException::badValue when a parameter is out of range.
 */
 vpAprilTagTexture::vpAprilTagTexture(int tagId, unsigned int pixelsPerBit, unsigned int marginCells)
-  : m_tagId(tagId), m_pixelsPerBit(pixelsPerBit), m_marginCells(marginCells), m_I()
+    : m_tagId(tagId), m_pixelsPerBit(pixelsPerBit), m_marginCells(marginCells), m_I()
 {
   if (pixelsPerBit < 1 || pixelsPerBit > 256) {
     throw vpException(vpException::badValue, "vpAprilTagTexture: pixelsPerBit %u is out of [1, 256]", pixelsPerBit);
@@ -55,7 +55,10 @@ uint64_t vpAprilTagTexture::getCode(int tagId)
 }
 
 //! Number of tag36h11 identifiers whose code is stored, from 0.
-int vpAprilTagTexture::getNbIds() { return static_cast<int>(sizeof(tag36h11Codes) / sizeof(tag36h11Codes[0])); }
+int vpAprilTagTexture::getNbIds()
+{
+  return static_cast<int>(sizeof(tag36h11Codes) / sizeof(tag36h11Codes[0]));
+}
 
 /*!
   Data cell of bit \e k (0 = most significant of the 36).

@@ -19,7 +19,7 @@ const unsigned int defaultSupersampling = 1;
 
 //! Gen3 wrist colour camera at 1280x720 with tag36h11 id 0 of 0.06 m black-border side.
 vpSimulatedTagCamera::vpSimulatedTagCamera()
-  : vpSimulatedTagCamera(getGen3ColorCamera720p(), gen3Width, gen3Height, defaultTagSize)
+    : vpSimulatedTagCamera(getGen3ColorCamera720p(), gen3Width, gen3Height, defaultTagSize)
 {
 }
 
@@ -37,16 +37,16 @@ vpSimulatedTagCamera::vpSimulatedTagCamera()
 */
 vpSimulatedTagCamera::vpSimulatedTagCamera(const vpCameraParameters &cam, unsigned int width, unsigned int height,
                                            double tagSize, int tagId, unsigned int pixelsPerBit)
-  : m_cam(cam), m_width(width), m_height(height), m_tagSize(tagSize), m_texture(tagId, pixelsPerBit, 1),
-    m_simulator(vpImageSimulator::GRAY_SCALED), m_background(128), m_blurSigma(0.0), m_noiseSigma(0.0), m_noise(),
-    m_supersampling(defaultSupersampling), m_Ihigh()
+    : m_cam(cam), m_width(width), m_height(height), m_tagSize(tagSize), m_texture(tagId, pixelsPerBit, 1),
+      m_simulator(vpImageSimulator::GRAY_SCALED), m_background(128), m_blurSigma(0.0), m_noiseSigma(0.0), m_noise(),
+      m_supersampling(defaultSupersampling), m_Ihigh()
 {
   if (!(std::isfinite(tagSize) && tagSize > 0.0)) {
     throw vpException(vpException::badValue, "vpSimulatedTagCamera: tag size %g m must be > 0", tagSize);
   }
   if (width == 0 || height == 0 || width > maxImageSide || height > maxImageSide) {
-    throw vpException(vpException::badValue, "vpSimulatedTagCamera: image size %ux%u is out of [1, %u]", width,
-                      height, maxImageSide);
+    throw vpException(vpException::badValue, "vpSimulatedTagCamera: image size %ux%u is out of [1, %u]", width, height,
+                      maxImageSide);
   }
   if (!(cam.get_px() > 0.0 && cam.get_py() > 0.0)) {
     throw vpException(vpException::badValue, "vpSimulatedTagCamera: focal lengths px=%g py=%g must be > 0",
@@ -87,8 +87,7 @@ void vpSimulatedTagCamera::checkPose(const vpHomogeneousMatrix &cMo, const char 
     }
   }
   if (!cMo.isAnHomogeneousMatrix(1e-6)) {
-    throw vpException(vpException::badValue, "%s: cMo is not a rigid transformation (R not orthonormal to 1e-6)",
-                      who);
+    throw vpException(vpException::badValue, "%s: cMo is not a rigid transformation (R not orthonormal to 1e-6)", who);
   }
 }
 

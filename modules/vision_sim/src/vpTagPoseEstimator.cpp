@@ -23,10 +23,11 @@ const double borderCells = vpAprilTagTexture::blackBorderCells;
   \exception vpException::badValue when the tag size is not positive and finite or the id is negative.
 */
 vpTagPoseEstimator::vpTagPoseEstimator(double tagSize, int tagId, const vpCameraParameters &cam)
-  : m_tagSize(tagSize), m_tagId(tagId), m_cam(cam),
-    m_detector(vpDetectorAprilTag::TAG_36h11, vpDetectorAprilTag::HOMOGRAPHY_VIRTUAL_VS), m_halfPixelCorrection(true), m_edgeRefinement(true),
-    m_maxRotation(vpMath::rad(10.0)), m_maxTranslation(0.05), m_maxRejections(10), m_status(TAG_LOST),
-    m_hasPose(false), m_nbLostSinceAccepted(0), m_nbRejections(0), m_cMo(), m_cMo_measured(), m_corners()
+    : m_tagSize(tagSize), m_tagId(tagId), m_cam(cam),
+      m_detector(vpDetectorAprilTag::TAG_36h11, vpDetectorAprilTag::HOMOGRAPHY_VIRTUAL_VS), m_halfPixelCorrection(true),
+      m_edgeRefinement(true), m_maxRotation(vpMath::rad(10.0)), m_maxTranslation(0.05), m_maxRejections(10),
+      m_status(TAG_LOST), m_hasPose(false), m_nbLostSinceAccepted(0), m_nbRejections(0), m_cMo(), m_cMo_measured(),
+      m_corners()
 {
   if (!(std::isfinite(tagSize) && tagSize > 0.0)) {
     throw vpException(vpException::badValue, "vpTagPoseEstimator: tag size %g m must be > 0", tagSize);
@@ -49,8 +50,8 @@ vpTagPoseEstimator::vpTagPoseEstimator(double tagSize, int tagId, const vpCamera
 vpTagPoseEstimator::vpTagStatus vpTagPoseEstimator::track(const vpImage<unsigned char> &I)
 {
   if (I.getWidth() == 0 || I.getHeight() == 0) {
-    throw vpException(vpException::dimensionError, "vpTagPoseEstimator::track: image size %ux%u is empty",
-                      I.getWidth(), I.getHeight());
+    throw vpException(vpException::dimensionError, "vpTagPoseEstimator::track: image size %ux%u is empty", I.getWidth(),
+                      I.getHeight());
   }
   if (!measure(I)) {
     // The camera may move while the tag is out of sight, so each lost frame widens the next jump test.

@@ -43,10 +43,10 @@ TEST(vpAprilTagTexture, GeometryOfTheTexture)
   EXPECT_EQ(texture.getImage().getHeight(), 48u);
   EXPECT_DOUBLE_EQ(texture.getExtentRatio(), 12.0 / 8.0);
   const vpImage<unsigned char> &I = texture.getImage();
-  EXPECT_EQ(I[0][0], 255);       // margin
-  EXPECT_EQ(I[8][8], 0);         // black border, top-left cell
-  EXPECT_EQ(I[39][39], 0);       // black border, bottom-right cell
-  EXPECT_EQ(I[40][40], 255);     // margin again
+  EXPECT_EQ(I[0][0], 255);   // margin
+  EXPECT_EQ(I[8][8], 0);     // black border, top-left cell
+  EXPECT_EQ(I[39][39], 0);   // black border, bottom-right cell
+  EXPECT_EQ(I[40][40], 255); // margin again
 }
 
 TEST(vpAprilTagTexture, DetectedWithTheRightId)

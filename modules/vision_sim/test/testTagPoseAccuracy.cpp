@@ -95,8 +95,8 @@ TEST(vpTagPoseEstimator, AccuracyOverDistanceAndTilt)
   for (size_t k = 0; k < perDistance.size(); ++k) {
     const Errors &e = perDistance[k];
     std::printf("          | %5.2f | %10.3f | %11.3f | %13.3f | %14.3f | %u/%u\n", distances[k], 1e3 * e.tMax,
-                1e3 * e.tSum / std::max(1u, e.n), vpMath::deg(e.rMax), vpMath::deg(e.rSum / std::max(1u, e.n)),
-                e.lost, e.n + e.lost);
+                1e3 * e.tSum / std::max(1u, e.n), vpMath::deg(e.rMax), vpMath::deg(e.rSum / std::max(1u, e.n)), e.lost,
+                e.n + e.lost);
   }
   for (size_t k = 0; k < perDistance.size(); ++k) {
     EXPECT_EQ(perDistance[k].lost, 0u) << "z " << distances[k];
@@ -133,8 +133,7 @@ TEST(vpTagPoseEstimator, CompareMethods)
     results.push_back(total(sweep(camera, estimator)));
     const Errors &e = results.back();
     std::printf("| %-34s | %10.3f | %11.3f | %13.3f | %14.3f | lost %u\n", c.name.c_str(), 1e3 * e.tMax,
-                1e3 * e.tSum / std::max(1u, e.n), vpMath::deg(e.rMax), vpMath::deg(e.rSum / std::max(1u, e.n)),
-                e.lost);
+                1e3 * e.tSum / std::max(1u, e.n), vpMath::deg(e.rMax), vpMath::deg(e.rSum / std::max(1u, e.n)), e.lost);
   }
   const Errors &chosen = results.back();
   for (const Errors &e : results) {

@@ -40,7 +40,10 @@ void checkSize(const char *where, const char *name, Eigen::Index size, unsigned 
   }
 }
 
-double wrapToPi(double x) { return std::atan2(std::sin(x), std::cos(x)); }
+double wrapToPi(double x)
+{
+  return std::atan2(std::sin(x), std::cos(x));
+}
 } // namespace
 
 vpMujocoArmModel::vpMujocoArmModel(const std::string &mjcf_file, const std::string &camera_site)

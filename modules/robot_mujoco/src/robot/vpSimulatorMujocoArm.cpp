@@ -115,7 +115,10 @@ void vpSimulatorMujocoArm::setState(const vpColVector &q_, const vpColVector &dq
   tau_applied.setZero();
 }
 
-void vpSimulatorMujocoArm::setJointPositions(const vpColVector &q_) { setState(q_, vpColVector(n, 0.0)); }
+void vpSimulatorMujocoArm::setJointPositions(const vpColVector &q_)
+{
+  setState(q_, vpColVector(n, 0.0));
+}
 
 void vpSimulatorMujocoArm::setJointVelocities(const vpColVector &dq_)
 {
@@ -157,7 +160,10 @@ vpColVector vpSimulatorMujocoArm::getAppliedTorques() const
   return out;
 }
 
-vpHomogeneousMatrix vpSimulatorMujocoArm::get_fMc() { return model.computeCameraPose(q); }
+vpHomogeneousMatrix vpSimulatorMujocoArm::get_fMc()
+{
+  return model.computeCameraPose(q);
+}
 
 vpColVector vpSimulatorMujocoArm::getCameraVelocity()
 {

@@ -39,7 +39,10 @@ RandomState drawState(const vpMujocoArmModel &model, std::mt19937 &rng)
   return s;
 }
 
-Eigen::Vector3d toEigen(const vpTranslationVector &t) { return Eigen::Vector3d(t[0], t[1], t[2]); }
+Eigen::Vector3d toEigen(const vpTranslationVector &t)
+{
+  return Eigen::Vector3d(t[0], t[1], t[2]);
+}
 Eigen::Vector3d thetaU(const vpRotationMatrix &R)
 {
   const vpThetaUVector tu(R);

@@ -7,7 +7,10 @@
 
 #include "vpFeatureCheck.h"
 
-vpFeaturePointSecondOrder::vpFeaturePointSecondOrder() : vpBasicFeatureSecondOrder(), Z(1.) { init(); }
+vpFeaturePointSecondOrder::vpFeaturePointSecondOrder() : vpBasicFeatureSecondOrder(), Z(1.)
+{
+  init();
+}
 
 void vpFeaturePointSecondOrder::init()
 {
@@ -92,7 +95,10 @@ void vpFeaturePointSecondOrder::print(unsigned int select) const
   std::cout << "  Z = " << Z << std::endl;
 }
 
-vpFeaturePointSecondOrder *vpFeaturePointSecondOrder::duplicate() const { return new vpFeaturePointSecondOrder; }
+vpFeaturePointSecondOrder *vpFeaturePointSecondOrder::duplicate() const
+{
+  return new vpFeaturePointSecondOrder;
+}
 
 void vpFeaturePointSecondOrder::display(const vpCameraParameters &cam, const vpImage<unsigned char> &I,
                                         const vpColor &color, unsigned int thickness) const
@@ -110,5 +116,11 @@ void vpFeaturePointSecondOrder::display(const vpCameraParameters &cam, const vpI
   vpDisplay::displayCross(I, vpImagePoint(v, u), 15, color, thickness);
 }
 
-unsigned int vpFeaturePointSecondOrder::selectX() { return FEATURE_LINE[0]; }
-unsigned int vpFeaturePointSecondOrder::selectY() { return FEATURE_LINE[1]; }
+unsigned int vpFeaturePointSecondOrder::selectX()
+{
+  return FEATURE_LINE[0];
+}
+unsigned int vpFeaturePointSecondOrder::selectY()
+{
+  return FEATURE_LINE[1];
+}

@@ -15,10 +15,13 @@ const double unitNormTolerance = 1e-6;
 
 using sovs_detail::skew;
 
-vpFeatureQuaternion::vpFeatureQuaternion() : vpBasicFeatureSecondOrder(), rotation(cdRc), q0(1.) { init(); }
+vpFeatureQuaternion::vpFeatureQuaternion() : vpBasicFeatureSecondOrder(), rotation(cdRc), q0(1.)
+{
+  init();
+}
 
 vpFeatureQuaternion::vpFeatureQuaternion(vpFeatureQuaternionRotationRepresentationType r)
-  : vpBasicFeatureSecondOrder(), rotation(r), q0(1.)
+    : vpBasicFeatureSecondOrder(), rotation(r), q0(1.)
 {
   init();
 }
@@ -35,7 +38,10 @@ void vpFeatureQuaternion::init()
     flags[i] = false;
 }
 
-void vpFeatureQuaternion::setFeatureQuaternionType(vpFeatureQuaternionRotationRepresentationType r) { rotation = r; }
+void vpFeatureQuaternion::setFeatureQuaternionType(vpFeatureQuaternionRotationRepresentationType r)
+{
+  rotation = r;
+}
 
 void vpFeatureQuaternion::setQuaternion(double w, double x, double y, double z)
 {
@@ -181,6 +187,15 @@ void vpFeatureQuaternion::display(const vpCameraParameters &, const vpImage<vpRG
 {
 }
 
-unsigned int vpFeatureQuaternion::selectQ1() { return FEATURE_LINE[0]; }
-unsigned int vpFeatureQuaternion::selectQ2() { return FEATURE_LINE[1]; }
-unsigned int vpFeatureQuaternion::selectQ3() { return FEATURE_LINE[2]; }
+unsigned int vpFeatureQuaternion::selectQ1()
+{
+  return FEATURE_LINE[0];
+}
+unsigned int vpFeatureQuaternion::selectQ2()
+{
+  return FEATURE_LINE[1];
+}
+unsigned int vpFeatureQuaternion::selectQ3()
+{
+  return FEATURE_LINE[2];
+}

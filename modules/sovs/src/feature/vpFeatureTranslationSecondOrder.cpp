@@ -10,13 +10,13 @@
 using sovs_detail::skew;
 
 vpFeatureTranslationSecondOrder::vpFeatureTranslationSecondOrder()
-  : vpBasicFeatureSecondOrder(), translation(cdMc), cdRc{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}
+    : vpBasicFeatureSecondOrder(), translation(cdMc), cdRc{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}
 {
   init();
 }
 
 vpFeatureTranslationSecondOrder::vpFeatureTranslationSecondOrder(vpFeatureTranslationRepresentationType r)
-  : vpBasicFeatureSecondOrder(), translation(r), cdRc{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}
+    : vpBasicFeatureSecondOrder(), translation(r), cdRc{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}
 {
   init();
 }
@@ -141,6 +141,15 @@ void vpFeatureTranslationSecondOrder::display(const vpCameraParameters &, const 
 {
 }
 
-unsigned int vpFeatureTranslationSecondOrder::selectTx() { return FEATURE_LINE[0]; }
-unsigned int vpFeatureTranslationSecondOrder::selectTy() { return FEATURE_LINE[1]; }
-unsigned int vpFeatureTranslationSecondOrder::selectTz() { return FEATURE_LINE[2]; }
+unsigned int vpFeatureTranslationSecondOrder::selectTx()
+{
+  return FEATURE_LINE[0];
+}
+unsigned int vpFeatureTranslationSecondOrder::selectTy()
+{
+  return FEATURE_LINE[1];
+}
+unsigned int vpFeatureTranslationSecondOrder::selectTz()
+{
+  return FEATURE_LINE[2];
+}

@@ -30,7 +30,10 @@ void twistRate(const double *v, const vpColVector &a, double *rate)
 
 vpCameraVelocityIntegrator::vpCameraVelocityIntegrator() : v(6, 0.) {}
 
-vpCameraVelocityIntegrator::vpCameraVelocityIntegrator(const vpColVector &v0) : v(6, 0.) { reset(v0); }
+vpCameraVelocityIntegrator::vpCameraVelocityIntegrator(const vpColVector &v0) : v(6, 0.)
+{
+  reset(v0);
+}
 
 void vpCameraVelocityIntegrator::reset(const vpColVector &v0)
 {
@@ -38,7 +41,10 @@ void vpCameraVelocityIntegrator::reset(const vpColVector &v0)
   v = v0;
 }
 
-void vpCameraVelocityIntegrator::reset() { v = 0.; }
+void vpCameraVelocityIntegrator::reset()
+{
+  v = 0.;
+}
 
 const vpColVector &vpCameraVelocityIntegrator::integrate(const vpColVector &a, double dt)
 {

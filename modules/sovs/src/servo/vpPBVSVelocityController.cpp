@@ -5,10 +5,10 @@
 
 vpPBVSVelocityController::vpPBVSVelocityController(vpLawType law_, vpTranslationType translation_,
                                                    const vpHomogeneousMatrix &cdMo_)
-  : law(law_), translation(translation_),
-    t(translation_ == TRANSLATION_CMO ? vpFeatureTranslationSecondOrder::cMo : vpFeatureTranslationSecondOrder::cdMc),
-    t_star(t.getFeatureTranslationType()), q(vpFeatureQuaternion::cdRc), q_star(vpFeatureQuaternion::cdRc),
-    tau_stop(0.2), braking(false), v(6, 0.), e(6, 0.), a(6, 0.)
+    : law(law_), translation(translation_),
+      t(translation_ == TRANSLATION_CMO ? vpFeatureTranslationSecondOrder::cMo : vpFeatureTranslationSecondOrder::cdMc),
+      t_star(t.getFeatureTranslationType()), q(vpFeatureQuaternion::cdRc), q_star(vpFeatureQuaternion::cdRc),
+      tau_stop(0.2), braking(false), v(6, 0.), e(6, 0.), a(6, 0.)
 {
   setDesiredPose(cdMo_);
   buildFeatures(cdMo_); // at the goal until the first measurement

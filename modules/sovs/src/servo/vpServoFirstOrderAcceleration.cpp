@@ -4,7 +4,7 @@
 #include <visp3/vs/vpServoException.h>
 
 vpServoFirstOrderAcceleration::vpServoFirstOrderAcceleration(vpServo &task_, double gamma_)
-  : task(&task_), gamma(0.), dt(0.), feedforward(false), hasPrevious(false), v(6, 0.), v_prev(6, 0.), a_ff(6, 0.)
+    : task(&task_), gamma(0.), dt(0.), feedforward(false), hasPrevious(false), v(6, 0.), v_prev(6, 0.), a_ff(6, 0.)
 {
   setGamma(gamma_);
 }
@@ -51,8 +51,8 @@ void checkTwist(const vpColVector &v_c)
                       "vpServoFirstOrderAcceleration: the camera twist must have 6 values, got %u", v_c.size());
   for (unsigned int i = 0; i < 6; ++i)
     if (!std::isfinite(v_c[i]))
-      throw vpServoException(vpServoException::servoError,
-                             "vpServoFirstOrderAcceleration: v_c[%u] is not finite (%g)", i, v_c[i]);
+      throw vpServoException(vpServoException::servoError, "vpServoFirstOrderAcceleration: v_c[%u] is not finite (%g)",
+                             i, v_c[i]);
 }
 } // namespace
 

@@ -34,8 +34,8 @@ void checkFiniteVector(const vpColVector &x, const char *name)
 } // namespace
 
 vpServoSecondOrder::vpServoSecondOrder()
-  : dim(0), lType(vpServo::CURRENT), edotType(ERROR_DERIVATIVE_LV), kp(0.), kd(0.), dt_fd(0.), threshold(1e-6),
-    hasPrevious(false), rank(0)
+    : dim(0), lType(vpServo::CURRENT), edotType(ERROR_DERIVATIVE_LV), kp(0.), kd(0.), dt_fd(0.), threshold(1e-6),
+      hasPrevious(false), rank(0)
 {
 }
 
@@ -45,10 +45,12 @@ void vpServoSecondOrder::addFeature(vpBasicFeatureSecondOrder &s, vpBasicFeature
   addEntry(s, &s_star, select);
 }
 
-void vpServoSecondOrder::addFeature(vpBasicFeatureSecondOrder &s, unsigned int select) { addEntry(s, nullptr, select); }
+void vpServoSecondOrder::addFeature(vpBasicFeatureSecondOrder &s, unsigned int select)
+{
+  addEntry(s, nullptr, select);
+}
 
-void vpServoSecondOrder::addEntry(vpBasicFeatureSecondOrder &s, vpBasicFeatureSecondOrder *s_star,
-                                  unsigned int select)
+void vpServoSecondOrder::addEntry(vpBasicFeatureSecondOrder &s, vpBasicFeatureSecondOrder *s_star, unsigned int select)
 {
   const unsigned int d = s.getDimension(select);
   if (d == 0)
@@ -150,7 +152,10 @@ void vpServoSecondOrder::setPseudoInverseThreshold(double t)
   threshold = t;
 }
 
-void vpServoSecondOrder::resetErrorDerivative() { hasPrevious = false; }
+void vpServoSecondOrder::resetErrorDerivative()
+{
+  hasPrevious = false;
+}
 
 vpColVector vpServoSecondOrder::computeControlLaw(const vpColVector &v)
 {
@@ -281,12 +286,30 @@ void vpServoSecondOrder::pseudoInverse()
   Lp.noalias() = Ainv.lazyProduct(L_hat.transpose());
 }
 
-vpColVector vpServoSecondOrder::getError() const { return toVisp(e); }
-vpColVector vpServoSecondOrder::getErrorDerivative() const { return toVisp(e_dot); }
-vpMatrix vpServoSecondOrder::getInteractionMatrix() const { return toVisp(Eigen::MatrixXd(L)); }
-vpMatrix vpServoSecondOrder::getInteractionMatrixEstimate() const { return toVisp(Eigen::MatrixXd(L_hat)); }
-vpMatrix vpServoSecondOrder::getInteractionMatrixDerivative() const { return toVisp(Eigen::MatrixXd(L_hat_dot)); }
-vpMatrix vpServoSecondOrder::getPseudoInverse() const { return toVisp(Eigen::MatrixXd(Lp)); }
+vpColVector vpServoSecondOrder::getError() const
+{
+  return toVisp(e);
+}
+vpColVector vpServoSecondOrder::getErrorDerivative() const
+{
+  return toVisp(e_dot);
+}
+vpMatrix vpServoSecondOrder::getInteractionMatrix() const
+{
+  return toVisp(Eigen::MatrixXd(L));
+}
+vpMatrix vpServoSecondOrder::getInteractionMatrixEstimate() const
+{
+  return toVisp(Eigen::MatrixXd(L_hat));
+}
+vpMatrix vpServoSecondOrder::getInteractionMatrixDerivative() const
+{
+  return toVisp(Eigen::MatrixXd(L_hat_dot));
+}
+vpMatrix vpServoSecondOrder::getPseudoInverse() const
+{
+  return toVisp(Eigen::MatrixXd(Lp));
+}
 
 void vpServoSecondOrder::print(std::ostream &os) const
 {
@@ -294,8 +317,7 @@ void vpServoSecondOrder::print(std::ostream &os) const
   const char *edots[] = {"L v", "L v - s*_dot", "finite difference"};
   os << "Second-order visual servoing task: " << features.size() << " feature(s), dimension " << dim << "\n"
      << "  kp = " << kp << " 1/s^2, kd = " << kd << " 1/s, interaction matrix "
-     << types[lType == vpServo::DESIRED ? 1 : (lType == vpServo::MEAN ? 2 : 0)] << ", e_dot from "
-     << edots[edotType];
+     << types[lType == vpServo::DESIRED ? 1 : (lType == vpServo::MEAN ? 2 : 0)] << ", e_dot from " << edots[edotType];
   if (edotType == ERROR_DERIVATIVE_FINITE_DIFFERENCE)
     os << " (dt = " << dt_fd << " s)";
   os << "\n  e = " << e.transpose() << "\n  e_dot = " << e_dot.transpose() << "\n  rank = " << rank << std::endl;

@@ -69,8 +69,8 @@ TEST(FeatureExceptions, NonUnitQuaternion)
 {
   vpFeatureQuaternion q;
   EXPECT_TRUE(throwsWith<vpFeatureException>([&] { q.buildFrom(1., 1., 0., 0.); }, badInit, {"norm 1.414213"}));
-  EXPECT_TRUE(throwsWith<vpFeatureException>([&] { q.buildFrom(vpQuaternionVector(0., 0., 0., 0.)); }, badInit,
-                                             {"norm 0"}));
+  EXPECT_TRUE(
+      throwsWith<vpFeatureException>([&] { q.buildFrom(vpQuaternionVector(0., 0., 0., 0.)); }, badInit, {"norm 0"}));
   EXPECT_NO_THROW(q.buildFrom(-1., 0., 0., 0.));
   // -q is the same rotation: q0 >= 0 is kept.
   EXPECT_EQ(q.get_q0(), 1.);

@@ -100,7 +100,10 @@ PrintedTable tableII(double marker_z)
 }
 } // namespace
 
-TEST(PaperTables, TableIIRealRobot) { checkTable("Table II", tableII(-0.015)); }
+TEST(PaperTables, TableIIRealRobot)
+{
+  checkTable("Table II", tableII(-0.015));
+}
 
 TEST(PaperTables, TableIIWithPrintedMarkerPosition)
 {

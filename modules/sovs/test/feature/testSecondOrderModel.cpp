@@ -60,8 +60,8 @@ void checkModel(const char *name, unsigned int seed, const std::function<Builder
     EXPECT_GT(largest_coriolis, 1e-2) << name << ": the motions do not exercise the [v x w; 0] term";
   }
   EXPECT_GT(largest_L_dot_v, 1e-2) << name << ": the motions do not exercise the L_dot v term";
-  std::printf("%-22s max |s_ddot(16) - FD| = %.2e   max |L v - FD| = %.2e   (max |L [v x w; 0]| = %.2f)\n", name,
-              worst, worst_first, largest_coriolis);
+  std::printf("%-22s max |s_ddot(16) - FD| = %.2e   max |L v - FD| = %.2e   (max |L [v x w; 0]| = %.2f)\n", name, worst,
+              worst_first, largest_coriolis);
 }
 } // namespace
 

@@ -66,16 +66,14 @@ TEST(ErrorDerivative, EstimatorsOnAKnownMotion)
     T.task.setErrorDerivative(vpServoSecondOrder::ERROR_DERIVATIVE_LV_MINUS_SDOT);
     T.task.setDesiredFeatureRate(s_star_dot);
     T.task.computeControlLaw(toVisp(v));
-    EXPECT_LT((toEigenX(T.task.getErrorDerivative()) - (e_dot_lv - toEigenX(s_star_dot))).cwiseAbs().maxCoeff(),
-              1e-15);
+    EXPECT_LT((toEigenX(T.task.getErrorDerivative()) - (e_dot_lv - toEigenX(s_star_dot))).cwiseAbs().maxCoeff(), 1e-15);
 
     // FINITE_DIFFERENCE: the first call has no previous error and falls back to L v - s*_dot; the next one is
     // (e_k - e_k-1) / dt, which is e_dot to O(dt |e_ddot|) (dt = 10 ms, |e_ddot| < 1: 1e-2).
     const double dt = 0.01;
     T.task.setErrorDerivative(vpServoSecondOrder::ERROR_DERIVATIVE_FINITE_DIFFERENCE, dt);
     T.task.computeControlLaw(toVisp(v));
-    EXPECT_LT((toEigenX(T.task.getErrorDerivative()) - (e_dot_lv - toEigenX(s_star_dot))).cwiseAbs().maxCoeff(),
-              1e-15);
+    EXPECT_LT((toEigenX(T.task.getErrorDerivative()) - (e_dot_lv - toEigenX(s_star_dot))).cwiseAbs().maxCoeff(), 1e-15);
     const Eigen::VectorXd e_k1 = toEigenX(T.task.getError());
     T.update(wMc * expTwist(v, dt), scene.bMcd, scene.bMo);
     T.task.computeControlLaw(toVisp(v));
@@ -89,10 +87,9 @@ TEST(ErrorDerivative, EstimatorsOnAKnownMotion)
     T.task.resetErrorDerivative();
     T.task.computeControlLaw(toVisp(v));
     const Eigen::VectorXd e_dot_restart = toEigenX(T.task.getErrorDerivative());
-    EXPECT_LT((e_dot_restart - (toEigen(T.task.getInteractionMatrix()) * v - toEigenX(s_star_dot)))
-                  .cwiseAbs()
-                  .maxCoeff(),
-              1e-15);
+    EXPECT_LT(
+        (e_dot_restart - (toEigen(T.task.getInteractionMatrix()) * v - toEigenX(s_star_dot))).cwiseAbs().maxCoeff(),
+        1e-15);
   }
 }
 

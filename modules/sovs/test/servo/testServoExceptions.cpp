@@ -53,18 +53,17 @@ TEST(ServoExceptions, FeatureAndDesiredOfDifferentSizes)
   vpServoSecondOrder task;
   EXPECT_TRUE(throwsWith<vpException>([&] { task.addFeature(t, p); }, dimensionError, {"3", "s* has 2"}));
   // The sizes are compared after selection: two translation components against the two of the point are fine.
-  EXPECT_NO_THROW(task.addFeature(t, p, vpFeatureTranslationSecondOrder::selectTx() |
-                                            vpFeatureTranslationSecondOrder::selectTy()));
-  EXPECT_TRUE(throwsWith<vpServoException>([&] { task.addFeature(t, 0u); }, vpServoException::noFeatureError,
-                                           {"0x0"}));
+  EXPECT_NO_THROW(
+      task.addFeature(t, p, vpFeatureTranslationSecondOrder::selectTx() | vpFeatureTranslationSecondOrder::selectTy()));
+  EXPECT_TRUE(throwsWith<vpServoException>([&] { task.addFeature(t, 0u); }, vpServoException::noFeatureError, {"0x0"}));
   EXPECT_EQ(task.getDimension(), 2u);
 }
 
 TEST(ServoExceptions, TwistThatIsNotSixLongOrNotFinite)
 {
   Task T;
-  EXPECT_TRUE(throwsWith<vpException>([&] { T.task.computeControlLaw(vpColVector(5, 0.)); }, dimensionError,
-                                      {"6", "got 5"}));
+  EXPECT_TRUE(
+      throwsWith<vpException>([&] { T.task.computeControlLaw(vpColVector(5, 0.)); }, dimensionError, {"6", "got 5"}));
   vpColVector v(6, 0.);
   v[2] = NaN;
   EXPECT_TRUE(throwsWith<vpServoException>([&] { T.task.computeControlLaw(v); }, servoError, {"v[2]", "nan"}));
@@ -83,8 +82,8 @@ TEST(ServoExceptions, TwistThatIsNotSixLongOrNotFinite)
   fo_task.addFeature(T.t);
   fo_task.addFeature(T.q);
   vpServoFirstOrderAcceleration fo(fo_task);
-  EXPECT_TRUE(throwsWith<vpException>([&] { fo.computeControlLaw(vpColVector(3, 0.), 0.); }, dimensionError,
-                                      {"got 3"}));
+  EXPECT_TRUE(
+      throwsWith<vpException>([&] { fo.computeControlLaw(vpColVector(3, 0.), 0.); }, dimensionError, {"got 3"}));
   EXPECT_TRUE(throwsWith<vpServoException>([&] { fo.computeControlLaw(v); }, servoError, {"v_c[2]", "nan"}));
 }
 
@@ -119,18 +118,18 @@ TEST(ServoExceptions, TimeStepNotPositive)
   EXPECT_NO_THROW(T.task.setErrorDerivative(vpServoSecondOrder::ERROR_DERIVATIVE_LV_MINUS_SDOT));
 
   vpCameraVelocityIntegrator integrator;
-  EXPECT_TRUE(throwsWith<vpServoException>([&] { integrator.integrate(vpColVector(6, 0.), 0.); }, servoError,
-                                           {"dt = 0 s"}));
+  EXPECT_TRUE(
+      throwsWith<vpServoException>([&] { integrator.integrate(vpColVector(6, 0.), 0.); }, servoError, {"dt = 0 s"}));
   EXPECT_TRUE(throwsWith<vpServoException>([&] { integrator.integrate(vpColVector(6, 0.), -1e-3); }, servoError,
                                            {"dt = -0.001 s"}));
-  EXPECT_TRUE(throwsWith<vpServoException>([&] { integrator.integrate(vpColVector(6, 0.), NaN); }, servoError,
-                                           {"dt = nan"}));
+  EXPECT_TRUE(
+      throwsWith<vpServoException>([&] { integrator.integrate(vpColVector(6, 0.), NaN); }, servoError, {"dt = nan"}));
 
   vpServo fo_task;
   vpServoFirstOrderAcceleration fo(fo_task);
   EXPECT_TRUE(throwsWith<vpServoException>([&] { fo.setFeedForward(true, 0.); }, servoError, {"dt = 0 s"}));
-  EXPECT_TRUE(throwsWith<vpServoException>([&] { fo.computeControlLaw(vpColVector(6, 0.), -1.); }, servoError,
-                                           {"t = -1 s"}));
+  EXPECT_TRUE(
+      throwsWith<vpServoException>([&] { fo.computeControlLaw(vpColVector(6, 0.), -1.); }, servoError, {"t = -1 s"}));
 }
 
 TEST(ServoExceptions, DesiredRatesOfTheWrongSize)
@@ -138,21 +137,21 @@ TEST(ServoExceptions, DesiredRatesOfTheWrongSize)
   Task T;
   EXPECT_TRUE(throwsWith<vpException>([&] { T.task.setDesiredFeatureRate(vpColVector(5, 0.)); }, dimensionError,
                                       {"5 values", "dimension 6"}));
-  EXPECT_TRUE(throwsWith<vpException>([&] { T.task.setDesiredFeatureAcceleration(vpColVector(7, 0.)); },
-                                      dimensionError, {"7 values", "dimension 6"}));
+  EXPECT_TRUE(throwsWith<vpException>([&] { T.task.setDesiredFeatureAcceleration(vpColVector(7, 0.)); }, dimensionError,
+                                      {"7 values", "dimension 6"}));
   vpColVector bad(6, 0.);
   bad[1] = NaN;
   EXPECT_TRUE(throwsWith<vpServoException>([&] { T.task.setDesiredFeatureRate(bad); }, servoError, {"s*_dot[1]"}));
-  EXPECT_TRUE(throwsWith<vpServoException>([&] { T.task.setDesiredFeatureAcceleration(bad); }, servoError,
-                                           {"s*_ddot[1]"}));
+  EXPECT_TRUE(
+      throwsWith<vpServoException>([&] { T.task.setDesiredFeatureAcceleration(bad); }, servoError, {"s*_ddot[1]"}));
 }
 
 TEST(ServoExceptions, OtherSettings)
 {
   Task T;
   EXPECT_TRUE(throwsWith<vpServoException>([&] { T.task.setPseudoInverseThreshold(1.5); }, servoError, {"1.5"}));
-  EXPECT_TRUE(throwsWith<vpServoException>([&] { T.task.setInteractionMatrixType(vpServo::USER_DEFINED); },
-                                           servoError, {"CURRENT, DESIRED or MEAN"}));
+  EXPECT_TRUE(throwsWith<vpServoException>([&] { T.task.setInteractionMatrixType(vpServo::USER_DEFINED); }, servoError,
+                                           {"CURRENT, DESIRED or MEAN"}));
 }
 
 TEST(ServoExceptions, FeatureUsedBeforeBuildFrom)

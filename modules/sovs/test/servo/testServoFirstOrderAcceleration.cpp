@@ -43,9 +43,9 @@ struct FirstOrderTask {
 
 struct Outcome {
   double final_error = 0.;
-  double v0 = -1.;             // |v| of the velocity law at t = 0
-  double tracking = 0.;        // max |v_c - v_law| over the run, relative to max |v_law|
-  double converged_at = -1.;   // first time |e| < 1e-3
+  double v0 = -1.;           // |v| of the velocity law at t = 0
+  double tracking = 0.;      // max |v_c - v_law| over the run, relative to max |v_law|
+  double converged_at = -1.; // first time |e| < 1e-3
 };
 
 Outcome run(double gamma, bool feedforward, double duration)

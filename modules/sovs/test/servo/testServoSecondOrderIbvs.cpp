@@ -14,7 +14,7 @@ using namespace sovs_test;
 
 namespace
 {
-const double dt = 1e-3; // control period (s)
+const double dt = 1e-3;  // control period (s)
 const double side = 0.2; // marker side (m)
 
 void project(const vpHomogeneousMatrix &cMo, vpFeaturePointSecondOrder p[4])
@@ -88,9 +88,18 @@ void checkConvergence(const char *name, vpServo::vpServoIteractionMatrixType typ
 
 // The substeps are 4 per period here (0.25 ms): the image-space PD only needs the pose to 1e-8, which the free-flyer
 // integration gives with a wide margin.
-TEST(ServoSecondOrderIbvs, CurrentG1Converges) { checkConvergence("G1 (CURRENT)", vpServo::CURRENT); }
-TEST(ServoSecondOrderIbvs, DesiredG2Converges) { checkConvergence("G2 (DESIRED)", vpServo::DESIRED); }
-TEST(ServoSecondOrderIbvs, MeanG3Converges) { checkConvergence("G3 (MEAN)", vpServo::MEAN); }
+TEST(ServoSecondOrderIbvs, CurrentG1Converges)
+{
+  checkConvergence("G1 (CURRENT)", vpServo::CURRENT);
+}
+TEST(ServoSecondOrderIbvs, DesiredG2Converges)
+{
+  checkConvergence("G2 (DESIRED)", vpServo::DESIRED);
+}
+TEST(ServoSecondOrderIbvs, MeanG3Converges)
+{
+  checkConvergence("G3 (MEAN)", vpServo::MEAN);
+}
 
 TEST(ServoSecondOrderIbvs, CurrentDecaysLikeThePdEnvelope)
 {

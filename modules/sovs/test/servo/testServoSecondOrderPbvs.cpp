@@ -19,9 +19,9 @@ const double dt = 1e-3; // control period (s)
 // The two PBVS feature sets of the paper, rebuilt from the camera pose at each period.
 struct PbvsTask {
   explicit PbvsTask(bool use_cMo, const vpHomogeneousMatrix &bMcd_, const vpHomogeneousMatrix &bMo_)
-    : cMo(use_cMo), bMcd(bMcd_), bMo(bMo_),
-      t(use_cMo ? vpFeatureTranslationSecondOrder::cMo : vpFeatureTranslationSecondOrder::cdMc),
-      t_star(t.getFeatureTranslationType()), q(vpFeatureQuaternion::cdRc)
+      : cMo(use_cMo), bMcd(bMcd_), bMo(bMo_),
+        t(use_cMo ? vpFeatureTranslationSecondOrder::cMo : vpFeatureTranslationSecondOrder::cdMc),
+        t_star(t.getFeatureTranslationType()), q(vpFeatureQuaternion::cdRc)
   {
     // L_s^2: s* = (c* t_o, 0); L_s^1: s* = 0.
     t_star.buildFrom(cMo ? bMcd.inverse() * bMo : vpHomogeneousMatrix());
@@ -95,8 +95,8 @@ namespace
 // marker of Table I.
 vpHomogeneousMatrix largeRotationStart(const vpHomogeneousMatrix &bMcd, double angle)
 {
-  const vpHomogeneousMatrix cdMc = makePose(rotationAbout(Eigen::Vector3d(1., 2., -1.), angle),
-                                            Eigen::Vector3d(0.2, -0.1, 0.3));
+  const vpHomogeneousMatrix cdMc =
+      makePose(rotationAbout(Eigen::Vector3d(1., 2., -1.), angle), Eigen::Vector3d(0.2, -0.1, 0.3));
   return bMcd * cdMc;
 }
 } // namespace
@@ -162,8 +162,7 @@ TEST(ServoSecondOrderPbvs, RotationOfPiStaysFiniteAndDropsRank)
   std::printf("rotation of pi at rest: rank %u, a = %s\n", pbvs.task.getRank(),
               [&] {
                 char buf[160];
-                std::snprintf(buf, sizeof buf, "(%.3f %.3f %.3f | %.1e %.1e %.1e)", a[0], a[1], a[2], a[3], a[4],
-                              a[5]);
+                std::snprintf(buf, sizeof buf, "(%.3f %.3f %.3f | %.1e %.1e %.1e)", a[0], a[1], a[2], a[3], a[4], a[5]);
                 return std::string(buf);
               }()
                   .c_str());

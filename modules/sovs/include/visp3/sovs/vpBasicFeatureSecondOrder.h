@@ -38,7 +38,7 @@ public:
   //! Camera twist \f$(v, \omega)\f$ in the camera frame, in m/s and rad/s.
   typedef Eigen::Matrix<double, 6, 1> Twist;
   //! Rows of an interaction matrix (6 columns) written in place by computeInteraction().
-  typedef Eigen::Ref<Eigen::Matrix<double, Eigen::Dynamic, 6>, 0, Eigen::OuterStride<> > InteractionBlock;
+  typedef Eigen::Ref<Eigen::Matrix<double, Eigen::Dynamic, 6>, 0, Eigen::OuterStride<>> InteractionBlock;
 
   vpBasicFeatureSecondOrder();
   virtual ~vpBasicFeatureSecondOrder() = default;

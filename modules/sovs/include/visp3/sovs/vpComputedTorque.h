@@ -28,8 +28,8 @@
   \f${^c}{\bf J}_c\f$. The pseudo-inverse is damped near singular configurations (damping \f$\lambda^2\f$ added to
   the smallest singular values only, see setDamping()).
 
-  \b Torque (24): \f$\tau = {\bf M}\ddot\theta + {\bf h} + {\bf F}_v\dot\theta + {\bf F}_c\,\mathrm{sign}(\dot\theta)\f$,
-  all from the model given here, which may differ from the simulated plant.
+  \b Torque (24): \f$\tau = {\bf M}\ddot\theta + {\bf h} + {\bf F}_v\dot\theta + {\bf
+  F}_c\,\mathrm{sign}(\dot\theta)\f$, all from the model given here, which may differ from the simulated plant.
 */
 class VISP_EXPORT vpComputedTorque
 {

@@ -21,7 +21,8 @@
   fixed in the scene, \f$\dot Z = -v_z - \omega_x\, y Z + \omega_y\, x Z\f$; with \f$\rho = 1/Z\f$,
   \f$\dot\rho = -\dot Z / Z^2\f$:
   \f[ \dot{\bf L} = \begin{bmatrix} -\dot\rho & 0 & \dot x\rho + x\dot\rho & \dot x y + x \dot y & -2x\dot x & \dot y \\
-                      0 & -\dot\rho & \dot y\rho + y\dot\rho & 2y\dot y & -\dot x y - x\dot y & -\dot x \end{bmatrix}. \f]
+                      0 & -\dot\rho & \dot y\rho + y\dot\rho & 2y\dot y & -\dot x y - x\dot y & -\dot x \end{bmatrix}.
+\f]
 
   \code
 #include <visp3/sovs/vpFeaturePointSecondOrder.h>

@@ -80,8 +80,8 @@ class VISP_EXPORT vpServoSecondOrder
 public:
   //! How the error derivative \f$\dot{\bf e}\f$ multiplied by \f$k_d\f$ is obtained.
   typedef enum {
-    ERROR_DERIVATIVE_LV,              //!< \f${\bf L}_s {\bf v}\f$.
-    ERROR_DERIVATIVE_LV_MINUS_SDOT,   //!< \f${\bf L}_s {\bf v} - \dot{\bf s}^*\f$.
+    ERROR_DERIVATIVE_LV,               //!< \f${\bf L}_s {\bf v}\f$.
+    ERROR_DERIVATIVE_LV_MINUS_SDOT,    //!< \f${\bf L}_s {\bf v} - \dot{\bf s}^*\f$.
     ERROR_DERIVATIVE_FINITE_DIFFERENCE //!< \f$({\bf e}_k - {\bf e}_{k-1})/\delta t\f$.
   } vpErrorDerivativeType;
 
@@ -165,7 +165,7 @@ private:
   void pseudoInverse(); // fills Lp and rank from L_hat
 
   std::vector<Entry> features;
-  std::vector<std::unique_ptr<vpBasicFeatureSecondOrder> > ownedDesired;
+  std::vector<std::unique_ptr<vpBasicFeatureSecondOrder>> ownedDesired;
   unsigned int dim;
   vpServo::vpServoIteractionMatrixType lType;
   vpErrorDerivativeType edotType;
