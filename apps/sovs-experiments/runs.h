@@ -23,6 +23,12 @@ vpColVector gen3IkGuess();
 //! "" when the plant never hit a limit, otherwise which limits and on how many steps.
 std::string limitNote(const vpSimulatorMujocoArm &plant);
 
+class Recorder;
+
+//! The result of a run: its metrics, not ok if a limit was hit (plant may be null) or the run was stopped.
+RunResult finishRun(const RunSpec &spec, Recorder &recorder, const vpSimulatorMujocoArm *plant, bool stopped, bool ok,
+                    const std::string &note);
+
 //! Sets the plant's joint speed limits as Options::velocity_limits asks.
 void applyVelocityLimits(vpSimulatorMujocoArm &plant, const Options &options);
 

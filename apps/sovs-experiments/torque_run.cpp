@@ -132,6 +132,22 @@ std::string limitNote(const vpSimulatorMujocoArm &plant)
   return note.str();
 }
 
+RunResult finishRun(const RunSpec &spec, Recorder &recorder, const vpSimulatorMujocoArm *plant, bool stopped, bool ok,
+                    const std::string &note)
+{
+  std::string why = note;
+  const std::string limits = plant ? limitNote(*plant) : std::string();
+  if (!limits.empty())
+    why += limits;
+  if (stopped)
+    why += "interrupted. ";
+  RunResult r;
+  r.spec = spec;
+  r.csv = spec.id() + ".csv";
+  r.metrics = recorder.finish(ok && limits.empty() && !stopped, why);
+  return r;
+}
+
 void applyVelocityLimits(vpSimulatorMujocoArm &plant, const Options &opt)
 {
   if (opt.velocity_limits == "nominal")
@@ -363,19 +379,6 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
       progress(static_cast<double>(k) / static_cast<double>(total));
   }
 
-  const std::string limits = limitNote(plant);
-  if (!limits.empty()) {
-    ok = false;
-    note << limits;
-  }
-  if (stop) {
-    ok = false;
-    note << "interrupted. ";
-  }
-  RunResult r;
-  r.spec = spec;
-  r.csv = spec.id() + ".csv";
-  r.metrics = rec.finish(ok, note.str());
-  return r;
+  return finishRun(spec, rec, &plant, stop, ok, note.str());
 }
 } // namespace study

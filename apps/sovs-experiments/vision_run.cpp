@@ -3,7 +3,6 @@
 // velocity controller (the Gen3 in MuJoCo, or ViSP's vpSimulatorCamera).
 #include <cmath>
 #include <memory>
-#include <sstream>
 
 #include <visp3/core/vpMath.h>
 #include <visp3/core/vpThetaUVector.h>
@@ -105,8 +104,6 @@ RunResult runVision(const RunSpec &spec, const Options &opt, const std::atomic<b
   state.a = vpColVector(6, 0.);
   state.v = vpColVector(6, 0.);
   const vpColVector empty;
-  bool ok = true;
-  std::ostringstream note;
   double sum_t2 = 0., sum_r2 = 0.;
   int detected = 0, lost = 0;
   vpColVector e_prev(6, 0.);
@@ -169,18 +166,7 @@ RunResult runVision(const RunSpec &spec, const Options &opt, const std::atomic<b
     if (progress && k % 20 == 0)
       progress(static_cast<double>(k) / static_cast<double>(total));
   }
-  if (arm && !limitNote(*arm).empty()) {
-    ok = false;
-    note << limitNote(*arm);
-  }
-  if (stop) {
-    ok = false;
-    note << "interrupted. ";
-  }
-  RunResult r;
-  r.spec = spec;
-  r.csv = spec.id() + ".csv";
-  r.metrics = rec.finish(ok, note.str());
+  RunResult r = finishRun(spec, rec, arm.get(), stop, true, "");
   if (detected > 0) {
     r.metrics.est_err_t = std::sqrt(sum_t2 / detected);
     r.metrics.est_err_r = std::sqrt(sum_r2 / detected);

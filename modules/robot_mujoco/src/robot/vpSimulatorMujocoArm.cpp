@@ -12,6 +12,16 @@
 
 #include <visp3/core/vpException.h>
 
+namespace
+{
+vpColVector toVisp(const Eigen::VectorXd &x)
+{
+  vpColVector out(static_cast<unsigned int>(x.size()));
+  Eigen::Map<Eigen::VectorXd>(out.data, x.size()) = x;
+  return out;
+}
+} // namespace
+
 vpSimulatorMujocoArm::vpSimulatorMujocoArm(const std::string &mjcf_file, const std::string &camera_site)
     : model(mjcf_file, camera_site), m(nullptr), d(nullptr), n(model.nq()), qpos_adr(), dof_adr(), mode(TORQUE_CONTROL),
       friction_mode(FRICTION_EXPLICIT), kv(100.0), lambda_cam(1e-3), status()
@@ -132,16 +142,12 @@ void vpSimulatorMujocoArm::setJointVelocities(const vpColVector &dq_)
 
 vpColVector vpSimulatorMujocoArm::getJointPositions() const
 {
-  vpColVector out(n);
-  Eigen::Map<Eigen::VectorXd>(out.data, n) = q;
-  return out;
+  return toVisp(q);
 }
 
 vpColVector vpSimulatorMujocoArm::getJointVelocities() const
 {
-  vpColVector out(n);
-  Eigen::Map<Eigen::VectorXd>(out.data, n) = dq;
-  return out;
+  return toVisp(dq);
 }
 
 vpColVector vpSimulatorMujocoArm::getJointAccelerations() const
@@ -155,9 +161,7 @@ vpColVector vpSimulatorMujocoArm::getJointAccelerations() const
 
 vpColVector vpSimulatorMujocoArm::getAppliedTorques() const
 {
-  vpColVector out(n);
-  Eigen::Map<Eigen::VectorXd>(out.data, n) = tau_applied;
-  return out;
+  return toVisp(tau_applied);
 }
 
 vpHomogeneousMatrix vpSimulatorMujocoArm::get_fMc()
@@ -303,16 +307,12 @@ void vpSimulatorMujocoArm::setVelocityLimits(const vpColVector &dq_max_)
 
 vpColVector vpSimulatorMujocoArm::getTorqueLimits() const
 {
-  vpColVector out(n);
-  Eigen::Map<Eigen::VectorXd>(out.data, n) = tau_max;
-  return out;
+  return toVisp(tau_max);
 }
 
 vpColVector vpSimulatorMujocoArm::getVelocityLimits() const
 {
-  vpColVector out(n);
-  Eigen::Map<Eigen::VectorXd>(out.data, n) = dq_max;
-  return out;
+  return toVisp(dq_max);
 }
 
 void vpSimulatorMujocoArm::setVelocityLoopGain(double kv_)
