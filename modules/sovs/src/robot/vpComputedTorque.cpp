@@ -36,6 +36,25 @@ template <typename Derived> void checkFinite(const char *name, const Eigen::Matr
     }
   }
 }
+// The state and the command of one control step, as compute() and computeFromUpdatedModel() take them.
+void checkState(const Eigen::VectorXd &q, const Eigen::VectorXd &dq, const vpArmModel::Vector6 &a, unsigned int n)
+{
+  checkSize("q", q.size(), n);
+  checkSize("dq", dq.size(), n);
+  checkFinite("q", q);
+  checkFinite("dq", dq);
+  checkFinite("a", a);
+}
+
+// A gain or damping that must be finite and >= 0; `what` names it with its unit.
+void checkNonNegative(const char *what, double value, const char *unit)
+{
+  if (!std::isfinite(value) || value < 0.0) {
+    std::ostringstream os;
+    os << "vpComputedTorque: " << what << " = " << value << unit << " must be finite and >= 0";
+    throw vpException(vpException::badValue, os.str());
+  }
+}
 } // namespace
 
 vpComputedTorque::vpComputedTorque(vpArmModel &arm_model)
@@ -52,11 +71,7 @@ vpComputedTorque::vpComputedTorque(vpArmModel &arm_model)
 
 void vpComputedTorque::setNullSpaceDamping(double k)
 {
-  if (!std::isfinite(k) || k < 0.0) {
-    std::ostringstream os;
-    os << "vpComputedTorque: null-space damping k_null = " << k << " 1/s must be finite and >= 0";
-    throw vpException(vpException::badValue, os.str());
-  }
+  checkNonNegative("null-space damping k_null", k, " 1/s");
   k_null = k;
 }
 
@@ -64,34 +79,21 @@ void vpComputedTorque::setRestPosture(const Eigen::VectorXd &q, double k)
 {
   checkSize("q_rest", q.size(), model.nq());
   checkFinite("q_rest", q);
-  if (!std::isfinite(k) || k < 0.0) {
-    std::ostringstream os;
-    os << "vpComputedTorque: posture gain k_posture = " << k << " 1/s² must be finite and >= 0";
-    throw vpException(vpException::badValue, os.str());
-  }
+  checkNonNegative("posture gain k_posture", k, " 1/s²");
   q_rest = q;
   k_posture = k;
 }
 
 void vpComputedTorque::setDamping(double lambda_)
 {
-  if (!std::isfinite(lambda_) || lambda_ < 0.0) {
-    std::ostringstream os;
-    os << "vpComputedTorque: pseudo-inverse damping lambda = " << lambda_ << " must be finite and >= 0";
-    throw vpException(vpException::badValue, os.str());
-  }
+  checkNonNegative("pseudo-inverse damping lambda", lambda_, "");
   lambda = lambda_;
 }
 
 void vpComputedTorque::compute(const Eigen::VectorXd &q, const Eigen::VectorXd &dq, const vpArmModel::Vector6 &a,
                                Eigen::VectorXd &tau)
 {
-  const unsigned int n = model.nq();
-  checkSize("q", q.size(), n);
-  checkSize("dq", dq.size(), n);
-  checkFinite("q", q);
-  checkFinite("dq", dq);
-  checkFinite("a", a);
+  checkState(q, dq, a, model.nq());
 
   model.update(q, dq);
   resolve(q, dq, a, tau);
@@ -100,12 +102,7 @@ void vpComputedTorque::compute(const Eigen::VectorXd &q, const Eigen::VectorXd &
 void vpComputedTorque::computeFromUpdatedModel(const Eigen::VectorXd &q, const Eigen::VectorXd &dq,
                                                const vpArmModel::Vector6 &a, Eigen::VectorXd &tau)
 {
-  const unsigned int n = model.nq();
-  checkSize("q", q.size(), n);
-  checkSize("dq", dq.size(), n);
-  checkFinite("q", q);
-  checkFinite("dq", dq);
-  checkFinite("a", a);
+  checkState(q, dq, a, model.nq());
   resolve(q, dq, a, tau);
 }
 
