@@ -12,6 +12,8 @@
 #include <visp3/core/vpThetaUVector.h>
 #include <visp3/robot_mujoco/vpMujocoArmModel.h>
 
+#include "gen3TestSupport.h"
+
 namespace
 {
 const std::string arm_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
@@ -36,16 +38,6 @@ vpHomogeneousMatrix toPose(const PaperPose &p)
   return vpHomogeneousMatrix(vpTranslationVector(p.x, p.y, p.z), vpRotationMatrix(rzyx));
 }
 
-// Menagerie's "home" posture, a natural first guess for poses in front of the robot.
-vpColVector homeGuess()
-{
-  const double home[7] = {0.0, 0.26179939, 3.14159265, -2.26892803, 0.0, 0.95993109, 1.57079633};
-  vpColVector q(7);
-  for (unsigned int i = 0; i < 7; ++i) {
-    q[i] = home[i];
-  }
-  return q;
-}
 } // namespace
 
 class PaperPoseIk : public ::testing::TestWithParam<PaperPose>
@@ -59,7 +51,7 @@ TEST_P(PaperPoseIk, ReachesThePoseInsideTheJointLimits)
   const PaperPose &p = GetParam();
   vpMujocoArmModel model(arm_file, camera_site);
   const vpHomogeneousMatrix fMc_des = toPose(p);
-  const vpColVector q = model.inverseKinematics(fMc_des, homeGuess());
+  const vpColVector q = model.inverseKinematics(fMc_des, gen3_test::homePosture());
   const Eigen::Map<const Eigen::VectorXd> q_e(q.data, 7);
   const vpHomogeneousMatrix cMcd = model.computeCameraPose(q_e).inverse() * fMc_des;
   const double err_t = cMcd.getTranslationVector().frobeniusNorm();
@@ -86,7 +78,7 @@ TEST(vpMujocoArmModelIk, UnreachablePoseThrowsWithTheResidual)
   params.restarts = 5;
   const vpHomogeneousMatrix far_away(vpTranslationVector(2.0, 0.0, 0.5), vpRotationMatrix());
   try {
-    model.inverseKinematics(far_away, homeGuess(), params);
+    model.inverseKinematics(far_away, gen3_test::homePosture(), params);
     FAIL() << "a pose 2 m away must not be reached";
   } catch (const vpException &e) {
     EXPECT_EQ(e.getCode(), vpException::fatalError);

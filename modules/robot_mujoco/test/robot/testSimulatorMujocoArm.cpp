@@ -10,20 +10,13 @@
 #include <visp3/core/vpException.h>
 #include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
 
+#include "gen3TestSupport.h"
+
 namespace
 {
 const std::string arm_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
 const char *camera_site = "camera_color_optical";
 
-vpColVector homePosture()
-{
-  const double home[7] = {0.0, 0.26179939, 3.14159265, -2.26892803, 0.0, 0.95993109, 1.57079633};
-  vpColVector q(7);
-  for (unsigned int i = 0; i < 7; ++i) {
-    q[i] = home[i];
-  }
-  return q;
-}
 } // namespace
 
 TEST(vpSimulatorMujocoArm, DefaultsFromTheFile)
@@ -40,7 +33,7 @@ TEST(vpSimulatorMujocoArm, DefaultsFromTheFile)
 TEST(vpSimulatorMujocoArm, TorqueAboveTheLimitIsClampedAndReported)
 {
   vpSimulatorMujocoArm robot(arm_file, camera_site);
-  robot.setJointPositions(homePosture());
+  robot.setJointPositions(gen3_test::homePosture());
   vpColVector tau(7, 0.0);
   tau[0] = 150.0;
   tau[6] = -60.0;
@@ -92,7 +85,7 @@ TEST(vpSimulatorMujocoArm, SpeedAndRangeAreEnforcedAndReported)
 TEST(vpSimulatorMujocoArm, JointVelocityMode)
 {
   vpSimulatorMujocoArm robot(arm_file, camera_site);
-  robot.setJointPositions(homePosture());
+  robot.setJointPositions(gen3_test::homePosture());
   vpColVector dq_des(7, 0.0);
   dq_des[0] = 0.2;
   dq_des[5] = -0.3;
@@ -114,7 +107,7 @@ TEST(vpSimulatorMujocoArm, JointVelocityMode)
 TEST(vpSimulatorMujocoArm, CameraVelocityMode)
 {
   vpSimulatorMujocoArm robot(arm_file, camera_site);
-  robot.setJointPositions(homePosture());
+  robot.setJointPositions(gen3_test::homePosture());
   vpColVector v(6, 0.0);
   v[0] = 0.02;
   v[2] = 0.05;
@@ -130,7 +123,7 @@ TEST(vpSimulatorMujocoArm, CameraPoseByInverseKinematics)
 {
   vpSimulatorMujocoArm robot(arm_file, camera_site);
   const vpHomogeneousMatrix fMc(vpTranslationVector(0.4, 0.1, 0.4), vpRotationMatrix(M_PI, 0.0, 0.0));
-  robot.setCameraPose(fMc, homePosture());
+  robot.setCameraPose(fMc, gen3_test::homePosture());
   const vpHomogeneousMatrix cMcd = robot.get_fMc().inverse() * fMc;
   EXPECT_LT(cMcd.getTranslationVector().frobeniusNorm(), 1e-6);
   robot.setVelocity(vpRobot::CAMERA_FRAME, vpColVector(6, 0.0));
