@@ -13,6 +13,9 @@
   <custom>
     <!-- Joint speed limits (rad/s), URDF <limit velocity>: 80 deg/s on joints 1-4, 70 deg/s on joints 5-7. -->
     <numeric name="sovs_velocity_limit" data="1.3963 1.3963 1.3963 1.3963 1.2218 1.2218 1.2218"/>
+    <!-- Joint speed hard limits (rad/s), Gen3 User Guide actuator safety table: 150 deg/s (joints 1-4), 250 deg/s
+         (joints 5-7). -->
+    <numeric name="sovs_velocity_limit_hard" data="2.6179939 2.6179939 2.6179939 2.6179939 4.3633231 4.3633231 4.3633231"/>
   </custom>
 
   <default>
@@ -83,6 +86,12 @@
       </body>
     </body>
   </worldbody>
+
+  <keyframe>
+    <!-- The menagerie "home" posture (0, 15, 180, -130, 0, 55, 90 deg), in front of the robot: the first start of
+         inverse kinematics. -->
+    <key name="home" qpos="0 0.26179939 3.14159265 -2.26892803 0 0.95993109 1.57079633"/>
+  </keyframe>
 
   <actuator>
     <!-- Direct joint torques; ctrlrange = User Guide actuator hard limits (N·m). -->

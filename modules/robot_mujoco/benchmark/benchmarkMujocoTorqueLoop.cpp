@@ -14,19 +14,20 @@
 #include <benchmark/benchmark.h>
 
 #include <visp3/core/vpMath.h>
-#include <visp3/core/vpRzyxVector.h>
 #include <visp3/robot_mujoco/vpMujocoArmModel.h>
 #include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
 #include <visp3/sovs/vpComputedTorque.h>
 #include <visp3/sovs/vpFeatureQuaternion.h>
 #include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
+#include <visp3/sovs/vpPaperScene.h>
 #include <visp3/sovs/vpServoSecondOrder.h>
 
 namespace
 {
 const std::string arm_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
 const char *camera_site = "camera_color_optical";
-const double home[7] = {0.0, 0.26179939, 3.14159265, -2.26892803, 0.0, 0.95993109, 1.57079633};
+// The model's "home" keyframe, where inverse kinematics starts.
+const vpColVector home = vpMujocoArmModel(arm_file, camera_site).getKeyframe("home");
 
 typedef std::chrono::steady_clock Clock;
 
@@ -128,11 +129,7 @@ public:
 // A moving state near the Table I postures, its goal a few centimetres and degrees away.
 Eigen::VectorXd homePosture()
 {
-  Eigen::VectorXd q(7);
-  for (int i = 0; i < 7; ++i) {
-    q(i) = home[i];
-  }
-  return q;
+  return Eigen::Map<const Eigen::VectorXd>(home.data, 7);
 }
 
 Eigen::VectorXd movingVelocity()
@@ -217,7 +214,7 @@ BENCHMARK(BM_TorqueLoopStep);
 void BM_PlantStep(benchmark::State &state)
 {
   vpSimulatorMujocoArm plant(arm_file, camera_site);
-  plant.setJointPositions(vpColVector(std::vector<double>(home, home + 7)));
+  plant.setJointPositions(home);
   plant.setTorque(vpColVector(7, 0.0));
   StepTimer timer;
   for (auto _ : state) {
@@ -229,36 +226,21 @@ void BM_PlantStep(benchmark::State &state)
 }
 BENCHMARK(BM_PlantStep);
 
-// The paper's pose convention: (x, y, z) in m, R = Rz(tz) Ry(ty) Rx(tx), angles in degrees, in the base frame.
-vpHomogeneousMatrix paperPose(double x, double y, double z, double tx, double ty, double tz)
-{
-  return vpHomogeneousMatrix(vpTranslationVector(x, y, z),
-                             vpRotationMatrix(vpRzyxVector(vpMath::rad(tz), vpMath::rad(ty), vpMath::rad(tx))));
-}
-
 // A 10 s closed-loop run at 1 kHz from the Table I start to its goal: controller step + plant step, the law every
 // range(0) torque steps (1: 1 kHz; 50: the study's default 20 Hz). real_time_factor = 10 s / wall-clock time;
 // e_final = |e| at the end, to show that the loop timed is the converging one.
 void BM_ClosedLoop10s(benchmark::State &state)
 {
   const unsigned int steps = 10000, torque_per_servo = static_cast<unsigned int>(state.range(0));
-  vpColVector q_guess(7);
-  for (unsigned int i = 0; i < 7; ++i) {
-    q_guess[i] = home[i];
-  }
-  vpColVector dq_max(7);
-  for (unsigned int i = 0; i < 7; ++i) {
-    dq_max[i] = vpMath::rad(i < 4 ? 150.0 : 250.0); // Gen3 User Guide hard limits, as sovs-experiments by default
-  }
   StepTimer timer, run_timer;
   double e_final = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
     vpSimulatorMujocoArm plant(arm_file, camera_site);
-    plant.setVelocityLimits(dq_max);
-    const vpColVector q0 = plant.setCameraPose(paperPose(-0.406, 0.206, 0.700, -15, 0, -50), q_guess);
+    plant.setVelocityLimits(plant.getModel().getNumeric("sovs_velocity_limit_hard")); // as sovs-experiments
+    const vpColVector q0 = plant.setCameraPose(vpPaperScene::tableI_bMc0(), home);
     TorqueLoop loop(Eigen::Map<const Eigen::VectorXd>(q0.data, 7), Eigen::VectorXd::Zero(7));
-    loop.setDesiredPose(paperPose(0.106, 0.006, 1.000, 0, 15, 20));
+    loop.setDesiredPose(vpPaperScene::tableI_bMcd());
     vpColVector tau(7);
     state.ResumeTiming();
     run_timer.start();

@@ -11,10 +11,13 @@
 #include <sstream>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 
 #include <visp3/core/vpException.h>
 #include <visp3/core/vpExponentialMap.h>
 #include <visp3/core/vpThetaUVector.h>
+
+#include "vpMujocoErrorHandler.h"
 
 namespace
 {
@@ -44,22 +47,43 @@ double wrapToPi(double x)
 {
   return std::atan2(std::sin(x), std::cos(x));
 }
+
+// Smallest singular value of a 6 x n Jacobian, from the eigenvalues of J J^T (fixed size).
+double smallestSingularValue(const vpArmModel::Matrix6X &J)
+{
+  const Eigen::Matrix<double, 6, 6> A = J * J.transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(A, Eigen::EigenvaluesOnly);
+  return std::sqrt(std::max(eig.eigenvalues()(0), 0.0));
+}
 } // namespace
 
 vpMujocoArmModel::vpMujocoArmModel(const std::string &mjcf_file, const std::string &camera_site)
     : m(nullptr), d(nullptr), d_fk(nullptr), n(0), site_id(-1)
 {
+  sovs_mujoco::installHandlers();
   char error[1024] = "";
   m = mj_loadXML(mjcf_file.c_str(), nullptr, error, sizeof(error));
   if (m == nullptr) {
     throw vpException(vpException::ioError, "vpMujocoArmModel: cannot load MJCF file \"%s\": %s", mjcf_file.c_str(),
                       error);
   }
+  if (m->njnt == 0) {
+    mj_deleteModel(m);
+    throw vpException(vpException::badValue, "vpMujocoArmModel: \"%s\" has no joint: it is not an arm",
+                      mjcf_file.c_str());
+  }
   site_id = mj_name2id(m, mjOBJ_SITE, camera_site.c_str());
   if (site_id < 0) {
     mj_deleteModel(m);
     throw vpException(vpException::badValue, "vpMujocoArmModel: no site \"%s\" in \"%s\"", camera_site.c_str(),
                       mjcf_file.c_str());
+  }
+  if (m->body_weldid[m->site_bodyid[site_id]] == 0) {
+    mj_deleteModel(m);
+    throw vpException(vpException::badValue,
+                      "vpMujocoArmModel: the camera site \"%s\" of \"%s\" is fixed to the world body: no joint "
+                      "moves it",
+                      camera_site.c_str(), mjcf_file.c_str());
   }
   // One DoF per joint keeps q, dq and the columns of the Jacobian in the same order as the joints.
   for (int j = 0; j < m->njnt; ++j) {
@@ -133,6 +157,34 @@ vpMujocoArmModel::vpMujocoArmModel(const std::string &mjcf_file, const std::stri
   update(Eigen::VectorXd::Zero(ne), Eigen::VectorXd::Zero(ne));
 }
 
+vpColVector vpMujocoArmModel::getKeyframe(const std::string &name) const
+{
+  const int k = mj_name2id(m, mjOBJ_KEY, name.c_str());
+  if (k < 0) {
+    throw vpException(vpException::badValue, "vpMujocoArmModel::getKeyframe: no keyframe \"%s\" in the model",
+                      name.c_str());
+  }
+  vpColVector q(n);
+  for (unsigned int i = 0; i < n; ++i) {
+    q[i] = m->key_qpos[k * m->nq + qpos_adr[i]];
+  }
+  return q;
+}
+
+vpColVector vpMujocoArmModel::getNumeric(const std::string &name) const
+{
+  const int id = mj_name2id(m, mjOBJ_NUMERIC, name.c_str());
+  if (id < 0) {
+    throw vpException(vpException::badValue, "vpMujocoArmModel::getNumeric: no custom numeric \"%s\" in the model",
+                      name.c_str());
+  }
+  vpColVector x(static_cast<unsigned int>(m->numeric_size[id]));
+  for (unsigned int i = 0; i < x.size(); ++i) {
+    x[i] = m->numeric_data[m->numeric_adr[id] + static_cast<int>(i)];
+  }
+  return x;
+}
+
 vpMujocoArmModel::~vpMujocoArmModel()
 {
   mj_deleteData(d_fk);
@@ -149,7 +201,7 @@ std::string vpMujocoArmModel::getJointName(unsigned int i) const
   return name ? std::string(name) : std::to_string(i);
 }
 
-void vpMujocoArmModel::checkState(const char *where, const Eigen::VectorXd &q, const Eigen::VectorXd &dq) const
+void vpMujocoArmModel::checkState(const char *where, const ConstVectorRef &q, const ConstVectorRef &dq) const
 {
   checkSize(where, "q", q.size(), n);
   checkSize(where, "dq", dq.size(), n);
@@ -157,7 +209,7 @@ void vpMujocoArmModel::checkState(const char *where, const Eigen::VectorXd &q, c
   checkFinite(where, "dq", dq);
 }
 
-void vpMujocoArmModel::update(const Eigen::VectorXd &q, const Eigen::VectorXd &dq)
+void vpMujocoArmModel::update(const ConstVectorRef &q, const ConstVectorRef &dq)
 {
   checkState("vpMujocoArmModel::update", q, dq);
   for (unsigned int i = 0; i < n; ++i) {
@@ -215,7 +267,7 @@ void vpMujocoArmModel::update(const vpColVector &q, const vpColVector &dq)
   update(Eigen::Map<const Eigen::VectorXd>(q.data, n), Eigen::Map<const Eigen::VectorXd>(dq.data, n));
 }
 
-void vpMujocoArmModel::evaluateKinematics(mjData *data, const Eigen::VectorXd &q, vpHomogeneousMatrix &pose,
+void vpMujocoArmModel::evaluateKinematics(mjData *data, const ConstVectorRef &q, vpHomogeneousMatrix &pose,
                                           Matrix6X &J)
 {
   for (unsigned int i = 0; i < n; ++i) {
@@ -238,7 +290,7 @@ void vpMujocoArmModel::evaluateKinematics(mjData *data, const Eigen::VectorXd &q
   }
 }
 
-vpHomogeneousMatrix vpMujocoArmModel::computeCameraPose(const Eigen::VectorXd &q, Matrix6X *cJc_out)
+vpHomogeneousMatrix vpMujocoArmModel::computeCameraPose(const ConstVectorRef &q, Matrix6X *cJc_out)
 {
   checkSize("vpMujocoArmModel::computeCameraPose", "q", q.size(), n);
   checkFinite("vpMujocoArmModel::computeCameraPose", "q", q);
@@ -253,6 +305,25 @@ vpHomogeneousMatrix vpMujocoArmModel::computeCameraPose(const Eigen::VectorXd &q
 
 vpColVector vpMujocoArmModel::inverseKinematics(const vpHomogeneousMatrix &fMc_des, const vpColVector &q_guess,
                                                 const IkParameters &params)
+{
+  const std::vector<vpColVector> solutions = inverseKinematicsSolutions(fMc_des, q_guess, params);
+  size_t best = 0;
+  double sigma_best = -1.0;
+  Matrix6X J(6, static_cast<Eigen::Index>(n));
+  for (size_t k = 0; k < solutions.size(); ++k) {
+    computeCameraPose(Eigen::Map<const Eigen::VectorXd>(solutions[k].data, n), &J);
+    const double sigma = smallestSingularValue(J);
+    if (sigma > sigma_best) {
+      sigma_best = sigma;
+      best = k;
+    }
+  }
+  return solutions[best];
+}
+
+std::vector<vpColVector> vpMujocoArmModel::inverseKinematicsSolutions(const vpHomogeneousMatrix &fMc_des,
+                                                                     const vpColVector &q_guess,
+                                                                     const IkParameters &params)
 {
   const char *where = "vpMujocoArmModel::inverseKinematics";
   checkSize(where, "q_guess", q_guess.size(), n);
@@ -273,8 +344,10 @@ vpColVector vpMujocoArmModel::inverseKinematics(const vpHomogeneousMatrix &fMc_d
   Matrix6X J(6, ne);
   vpHomogeneousMatrix pose;
   double best_t = inf, best_r = inf;
+  std::vector<vpColVector> solutions;
+  const size_t wanted = std::max(1u, params.candidates);
 
-  for (unsigned int start = 0; start <= params.restarts; ++start) {
+  for (unsigned int start = 0; start <= params.restarts && solutions.size() < wanted; ++start) {
     if (start == 0) {
       q = q_guess_e.cwiseMax(q_min).cwiseMin(q_max);
     } else {
@@ -299,7 +372,15 @@ vpColVector vpMujocoArmModel::inverseKinematics(const vpHomogeneousMatrix &fMc_d
           const bool unlimited_hinge = m->jnt_type[i] == mjJNT_HINGE && !m->jnt_limited[i];
           q_out[i] = unlimited_hinge ? wrapToPi(q(i)) : q(i);
         }
-        return q_out;
+        bool known = false;
+        for (const vpColVector &other : solutions) {
+          const Eigen::Map<const Eigen::VectorXd> a(other.data, ne), b(q_out.data, ne);
+          known = known || (a - b).cwiseAbs().maxCoeff() < 1e-3;
+        }
+        if (!known) {
+          solutions.push_back(q_out);
+        }
+        break;
       }
       if (it == params.max_iterations) {
         break;
@@ -315,9 +396,12 @@ vpColVector vpMujocoArmModel::inverseKinematics(const vpHomogeneousMatrix &fMc_d
       q = (q + dq).cwiseMax(q_min).cwiseMin(q_max);
     }
   }
-  throw vpException(vpException::fatalError,
-                    "%s: pose not reached within %g m / %g rad after %u starts; best residual %g m, %g rad", where,
-                    params.tolerance_translation, params.tolerance_rotation, params.restarts + 1, best_t, best_r);
+  if (solutions.empty()) {
+    throw vpException(vpException::fatalError,
+                      "%s: pose not reached within %g m / %g rad after %u starts; best residual %g m, %g rad", where,
+                      params.tolerance_translation, params.tolerance_rotation, params.restarts + 1, best_t, best_r);
+  }
+  return solutions;
 }
 
 void vpMujocoArmModel::checkBodyScale(const char *where, double scale) const

@@ -9,8 +9,11 @@
 #include <sstream>
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 
 #include <visp3/core/vpException.h>
+
+#include "vpMujocoErrorHandler.h"
 
 namespace
 {
@@ -20,18 +23,29 @@ vpColVector toVisp(const Eigen::VectorXd &x)
   Eigen::Map<Eigen::VectorXd>(out.data, x.size()) = x;
   return out;
 }
+
+// MuJoCo resets a simulation whose state holds a value it calls bad (mju_isBad: not finite or beyond mjMAXVAL); the
+// plant checks the same bound first and throws instead.
+const double bad_value = 1e10;
+bool isBad(double x)
+{
+  return !std::isfinite(x) || std::abs(x) > bad_value;
+}
 } // namespace
 
 vpSimulatorMujocoArm::vpSimulatorMujocoArm(const std::string &mjcf_file, const std::string &camera_site)
     : model(mjcf_file, camera_site), m(nullptr), d(nullptr), n(model.nq()), qpos_adr(), dof_adr(), mode(TORQUE_CONTROL),
       friction_mode(FRICTION_EXPLICIT), kv(100.0), lambda_cam(1e-3), status()
 {
+  sovs_mujoco::installHandlers();
   char error[1024] = "";
   m = mj_loadXML(mjcf_file.c_str(), nullptr, error, sizeof(error));
   if (m == nullptr) {
     throw vpException(vpException::ioError, "vpSimulatorMujocoArm: cannot load MJCF file \"%s\": %s", mjcf_file.c_str(),
                       error);
   }
+  // The plant enforces the joint ranges itself, exactly (see enforceMotionLimits()).
+  m->opt.disableflags |= mjDSBL_LIMIT;
   d = mj_makeData(m);
   const Eigen::Index ne = static_cast<Eigen::Index>(n);
   for (unsigned int i = 0; i < n; ++i) {
@@ -42,6 +56,7 @@ vpSimulatorMujocoArm::vpSimulatorMujocoArm(const std::string &mjcf_file, const s
   dq = Eigen::VectorXd::Zero(ne);
   tau_cmd = Eigen::VectorXd::Zero(ne);
   tau_applied = Eigen::VectorXd::Zero(ne);
+  tau_stop = Eigen::VectorXd::Zero(ne);
   dq_des = Eigen::VectorXd::Zero(ne);
   dq_ref = Eigen::VectorXd::Zero(ne);
   v_cam_des.setZero();
@@ -51,6 +66,21 @@ vpSimulatorMujocoArm::vpSimulatorMujocoArm(const std::string &mjcf_file, const s
   dq_max = model.getVelocityLimits();
   q_min = model.getJointLowerLimits();
   q_max = model.getJointUpperLimits();
+  if (n > static_cast<unsigned int>(max_joints)) {
+    const unsigned int joints = n;
+    mj_deleteData(d);
+    mj_deleteModel(m);
+    throw vpException(vpException::dimensionError, "vpSimulatorMujocoArm: the arm has %u joints, at most %u are supported",
+                      joints, max_joints);
+  }
+  v_next = v_new = v_lo = v_hi = qacc = q_before = ddq_loop = tau_loop = lambda_stop = unit_force =
+      Eigen::VectorXd::Zero(ne);
+  force_nv = response_nv = Eigen::VectorXd::Zero(m->nv);
+  M_full = A_damped = W = SmallMatrix::Zero(ne, ne);
+  M_rowmajor.setZero(m->nv, m->nv);
+  bound.assign(n, 0);
+  active.assign(n, 0);
+  W_known.assign(n, false);
   resetLimitStatus();
   applyFrictionMode();
   mj_forward(m, d);
@@ -113,6 +143,13 @@ void vpSimulatorMujocoArm::setState(const vpColVector &q_, const vpColVector &dq
 {
   checkVector("setState", "q", q_, n);
   checkVector("setState", "dq", dq_, n);
+  for (unsigned int i = 0; i < n; ++i) {
+    if (q_[i] < q_min(i) || q_[i] > q_max(i)) {
+      throw vpException(vpException::badValue,
+                        "vpSimulatorMujocoArm::setState: q[%u] = %g rad is outside the range [%g, %g] of joint %u", i,
+                        q_[i], q_min(i), q_max(i), i + 1);
+    }
+  }
   mj_resetData(m, d);
   for (unsigned int i = 0; i < n; ++i) {
     d->qpos[qpos_adr[i]] = q_[i];
@@ -123,6 +160,7 @@ void vpSimulatorMujocoArm::setState(const vpColVector &q_, const vpColVector &dq
   mode = TORQUE_CONTROL;
   tau_cmd.setZero();
   tau_applied.setZero();
+  tau_stop.setZero();
 }
 
 void vpSimulatorMujocoArm::setJointPositions(const vpColVector &q_)
@@ -162,6 +200,11 @@ vpColVector vpSimulatorMujocoArm::getJointAccelerations() const
 vpColVector vpSimulatorMujocoArm::getAppliedTorques() const
 {
   return toVisp(tau_applied);
+}
+
+vpColVector vpSimulatorMujocoArm::getLimitTorques() const
+{
+  return toVisp(tau_stop);
 }
 
 vpHomogeneousMatrix vpSimulatorMujocoArm::get_fMc()
@@ -228,21 +271,223 @@ void vpSimulatorMujocoArm::computeVelocityLoopTorque()
     status.velocity_active = true;
     dq_ref *= scale;
   }
-  tau_cmd.noalias() = model.get_M() * (kv * (dq_ref - dq));
-  tau_cmd += model.get_h();
-  tau_cmd += model.get_friction();
+  // tau = alpha M kv (dq_ref - dq) + h + friction, with the largest alpha in [0, 1] that keeps every torque within
+  // its limit: the saturated drive accelerates every joint towards its command, more slowly.
+  ddq_loop.noalias() = kv * (dq_ref - dq);
+  tau_loop.noalias() = model.get_M() * ddq_loop;
+  tau_cmd = model.get_h() + model.get_friction();
+  double alpha = 1.0;
+  for (unsigned int i = 0; i < n; ++i) {
+    if (tau_loop(i) > 0.0) {
+      alpha = std::min(alpha, (tau_max(i) - tau_cmd(i)) / tau_loop(i));
+    } else if (tau_loop(i) < 0.0) {
+      alpha = std::min(alpha, (-tau_max(i) - tau_cmd(i)) / tau_loop(i));
+    }
+  }
+  alpha = std::max(alpha, 0.0);
+  if (alpha < 1.0) {
+    status.torque_active = true;
+  }
+  tau_cmd.noalias() += alpha * tau_loop;
+}
+
+void vpSimulatorMujocoArm::checkState(const char *quantity, const mjtNum *x, const std::vector<int> &adr) const
+{
+  for (unsigned int i = 0; i < n; ++i) {
+    if (isBad(x[adr[i]])) {
+      std::ostringstream os;
+      os << "vpSimulatorMujocoArm::step: unstable simulation at t = " << d->time << " s: joint " << i + 1 << " "
+         << quantity << " = " << x[adr[i]] << " (not finite or beyond " << bad_value << ")";
+      throw vpException(vpException::fatalError, os.str());
+    }
+  }
+}
+
+void vpSimulatorMujocoArm::factorizeResponse()
+{
+  // With joint damping (FRICTION_MUJOCO) MuJoCo integrates the damping implicitly, so the end-of-step velocity
+  // responds through (M + dt D); otherwise through M, whose factor mj_step1 has already computed.
+  implicit_damping = friction_mode == FRICTION_MUJOCO && Fv.maxCoeff() > 0.0;
+  if (implicit_damping) {
+    mj_fullM(m, M_rowmajor.data(), d->qM);
+    for (unsigned int i = 0; i < n; ++i) {
+      for (unsigned int k = 0; k < n; ++k) {
+        M_full(i, k) = M_rowmajor(dof_adr[i], dof_adr[k]);
+      }
+    }
+    A_damped = M_full;
+    A_damped.diagonal() += m->opt.timestep * Fv;
+    A_ldlt.compute(A_damped);
+  }
+  W_known.assign(n, false);
+}
+
+void vpSimulatorMujocoArm::predictVelocity()
+{
+  // Semi-implicit Euler ends the step with v+ = v + dt qacc, or v + dt (M + dt D)^-1 M qacc with implicit damping.
+  const double dt = m->opt.timestep;
+  for (unsigned int i = 0; i < n; ++i) {
+    qacc(i) = d->qacc[dof_adr[i]];
+  }
+  if (implicit_damping) {
+    v_next = dq + dt * A_ldlt.solve(M_full * qacc);
+  } else {
+    v_next = dq + dt * qacc;
+  }
+}
+
+void vpSimulatorMujocoArm::responseColumn(unsigned int j)
+{
+  // W(:, j) = dt A^-1 e_j: the change of the end-of-step velocities per unit generalized force on joint j.
+  if (W_known[j]) {
+    return;
+  }
+  const double dt = m->opt.timestep;
+  if (implicit_damping) {
+    unit_force.setZero();
+    unit_force(j) = 1.0;
+    W.col(j) = dt * A_ldlt.solve(unit_force);
+  } else {
+    mju_zero(force_nv.data(), m->nv);
+    force_nv(dof_adr[j]) = 1.0;
+    mj_solveM(m, d, response_nv.data(), force_nv.data(), 1);
+    for (unsigned int i = 0; i < n; ++i) {
+      W(i, j) = dt * response_nv(dof_adr[i]);
+    }
+  }
+  W_known[j] = true;
+}
+
+void vpSimulatorMujocoArm::enforceMotionLimits()
+{
+  const double dt = m->opt.timestep;
+  for (unsigned int i = 0; i < n; ++i) {
+    v_hi(i) = std::min(dq_max(i), (q_max(i) - q(i)) / dt);
+    v_lo(i) = std::max(-dq_max(i), (q_min(i) - q(i)) / dt);
+  }
+  tau_stop.setZero();
+  factorizeResponse();
+  // One round is exact when the dynamics are linear in the applied force (FRICTION_EXPLICIT); MuJoCo's frictionloss
+  // constraint makes the response only nearly linear, hence up to three rounds in FRICTION_MUJOCO.
+  const int rounds = friction_mode == FRICTION_MUJOCO ? 3 : 1;
+  for (int round = 0; round < rounds; ++round) {
+    predictVelocity();
+    bool violated = false;
+    for (unsigned int i = 0; i < n; ++i) {
+      if (round == 0) {
+        status.peak_velocity_ratio(i) = std::max(status.peak_velocity_ratio(i), std::abs(v_next(i)) / dq_max(i));
+      }
+      violated = violated || v_next(i) > v_hi(i) || v_next(i) < v_lo(i);
+    }
+    if (!violated) {
+      return;
+    }
+    if (round == 0) {
+      for (unsigned int i = 0; i < n; ++i) {
+        const double speed_excess = std::abs(v_next(i)) - dq_max(i);
+        if (speed_excess > 0.0) {
+          status.velocity_active = true;
+          status.max_velocity_excess(i) = std::max(status.max_velocity_excess(i), speed_excess);
+        }
+        const double q_next = q(i) + dt * v_next(i);
+        const double range_excess = std::max(q_next - q_max(i), q_min(i) - q_next);
+        if (range_excess > 0.0) {
+          status.joint_limit_active = true;
+          status.max_joint_excess(i) = std::max(status.max_joint_excess(i), range_excess);
+        }
+      }
+    }
+
+    // Active set of the box complementarity problem: the joints in the set end on their bound, each force acts
+    // against its excess only (negative on an upper bound, positive on a lower one), the others end inside the box.
+    std::fill(bound.begin(), bound.end(), 0);
+    lambda_stop.setZero();
+    for (unsigned int iteration = 0; iteration < 4 * n; ++iteration) {
+      Eigen::Index ns = 0;
+      for (unsigned int i = 0; i < n; ++i) {
+        if (bound[i] != 0) {
+          active[static_cast<size_t>(ns++)] = i;
+        }
+      }
+      lambda_stop.setZero();
+      if (ns > 0) {
+        Wss.resize(ns, ns);
+        rhs_s.resize(ns);
+        for (Eigen::Index a = 0; a < ns; ++a) {
+          const unsigned int ia = active[static_cast<size_t>(a)];
+          responseColumn(ia);
+          rhs_s(a) = (bound[ia] > 0 ? v_hi(ia) : v_lo(ia)) - v_next(ia);
+        }
+        for (Eigen::Index a = 0; a < ns; ++a) {
+          for (Eigen::Index b = 0; b < ns; ++b) {
+            Wss(a, b) = W(active[static_cast<size_t>(a)], active[static_cast<size_t>(b)]);
+          }
+        }
+        Wss_ldlt.compute(Wss);
+        lambda_s = Wss_ldlt.solve(rhs_s);
+        for (Eigen::Index a = 0; a < ns; ++a) {
+          lambda_stop(active[static_cast<size_t>(a)]) = lambda_s(a);
+        }
+      }
+      v_new = v_next;
+      for (Eigen::Index a = 0; a < ns; ++a) {
+        const unsigned int ia = active[static_cast<size_t>(a)];
+        v_new += W.col(ia) * lambda_stop(ia);
+      }
+      // A force that pulls towards its bound means the joint is kept inside by the others: release it.
+      int release = -1;
+      double worst = 0.0;
+      for (Eigen::Index a = 0; a < ns; ++a) {
+        const unsigned int ia = active[static_cast<size_t>(a)];
+        const double wrong = bound[ia] > 0 ? lambda_stop(ia) : -lambda_stop(ia);
+        if (wrong > worst) {
+          worst = wrong;
+          release = static_cast<int>(ia);
+        }
+      }
+      if (release >= 0) {
+        bound[static_cast<unsigned int>(release)] = 0;
+        continue;
+      }
+      int add = -1;
+      worst = 0.0;
+      for (unsigned int i = 0; i < n; ++i) {
+        if (bound[i] != 0) {
+          continue;
+        }
+        const double excess = std::max(v_new(i) - v_hi(i), v_lo(i) - v_new(i));
+        if (excess > worst) {
+          worst = excess;
+          add = static_cast<int>(i);
+        }
+      }
+      if (add < 0) {
+        break;
+      }
+      bound[static_cast<unsigned int>(add)] = v_new(add) > v_hi(add) ? 1 : -1;
+    }
+    for (unsigned int i = 0; i < n; ++i) {
+      d->qfrc_applied[dof_adr[i]] += lambda_stop(i);
+    }
+    tau_stop += lambda_stop;
+    mj_fwdAcceleration(m, d);
+    mj_fwdConstraint(m, d);
+  }
 }
 
 void vpSimulatorMujocoArm::step(unsigned int steps)
 {
+  const double dt = m->opt.timestep;
   for (unsigned int s = 0; s < steps; ++s) {
     status.torque_active = status.velocity_active = status.joint_limit_active = false;
     if (mode != TORQUE_CONTROL) {
       computeVelocityLoopTorque();
     }
     for (unsigned int i = 0; i < n; ++i) {
+      const double ratio = std::abs(tau_cmd(i)) / tau_max(i);
+      status.peak_torque_ratio(i) = std::max(status.peak_torque_ratio(i), ratio);
       const double excess = std::abs(tau_cmd(i)) - tau_max(i);
-      if (excess > 0.0) {
+      if (excess >= 0.0 && std::isfinite(tau_max(i))) {
         status.torque_active = true;
         status.max_torque_excess(i) = std::max(status.max_torque_excess(i), excess);
       }
@@ -254,24 +499,43 @@ void vpSimulatorMujocoArm::step(unsigned int steps)
       }
       d->qfrc_applied[dof_adr[i]] = tau_applied(i) - f;
     }
-    mj_step(m, d);
-    for (unsigned int i = 0; i < n; ++i) {
-      double &qi = d->qpos[qpos_adr[i]];
-      double &dqi = d->qvel[dof_adr[i]];
-      const double v_excess = std::abs(dqi) - dq_max(i);
-      if (v_excess > 0.0) {
-        status.velocity_active = true;
-        status.max_velocity_excess(i) = std::max(status.max_velocity_excess(i), v_excess);
-        dqi = std::clamp(dqi, -dq_max(i), dq_max(i));
-      }
-      if (qi < q_min(i) || qi > q_max(i)) {
-        status.joint_limit_active = true;
-        const double q_excess = qi < q_min(i) ? q_min(i) - qi : qi - q_max(i);
-        status.max_joint_excess(i) = std::max(status.max_joint_excess(i), q_excess);
-        qi = std::clamp(qi, q_min(i), q_max(i));
-        if ((qi <= q_min(i) && dqi < 0.0) || (qi >= q_max(i) && dqi > 0.0)) {
-          dqi = 0.0;
+
+    // mj_step split so that the end-of-step velocity is known, and bounded, before the integration; MuJoCo's own
+    // checks (which would reset the simulation) never see a bad value because the plant checks first.
+    sovs_mujoco::takeLastWarning();
+    int warnings[mjNWARNING];
+    for (int w = 0; w < mjNWARNING; ++w) {
+      warnings[w] = d->warning[w].number;
+    }
+    q_before = q;
+    mj_step1(m, d);
+    mj_fwdActuation(m, d);
+    mj_fwdAcceleration(m, d);
+    mj_fwdConstraint(m, d);
+    checkState("acceleration (rad/s²)", d->qacc, dof_adr);
+    enforceMotionLimits();
+    mj_Euler(m, d);
+    for (int w = 0; w < mjNWARNING; ++w) {
+      if (d->warning[w].number != warnings[w]) {
+        const std::string text = sovs_mujoco::takeLastWarning();
+        std::ostringstream os;
+        os << "vpSimulatorMujocoArm::step: MuJoCo warning " << w << " at t = " << d->time << " s";
+        if (!text.empty()) {
+          os << ": " << text;
         }
+        throw vpException(vpException::fatalError, os.str());
+      }
+    }
+    checkState("position (rad)", d->qpos, qpos_adr);
+    checkState("velocity (rad/s)", d->qvel, dof_adr);
+    // The bounds hold to rounding in FRICTION_EXPLICIT; the projection removes what the nearly linear response of
+    // MuJoCo's frictionloss constraint leaves, so that theta+ = theta + dt v+ stays within the box in every mode.
+    for (unsigned int i = 0; i < n; ++i) {
+      double &v = d->qvel[dof_adr[i]];
+      const double v_clamped = std::clamp(v, v_lo(i), v_hi(i));
+      if (v_clamped != v) {
+        v = v_clamped;
+        d->qpos[qpos_adr[i]] = q_before(i) + dt * v;
       }
     }
     status.torque_clamp_steps += status.torque_active ? 1 : 0;
@@ -364,6 +628,8 @@ void vpSimulatorMujocoArm::resetLimitStatus()
   status.max_torque_excess = Eigen::VectorXd::Zero(n);
   status.max_velocity_excess = Eigen::VectorXd::Zero(n);
   status.max_joint_excess = Eigen::VectorXd::Zero(n);
+  status.peak_torque_ratio = Eigen::VectorXd::Zero(n);
+  status.peak_velocity_ratio = Eigen::VectorXd::Zero(n);
 }
 
 vpColVector vpSimulatorMujocoArm::setCameraPose(const vpHomogeneousMatrix &fMc, const vpColVector &q_guess,

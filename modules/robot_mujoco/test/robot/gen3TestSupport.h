@@ -1,19 +1,24 @@
-// Shared by the robot_mujoco tests: a Gen3 joint posture to start inverse kinematics from.
+// Shared by the robot_mujoco tests: the Gen3 model file and its home posture.
 #ifndef gen3TestSupport_h
 #define gen3TestSupport_h
 
+#include <string>
+
 #include <visp3/core/vpColVector.h>
+#include <visp3/robot_mujoco/vpMujocoArmModel.h>
 
 namespace gen3_test
 {
-// Menagerie's "home" posture (0, 15, 180, -130, 0, 55, 90 deg), a natural first guess for poses in front of the robot.
+inline std::string modelFile()
+{
+  return std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
+}
+
+// The "home" keyframe of the model file (menagerie's posture in front of the robot), where IK starts.
 inline vpColVector homePosture()
 {
-  const double home[7] = {0.0, 0.26179939, 3.14159265, -2.26892803, 0.0, 0.95993109, 1.57079633};
-  vpColVector q(7);
-  for (unsigned int i = 0; i < 7; ++i)
-    q[i] = home[i];
-  return q;
+  static const vpColVector home = vpMujocoArmModel(modelFile(), "camera_color_optical").getKeyframe("home");
+  return home;
 }
 } // namespace gen3_test
 

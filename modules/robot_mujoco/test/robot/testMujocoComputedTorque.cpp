@@ -3,9 +3,11 @@
   to the plant's forward dynamics, must give back the commanded camera acceleration.
 */
 #include <cmath>
+#include <iostream>
 #include <random>
 #include <string>
 
+#include <Eigen/LU>
 #include <Eigen/SVD>
 #include <gtest/gtest.h>
 
@@ -212,4 +214,197 @@ TEST(vpComputedTorque, PerturbedModelMissesTheCommandedAcceleration)
   const vpArmModel::Vector6 a_plant =
       exact.get_cJc() * Eigen::Map<const Eigen::VectorXd>(ddq_plant.data, 7) + exact.get_c_a_drift();
   EXPECT_GT((a_plant - a).norm(), 0.1);
+}
+
+namespace
+{
+double logDetJJt(vpMujocoArmModel &model, const Eigen::VectorXd &q)
+{
+  vpArmModel::Matrix6X J(6, model.nq());
+  model.computeCameraPose(q, &J);
+  const Eigen::Matrix<double, 6, 6> A = J * J.transpose();
+  return std::log(A.determinant());
+}
+} // namespace
+
+// The analytic manipulability gradient (Lie brackets of the camera-frame Jacobian columns) against five-point finite
+// differences of log det(J J^T) at 60 random states. Some states lie near a singularity, where log det varies fast
+// (gradients up to ~90 per rad): with h = 1e-4 the truncation (~h^4 |f^(5)|) and the rounding (~eps |f| / h) stay
+// below 2e-8 relative to the state's largest gradient component (measured: 1.6e-8); the tolerance is 1e-7 of
+// (1 + that component). A wrong bracket sign or index gives errors of the order of the gradient itself.
+TEST(vpComputedTorque, ManipulabilityGradientMatchesFiniteDifferences)
+{
+  vpMujocoArmModel model(arm_file, camera_site);
+  vpComputedTorque ct(model);
+  ct.setManipulabilityGain(1.0);
+  ct.setDamping(0.0);
+  std::mt19937 rng(11);
+  double worst = 0.0;
+  Eigen::VectorXd q, dq, tau;
+  for (int k = 0; k < n_states; ++k) {
+    drawState(model, rng, q, dq);
+    ct.compute(q, dq, vpArmModel::Vector6::Zero(), tau);
+    const Eigen::VectorXd &g = ct.getManipulabilityGradient();
+    const double tolerance = 1e-7 * (1.0 + g.cwiseAbs().maxCoeff());
+    for (unsigned int i = 0; i < 7; ++i) {
+      const double h = 1e-4;
+      auto f = [&](double x) {
+        Eigen::VectorXd qx = q;
+        qx(i) += x;
+        return logDetJJt(model, qx);
+      };
+      const double fd = (-f(2 * h) + 8.0 * f(h) - 8.0 * f(-h) + f(-2 * h)) / (12.0 * h);
+      worst = std::max(worst, std::abs(g(i) - fd) / (1.0 + g.cwiseAbs().maxCoeff()));
+      ASSERT_NEAR(g(i), fd, tolerance) << "state " << k << ", joint " << i + 1;
+    }
+  }
+  std::cout << "largest relative gradient error " << worst << std::endl;
+}
+
+// The null-space objectives move the self-motion only: the camera acceleration is the commanded one whatever the
+// gains, and the manipulability term does increase log det(J J^T) along the joint acceleration it adds.
+TEST(vpComputedTorque, NullSpaceObjectivesKeepTheCameraAndClimbTheManipulability)
+{
+  vpMujocoArmModel model(arm_file, camera_site);
+  vpComputedTorque ct(model);
+  ct.setDamping(0.0);
+  ct.setNullSpaceDamping(0.0);
+  std::mt19937 rng(5);
+  Eigen::VectorXd q, dq, tau;
+  drawState(model, rng, q, dq);
+  vpArmModel::Vector6 a;
+  a << 0.1, -0.2, 0.05, 0.3, 0.0, -0.1;
+  ct.compute(q, dq, a, tau);
+  const Eigen::VectorXd ddq_plain = ct.getJointAcceleration();
+  ct.setManipulabilityGain(2.0);
+  ct.setJointCentring(model.getJointLowerLimits(), model.getJointUpperLimits(), 3.0);
+  ct.compute(q, dq, a, tau);
+  const Eigen::VectorXd delta = ct.getJointAcceleration() - ddq_plain;
+  EXPECT_GT(delta.norm(), 1e-3);
+  EXPECT_LT((model.get_cJc() * delta).norm(), 1e-9);
+  ct.setJointCentring(model.getJointLowerLimits(), model.getJointUpperLimits(), 0.0);
+  ct.compute(q, dq, a, tau);
+  EXPECT_GT(ct.getManipulabilityGradient().dot(ct.getJointAcceleration() - ddq_plain), 0.0);
+}
+
+// Limits-aware mapping: a command that would drive the joints past their speed or torque limits within the next
+// period is scaled along its own direction, just enough; a command far from the limits is left unchanged.
+TEST(vpComputedTorque, LimitsAwareMappingScalesOnlyNearTheLimits)
+{
+  vpMujocoArmModel model(arm_file, camera_site);
+  vpComputedTorque ct(model);
+  const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(model.getKeyframe("home").data, 7);
+  const Eigen::VectorXd dq = Eigen::VectorXd::Constant(7, 0.5);
+  const Eigen::VectorXd dq_max = Eigen::VectorXd::Constant(7, 1.0), tau_max = Eigen::VectorXd::Constant(7, 40.0);
+  const double dt = 1e-3;
+  ct.setLimits(dq_max, tau_max, dt);
+  Eigen::VectorXd tau, tau_free;
+  vpArmModel::Vector6 a_small;
+  a_small << 0.1, 0.0, -0.1, 0.0, 0.2, 0.0;
+  ct.compute(q, dq, a_small, tau);
+  EXPECT_EQ(ct.getLastScale(), 1.0);
+  EXPECT_EQ(ct.getScaledSteps(), 0u);
+  ct.clearLimits();
+  ct.compute(q, dq, a_small, tau_free);
+  EXPECT_LT((tau - tau_free).norm(), 1e-12);
+
+  // 5000 times larger: unscaled it exceeds the limits.
+  const vpArmModel::Vector6 a_big = 5000.0 * a_small;
+  ct.compute(q, dq, a_big, tau_free);
+  EXPECT_GT((tau_free.cwiseAbs().array() / tau_max.array()).maxCoeff(), 1.0);
+  ct.setLimits(dq_max, tau_max, dt);
+  ct.compute(q, dq, a_big, tau);
+  const double s = ct.getLastScale();
+  EXPECT_GT(s, 0.0);
+  EXPECT_LT(s, 1.0);
+  EXPECT_EQ(ct.getScaledSteps(), 1u);
+  const Eigen::VectorXd next_speed = dq + dt * ct.getJointAcceleration();
+  EXPECT_LE((tau.cwiseAbs().array() / tau_max.array()).maxCoeff(), 1.0 + 1e-9);
+  EXPECT_LE((next_speed.cwiseAbs().array() / dq_max.array()).maxCoeff(), 1.0 + 1e-9);
+  // Just enough: one limit is active.
+  EXPECT_GT(std::max((tau.cwiseAbs().array() / tau_max.array()).maxCoeff(),
+                     (next_speed.cwiseAbs().array() / dq_max.array()).maxCoeff()),
+            1.0 - 1e-9);
+  // Along the command's direction: the realised camera acceleration is s a_big.
+  const vpArmModel::Vector6 a_real = model.get_cJc() * ct.getJointAcceleration() + model.get_c_a_drift();
+  EXPECT_LT((a_real - s * a_big).norm(), 1e-8 * a_big.norm());
+
+  EXPECT_THROW(ct.setLimits(Eigen::VectorXd::Constant(7, 0.0), tau_max, dt), vpException);
+  EXPECT_THROW(ct.setLimits(dq_max, tau_max, -1.0), vpException);
+  EXPECT_THROW(ct.setLimits(Eigen::VectorXd::Constant(6, 1.0), tau_max, dt), vpException);
+}
+
+namespace
+{
+// A model whose outputs the test sets, to check what vpComputedTorque does with wrong ones.
+class FakeArm : public vpArmModel
+{
+public:
+  FakeArm() : J(Matrix6X::Identity(6, 7)), M(Eigen::MatrixXd::Identity(7, 7)), h(Eigen::VectorXd::Zero(7)), f(h)
+  {
+    drift.setZero();
+  }
+  unsigned int nq() const override { return 7; }
+  void update(const ConstVectorRef &, const ConstVectorRef &) override {}
+  vpHomogeneousMatrix get_fMc() const override { return vpHomogeneousMatrix(); }
+  const Matrix6X &get_cJc() const override { return J; }
+  const Vector6 &get_c_a_drift() const override { return drift; }
+  const Eigen::MatrixXd &get_M() const override { return M; }
+  const Eigen::VectorXd &get_h() const override { return h; }
+  const Eigen::VectorXd &get_friction() const override { return f; }
+
+  Matrix6X J;
+  Vector6 drift;
+  Eigen::MatrixXd M;
+  Eigen::VectorXd h, f;
+};
+} // namespace
+
+// What the model returns is checked before use: a wrong size is a dimension error naming the sizes, a non-finite
+// value a fatal error naming the quantity; a state that overflows the torque is a fatal error, not an infinite torque.
+TEST(vpComputedTorque, WrongModelOutputsThrow)
+{
+  FakeArm arm;
+  vpComputedTorque ct(arm);
+  const Eigen::VectorXd z = Eigen::VectorXd::Zero(7);
+  Eigen::VectorXd tau;
+  ct.compute(z, z, vpArmModel::Vector6::Zero(), tau);
+  arm.M = Eigen::MatrixXd::Identity(5, 5);
+  try {
+    ct.compute(z, z, vpArmModel::Vector6::Zero(), tau);
+    FAIL() << "a 5 x 5 M for 7 joints must throw";
+  } catch (const vpException &e) {
+    EXPECT_EQ(e.getCode(), vpException::dimensionError);
+    EXPECT_NE(std::string(e.getMessage()).find("M 5 x 5"), std::string::npos) << e.getMessage();
+  }
+  arm.M = Eigen::MatrixXd::Identity(7, 7);
+  arm.M(2, 3) = std::nan("");
+  try {
+    ct.compute(z, z, vpArmModel::Vector6::Zero(), tau);
+    FAIL() << "a NaN in M must throw";
+  } catch (const vpException &e) {
+    EXPECT_EQ(e.getCode(), vpException::fatalError);
+    EXPECT_NE(std::string(e.getMessage()).find("model M(2, 3) = nan"), std::string::npos) << e.getMessage();
+  }
+  arm.M = Eigen::MatrixXd::Identity(7, 7);
+  arm.h(1) = 1e308;
+  arm.f(1) = 1e308;
+  try {
+    ct.compute(z, z, vpArmModel::Vector6::Zero(), tau);
+    FAIL() << "an overflowing torque must throw";
+  } catch (const vpException &e) {
+    EXPECT_EQ(e.getCode(), vpException::fatalError);
+    EXPECT_NE(std::string(e.getMessage()).find("tau[1] = inf"), std::string::npos) << e.getMessage();
+  }
+}
+
+// The Gen3 model at dq = 1e200 rad/s: the Coriolis terms overflow; the call throws instead of returning inf.
+TEST(vpComputedTorque, HugeJointVelocityThrows)
+{
+  vpMujocoArmModel model(arm_file, camera_site);
+  vpComputedTorque ct(model);
+  Eigen::VectorXd tau;
+  EXPECT_THROW(ct.compute(Eigen::VectorXd::Zero(7), Eigen::VectorXd::Constant(7, 1e200), vpArmModel::Vector6::Zero(),
+                          tau),
+               vpException);
 }

@@ -4,13 +4,14 @@
 #include <cmath>
 #include <string>
 
+#include <Eigen/SVD>
 #include <gtest/gtest.h>
 
 #include <visp3/core/vpException.h>
 #include <visp3/core/vpMath.h>
-#include <visp3/core/vpRzyxVector.h>
 #include <visp3/core/vpThetaUVector.h>
 #include <visp3/robot_mujoco/vpMujocoArmModel.h>
+#include <visp3/sovs/vpPaperScene.h>
 
 #include "gen3TestSupport.h"
 
@@ -21,22 +22,16 @@ const char *camera_site = "camera_color_optical";
 
 struct PaperPose {
   const char *name;
-  double x, y, z, theta_x, theta_y, theta_z; // m, deg
+  vpHomogeneousMatrix (*bMc)();
 };
 
-// Camera poses in the base frame, R = Rz(theta_z) Ry(theta_y) Rx(theta_x).
+// The camera poses of Tables I and II, in the base frame.
 const PaperPose paper_poses[] = {
-    {"Table I initial", -0.406, 0.206, 0.700, -15.0, 0.0, -50.0},
-    {"Table I final", 0.106, 0.006, 1.000, 0.0, 15.0, 20.0},
-    {"Table II initial", 0.426, -0.180, 0.189, 156.0, -21.0, 149.0},
-    {"Table II final", 0.372, 0.183, 0.340, 180.0, 0.0, 90.0},
+    {"Table I initial", vpPaperScene::tableI_bMc0},
+    {"Table I final", vpPaperScene::tableI_bMcd},
+    {"Table II initial", vpPaperScene::tableII_bMc0},
+    {"Table II final", vpPaperScene::tableII_bMcd},
 };
-
-vpHomogeneousMatrix toPose(const PaperPose &p)
-{
-  const vpRzyxVector rzyx(vpMath::rad(p.theta_z), vpMath::rad(p.theta_y), vpMath::rad(p.theta_x));
-  return vpHomogeneousMatrix(vpTranslationVector(p.x, p.y, p.z), vpRotationMatrix(rzyx));
-}
 
 } // namespace
 
@@ -50,7 +45,7 @@ TEST_P(PaperPoseIk, ReachesThePoseInsideTheJointLimits)
 {
   const PaperPose &p = GetParam();
   vpMujocoArmModel model(arm_file, camera_site);
-  const vpHomogeneousMatrix fMc_des = toPose(p);
+  const vpHomogeneousMatrix fMc_des = p.bMc();
   const vpColVector q = model.inverseKinematics(fMc_des, gen3_test::homePosture());
   const Eigen::Map<const Eigen::VectorXd> q_e(q.data, 7);
   const vpHomogeneousMatrix cMcd = model.computeCameraPose(q_e).inverse() * fMc_des;
@@ -70,6 +65,41 @@ TEST_P(PaperPoseIk, ReachesThePoseInsideTheJointLimits)
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, PaperPoseIk, ::testing::ValuesIn(paper_poses));
+
+namespace
+{
+double smallestSingularValue(vpMujocoArmModel &model, const vpColVector &q)
+{
+  vpArmModel::Matrix6X J(6, 7);
+  model.computeCameraPose(Eigen::Map<const Eigen::VectorXd>(q.data, 7), &J);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
+  return svd.singularValues()(5);
+}
+} // namespace
+
+// With candidates > 1 the search returns the best-conditioned of the postures it found: it reaches the pose as
+// well, and its smallest singular value is at least that of the first solution (the home start's).
+TEST_P(PaperPoseIk, CandidatesGiveTheBestConditionedPosture)
+{
+  const PaperPose &p = GetParam();
+  vpMujocoArmModel model(arm_file, camera_site);
+  const vpHomogeneousMatrix fMc_des = p.bMc();
+  const vpColVector q_first = model.inverseKinematics(fMc_des, gen3_test::homePosture());
+  vpMujocoArmModel::IkParameters params;
+  params.candidates = 20;
+  const vpColVector q_best = model.inverseKinematics(fMc_des, gen3_test::homePosture(), params);
+  const vpHomogeneousMatrix cMcd = model.computeCameraPose(Eigen::Map<const Eigen::VectorXd>(q_best.data, 7)).inverse() *
+                                   fMc_des;
+  EXPECT_LT(cMcd.getTranslationVector().frobeniusNorm(), 1e-6);
+  EXPECT_LT(vpThetaUVector(cMcd.getRotationMatrix()).getTheta(), 1e-6);
+  const double s_first = smallestSingularValue(model, q_first), s_best = smallestSingularValue(model, q_best);
+  std::cout << p.name << ": smallest singular value " << s_first << " (first solution), " << s_best
+            << " (best of 20)" << std::endl;
+  EXPECT_GE(s_best, s_first - 1e-12);
+  // The same parameters give the same posture.
+  const vpColVector q_again = model.inverseKinematics(fMc_des, gen3_test::homePosture(), params);
+  EXPECT_EQ((q_again - q_best).frobeniusNorm(), 0.0);
+}
 
 TEST(vpMujocoArmModelIk, UnreachablePoseThrowsWithTheResidual)
 {

@@ -3,9 +3,13 @@
 */
 #include <cmath>
 #include <limits>
+#include <random>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include <mujoco/mujoco.h>
 
 #include <visp3/core/vpException.h>
 #include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
@@ -17,6 +21,34 @@ namespace
 const std::string arm_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
 const char *camera_site = "camera_color_optical";
 
+// Positions and velocities after each of `steps` physics steps, checked against the speed limit and the ranges:
+// |q(t+h) - q(t)| <= h dq_max and q_min <= q <= q_max at every step. Returns the largest speed ratio seen.
+double checkMotionBounds(vpSimulatorMujocoArm &robot, unsigned int steps, const char *what)
+{
+  const vpColVector dq_max = robot.getVelocityLimits();
+  const Eigen::VectorXd q_min = robot.getModel().getJointLowerLimits(), q_max = robot.getModel().getJointUpperLimits();
+  const double h = robot.getTimeStep();
+  double worst = 0.0;
+  vpColVector q_prev = robot.getJointPositions();
+  for (unsigned int k = 0; k < steps; ++k) {
+    robot.step();
+    const vpColVector q = robot.getJointPositions(), dq = robot.getJointVelocities();
+    for (unsigned int i = 0; i < robot.nq(); ++i) {
+      const double moved = std::abs(q[i] - q_prev[i]);
+      // One rounding of q + h dq (|q| < 10 rad) on top of the bound.
+      EXPECT_LE(moved, h * dq_max[i] + 1e-14) << what << ": joint " << i + 1 << " at step " << k;
+      EXPECT_LE(std::abs(dq[i]), dq_max[i] * (1.0 + 1e-12)) << what << ": joint " << i + 1 << " at step " << k;
+      EXPECT_GE(q[i], q_min(i)) << what << ": joint " << i + 1 << " at step " << k;
+      EXPECT_LE(q[i], q_max(i)) << what << ": joint " << i + 1 << " at step " << k;
+      worst = std::max(worst, moved / (h * dq_max[i]));
+    }
+    if (::testing::Test::HasFailure()) {
+      return worst;
+    }
+    q_prev = q;
+  }
+  return worst;
+}
 } // namespace
 
 TEST(vpSimulatorMujocoArm, DefaultsFromTheFile)
@@ -79,6 +111,137 @@ TEST(vpSimulatorMujocoArm, SpeedAndRangeAreEnforcedAndReported)
   EXPECT_GT(status.velocity_clamp_steps, 0u);
   EXPECT_GT(status.joint_limit_steps, 0u);
   EXPECT_GT(status.max_velocity_excess.maxCoeff(), 0.0);
+}
+
+// 50 N·m on the light wrist joint 7 for 0.1 s would spin it at tens of rad/s: the speed limit holds the motion
+// itself (not only the reported velocity) to h dq_max per step, and the demanded speed shows in the peak ratio.
+TEST(vpSimulatorMujocoArm, SpeedLimitActsOnTheMotion)
+{
+  vpSimulatorMujocoArm robot(arm_file, camera_site);
+  robot.setJointPositions(vpColVector(7, 0.3));
+  vpColVector tau(7, 0.0);
+  tau[6] = 50.0;
+  robot.setTorque(tau);
+  const double q7 = robot.getJointPositions()[6];
+  checkMotionBounds(robot, 100, "50 N·m on joint 7");
+  const double dq7_max = robot.getVelocityLimits()[6];
+  EXPECT_LE(robot.getJointPositions()[6] - q7, 0.1 * dq7_max + 1e-12);
+  EXPECT_GT(robot.getJointPositions()[6] - q7, 0.9 * 0.1 * dq7_max);
+  EXPECT_NEAR(robot.getJointVelocities()[6], dq7_max, 1e-12);
+  const vpSimulatorMujocoArm::vpLimitStatus &status = robot.getLimitStatus();
+  EXPECT_GT(status.velocity_clamp_steps, 90u);
+  EXPECT_GT(status.peak_velocity_ratio(6), 1.0);
+  EXPECT_GT(std::abs(robot.getLimitTorques()[6]), 0.0);
+}
+
+// A joint-velocity command the drives cannot reach at once (their torques saturate while they accelerate the arm):
+// every joint still moves in its commanded direction, and settles on the command.
+TEST(vpSimulatorMujocoArm, SaturatedVelocityLoopMovesEveryJointTowardsItsCommand)
+{
+  vpSimulatorMujocoArm robot(arm_file, camera_site);
+  robot.setJointPositions(vpColVector(7, 0.3));
+  robot.setVelocity(vpRobot::JOINT_STATE, vpColVector(7, 1.0));
+  const vpColVector q0 = robot.getJointPositions();
+  for (int k = 0; k < 500; ++k) {
+    robot.step();
+    const vpColVector dq = robot.getJointVelocities();
+    for (unsigned int i = 0; i < 7; ++i) {
+      ASSERT_GE(dq[i], 0.0) << "joint " << i + 1 << " at step " << k;
+      ASSERT_LE(dq[i], 1.0 + 1e-9) << "joint " << i + 1 << " at step " << k;
+    }
+  }
+  EXPECT_GT(robot.getLimitStatus().torque_clamp_steps, 0u);
+  const vpColVector moved = robot.getJointPositions() - q0;
+  for (unsigned int i = 0; i < 7; ++i) {
+    EXPECT_NEAR(robot.getJointVelocities()[i], 1.0, 1e-3) << "joint " << i + 1;
+    EXPECT_GT(moved[i], 0.3) << "joint " << i + 1;
+    EXPECT_LE(robot.getLimitStatus().peak_torque_ratio(i), 1.0 + 1e-12) << "joint " << i + 1;
+  }
+}
+
+// Random torque sequences (within and beyond the torque limits, each held 1 to 200 ms) from random postures, with
+// both friction models: the motion never exceeds the speed limit nor leaves a range.
+TEST(vpSimulatorMujocoArm, MotionStaysWithinSpeedAndRangeUnderRandomTorques)
+{
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> hold(1, 200);
+  for (int trial = 0; trial < 6; ++trial) {
+    vpSimulatorMujocoArm robot(arm_file, camera_site);
+    if (trial % 2 == 1) {
+      robot.setFrictionMode(vpSimulatorMujocoArm::FRICTION_MUJOCO);
+    }
+    const Eigen::VectorXd q_min = robot.getModel().getJointLowerLimits();
+    const Eigen::VectorXd q_max = robot.getModel().getJointUpperLimits();
+    vpColVector q0(7);
+    for (unsigned int i = 0; i < 7; ++i) {
+      q0[i] = std::isfinite(q_min(i)) ? 0.95 * unit(rng) * q_max(i) : M_PI * unit(rng);
+    }
+    robot.setJointPositions(q0);
+    const vpColVector tau_max = robot.getTorqueLimits();
+    double worst = 0.0;
+    for (int segment = 0; segment < 15; ++segment) {
+      vpColVector tau(7);
+      for (unsigned int i = 0; i < 7; ++i) {
+        tau[i] = 1.5 * tau_max[i] * unit(rng);
+      }
+      robot.setTorque(tau);
+      std::ostringstream what;
+      what << "trial " << trial << ", segment " << segment;
+      worst = std::max(worst, checkMotionBounds(robot, static_cast<unsigned int>(hold(rng)), what.str().c_str()));
+      if (HasFailure()) {
+        return;
+      }
+    }
+    // The sequences do drive joints onto their speed limit, so the bound is exercised.
+    EXPECT_GT(worst, 0.999) << "trial " << trial;
+    EXPECT_GT(robot.getLimitStatus().velocity_clamp_steps, 0u) << "trial " << trial;
+  }
+}
+
+// A torque MuJoCo cannot integrate (limits raised to 1e12 N·m and 1e9 rad/s, 1e9 N·m on the wrist, which the inertia
+// coupling passes to every joint) is an exception that names the time, the joint and the quantity; the simulation is
+// not silently reset.
+TEST(vpSimulatorMujocoArm, InstabilityIsAnException)
+{
+  vpSimulatorMujocoArm robot(arm_file, camera_site);
+  robot.setJointPositions(gen3_test::homePosture());
+  robot.setTorqueLimits(vpColVector(7, 1e12));
+  robot.setVelocityLimits(vpColVector(7, 1e9));
+  vpColVector tau(7, 0.0);
+  tau[6] = 1e9;
+  robot.setTorque(tau);
+  try {
+    robot.step(1000);
+    FAIL() << "an unstable simulation must throw";
+  } catch (const vpException &e) {
+    EXPECT_EQ(e.getCode(), vpException::fatalError);
+    const std::string msg = e.getMessage();
+    EXPECT_NE(msg.find("t = "), std::string::npos) << msg;
+    EXPECT_NE(msg.find("joint "), std::string::npos) << msg;
+    EXPECT_NE(msg.find("acceleration"), std::string::npos) << msg;
+  }
+  EXPECT_GE(robot.getTime(), 0.0);
+  EXPECT_LT(robot.getTime(), 0.002);
+}
+
+// A MuJoCo engine error (mju_error, which MuJoCo raises on internal failures such as a stack overflow) is a ViSP
+// exception once a sovs arm exists, not MuJoCo's default "Press Enter to exit" followed by exit(1).
+TEST(vpSimulatorMujocoArm, MujocoErrorIsAnException)
+{
+  vpSimulatorMujocoArm robot(arm_file, camera_site);
+  try {
+    mju_error("simulated engine failure");
+    FAIL() << "mju_error must throw";
+  } catch (const vpException &e) {
+    EXPECT_EQ(e.getCode(), vpException::fatalError);
+    EXPECT_NE(std::string(e.getMessage()).find("MuJoCo engine error: simulated engine failure"), std::string::npos)
+        << e.getMessage();
+  }
+  // The arm is still usable.
+  robot.setJointPositions(gen3_test::homePosture());
+  robot.step(10);
+  EXPECT_NEAR(robot.getTime(), 0.01, 1e-12);
 }
 
 // The internal velocity loop tracks a joint velocity command (first order, time constant 1/kv = 10 ms).

@@ -76,6 +76,9 @@ public:
     unsigned int max_iterations = 200;   //!< Gauss-Newton iterations per start
     unsigned int restarts = 200;         //!< random starts tried after the initial guess
     unsigned int seed = 1;               //!< seed of the random starts, for reproducible results
+    //! Solutions to collect before choosing: 1 returns the first one found; more keeps, among the first
+    //! \e candidates solutions, the best conditioned one (largest smallest singular value of \f${^c}{\bf J}_c\f$).
+    unsigned int candidates = 1;
     double damping = 0.05;               //!< Levenberg damping factor, \f$\lambda^2 = \mu^2\|{\bf e}\|^2\f$
     double max_step = 0.5;               //!< in [rad], largest joint step per iteration
   };
@@ -85,7 +88,8 @@ public:
     \param mjcf_file [in] : Path to the MJCF file.
     \param camera_site [in] : Name of the site holding the camera optical frame.
     \exception vpException::ioError : The file cannot be read or compiled.
-    \exception vpException::badValue : The site does not exist or a joint is not a hinge or slide.
+    \exception vpException::badValue : The file has no joint, the site does not exist or is fixed to the world (it
+    would not move with the arm), or a joint is not a hinge or slide.
   */
   vpMujocoArmModel(const std::string &mjcf_file, const std::string &camera_site);
   ~vpMujocoArmModel() override;
@@ -99,7 +103,7 @@ public:
     \param dq [in] : Joint velocities (rad/s), size nq().
     \exception vpException::dimensionError, vpException::badValue : Wrong size, non-finite value.
   */
-  void update(const Eigen::VectorXd &q, const Eigen::VectorXd &dq) override;
+  void update(const ConstVectorRef &q, const ConstVectorRef &dq) override;
   //! vpColVector front end of update().
   void update(const vpColVector &q, const vpColVector &dq);
 
@@ -115,7 +119,7 @@ public:
     \param q [in] : Joint positions (rad).
     \param cJc_out [out] : If not null, the camera body Jacobian at \e q.
   */
-  vpHomogeneousMatrix computeCameraPose(const Eigen::VectorXd &q, Matrix6X *cJc_out = nullptr);
+  vpHomogeneousMatrix computeCameraPose(const ConstVectorRef &q, Matrix6X *cJc_out = nullptr);
 
   /*!
     Numerical inverse kinematics: joint positions, inside the joint limits, placing the camera at \e fMc_des.
@@ -128,6 +132,11 @@ public:
     joint limits. It starts from \e q_guess, then from seeded random configurations (limited joints uniform in their
     range, unlimited ones in \f$[-\pi, \pi]\f$). Unlimited revolute joints of the result are wrapped to
     \f$[-\pi, \pi]\f$.
+
+    A redundant arm reaches a pose with a family of postures, some near a singularity, where the joint speeds that a
+    camera motion needs grow like \f$1/\sigma_{min}({^c}{\bf J}_c)\f$. With IkParameters::candidates > 1 the search
+    goes on after the first solution and returns, of the first \e candidates ones, the one with the largest
+    \f$\sigma_{min}\f$.
     \param fMc_des [in] : Desired camera pose in the base frame.
     \param q_guess [in] : First start (rad), size nq().
     \param params [in] : Tolerances and options.
@@ -140,6 +149,14 @@ public:
   {
     return inverseKinematics(fMc_des, q_guess, IkParameters());
   }
+  /*!
+    The postures that inverseKinematics() chooses from: up to IkParameters::candidates distinct solutions (more than
+    1e-3 rad apart), in the order the starts found them, the first one from \e q_guess if it converges. For a caller
+    that ranks the redundant postures by its own criterion.
+    \exception vpException::fatalError : No start reached the tolerance.
+  */
+  std::vector<vpColVector> inverseKinematicsSolutions(const vpHomogeneousMatrix &fMc_des, const vpColVector &q_guess,
+                                                      const IkParameters &params);
 
   /*!
     Scales the mass and rotational inertia of every body, relative to the file (scale 1 restores it).
@@ -167,6 +184,16 @@ public:
   const Eigen::VectorXd &getTorqueLimits() const { return tau_max; }
   //! Name of joint \e i, as in the file.
   std::string getJointName(unsigned int i) const;
+  /*!
+    Joint positions (rad or m) of the MJCF keyframe \e name (\c <keyframe><key name=... qpos=.../>).
+    \exception vpException::badValue : No such keyframe.
+  */
+  vpColVector getKeyframe(const std::string &name) const;
+  /*!
+    Values of the MJCF custom numeric \e name (\c <custom><numeric name=... data=.../>).
+    \exception vpException::badValue : No such numeric.
+  */
+  vpColVector getNumeric(const std::string &name) const;
 
   //! MuJoCo model (read-only: use the setters to perturb it).
   const mjModel *getMjModel() const { return m; }
@@ -174,9 +201,9 @@ public:
   int getCameraSiteId() const { return site_id; }
 
 private:
-  void checkState(const char *where, const Eigen::VectorXd &q, const Eigen::VectorXd &dq) const;
+  void checkState(const char *where, const ConstVectorRef &q, const ConstVectorRef &dq) const;
   void checkBodyScale(const char *where, double scale) const;
-  void evaluateKinematics(mjData *data, const Eigen::VectorXd &q, vpHomogeneousMatrix &pose, Matrix6X &J);
+  void evaluateKinematics(mjData *data, const ConstVectorRef &q, vpHomogeneousMatrix &pose, Matrix6X &J);
 
   mjModel *m;
   mjData *d;    // state of update()

@@ -6,7 +6,9 @@
 #define vpSimulatorMujocoArm_h
 
 #include <string>
+#include <vector>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <mujoco/mujoco.h>
 
@@ -25,26 +27,43 @@
   \b Dynamics. Each step() integrates, with MuJoCo's semi-implicit Euler scheme at the time step getTimeStep()
   (default 1 ms),
   \f[ {\bf M}(\theta)\ddot\theta + {\bf h}(\theta, \dot\theta) = \tau_{sat} - {\bf F}_v\dot\theta
-      - {\bf F}_c\,\mathrm{sign}(\dot\theta) + \tau_{limits}, \f]
-  with \f$\tau_{sat}\f$ the torque command clamped to the torque limits and \f$\tau_{limits}\f$ MuJoCo's joint-limit
-  constraint forces. With FRICTION_EXPLICIT (default) the friction is applied as a generalised force of exactly the
-  form a vpMujocoArmModel predicts, so that a controller whose model equals the plant is exact; FRICTION_MUJOCO uses
-  MuJoCo's joint \c damping and \c frictionloss instead (implicit damping, frictionloss as a soft constraint with
-  a real stiction regime).
+      - {\bf F}_c\,\mathrm{sign}(\dot\theta) + \tau_{stop}, \f]
+  with \f$\tau_{sat}\f$ the torque command clamped to the torque limits and \f$\tau_{stop}\f$ the torque of the
+  speed limits and joint stops (below). With FRICTION_EXPLICIT (default) the friction is applied as a generalised
+  force of exactly the form a vpMujocoArmModel predicts, so that a controller whose model equals the plant is exact;
+  FRICTION_MUJOCO uses MuJoCo's joint \c damping and \c frictionloss instead (implicit damping, frictionloss as a soft
+  constraint with a real stiction regime).
+
+  \b Limits act inside the physics step, as the drives and the mechanical stops of a real arm would, so that the
+  motion never exceeds them; they are reported in getLimitStatus():
+  - torque: the command is clamped to \f$\pm\tau_{max}\f$;
+  - speed and range: the step is split (\c mj_step1, then the forward dynamics of \c mj_step2) so that the joint
+    velocity \f$\dot\theta^+\f$ the step would end with is known before integration. Each joint must end the
+    step with \f$\underline{v}_i \le \dot\theta^+_i \le \overline{v}_i\f$, where
+    \f$\overline{v}_i = \min(\dot\theta_{max,i}, (\theta_{max,i} - \theta_i)/\Delta t)\f$ and
+    \f$\underline{v}_i = \max(-\dot\theta_{max,i}, (\theta_{min,i} - \theta_i)/\Delta t)\f$. Where the dynamics
+    would leave that box, generalized forces \f$\tau_{stop}\f$ on the offending joints are solved for (a small
+    complementarity problem: each acts only against the excess, through the coupled inertia), so that the joints
+    end exactly on their bound. Since the scheme integrates \f$\theta^+ = \theta + \Delta t\,\dot\theta^+\f$,
+    \f$|\theta^+ - \theta| \le \Delta t\,\dot\theta_{max}\f$ and the range is never left: a joint reaching
+    its range stops there inelastically. MuJoCo's own soft joint-limit constraint is disabled, so the range is
+    enforced once, exactly.
 
   \b Velocity modes stand for the robot's internal velocity controller (as in the real Gen3 through the Kortex API).
   At every physics step a computed-torque velocity loop with the plant's exact model runs:
-  \f[ \tau = {\bf M}\,k_v(\dot\theta_d - \dot\theta) + {\bf h} + {\bf F}_v\dot\theta + {\bf F}_c\,
+  \f[ \tau = \alpha\,{\bf M}\,k_v(\dot\theta_d - \dot\theta) + {\bf h} + {\bf F}_v\dot\theta + {\bf F}_c\,
       \mathrm{sign}(\dot\theta), \f]
-  i.e. a first-order velocity response of time constant \f$1/k_v\f$ (default \f$k_v\f$ = 100 1/s). In
-  CAMERA_VELOCITY_CONTROL, \f$\dot\theta_d = {^c}{\bf J}_c^{+}\,{\bf v}_c\f$ (damped pseudo-inverse, minimum norm,
-  so no self-motion is commanded) is recomputed at each step.
+  i.e. a first-order velocity response of time constant \f$1/k_v\f$ (default \f$k_v\f$ = 100 1/s). The scale
+  \f$\alpha \in [0, 1]\f$ is the largest that keeps every torque within its limit, so that a saturated drive still
+  accelerates every joint towards its command (clamping each torque alone would let the inertia coupling drive other
+  joints backwards). In CAMERA_VELOCITY_CONTROL, \f$\dot\theta_d = {^c}{\bf J}_c^{+}\,{\bf v}_c\f$ (damped
+  pseudo-inverse, minimum norm, so no self-motion is commanded) is recomputed at each step. A command beyond the speed
+  limits is scaled down uniformly, keeping the direction of the motion.
 
-  \b Limits are enforced and reported, never silently exceeded (see vpLimitStatus): a torque command outside
-  \f$\pm\tau_{max}\f$ is clamped; a velocity command outside \f$\pm\dot\theta_{max}\f$ is scaled down uniformly
-  (keeping the direction of the camera motion); a joint speed above \f$\dot\theta_{max}\f$ after a step (torque
-  mode) is clamped, as the actuator's safety limit would stop it; a limited joint leaving its range is put back on
-  the limit with its outward velocity removed (an inelastic stop) on top of MuJoCo's limit constraint.
+  \b Faults. MuJoCo's engine errors and warnings become exceptions (vpException::fatalError): step() throws, naming
+  the simulated time, the joint and the quantity, when a position, velocity or acceleration is not finite or exceeds
+  \f$10^{10}\f$ (where MuJoCo would silently reset the simulation), or when MuJoCo issues a warning. The handlers are
+  installed once per process; a handler the application set before keeps its place.
 
   \code
   vpSimulatorMujocoArm robot(std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml", "camera_color_optical");
@@ -71,15 +90,20 @@ public:
 
   //! Counters and flags of limit enforcement. The \c *_active flags describe the last step only.
   struct vpLimitStatus {
-    bool torque_active = false;             //!< a torque was clamped at the last step
-    bool velocity_active = false;           //!< a joint speed was clamped at the last step
+    bool torque_active = false;             //!< a torque was clamped (or a velocity loop saturated) at the last step
+    bool velocity_active = false;           //!< a speed limit acted at the last step
     bool joint_limit_active = false;        //!< a joint was stopped on its range at the last step
-    unsigned long torque_clamp_steps = 0;   //!< steps with at least one torque clamped
-    unsigned long velocity_clamp_steps = 0; //!< steps with a speed clamped (command or state)
+    unsigned long torque_clamp_steps = 0;   //!< steps with at least one torque at its limit
+    unsigned long velocity_clamp_steps = 0; //!< steps on which a speed limit acted (command or motion)
     unsigned long joint_limit_steps = 0;    //!< steps with a joint stopped on its range
     Eigen::VectorXd max_torque_excess;      //!< in [N·m], largest \f$|\tau_{cmd}| - \tau_{max}\f$ per joint
-    Eigen::VectorXd max_velocity_excess;    //!< in [rad/s], largest \f$|\dot\theta| - \dot\theta_{max}\f$ per joint
-    Eigen::VectorXd max_joint_excess;       //!< in [rad], largest excursion beyond the range per joint
+    Eigen::VectorXd max_velocity_excess;    //!< in [rad/s], largest excess of the speed the motion asked for
+    Eigen::VectorXd max_joint_excess;       //!< in [rad], largest excursion the motion asked for beyond the range
+    //! Largest \f$|\tau_{cmd,i}| / \tau_{max,i}\f$ per joint, before clamping (> 1: the limit was reached).
+    Eigen::VectorXd peak_torque_ratio;
+    //! Largest \f$|\dot\theta_i| / \dot\theta_{max,i}\f$ per joint, of the speed the dynamics asked for before
+    //! the speed limit acted (> 1: the limit was reached; the motion itself never exceeds 1).
+    Eigen::VectorXd peak_velocity_ratio;
   };
 
   /*!
@@ -100,7 +124,10 @@ public:
   //! Simulated time since construction or the last setState() (s).
   double getTime() const { return d->time; }
 
-  //! Sets joint positions (rad) and velocities (rad/s), resets the time and the command (zero torque).
+  /*!
+    Sets joint positions (rad) and velocities (rad/s), resets the time and the command (zero torque).
+    \exception vpException::badValue : A value is not finite or a position is outside its joint's range.
+  */
   void setState(const vpColVector &q, const vpColVector &dq);
   //! setState(q, 0).
   void setJointPositions(const vpColVector &q);
@@ -112,6 +139,8 @@ public:
   vpColVector getJointAccelerations() const;
   //! Torques (N·m) the actuators applied at the last step(), after clamping.
   vpColVector getAppliedTorques() const;
+  //! Torques (N·m) that the speed limits and joint stops applied at the last step() (zero when none acted).
+  vpColVector getLimitTorques() const;
   //! Camera pose in the base frame at the current state.
   vpHomogeneousMatrix get_fMc();
   //! Camera twist (m/s, rad/s) in the camera frame at the current state, (translation, rotation).
@@ -132,7 +161,11 @@ public:
   void setVelocity(const vpRobot::vpControlFrameType frame, const vpColVector &vel);
   vpControlMode getControlMode() const { return mode; }
 
-  //! Advances the simulation by \e steps physics steps.
+  /*!
+    Advances the simulation by \e steps physics steps.
+    \exception vpException::fatalError : The simulation became unstable or MuJoCo reported an error or a warning;
+    the message names the time, the joint and the quantity. The state is then that of the failing step.
+  */
   void step(unsigned int steps = 1);
 
   //! Torque limits (N·m), > 0, size nq(); default from the file.
@@ -162,6 +195,7 @@ public:
 
   //! The plant's exact model (same file, unperturbed), used by the internal velocity loop and the IK.
   vpMujocoArmModel &getModel() { return model; }
+  const vpMujocoArmModel &getModel() const { return model; }
   const mjModel *getMjModel() const { return m; }
   const mjData *getMjData() const { return d; }
 
@@ -170,6 +204,11 @@ private:
   void applyFrictionMode();
   void readState();
   void computeVelocityLoopTorque();
+  void factorizeResponse();
+  void predictVelocity();
+  void responseColumn(unsigned int j);
+  void enforceMotionLimits();
+  void checkState(const char *quantity, const mjtNum *x, const std::vector<int> &adr) const;
 
   vpMujocoArmModel model;
   mjModel *m;
@@ -181,7 +220,24 @@ private:
   double kv, lambda_cam;
   vpLimitStatus status;
 
-  Eigen::VectorXd q, dq, tau_cmd, tau_applied, dq_des, dq_ref, Fv, Fc, tau_max, dq_max, q_min, q_max;
+  Eigen::VectorXd q, dq, tau_cmd, tau_applied, tau_stop, dq_des, dq_ref, Fv, Fc, tau_max, dq_max, q_min, q_max;
+  // Scratch of the limit enforcement, allocated once (fixed capacity, so that the step never allocates): predicted
+  // end-of-step velocity, its bounds, the velocity response W = dt (M + dt D)^-1 to a generalized force, computed
+  // column by column for the joints that need it, and the small complementarity problem on those joints.
+  static const int max_joints = 16;
+  typedef Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, max_joints, max_joints> SmallMatrix;
+  typedef Eigen::Matrix<double, Eigen::Dynamic, 1, 0, max_joints, 1> SmallVector;
+  Eigen::VectorXd v_next, v_new, v_lo, v_hi, qacc, q_before, lambda_stop, unit_force, force_nv, response_nv;
+  SmallMatrix M_full, A_damped, W, Wss;
+  SmallVector rhs_s, lambda_s;
+  Eigen::LDLT<SmallMatrix> A_ldlt, Wss_ldlt;
+  bool implicit_damping = false;
+  std::vector<int> bound;
+  std::vector<unsigned int> active;
+  std::vector<bool> W_known;
+  // Scratch of the velocity loop: its joint acceleration and the torque that gives it.
+  Eigen::VectorXd ddq_loop, tau_loop;
+  Eigen::Matrix<mjtNum, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> M_rowmajor;
   vpArmModel::Vector6 v_cam_des;
 };
 

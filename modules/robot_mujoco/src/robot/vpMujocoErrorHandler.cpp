@@ -1,0 +1,46 @@
+#include "vpMujocoErrorHandler.h"
+
+#include <mutex>
+
+#include <mujoco/mujoco.h>
+
+#include <visp3/core/vpException.h>
+
+namespace sovs_mujoco
+{
+namespace
+{
+void (*previous_warning)(const char *) = nullptr;
+thread_local std::string last_warning;
+
+[[noreturn]] void onError(const char *msg)
+{
+  throw vpException(vpException::fatalError, "MuJoCo engine error: %s", msg ? msg : "(no message)");
+}
+
+void onWarning(const char *msg)
+{
+  last_warning = msg ? msg : "";
+  if (previous_warning)
+    previous_warning(msg);
+}
+} // namespace
+
+void installHandlers()
+{
+  static std::once_flag once;
+  std::call_once(once, []() {
+    if (mju_user_error == nullptr)
+      mju_user_error = onError;
+    previous_warning = mju_user_warning;
+    mju_user_warning = onWarning;
+  });
+}
+
+std::string takeLastWarning()
+{
+  std::string w;
+  w.swap(last_warning);
+  return w;
+}
+} // namespace sovs_mujoco

@@ -1,0 +1,24 @@
+// MuJoCo's error and warning callbacks, turned into ViSP exceptions (internal header of robot_mujoco).
+#ifndef vpMujocoErrorHandler_h
+#define vpMujocoErrorHandler_h
+
+#include <string>
+
+namespace sovs_mujoco
+{
+/*
+  Installs, once per process, handlers for MuJoCo's global mju_user_error and mju_user_warning callbacks:
+  - an engine error (mju_error) throws vpException::fatalError with MuJoCo's message, instead of MuJoCo's default,
+    which prints "Press Enter to exit", waits on standard input and calls exit(1). MuJoCo is C code built with unwind
+    tables, so the exception crosses its frames; the mjData it was working on is in an unspecified state afterwards;
+  - a warning (mju_warning) is recorded for the calling thread (see lastWarning()) and passed on.
+  A handler the application installed before the first sovs object keeps its place: sovs chains to a previous
+  warning handler and leaves a previous error handler alone.
+*/
+void installHandlers();
+
+//! The text of the last MuJoCo warning issued on this thread ("" if none), and forgets it.
+std::string takeLastWarning();
+} // namespace sovs_mujoco
+
+#endif
