@@ -17,19 +17,13 @@
 #include <visp3/sovs/vpServoSecondOrder.h>
 #include <visp3/visual_features/vpFeatureThetaU.h>
 #include <visp3/visual_features/vpFeatureTranslation.h>
+#include <visp3/sovs/vpPaperScene.h>
 #include <visp3/vs/vpServo.h>
 
 namespace
 {
-// The paper's pose convention: (x, y, z) in m, R = Rz(tz) Ry(ty) Rx(tx), angles in degrees.
-vpHomogeneousMatrix paperPose(double x, double y, double z, double tx, double ty, double tz)
-{
-  const vpRotationMatrix R(vpRzyxVector(vpMath::rad(tz), vpMath::rad(ty), vpMath::rad(tx)));
-  return vpHomogeneousMatrix(vpTranslationVector(x, y, z), R);
-}
-
-const vpHomogeneousMatrix bMc0 = paperPose(-0.406, 0.206, 0.700, -15, 0, -50);
-const vpHomogeneousMatrix bMcd = paperPose(0.106, 0.006, 1.000, 0, 15, 20);
+const vpHomogeneousMatrix bMc0 = vpPaperScene::tableI_bMc0();
+const vpHomogeneousMatrix bMcd = vpPaperScene::tableI_bMcd();
 
 struct Outcome {
   double final_t;   // |c* t_c| at the end (m)

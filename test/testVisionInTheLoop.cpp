@@ -21,6 +21,7 @@
 #include <visp3/robot/vpSimulatorCamera.h>
 #include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
 #include <visp3/sovs/vpPBVSVelocityController.h>
+#include <visp3/sovs/vpPaperScene.h>
 #include <visp3/vision_sim/vpSimulatedTagCamera.h>
 #include <visp3/vision_sim/vpTagPoseEstimator.h>
 
@@ -49,16 +50,9 @@ enum class Robot { FreeCamera, Gen3 };
 enum class Law { FO, SOfd, SOLv };
 enum class Feature { L1, L2 };
 
-// R = Rz(tz) Ry(ty) Rx(tx), angles in degrees, as the paper's tables.
-vpHomogeneousMatrix paperPose(double x, double y, double z, double tx, double ty, double tz)
-{
-  return vpHomogeneousMatrix(vpTranslationVector(x, y, z),
-                             vpRotationMatrix(vpRzyxVector(vpMath::rad(tz), vpMath::rad(ty), vpMath::rad(tx))));
-}
-
-const vpHomogeneousMatrix bMo = paperPose(0.39, 0.10, -0.01, 0., 0., 180.);
-const vpHomogeneousMatrix bMc0 = paperPose(0.426, -0.180, 0.189, 156., -21., 149.);
-const vpHomogeneousMatrix bMcd = paperPose(0.372, 0.183, 0.340, 180., 0., 90.);
+const vpHomogeneousMatrix bMo = vpPaperScene::tableII_bMo();
+const vpHomogeneousMatrix bMc0 = vpPaperScene::tableII_bMc0();
+const vpHomogeneousMatrix bMcd = vpPaperScene::tableII_bMcd();
 // The paper's marker has z out of its face, the rendered tag z into it: a half turn about x.
 const vpHomogeneousMatrix oMtag(0., 0., 0., M_PI, 0., 0.);
 
@@ -116,17 +110,8 @@ public:
   Gen3() : arm(std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml", "camera_color_optical")
   {
     arm.setTimeStep(physicsPeriod);
-    // Gen3 actuator hard limits: 150 deg/s on joints 1-4, 250 deg/s on joints 5-7.
-    vpColVector dq_max(7);
-    for (unsigned int i = 0; i < 7; ++i)
-      dq_max[i] = vpMath::rad(i < 4 ? 150. : 250.);
-    arm.setVelocityLimits(dq_max);
-    // Camera looking down at the table, near the Table II poses (rad).
-    const double q[7] = {0., 0.26, 3.14, -2.27, 0., 0.96, 1.57};
-    vpColVector q_guess(7);
-    for (unsigned int i = 0; i < 7; ++i)
-      q_guess[i] = q[i];
-    arm.setCameraPose(bMc0, q_guess);
+    arm.setVelocityLimits(arm.getModel().getNumeric("sovs_velocity_limit_hard"));
+    arm.setCameraPose(bMc0, arm.getModel().getKeyframe("home"));
     arm.setVelocity(vpRobot::CAMERA_FRAME, vpColVector(6, 0.));
   }
   vpHomogeneousMatrix get_fMc() override { return arm.get_fMc(); }

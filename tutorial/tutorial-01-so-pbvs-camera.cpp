@@ -3,21 +3,19 @@
 //! integration into the velocity commands that vpSimulatorCamera (like any velocity-controlled robot) accepts.
 #include <iostream>
 
-#include <visp3/core/vpRzyxVector.h>
 #include <visp3/robot/vpSimulatorCamera.h>
 #include <visp3/sovs/vpCameraVelocityIntegrator.h>
 #include <visp3/sovs/vpFeatureQuaternion.h>
 #include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
+#include <visp3/sovs/vpPaperScene.h>
 #include <visp3/sovs/vpServoSecondOrder.h>
 
 int main()
 {
   try {
-    // Table I of the paper: camera start and goal in the base frame, R = Rz Ry Rx.
-    const vpHomogeneousMatrix wMc(vpTranslationVector(-0.406, 0.206, 0.700),
-                                  vpRotationMatrix(vpRzyxVector(vpMath::rad(-50), 0, vpMath::rad(-15))));
-    const vpHomogeneousMatrix wMcd(vpTranslationVector(0.106, 0.006, 1.000),
-                                   vpRotationMatrix(vpRzyxVector(vpMath::rad(20), vpMath::rad(15), 0)));
+    // Table I of the paper: camera start and goal in the base frame.
+    const vpHomogeneousMatrix wMc = vpPaperScene::tableI_bMc0();
+    const vpHomogeneousMatrix wMcd = vpPaperScene::tableI_bMcd();
 
     vpSimulatorCamera robot;
     const double dt = 0.01; // servo period (s)

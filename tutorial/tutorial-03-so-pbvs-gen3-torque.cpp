@@ -3,12 +3,12 @@
 //! accelerations (23) and joint torques by computed torque (24), which MuJoCo applies to the arm.
 #include <iostream>
 
-#include <visp3/core/vpRzyxVector.h>
 #include <visp3/robot_mujoco/vpMujocoArmModel.h>
 #include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
 #include <visp3/sovs/vpComputedTorque.h>
 #include <visp3/sovs/vpFeatureQuaternion.h>
 #include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
+#include <visp3/sovs/vpPaperScene.h>
 #include <visp3/sovs/vpServoSecondOrder.h>
 
 int main()
@@ -19,14 +19,9 @@ int main()
     vpMujocoArmModel model(gen3, "camera_color_optical");     // the controller's model of it
     vpComputedTorque torque(model);
 
-    // Table I: camera start and goal in the base frame (R = Rz Ry Rx).
-    const vpHomogeneousMatrix bMc0(vpTranslationVector(-0.406, 0.206, 0.700),
-                                   vpRotationMatrix(vpRzyxVector(vpMath::rad(-50), 0, vpMath::rad(-15))));
-    const vpHomogeneousMatrix bMcd(vpTranslationVector(0.106, 0.006, 1.000),
-                                   vpRotationMatrix(vpRzyxVector(vpMath::rad(20), vpMath::rad(15), 0)));
-    vpColVector q_guess(7, 0.);
-    q_guess[1] = 0.26, q_guess[2] = 3.14, q_guess[3] = -2.27, q_guess[5] = 0.96, q_guess[6] = 1.57;
-    robot.setCameraPose(bMc0, q_guess);
+    // Table I: camera start and goal in the base frame; inverse kinematics starts from the model's home posture.
+    const vpHomogeneousMatrix bMc0 = vpPaperScene::tableI_bMc0(), bMcd = vpPaperScene::tableI_bMcd();
+    robot.setCameraPose(bMc0, model.getKeyframe("home"));
 
     vpFeatureTranslationSecondOrder t(vpFeatureTranslationSecondOrder::cdMc);
     vpFeatureQuaternion q(vpFeatureQuaternion::cdRc);

@@ -4,34 +4,26 @@
 //! integrated into camera velocity commands for the arm's own velocity controller.
 #include <iostream>
 
-#include <visp3/core/vpRzyxVector.h>
 #include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
 #include <visp3/sovs/vpPBVSVelocityController.h>
+#include <visp3/sovs/vpPaperScene.h>
 #include <visp3/vision_sim/vpSimulatedTagCamera.h>
 #include <visp3/vision_sim/vpTagPoseEstimator.h>
-
-vpHomogeneousMatrix pose(double x, double y, double z, double tx, double ty, double tz) // R = Rz Ry Rx, degrees
-{
-  return vpHomogeneousMatrix(vpTranslationVector(x, y, z),
-                             vpRotationMatrix(vpRzyxVector(vpMath::rad(tz), vpMath::rad(ty), vpMath::rad(tx))));
-}
 
 int main()
 {
   try {
     vpSimulatorMujocoArm robot(std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml", "camera_color_optical");
-    vpColVector q_guess(7, 0.);
-    q_guess[1] = 0.26, q_guess[2] = 3.14, q_guess[3] = -2.27, q_guess[5] = 0.96, q_guess[6] = 1.57;
-    robot.setCameraPose(pose(0.426, -0.180, 0.189, 156, -21, 149), q_guess); // Table II start
+    robot.setCameraPose(vpPaperScene::tableII_bMc0(), robot.getModel().getKeyframe("home")); // Table II start
 
     // The tag on the table; its rendered frame has z into the marker face, hence the half turn about x.
-    const vpHomogeneousMatrix bMo = pose(0.39, 0.10, -0.01, 180, 0, 180);
+    const vpHomogeneousMatrix bMo = vpPaperScene::tableII_bMo() * vpHomogeneousMatrix(0, 0, 0, M_PI, 0, 0);
     const double tag_size = 0.025; // m, small enough to be seen whole from the start pose
     const vpCameraParameters cam = vpSimulatedTagCamera::getGen3ColorCamera720p();
     vpSimulatedTagCamera camera(cam, 1280, 720, tag_size);
     vpTagPoseEstimator estimator(tag_size, 0, cam);
 
-    const vpHomogeneousMatrix cdMo = pose(0.372, 0.183, 0.340, 180, 0, 90).inverse() * bMo; // Table II goal
+    const vpHomogeneousMatrix cdMo = vpPaperScene::tableII_bMcd().inverse() * bMo; // Table II goal
     vpPBVSVelocityController servo(vpPBVSVelocityController::SECOND_ORDER, vpPBVSVelocityController::TRANSLATION_CDMC,
                                    cdMo);
     servo.setGains(4.5, 2 * std::sqrt(4.5)); // the paper's kp, critically damped

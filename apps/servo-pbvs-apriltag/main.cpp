@@ -14,7 +14,6 @@
 #include <string>
 
 #include <visp3/core/vpImagePoint.h>
-#include <visp3/core/vpRzyxVector.h>
 #include <visp3/core/vpThetaUVector.h>
 #include <visp3/core/vpTime.h>
 #include <visp3/core/vpXmlParserCamera.h>
@@ -23,6 +22,7 @@
 #include <visp3/robot/vpSimulatorCamera.h>
 #include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
 #include <visp3/sovs/vpPBVSVelocityController.h>
+#include <visp3/sovs/vpPaperScene.h>
 #include <visp3/vision_sim/vpSimulatedTagCamera.h>
 #include <visp3/vision_sim/vpTagPoseEstimator.h>
 #ifdef VISP_HAVE_V4L2
@@ -35,19 +35,11 @@
 
 namespace
 {
-// R = Rz(tz) Ry(ty) Rx(tx), angles in degrees: the convention of the paper's tables.
-vpHomogeneousMatrix paperPose(double x, double y, double z, double tx, double ty, double tz)
-{
-  return vpHomogeneousMatrix(vpTranslationVector(x, y, z),
-                             vpRotationMatrix(vpRzyxVector(vpMath::rad(tz), vpMath::rad(ty), vpMath::rad(tx))));
-}
-
 // Table II and the marker of section IV, in the Gen3 base frame. The paper's marker has z out of its face; the tag
 // frame of vpTagPoseEstimator has z into it, hence the half turn about x.
-const vpHomogeneousMatrix bMtag =
-    paperPose(0.39, 0.10, -0.01, 0., 0., 180.) * vpHomogeneousMatrix(0., 0., 0., M_PI, 0., 0.);
-const vpHomogeneousMatrix bMc0 = paperPose(0.426, -0.180, 0.189, 156., -21., 149.);
-const vpHomogeneousMatrix bMcd = paperPose(0.372, 0.183, 0.340, 180., 0., 90.);
+const vpHomogeneousMatrix bMtag = vpPaperScene::tableII_bMo() * vpHomogeneousMatrix(0., 0., 0., M_PI, 0., 0.);
+const vpHomogeneousMatrix bMc0 = vpPaperScene::tableII_bMc0();
+const vpHomogeneousMatrix bMcd = vpPaperScene::tableII_bMcd();
 
 struct Options {
   std::string source = "sim", robot = "gen3-sim", intrinsics, camera_name = "Camera", law = "SO-Lv", feature = "L1";
@@ -103,7 +95,7 @@ bool parseOptions(int argc, char **argv, Options &o)
       double p[6];
       for (double &pi : p)
         pi = std::stod(argv[++i]);
-      o.cdMo = paperPose(p[0], p[1], p[2], p[3], p[4], p[5]);
+      o.cdMo = vpPaperScene::pose(p[0], p[1], p[2], p[3], p[4], p[5]);
     } else if (flag.count(a)) {
       *flag.at(a) = true;
     } else {
@@ -158,14 +150,8 @@ class Gen3SimRobot : public CameraVelocityRobot
 public:
   explicit Gen3SimRobot(const std::string &model) : arm(model, "camera_color_optical")
   {
-    vpColVector dq_max(7), q_guess(7);
-    const double q[7] = {0., 0.26, 3.14, -2.27, 0., 0.96, 1.57}; // camera looking down at the table (rad)
-    for (unsigned int i = 0; i < 7; ++i) {
-      dq_max[i] = vpMath::rad(i < 4 ? 150. : 250.); // Gen3 hard speed limits
-      q_guess[i] = q[i];
-    }
-    arm.setVelocityLimits(dq_max);
-    arm.setCameraPose(bMc0, q_guess);
+    arm.setVelocityLimits(arm.getModel().getNumeric("sovs_velocity_limit_hard"));
+    arm.setCameraPose(bMc0, arm.getModel().getKeyframe("home"));
     setVelocity(vpColVector(6, 0.));
   }
   void setVelocity(const vpColVector &v) override { arm.setVelocity(vpRobot::CAMERA_FRAME, v); }

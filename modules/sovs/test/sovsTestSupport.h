@@ -21,6 +21,7 @@
 #include <visp3/core/vpRotationMatrix.h>
 #include <visp3/core/vpThetaUVector.h>
 #include <visp3/core/vpTranslationVector.h>
+#include <visp3/sovs/vpPaperScene.h>
 
 namespace sovs_test
 {
@@ -92,10 +93,7 @@ inline Eigen::Matrix3d rotationAbout(const Eigen::Vector3d &axis, double angle)
 //! The paper's pose convention (Tables I and II): position in m, angles in degrees, R = Rz(tz) Ry(ty) Rx(tx).
 inline vpHomogeneousMatrix paperPose(double x, double y, double z, double tx_deg, double ty_deg, double tz_deg)
 {
-  const Eigen::Matrix3d R = rotationAbout(Eigen::Vector3d::UnitZ(), vpMath::rad(tz_deg)) *
-                            rotationAbout(Eigen::Vector3d::UnitY(), vpMath::rad(ty_deg)) *
-                            rotationAbout(Eigen::Vector3d::UnitX(), vpMath::rad(tx_deg));
-  return makePose(R, Eigen::Vector3d(x, y, z));
+  return vpPaperScene::pose(x, y, z, tx_deg, ty_deg, tz_deg);
 }
 
 //! Seeded generator of poses and twists, so that every failure is reproducible.
@@ -250,9 +248,9 @@ inline double criticallyDamped(double e0, double e_dot0, double lambda, double t
 
 //! Table I of the paper: initial and desired camera poses and the marker, in the robot base frame.
 struct TableIScene {
-  vpHomogeneousMatrix bMc0 = paperPose(-0.406, 0.206, 0.700, -15, 0, -50);
-  vpHomogeneousMatrix bMcd = paperPose(0.106, 0.006, 1.000, 0, 15, 20);
-  vpHomogeneousMatrix bMo = paperPose(0, 0, 2.5, 180, 0, 0);
+  vpHomogeneousMatrix bMc0 = vpPaperScene::tableI_bMc0();
+  vpHomogeneousMatrix bMcd = vpPaperScene::tableI_bMcd();
+  vpHomogeneousMatrix bMo = vpPaperScene::tableI_bMo();
 };
 
 //! The paper's SO gains (section III): critically damped, kd^2 = 4 kp.

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include <visp3/core/vpMath.h>
-#include <visp3/core/vpRzyxVector.h>
+#include <visp3/sovs/vpPaperScene.h>
 
 namespace
 {
@@ -26,31 +26,19 @@ const unsigned int physicsPerFrame = 50; // 1 ms MuJoCo steps
 const double tagSize = 0.025;            // in [m]: the Table II start keeps this tag fully in view
 const double runLength = 6.;             // in [s]: the SO laws converge to 2 mm in under 4 s
 
-// R = Rz(tz) Ry(ty) Rx(tx), degrees.
-vpHomogeneousMatrix paperPose(double x, double y, double z, double tx, double ty, double tz)
-{
-  return vpHomogeneousMatrix(vpTranslationVector(x, y, z),
-                             vpRotationMatrix(vpRzyxVector(vpMath::rad(tz), vpMath::rad(ty), vpMath::rad(tx))));
-}
-
 // Arguments: 0 FO (kp 0.4), 1 SO with finite-difference e-dot (kp 6), 2 SO with e-dot = L v (kp 4.5); real-L1.
 void BM_VisionLoopGen3(benchmark::State &state)
 {
   const long law = state.range(0);
-  const vpHomogeneousMatrix bMo = paperPose(0.39, 0.10, -0.01, 0., 0., 180.);
-  const vpHomogeneousMatrix bMc0 = paperPose(0.426, -0.180, 0.189, 156., -21., 149.);
-  const vpHomogeneousMatrix bMcd = paperPose(0.372, 0.183, 0.340, 180., 0., 90.);
+  const vpHomogeneousMatrix bMo = vpPaperScene::tableII_bMo();
+  const vpHomogeneousMatrix bMc0 = vpPaperScene::tableII_bMc0();
+  const vpHomogeneousMatrix bMcd = vpPaperScene::tableII_bMcd();
   const vpHomogeneousMatrix oMtag(0., 0., 0., M_PI, 0., 0.); // paper marker z out of the face, rendered tag z in
 
   vpSimulatorMujocoArm arm(std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml", "camera_color_optical");
   arm.setTimeStep(servoPeriod / physicsPerFrame);
-  vpColVector dq_max(7), q_guess(7);
-  const double q[7] = {0., 0.26, 3.14, -2.27, 0., 0.96, 1.57};
-  for (unsigned int i = 0; i < 7; ++i) {
-    dq_max[i] = vpMath::rad(i < 4 ? 150. : 250.); // Gen3 hard limits
-    q_guess[i] = q[i];
-  }
-  arm.setVelocityLimits(dq_max);
+  arm.setVelocityLimits(arm.getModel().getNumeric("sovs_velocity_limit_hard"));
+  const vpColVector q_guess = arm.getModel().getKeyframe("home");
   vpSimulatedTagCamera camera(vpSimulatedTagCamera::getGen3ColorCamera720p(), vpSimulatedTagCamera::gen3Width,
                               vpSimulatedTagCamera::gen3Height, tagSize);
   vpImage<unsigned char> I;

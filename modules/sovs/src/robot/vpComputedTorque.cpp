@@ -4,7 +4,9 @@
 */
 #include <visp3/sovs/vpComputedTorque.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include <Eigen/Eigenvalues>
@@ -26,18 +28,30 @@ void checkSize(const char *name, Eigen::Index size, unsigned int expected)
   }
 }
 
-template <typename Derived> void checkFinite(const char *name, const Eigen::MatrixBase<Derived> &x)
+// Finiteness of an input (badValue) or of a value the model or the computation produced (fatalError).
+template <typename Derived>
+void checkFinite(const char *name, const Eigen::MatrixBase<Derived> &x, int code = vpException::badValue)
 {
-  for (Eigen::Index i = 0; i < x.size(); ++i) {
-    if (!std::isfinite(x(i))) {
-      std::ostringstream os;
-      os << "vpComputedTorque: " << name << "[" << i << "] = " << x(i) << " is not finite";
-      throw vpException(vpException::badValue, os.str());
+  for (Eigen::Index j = 0; j < x.cols(); ++j) {
+    for (Eigen::Index i = 0; i < x.rows(); ++i) {
+      if (!std::isfinite(x(i, j))) {
+        std::ostringstream os;
+        os << "vpComputedTorque: " << name;
+        if (x.cols() > 1) {
+          os << "(" << i << ", " << j << ")";
+        } else {
+          os << "[" << i << "]";
+        }
+        os << " = " << x(i, j) << " is not finite";
+        throw vpException(code, os.str());
+      }
     }
   }
 }
+
 // The state and the command of one control step, as compute() and computeFromUpdatedModel() take them.
-void checkState(const Eigen::VectorXd &q, const Eigen::VectorXd &dq, const vpArmModel::Vector6 &a, unsigned int n)
+void checkState(const vpComputedTorque::ConstVectorRef &q, const vpComputedTorque::ConstVectorRef &dq,
+                const vpArmModel::Vector6 &a, unsigned int n)
 {
   checkSize("q", q.size(), n);
   checkSize("dq", dq.size(), n);
@@ -55,15 +69,28 @@ void checkNonNegative(const char *what, double value, const char *unit)
     throw vpException(vpException::badValue, os.str());
   }
 }
+
+// Lie bracket of twists (v, w): [xi1, xi2] = (w1 x v2 - w2 x v1, w1 x w2).
+vpArmModel::Vector6 bracket(const vpArmModel::Vector6 &xi1, const vpArmModel::Vector6 &xi2)
+{
+  vpArmModel::Vector6 out;
+  out.head<3>() = xi1.tail<3>().cross(xi2.head<3>()) - xi2.tail<3>().cross(xi1.head<3>());
+  out.tail<3>() = xi1.tail<3>().cross(xi2.tail<3>());
+  return out;
+}
 } // namespace
 
 vpComputedTorque::vpComputedTorque(vpArmModel &arm_model)
-    : model(arm_model), k_null(10.0), k_posture(0.0), lambda(1e-4), q_rest(), ddq(), ddq0(), v(), Jp(), N()
+    : model(arm_model), k_null(10.0), k_posture(0.0), k_manip(0.0), k_centre(0.0), lambda(1e-4), limits_aware(false),
+      dt_limits(0.0), sigma_min(0.0), last_scale(1.0), scaled_steps(0), q_rest(), q_mid(), q_halfrange(), ddq(),
+      ddq0(), ddq_a(), grad_manip(), dq_max(), tau_max(), tau_a(), tau_b(), v(), Jp(), N()
 {
   const Eigen::Index n = static_cast<Eigen::Index>(model.nq());
-  ddq = Eigen::VectorXd::Zero(n);
-  ddq0 = Eigen::VectorXd::Zero(n);
-  q_rest = Eigen::VectorXd::Zero(n);
+  if (n == 0) {
+    throw vpException(vpException::dimensionError, "vpComputedTorque: the arm model has no joint");
+  }
+  ddq = ddq0 = ddq_a = grad_manip = tau_a = tau_b = q_rest = q_mid = Eigen::VectorXd::Zero(n);
+  q_halfrange = dq_max = tau_max = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
   v.setZero();
   Jp = Eigen::MatrixXd::Zero(n, 6);
   N = Eigen::MatrixXd::Zero(n, n);
@@ -75,7 +102,7 @@ void vpComputedTorque::setNullSpaceDamping(double k)
   k_null = k;
 }
 
-void vpComputedTorque::setRestPosture(const Eigen::VectorXd &q, double k)
+void vpComputedTorque::setRestPosture(const ConstVectorRef &q, double k)
 {
   checkSize("q_rest", q.size(), model.nq());
   checkFinite("q_rest", q);
@@ -84,13 +111,66 @@ void vpComputedTorque::setRestPosture(const Eigen::VectorXd &q, double k)
   k_posture = k;
 }
 
+void vpComputedTorque::setManipulabilityGain(double k)
+{
+  checkNonNegative("manipulability gain k_m", k, " 1/s²");
+  k_manip = k;
+}
+
+void vpComputedTorque::setJointCentring(const ConstVectorRef &q_min, const ConstVectorRef &q_max, double k)
+{
+  checkSize("q_min", q_min.size(), model.nq());
+  checkSize("q_max", q_max.size(), model.nq());
+  checkNonNegative("joint-centring gain k_c", k, " 1/s²");
+  for (unsigned int i = 0; i < model.nq(); ++i) {
+    if (std::isnan(q_min(i)) || std::isnan(q_max(i)) || !(q_min(i) < q_max(i))) {
+      std::ostringstream os;
+      os << "vpComputedTorque: the range of joint " << i + 1 << " [" << q_min(i) << ", " << q_max(i)
+         << "] rad is empty or not a number";
+      throw vpException(vpException::badValue, os.str());
+    }
+    const bool limited = std::isfinite(q_min(i)) && std::isfinite(q_max(i));
+    q_mid(i) = limited ? 0.5 * (q_min(i) + q_max(i)) : 0.0;
+    q_halfrange(i) = limited ? 0.5 * (q_max(i) - q_min(i)) : std::numeric_limits<double>::infinity();
+  }
+  k_centre = k;
+}
+
 void vpComputedTorque::setDamping(double lambda_)
 {
   checkNonNegative("pseudo-inverse damping lambda", lambda_, "");
   lambda = lambda_;
 }
 
-void vpComputedTorque::compute(const Eigen::VectorXd &q, const Eigen::VectorXd &dq, const vpArmModel::Vector6 &a,
+void vpComputedTorque::setLimits(const ConstVectorRef &dq_max_, const ConstVectorRef &tau_max_, double dt)
+{
+  checkSize("dq_max", dq_max_.size(), model.nq());
+  checkSize("tau_max", tau_max_.size(), model.nq());
+  for (unsigned int i = 0; i < model.nq(); ++i) {
+    if (!(dq_max_(i) > 0.0) || !(tau_max_(i) > 0.0)) {
+      std::ostringstream os;
+      os << "vpComputedTorque::setLimits: joint " << i + 1 << ": dq_max = " << dq_max_(i)
+         << " rad/s and tau_max = " << tau_max_(i) << " N·m must be > 0";
+      throw vpException(vpException::badValue, os.str());
+    }
+  }
+  if (!std::isfinite(dt) || dt <= 0.0) {
+    std::ostringstream os;
+    os << "vpComputedTorque::setLimits: the control period dt = " << dt << " s must be finite and > 0";
+    throw vpException(vpException::badValue, os.str());
+  }
+  dq_max = dq_max_;
+  tau_max = tau_max_;
+  dt_limits = dt;
+  limits_aware = true;
+}
+
+void vpComputedTorque::clearLimits()
+{
+  limits_aware = false;
+}
+
+void vpComputedTorque::compute(const ConstVectorRef &q, const ConstVectorRef &dq, const vpArmModel::Vector6 &a,
                                Eigen::VectorXd &tau)
 {
   checkState(q, dq, a, model.nq());
@@ -99,16 +179,82 @@ void vpComputedTorque::compute(const Eigen::VectorXd &q, const Eigen::VectorXd &
   resolve(q, dq, a, tau);
 }
 
-void vpComputedTorque::computeFromUpdatedModel(const Eigen::VectorXd &q, const Eigen::VectorXd &dq,
+void vpComputedTorque::computeFromUpdatedModel(const ConstVectorRef &q, const ConstVectorRef &dq,
                                                const vpArmModel::Vector6 &a, Eigen::VectorXd &tau)
 {
   checkState(q, dq, a, model.nq());
   resolve(q, dq, a, tau);
 }
 
-void vpComputedTorque::resolve(const Eigen::VectorXd &q, const Eigen::VectorXd &dq, const vpArmModel::Vector6 &a,
+void vpComputedTorque::checkModel() const
+{
+  const unsigned int n = model.nq();
+  const vpArmModel::Matrix6X &cJc = model.get_cJc();
+  const Eigen::MatrixXd &M = model.get_M();
+  if (cJc.cols() != static_cast<Eigen::Index>(n) || M.rows() != static_cast<Eigen::Index>(n) ||
+      M.cols() != static_cast<Eigen::Index>(n) || model.get_h().size() != static_cast<Eigen::Index>(n) ||
+      model.get_friction().size() != static_cast<Eigen::Index>(n)) {
+    std::ostringstream os;
+    os << "vpComputedTorque: the arm model of " << n << " joints returned cJc 6 x " << cJc.cols() << ", M "
+       << M.rows() << " x " << M.cols() << ", h of size " << model.get_h().size() << " and friction of size "
+       << model.get_friction().size();
+    throw vpException(vpException::dimensionError, os.str());
+  }
+  checkFinite("model cJc", cJc, vpException::fatalError);
+  checkFinite("model a_drift", model.get_c_a_drift(), vpException::fatalError);
+  checkFinite("model M", M, vpException::fatalError);
+  checkFinite("model h", model.get_h(), vpException::fatalError);
+  checkFinite("model friction", model.get_friction(), vpException::fatalError);
+}
+
+double vpComputedTorque::limitScale(const ConstVectorRef &dq)
+{
+  // Joint speed after the period and torque, both affine in the scale s: c + s d must lie in [-L, L]. The largest
+  // violation, as a fraction of each limit, is convex and piecewise linear in s: its minimum over [0, 1] is at 0, 1
+  // or where one constraint meets its bound.
+  const unsigned int n = model.nq();
+  auto worst = [&](double s) {
+    double w = 0.0;
+    for (unsigned int i = 0; i < n; ++i) {
+      const double speed = dq(i) + dt_limits * (ddq(i) + s * ddq_a(i));
+      const double torque = tau_b(i) + s * tau_a(i);
+      w = std::max(w, std::abs(speed) / dq_max(i) - 1.0);
+      w = std::max(w, std::abs(torque) / tau_max(i) - 1.0);
+    }
+    return w;
+  };
+  if (worst(1.0) <= 0.0) {
+    return 1.0;
+  }
+  double best_s = 0.0, best_w = worst(0.0);
+  auto consider = [&](double s) {
+    if (!(s > 0.0 && s < 1.0)) {
+      return;
+    }
+    const double w = worst(s);
+    if (w < best_w || (w == best_w && s > best_s)) {
+      best_w = w;
+      best_s = s;
+    }
+  };
+  for (unsigned int i = 0; i < n; ++i) {
+    const double c_v = dq(i) + dt_limits * ddq(i), d_v = dt_limits * ddq_a(i);
+    if (d_v != 0.0) {
+      consider((dq_max(i) - c_v) / d_v);
+      consider((-dq_max(i) - c_v) / d_v);
+    }
+    if (tau_a(i) != 0.0) {
+      consider((tau_max(i) - tau_b(i)) / tau_a(i));
+      consider((-tau_max(i) - tau_b(i)) / tau_a(i));
+    }
+  }
+  return best_s;
+}
+
+void vpComputedTorque::resolve(const ConstVectorRef &q, const ConstVectorRef &dq, const vpArmModel::Vector6 &a,
                                Eigen::VectorXd &tau)
 {
+  checkModel();
   const unsigned int n = model.nq();
   const vpArmModel::Matrix6X &cJc = model.get_cJc();
   v.noalias() = cJc * dq;
@@ -129,27 +275,62 @@ void vpComputedTorque::resolve(const Eigen::VectorXd &q, const Eigen::VectorXd &
     const double den = s2 + l2;
     inv_s2(i) = den > 0.0 ? 1.0 / den : 0.0;
   }
+  sigma_min = std::sqrt(std::max(eig.eigenvalues()(0), 0.0));
   const Eigen::Matrix<double, 6, 6> JJt_inv = eig.eigenvectors() * inv_s2.asDiagonal() * eig.eigenvectors().transpose();
   Jp.noalias() = cJc.transpose() * JJt_inv;
 
-  // (23) with the drift, plus the self-motion damping projected onto the null space of cJc.
+  // The null-space acceleration: damping, manipulability gradient, joint centring, rest posture.
   ddq0.noalias() = -k_null * dq;
+  if (k_manip > 0.0) {
+    // d/dq_k log det(J J^T) = 2 sum_{i<k} Jp.row(i) [J_i, J_k].
+    for (unsigned int k = 0; k < n; ++k) {
+      const vpArmModel::Vector6 Jk = cJc.col(k);
+      double g = 0.0;
+      for (unsigned int i = 0; i < k; ++i) {
+        g += Jp.row(i).dot(bracket(cJc.col(i), Jk));
+      }
+      grad_manip(k) = 2.0 * g;
+    }
+    ddq0.noalias() += k_manip * grad_manip;
+  }
+  if (k_centre > 0.0) {
+    for (unsigned int i = 0; i < n; ++i) {
+      if (std::isfinite(q_halfrange(i))) {
+        ddq0(i) -= k_centre * (q(i) - q_mid(i)) / (q_halfrange(i) * q_halfrange(i));
+      }
+    }
+  }
   if (k_posture > 0.0) {
     ddq0.noalias() -= k_posture * (q - q_rest);
   }
   N.setIdentity();
   N.noalias() -= Jp * cJc;
-  const vpArmModel::Vector6 a_task = a - model.get_c_a_drift();
-  ddq.noalias() = Jp * a_task;
+
+  // (23) with the drift: ddq = Jp (s a - a_drift) + N ddq0; ddq holds the part without a, ddq_a the part per unit s.
+  ddq.noalias() = -(Jp * model.get_c_a_drift());
   ddq.noalias() += N * ddq0;
+  ddq_a.noalias() = Jp * a;
 
   // (24), the friction term evaluated by the model.
   if (tau.size() != static_cast<Eigen::Index>(n)) {
     tau.resize(n);
   }
+  last_scale = 1.0;
+  if (limits_aware) {
+    tau_b.noalias() = model.get_M() * ddq;
+    tau_b += model.get_h();
+    tau_b += model.get_friction();
+    tau_a.noalias() = model.get_M() * ddq_a;
+    last_scale = limitScale(dq);
+    if (last_scale < 1.0) {
+      ++scaled_steps;
+    }
+  }
+  ddq.noalias() += last_scale * ddq_a;
   tau.noalias() = model.get_M() * ddq;
   tau += model.get_h();
   tau += model.get_friction();
+  checkFinite("tau", tau, vpException::fatalError);
 }
 
 vpColVector vpComputedTorque::compute(const vpColVector &q, const vpColVector &dq, const vpColVector &a)

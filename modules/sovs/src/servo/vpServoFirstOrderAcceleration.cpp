@@ -4,7 +4,8 @@
 #include <visp3/vs/vpServoException.h>
 
 vpServoFirstOrderAcceleration::vpServoFirstOrderAcceleration(vpServo &task_, double gamma_)
-    : task(&task_), gamma(0.), dt(0.), feedforward(false), hasPrevious(false), v(6, 0.), v_prev(6, 0.), a_ff(6, 0.)
+    : task(&task_), gamma(0.), dt(0.), mu_paper(0.), feedforward(false), hasPrevious(false), has_e0(false),
+      decay_form(VISP_DECAY), v(6, 0.), v_prev(6, 0.), a_ff(6, 0.)
 {
   setGamma(gamma_);
 }
@@ -36,9 +37,23 @@ void vpServoFirstOrderAcceleration::setDesiredFeatureRate(const vpColVector &s_s
   sd_dot = s_star_dot;
 }
 
+void vpServoFirstOrderAcceleration::setDecayForm(vpDecayForm form, double mu)
+{
+  if (form != VISP_DECAY && form != PAPER_DECAY)
+    throw vpException(vpException::badValue, "vpServoFirstOrderAcceleration::setDecayForm: unknown form %d",
+                      static_cast<int>(form));
+  if (!std::isfinite(mu) || mu < 0.)
+    throw vpException(vpException::badValue,
+                      "vpServoFirstOrderAcceleration::setDecayForm: mu = %g 1/s must be finite and >= 0", mu);
+  decay_form = form;
+  mu_paper = mu;
+  has_e0 = false;
+}
+
 void vpServoFirstOrderAcceleration::reset()
 {
   hasPrevious = false;
+  has_e0 = false;
   a_ff = 0.;
 }
 
@@ -69,7 +84,23 @@ vpColVector vpServoFirstOrderAcceleration::computeControlLaw(const vpColVector &
     throw vpServoException(vpServoException::servoError,
                            "vpServoFirstOrderAcceleration: the time t = %g s must be finite and >= 0", t);
   checkTwist(v_c);
-  v = task->computeControlLaw(t);
+  if (decay_form == VISP_DECAY) {
+    v = task->computeControlLaw(t);
+  } else {
+    // vpServo computes e, L^+ and the gain of this call; the law is then v = L^+ (-lambda (e - exp(-mu t) e(0))).
+    task->computeControlLaw();
+    const vpColVector &e = task->getError();
+    if (!has_e0) {
+      e0 = e;
+      has_e0 = true;
+    }
+    if (e0.size() != e.size())
+      throw vpException(vpException::dimensionError,
+                        "vpServoFirstOrderAcceleration: the task dimension changed from %u to %u since e(0)",
+                        e0.size(), e.size());
+    const double lambda = task->lambda.getLastValue();
+    v = task->getTaskJacobianPseudoInverse() * (-lambda * (e - std::exp(-mu_paper * t) * e0));
+  }
   return accelerationFrom(v_c);
 }
 

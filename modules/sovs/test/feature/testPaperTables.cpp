@@ -73,10 +73,10 @@ void checkTable(const char *name, const PrintedTable &T)
 
 TEST(PaperTables, TableISimulation)
 {
-  // Marker at z = 2.5 m, x axis rotated by 180 deg (section III).
-  const PrintedTable T{paperPose(-0.406, 0.206, 0.700, -15, 0, -50),
-                       paperPose(0.106, 0.006, 1.000, 0, 15, 20),
-                       paperPose(0, 0, 2.5, 180, 0, 0),
+  // The poses as vpPaperScene holds them; the features as the paper prints them.
+  const PrintedTable T{vpPaperScene::tableI_bMc0(),
+                       vpPaperScene::tableI_bMcd(),
+                       vpPaperScene::tableI_bMo(),
                        {-0.321, 0.363, -0.396},
                        {-0.031, -0.031, -0.577},
                        {0.418, -0.293, 1.784},
@@ -90,9 +90,11 @@ namespace
 // z = -0.015 m reproduces all twelve printed values (c* t_o z = 0.340 - z_o exactly, printed 0.355).
 PrintedTable tableII(double marker_z)
 {
-  return PrintedTable{paperPose(0.426, -0.180, 0.189, 156, -21, 149),
-                      paperPose(0.372, 0.183, 0.340, 180, 0, 90),
-                      paperPose(0.39, 0.10, marker_z, 0, 0, 180),
+  vpHomogeneousMatrix bMo = vpPaperScene::tableII_bMo();
+  bMo[2][3] = marker_z;
+  return PrintedTable{vpPaperScene::tableII_bMc0(),
+                      vpPaperScene::tableII_bMcd(),
+                      bMo,
                       {-0.363, 0.054, 0.151},
                       {-0.090, 0.255, -0.440},
                       {0.090, 0.099, 0.321},
@@ -107,6 +109,7 @@ TEST(PaperTables, TableIIRealRobot)
 
 TEST(PaperTables, TableIIWithPrintedMarkerPosition)
 {
+  EXPECT_DOUBLE_EQ(vpPaperScene::tableII_bMo()[2][3], -0.01);
   // With the marker exactly at the printed z = -0.01 m, s = (c* t_c, q) does not depend on the marker and still
   // truncates to the printed values; c t_o and c* t_o move by at most the 5 mm of the marker's rounding (each
   // component is a rotated 5 mm offset along z) plus the 1 mm of truncation.
@@ -133,11 +136,16 @@ TEST(PaperTables, TableIIWithPrintedMarkerPosition)
 TEST(PaperTables, PoseConventionIsRzRyRx)
 {
   // The angles compose as R = Rz Ry Rx: check against a hand-built product at a generic triple.
-  const vpHomogeneousMatrix M = paperPose(0, 0, 0, 10, 20, 30);
+  const vpHomogeneousMatrix M = vpPaperScene::pose(0, 0, 0, 10, 20, 30);
   const double a = vpMath::rad(10), b = vpMath::rad(20), c = vpMath::rad(30);
   const vpRotationMatrix Rx(vpThetaUVector(a, 0, 0)), Ry(vpThetaUVector(0, b, 0)), Rz(vpThetaUVector(0, 0, c));
   const vpRotationMatrix R = Rz * Ry * Rx;
   for (unsigned int i = 0; i < 3; ++i)
     for (unsigned int j = 0; j < 3; ++j)
       EXPECT_NEAR(M[i][j], R[i][j], 1e-15);
+  double p[6];
+  vpPaperScene::toPose(vpPaperScene::pose(0.1, -0.2, 0.3, 10, 20, 30), p);
+  const double expected[6] = {0.1, -0.2, 0.3, 10, 20, 30};
+  for (unsigned int i = 0; i < 6; ++i)
+    EXPECT_NEAR(p[i], expected[i], 1e-12);
 }

@@ -143,3 +143,72 @@ TEST(ServoFirstOrderAcceleration, AccelerationRealisesTheTwistRate)
     }
   }
 }
+
+namespace
+{
+// Largest distance of e(t) from the line through e(0), relative to |e(0)|, over a velocity-level run of (26) with
+// L_s^2 (s = (c t_o, q of c*Rc)) from Table I. The camera realises the law's twist exactly; each step uses the twist
+// of the law at the middle of the step (midpoint rule, second order), so that the integration itself leaves the line
+// by O(dt^2) only.
+double worstDistanceFromTheLine(vpServoFirstOrderAcceleration::vpDecayForm form)
+{
+  vpFeatureTranslationSecondOrder t(vpFeatureTranslationSecondOrder::cMo), t_star(vpFeatureTranslationSecondOrder::cMo);
+  vpFeatureQuaternion q(vpFeatureQuaternion::cdRc);
+  vpServo task;
+  task.setServo(vpServo::EYEINHAND_CAMERA);
+  task.setInteractionMatrixType(vpServo::CURRENT);
+  task.setLambda(paperGain);
+  task.setMu(paperGain);
+  t_star.buildFrom(scene.bMcd.inverse() * scene.bMo);
+  task.addFeature(t, t_star);
+  task.addFeature(q);
+  vpServoFirstOrderAcceleration fo(task, 8.);
+  fo.setDecayForm(form, paperGain);
+  auto law = [&](const vpHomogeneousMatrix &bMc, double time) {
+    t.buildFrom(bMc.inverse() * scene.bMo);
+    q.buildFrom(scene.bMcd.inverse() * bMc);
+    fo.computeControlLaw(vpColVector(6, 0.), time);
+    return fo.getVelocity();
+  };
+  const double h = 1e-3;
+  vpHomogeneousMatrix bMc = scene.bMc0;
+  law(bMc, 0.);
+  const vpColVector e0 = task.getError();
+  const vpColVector u0 = e0 / e0.frobeniusNorm();
+  double worst = 0.;
+  for (unsigned int k = 0; k < 3000; ++k) {
+    const double time = k * h;
+    const vpHomogeneousMatrix mid = bMc * vpExponentialMap::direct(law(bMc, time), 0.5 * h);
+    bMc = bMc * vpExponentialMap::direct(law(mid, time + 0.5 * h), h);
+    law(bMc, time + h);
+    const vpColVector e = task.getError();
+    const vpColVector off = e - (e.t() * u0) * u0;
+    worst = std::max(worst, off.frobeniusNorm() / e0.frobeniusNorm());
+  }
+  return worst;
+}
+} // namespace
+
+// The paper's (26) keeps the error on the straight line from e(0) in feature space; ViSP's form, whose e(0) term is
+// frozen at the initial pseudo-inverse, leaves it when L_s^2 changes along the motion. Measured over 3 s at 1 ms:
+// 8e-8 (the midpoint rule's O(dt^2)) against 8e-2.
+TEST(ServoFirstOrderAcceleration, PaperDecayKeepsTheErrorOnTheLine)
+{
+  const double paper = worstDistanceFromTheLine(vpServoFirstOrderAcceleration::PAPER_DECAY);
+  const double visp = worstDistanceFromTheLine(vpServoFirstOrderAcceleration::VISP_DECAY);
+  std::printf("largest distance of e(t) from the line through e(0), relative to |e(0)|: paper %.2e, ViSP %.2e\n", paper,
+              visp);
+  EXPECT_LT(paper, 1e-6);
+  EXPECT_GT(visp, 1e-2);
+}
+
+TEST(ServoFirstOrderAcceleration, DecayFormRejectsBadValues)
+{
+  FirstOrderTask T;
+  vpServoFirstOrderAcceleration fo(T.task, 8.);
+  EXPECT_TRUE(throwsWith<vpException>([&] { fo.setDecayForm(vpServoFirstOrderAcceleration::PAPER_DECAY, -1.); },
+                                      vpException::badValue, {"mu = -1"}));
+  EXPECT_TRUE(throwsWith<vpException>(
+      [&] { fo.setDecayForm(static_cast<vpServoFirstOrderAcceleration::vpDecayForm>(7), 1.); }, vpException::badValue,
+      {"unknown form 7"}));
+}

@@ -15,7 +15,7 @@
   \ingroup group_sovs_robot
 
   \brief Kinematic and dynamic model of a serial arm carrying a camera, evaluated at one state \f$(\theta,
-  \dot\theta)\f$.
+  \dot\theta)\f$. The joints are those of one chain, ordered from the base to the camera.
 
   In the manner of Pinocchio's Model/Data split, update() computes everything at the given state and the getters read
   the results, so one update() serves the whole control step. The quantities, all at the state of the last update():
@@ -36,13 +36,15 @@ class VISP_EXPORT vpArmModel
 public:
   typedef Eigen::Matrix<double, 6, Eigen::Dynamic> Matrix6X;
   typedef Eigen::Matrix<double, 6, 1> Vector6;
+  //! A read-only joint vector: binds to an Eigen::VectorXd or to an Eigen::Map of a vpColVector without a copy.
+  typedef Eigen::Ref<const Eigen::VectorXd> ConstVectorRef;
 
   virtual ~vpArmModel() = default;
 
   //! Number of joints.
   virtual unsigned int nq() const = 0;
   //! Evaluates the model at joint positions \e q (rad) and velocities \e dq (rad/s), both of size nq().
-  virtual void update(const Eigen::VectorXd &q, const Eigen::VectorXd &dq) = 0;
+  virtual void update(const ConstVectorRef &q, const ConstVectorRef &dq) = 0;
 
   virtual vpHomogeneousMatrix get_fMc() const = 0;
   virtual const Matrix6X &get_cJc() const = 0;

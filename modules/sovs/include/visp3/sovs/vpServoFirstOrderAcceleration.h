@@ -14,10 +14,19 @@
 
   \brief Acceleration from a first-order vpServo, so that velocity-level laws can drive a torque-controlled arm.
 
-  The velocity \f${\bf v}\f$ comes from ViSP's own vpServo: (25) through vpServo::computeControlLaw(), or (26),
-  \f${\bf v} = \widehat{\bf L}_s^+(\dot{\bf s}^* - \lambda {\bf e} + \lambda e^{-\mu t}{\bf e}(0))\f$, through
-  vpServo::computeControlLaw(double t) (ViSP puts the gain on the \f${\bf e}(0)\f$ term, which (26) as printed leaves
-  out; with it \f${\bf v}(0) = 0\f$). It is tracked by a first-order filter of bandwidth \f$\gamma\f$:
+  The velocity \f${\bf v}\f$ comes from ViSP's own vpServo: (25) through vpServo::computeControlLaw(), or (26), which
+  adds an exponentially vanishing term so that \f${\bf v}(0) = 0\f$. (26) as printed leaves out the gain on the
+  \f${\bf e}(0)\f$ term; restored, it comes in two forms (setDecayForm()):
+  - PAPER_DECAY, the paper's: \f${\bf v} = \widehat{\bf L}_s^+\left(\dot{\bf s}^* - \lambda({\bf e} -
+    e^{-\mu t}{\bf e}(0))\right)\f$. The \f${\bf e}(0)\f$ term goes through the \e current
+    \f$\widehat{\bf L}_s^+\f$, so with \f${\bf L}_s\widehat{\bf L}_s^+ = {\bf I}\f$ (PBVS) the error obeys
+    \f$\dot{\bf e} = -\lambda({\bf e} - e^{-\mu t}{\bf e}(0))\f$ and stays on the straight line from \f${\bf e}(0)\f$
+    to 0 in feature space;
+  - VISP_DECAY (default), vpServo::computeControlLaw(double t): \f${\bf v} = -\lambda\widehat{\bf L}_s^+{\bf e} +
+    \lambda e^{-\mu t}\,\widehat{\bf L}_s^+(0){\bf e}(0)\f$, the \f${\bf e}(0)\f$ term frozen at the initial
+    pseudo-inverse. With \f${\bf L}_s^2\f$, whose matrix changes along the motion, the two give different paths.
+
+  The velocity is tracked by a first-order filter of bandwidth \f$\gamma\f$:
   - FO (27): \f$\dot{\bf v}_{des} = \gamma({\bf v} - {\bf v}_c)\f$;
   - FOFF (28): \f$\dot{\bf v}_{des} = {\bf a}_{ff} + \gamma({\bf v} - {\bf v}_c)\f$, with
     \f${\bf a}_{ff} = ({\bf v}_k - {\bf v}_{k-1})/\delta t\f$ the numerical derivative of the velocity law (zero at
@@ -29,14 +38,21 @@
 
   \code
   vpServo task; // set up as usual: features, lambda = kp, mu
-  vpServoFirstOrderAcceleration fo(task, 8.0);   // gamma = 8 1/s
-  fo.setFeedForward(true, 0.05);                 // FOFF, servo period 50 ms
-  vpColVector a = fo.computeControlLaw(v_c, t);  // (26) then (28)
+  vpServoFirstOrderAcceleration fo(task, 8.0);                  // gamma = 8 1/s
+  fo.setDecayForm(vpServoFirstOrderAcceleration::PAPER_DECAY, 2.35); // the paper's (26), mu = 2.35 1/s
+  fo.setFeedForward(true, 0.05);                                // FOFF, servo period 50 ms
+  vpColVector a = fo.computeControlLaw(v_c, t);                 // (26) then (28)
   \endcode
 */
 class VISP_EXPORT vpServoFirstOrderAcceleration
 {
 public:
+  //! Where the vanishing \f$e^{-\mu t}{\bf e}(0)\f$ term of (26) enters the law.
+  typedef enum {
+    VISP_DECAY, //!< vpServo::computeControlLaw(t): through the initial pseudo-inverse, with the task's own mu.
+    PAPER_DECAY //!< The paper's (26): inside the current pseudo-inverse, with the mu of setDecayForm().
+  } vpDecayForm;
+
   /*!
     \param task [in] : ViSP task that gives the velocity; kept by reference.
     \param gamma [in] : Gain \f$\gamma > 0\f$ of (27) (1/s). The paper uses 8.
@@ -51,12 +67,19 @@ public:
   void setFeedForward(bool enable, double dt = 0.);
   //! Desired feature rate \f$\dot{\bf s}^*\f$ (task dimension), added to the velocity law as in (25). Zero unless set.
   void setDesiredFeatureRate(const vpColVector &s_star_dot);
-  //! Forgets the previous velocity (the next feed-forward term is zero).
+  /*!
+    \param form [in] : Form of (26) used by computeControlLaw(const vpColVector &, double).
+    \param mu [in] : Rate \f$\mu \geq 0\f$ (1/s) of PAPER_DECAY; VISP_DECAY uses the task's (vpServo::setMu()).
+  */
+  void setDecayForm(vpDecayForm form, double mu = 0.);
+  vpDecayForm getDecayForm() const { return decay_form; }
+  //! Forgets the previous velocity (the next feed-forward term is zero) and, for PAPER_DECAY, \f${\bf e}(0)\f$.
   void reset();
 
   //! Velocity from vpServo::computeControlLaw() (25), then the acceleration (27) or (28).
   vpColVector computeControlLaw(const vpColVector &v_c);
-  //! Velocity from vpServo::computeControlLaw(t) (26), then the acceleration (27) or (28).
+  //! Velocity from (26) in the form of setDecayForm(), then the acceleration (27) or (28). \e t in [s], from the
+  //! start of the task.
   vpColVector computeControlLaw(const vpColVector &v_c, double t);
 
   //! Velocity of the first-order law at the last call.
@@ -70,9 +93,10 @@ private:
   vpColVector accelerationFrom(const vpColVector &v_c);
 
   vpServo *task;
-  double gamma, dt;
-  bool feedforward, hasPrevious;
-  vpColVector v, v_prev, a_ff, sd_dot;
+  double gamma, dt, mu_paper;
+  bool feedforward, hasPrevious, has_e0;
+  vpDecayForm decay_form;
+  vpColVector v, v_prev, a_ff, sd_dot, e0;
 };
 
 #endif

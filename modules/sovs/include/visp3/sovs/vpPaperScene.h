@@ -1,0 +1,88 @@
+/*!
+  \file vpPaperScene.h
+  \brief The scenes of Ribeiro et al.'s study: the poses of Tables I and II, the cameras, the tracking circle.
+*/
+#ifndef vpPaperScene_h
+#define vpPaperScene_h
+
+#include <visp3/core/vpCameraParameters.h>
+#include <visp3/core/vpColVector.h>
+#include <visp3/core/vpConfig.h>
+#include <visp3/core/vpHomogeneousMatrix.h>
+
+/*!
+  \class vpPaperScene
+  \ingroup group_sovs_scene
+
+  \brief The one place where the scenes of the paper live, as the paper prints them, so that the study, the tests,
+  the benchmarks and the tutorials all start from the same figures.
+
+  \b Pose \b convention. The paper gives poses as \f$(x, y, z, \theta_x, \theta_y, \theta_z)\f$ in the robot base
+  frame, metres and degrees, with \f${\bf R} = {\bf R}_z(\theta_z){\bf R}_y(\theta_y){\bf R}_x(\theta_x)\f$ (ViSP's
+  vpRzyxVector). With this convention the feature values of Tables I and II follow from the printed poses to the
+  printed digits (the tables truncate to three decimals).
+
+  \b Section \b III (Table I). The object is four coplanar points (a marker) whose frame is 2.5 m above the base,
+  turned by 180 degrees about x; the camera starts at tableI_bMc0() and must reach tableI_bMcd(). The simulated camera
+  is the Gen3's OV5640 at 1280 x 720 (simulationCamera()).
+
+  \b Section \b IV (Table II). The ArUco marker of the real experiment lies at (0.39, 0.10, -0.01) m,
+  (0, 0, 180) degrees; its frame has z out of the marker face (OpenCV's convention). The camera starts at
+  tableII_bMc0() and must reach tableII_bMcd().
+
+  \b Tracking, (30)-(31). The desired camera pose moves on a circle of radius \f$\lambda\f$ = 0.1 m in the base frame
+  while its angles swing, with a quintic phase \f$p(t)\f$ from 0 to \f$2\pi\f$ over \f$t_f\f$ = 5 s (zero rate and
+  acceleration at both ends):
+  \f[ {^b}{\bf t}_{c^*}(t) = {^b}{\bf t}_{c^*}(0) + \lambda [\sin p,\ \cos p - 1,\ \sin p]^\top, \qquad
+      {^b}\theta_{c^*}(t) = {^b}\theta_{c^*}(0) + \sin p\, [\alpha,\ \alpha,\ \beta]^\top \f]
+  with \f$\alpha\f$ = 5 deg, \f$\beta\f$ = 20 deg.
+
+  \code
+#include <visp3/sovs/vpPaperScene.h>
+
+int main()
+{
+  const vpHomogeneousMatrix cdMc = vpPaperScene::tableI_bMcd().inverse() * vpPaperScene::tableI_bMc0();
+  std::cout << "Table I, c*t_c = " << cdMc.getTranslationVector().t() << std::endl; // -0.321 0.363 -0.396
+}
+  \endcode
+*/
+class VISP_EXPORT vpPaperScene
+{
+public:
+  //! Pose from the paper's convention: (x, y, z) in [m], angles in [deg], R = Rz(tz) Ry(ty) Rx(tx).
+  static vpHomogeneousMatrix pose(double x, double y, double z, double tx_deg, double ty_deg, double tz_deg);
+  //! The inverse of pose(): \e p = (x, y, z) in [m] and (tx, ty, tz) in [deg].
+  static void toPose(const vpHomogeneousMatrix &M, double p[6]);
+
+  //! Section III: the object frame in the base frame, 2.5 m above it, turned 180 deg about x.
+  static vpHomogeneousMatrix tableI_bMo();
+  //! Table I: initial camera pose in the base frame.
+  static vpHomogeneousMatrix tableI_bMc0();
+  //! Table I: desired (final) camera pose in the base frame.
+  static vpHomogeneousMatrix tableI_bMcd();
+  //! The simulated camera of section III: OV5640, 1280 x 720, principal point (620.9, 238.2) px, focal (1297, 1298) px.
+  static vpCameraParameters simulationCamera();
+
+  //! Section IV: the marker frame in the base frame (z out of the marker face).
+  static vpHomogeneousMatrix tableII_bMo();
+  //! Table II: initial camera pose in the base frame.
+  static vpHomogeneousMatrix tableII_bMc0();
+  //! Table II: desired (final) camera pose in the base frame.
+  static vpHomogeneousMatrix tableII_bMcd();
+
+  //! Image size of the cameras of both sections, in [px].
+  static const unsigned int image_width = 1280;
+  static const unsigned int image_height = 720;
+
+  //! The quintic phase \f$p(t)\f$ of (30)-(31), from 0 to \f$2\pi\f$ over [0, \e tf] ([s]), constant outside.
+  static double quinticPhase(double t, double tf = 5.);
+  /*!
+    The desired camera pose of (30)-(31) at time \e t ([s]), starting from \e bMcd0.
+    \param lambda [in] : Radius of the circle, in [m]. \param alpha_deg, beta_deg [in] : Swing of the angles, [deg].
+  */
+  static vpHomogeneousMatrix trackingPose(const vpHomogeneousMatrix &bMcd0, double t, double tf = 5.,
+                                          double lambda = 0.1, double alpha_deg = 5., double beta_deg = 20.);
+};
+
+#endif
