@@ -2,6 +2,7 @@
 //! The paper's simulation study in one command: every scenario, controller, feature, e-dot estimator and noise
 //! condition of section III (and the vision-in-the-loop runs of section IV), with metrics, figures and a report.
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <cstring>
 #include <fstream>
@@ -53,10 +54,16 @@ Rates (Hz):
 Noise (section III): --sigma-t M (0.005), --sigma-r DEG (0.5), --sigma-px PX (2); the noisy pose also enters
        the adjoint of the joint mapping (21)-(23), as in the paper, unless --exact-mapping
 Gains (the paper's): --so-kp 11.56 --so-kd 6.8 --fo-kp 2.35 --fo-mu 2.35 --fo-gamma 8
+       --fo-form paper|visp: (26) as the paper writes it, e(0) through the current L^+ (default), or ViSP's
+       vpServo::computeControlLaw(t), e(0) through the initial L^+
 Model: --model FILE (plant MJCF, default the built-in Gen3), --controller-model FILE,
        --mass-scale S and --friction-scale S (the controller's model against the plant's),
        --velocity-limits nominal|hard|none: the plant's joint speed limits: the model file's (for the Gen3 the
        URDF's 1.40 / 1.22 rad/s), the Gen3 User Guide hard limits (150 / 250 deg/s, the default), or none
+Posture and redundancy: --ik-candidates N (20): initial posture = best conditioned of N IK solutions;
+       --null-damping K (10 1/s), --null-manipulability K (1 1/s^2), --null-centring K (1 1/s^2): the self-motion
+       objective of the joint mapping; --limits-aware: the mapping scales the commanded acceleration so that the
+       next joint speeds and torques stay within the plant's limits (off by default)
 
 Section IV (vision in the loop): --real-fo-kp K (0.4), --real-so-kp K (the paper's per run: 6, 4.5, 5),
        --real-so-kd K (default 2 sqrt(kp); the paper prints 0.5), --occlusion T (hide the marker from T s),
@@ -212,6 +219,25 @@ int main(int argc, char **argv)
         opt.fo_mu = toNumber(a, value(), true);
       else if (a == "--fo-gamma")
         opt.fo_gamma = toNumber(a, value(), true);
+      else if (a == "--fo-form") {
+        opt.fo_form = value();
+        if (opt.fo_form != "paper" && opt.fo_form != "visp")
+          throw vpException(vpException::badValue, "--fo-form: unknown value '%s' (expected paper or visp)",
+                            opt.fo_form.c_str());
+      } else if (a == "--ik-candidates") {
+        const double n = toNumber(a, value(), true);
+        if (n != std::floor(n) || n > 1000)
+          throw vpException(vpException::badValue, "--ik-candidates expects an integer in [1, 1000], got '%s'",
+                            argv[i]);
+        opt.ik_candidates = static_cast<unsigned int>(n);
+      } else if (a == "--null-damping")
+        opt.null_damping = toNumber(a, value(), false);
+      else if (a == "--null-manipulability")
+        opt.null_manipulability = toNumber(a, value(), false);
+      else if (a == "--null-centring")
+        opt.null_centring = toNumber(a, value(), false);
+      else if (a == "--limits-aware")
+        opt.limits_aware = true;
       else if (a == "--real-so-kp")
         opt.real_so_kp = toNumber(a, value(), true);
       else if (a == "--real-so-kd")
@@ -250,6 +276,11 @@ int main(int argc, char **argv)
       else
         throw vpException(vpException::badValue, "unknown option '%s' (see --help)", a.c_str());
     }
+    for (const std::pair<const char *, double> &g : {std::make_pair("--null-damping", opt.null_damping),
+                                                       std::make_pair("--null-manipulability", opt.null_manipulability),
+                                                       std::make_pair("--null-centring", opt.null_centring)})
+      if (g.second < 0.)
+        throw vpException(vpException::badValue, "%s must be >= 0, got %g", g.first, g.second);
     if (opt.fo_mu < 0.)
       throw vpException(vpException::badValue, "--fo-mu must be >= 0");
     if (!vpIoTools::checkFilename(opt.model_file))

@@ -113,8 +113,8 @@ void Recorder::log(double t, const vpHomogeneousMatrix &bMc, const ServoState &s
                    const vpColVector &dq, const vpColVector &tau)
 {
   double pose[6], pose_d[6], et = 0., er = 0.;
-  toPaperPose(bMc, pose);
-  toPaperPose(scene.bMcd(t), pose_d);
+  vpPaperScene::toPose(bMc, pose);
+  vpPaperScene::toPose(scene.bMcd(t), pose_d);
   errors(t, bMc, et, er);
   const std::array<double, 8> uv = project(scene, cam, bMc);
   if (!has_img) {

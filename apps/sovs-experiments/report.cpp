@@ -330,7 +330,12 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt)
      << "/" << opt.fo_mu << ", gamma = " << opt.fo_gamma << " 1/s; finite-difference step " << opt.fd_dt
      << " s; noise sigma_t = " << opt.sigma_t << " m, sigma_r = " << opt.sigma_r_deg << " deg, " << opt.sigma_px
      << " px (IBVS). Controller model: mass x" << opt.mass_scale << ", friction x" << opt.friction_scale
-     << ". Noisy runs are made once per seed; the claims use their mean over the seeds.\n\n";
+     << ". First-order law (26) in the " << (opt.fo_form == "visp" ? "ViSP" : "paper's") << " form. Plant speed limits: "
+     << opt.velocity_limits << "; initial posture: best conditioned of " << opt.ik_candidates
+     << " inverse-kinematics solutions; null space: damping " << opt.null_damping << " 1/s, manipulability gradient "
+     << opt.null_manipulability << " 1/s², joint centring " << opt.null_centring << " 1/s²; limits-aware mapping "
+     << (opt.limits_aware ? "on" : "off") << ". Noisy runs are made once per seed; the claims use their mean over the "
+     << "seeds.\n\n";
 
   int reproduced = 0, refuted = 0, missing = 0;
   for (const Claim &c : claims)
@@ -351,10 +356,13 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt)
         "when that distance is below 1 mm). image path: the same for the marker corners in the image. tau_tv: sum over "
         "joints of "
         "|tau_k - tau_(k-1)| per second. margin: smallest distance of a corner to the image border (negative: "
-        "outside; the simulated camera of section III has no field-of-view limit).\n\n"
+        "outside; the simulated camera of section III has no field-of-view limit). dq peak and tau peak: largest joint speed "
+        "the dynamics asked for and largest commanded torque, over the plant's limit (above 1: the limit acted). "
+        "sigma min: smallest singular value of the 6 x 7 camera Jacobian over the run (m/rad).\n\n"
      << "| scenario | controller | feature | edot | noise | seed | t_conv (s) | final (mm) | final (deg) | RMS (mm) | "
-        "RMS (deg) | steady (mm) | path ratio | image path | tau_tv (N m/s) | tau_max (N m) | margin (px) | ok |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "RMS (deg) | steady (mm) | path ratio | image path | tau_tv (N m/s) | tau_max (N m) | margin (px) | dq peak | "
+        "tau peak | sigma min | ok |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const RunResult &r : runs) {
     const Metrics &m = r.metrics;
     md << "| " << r.spec.scenario << " | " << name(r.spec.controller) << " | " << name(r.spec.feature) << " | "
@@ -362,8 +370,21 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt)
        << " | " << fmt(1000 * m.err_t_final) << " | " << fmt(m.err_r_final) << " | " << fmt(1000 * m.rms_err_t) << " | "
        << fmt(m.rms_err_r) << " | " << fmt(1000 * m.ss_err_t) << " | " << fmt(m.path_ratio, 4) << " | "
        << fmt(m.img_path_ratio, 4) << " | " << fmt(m.tau_tv) << " | " << fmt(m.tau_max) << " | " << std::setprecision(4)
-       << m.min_margin_px << " | " << (m.ok ? "1" : "0 (" + m.note + ")") << " |\n";
+       << m.min_margin_px << " | " << fmt(m.dq_peak_ratio) << " | " << fmt(m.tau_peak_ratio) << " | "
+       << fmt(m.sigma_min_J) << " | " << (m.ok ? "1" : "0") << " |\n";
   }
+
+  // Every run that reached a limit or stopped, with what the plant reported: which limit, first when, on which
+  // joint, how well conditioned the arm was and how fast the camera moved.
+  md << "\n## Runs that reached a limit or stopped\n\n";
+  int not_ok = 0;
+  for (const RunResult &r : runs)
+    if (!r.metrics.ok) {
+      md << "- " << r.spec.id() << ": " << r.metrics.note << "\n";
+      ++not_ok;
+    }
+  if (not_ok == 0)
+    md << "None.\n";
   md << "\n## Figures\n\n";
   for (const char *f : {"fig2-fixed-L1", "fig2-fixed-L2", "fig3-ibvs", "fig4-tracking", "fig5-real-L1", "fig6-real-L2",
                         "fig7-real-L1-image", "fig8-real-L2-image"})

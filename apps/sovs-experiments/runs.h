@@ -7,9 +7,13 @@
 #include <string>
 
 #include <visp3/core/vpColVector.h>
+#include <visp3/core/vpHomogeneousMatrix.h>
+#include <visp3/sovs/vpArmModel.h>
 
 #include "study.h"
 
+class vpComputedTorque;
+class vpMujocoArmModel;
 class vpSimulatorMujocoArm;
 
 namespace study
@@ -17,20 +21,56 @@ namespace study
 //! Called with the fraction of the run done, in [0, 1].
 typedef std::function<void(double)> Progress;
 
-//! A Gen3 joint configuration near the Table I and II poses, where inverse kinematics starts for every run (rad).
-vpColVector gen3IkGuess();
+//! Sets the plant's joint speed limits as Options::velocity_limits asks.
+void applyVelocityLimits(vpSimulatorMujocoArm &plant, const Options &options);
 
-//! "" when the plant never hit a limit, otherwise which limits and on how many steps.
-std::string limitNote(const vpSimulatorMujocoArm &plant);
+struct Scene;
+
+/*!
+  Puts the arm's camera at the scene's start, at rest, in the best conditioned of its redundant postures. A 7-joint
+  arm reaches a pose with a family of postures, and near a singularity the joint speeds a camera motion needs grow
+  like 1 / sigma_min(J). Inverse kinematics, started from the model's "home" keyframe and then from seeded random
+  postures, finds Options::ik_candidates distinct postures, and the one with the largest smallest singular value of
+  the camera Jacobian is kept (vpMujocoArmModel::inverseKinematics() with IkParameters::candidates). Returns the
+  joint positions (rad).
+*/
+vpColVector placeArm(vpSimulatorMujocoArm &plant, const Scene &scene, const Options &options);
+
+//! The self-motion objective of the joint mapping (damping, manipulability gradient, joint centring).
+void configureNullSpace(vpComputedTorque &ct, const vpMujocoArmModel &model, const Options &options);
+
+/*!
+  Follows what the plant reports of its limits during a run: the smallest singular value of the camera Jacobian, and
+  when each kind of limit (torque, speed, range) was first reached, on which joint, how well conditioned the arm
+  was and how fast the camera moved then.
+*/
+class LimitMonitor
+{
+public:
+  explicit LimitMonitor(const vpSimulatorMujocoArm &plant);
+  //! After a plant step at time \e t: the camera Jacobian there and the camera twist \e v (m/s, rad/s).
+  void sample(double t, const vpArmModel::Matrix6X &cJc, const vpColVector &v);
+  //! dq_peak_ratio, tau_peak_ratio and sigma_min_J of the run.
+  void fill(Metrics &m) const;
+  //! "" when no limit was reached, otherwise which, how often, first when and where.
+  std::string note() const;
+
+private:
+  struct Event {
+    double time = -1.;
+    unsigned int joint = 0;
+    double sigma = 0., speed = 0.;
+  };
+  const vpSimulatorMujocoArm &plant;
+  double sigma_min = 1e300;
+  Event first[3];
+};
 
 class Recorder;
 
-//! The result of a run: its metrics, not ok if a limit was hit (plant may be null) or the run was stopped.
-RunResult finishRun(const RunSpec &spec, Recorder &recorder, const vpSimulatorMujocoArm *plant, bool stopped, bool ok,
+//! The result of a run: its metrics, not ok if a limit was reached (limits may be null) or the run was stopped.
+RunResult finishRun(const RunSpec &spec, Recorder &recorder, const LimitMonitor *limits, bool stopped, bool ok,
                     const std::string &note);
-
-//! Sets the plant's joint speed limits as Options::velocity_limits asks.
-void applyVelocityLimits(vpSimulatorMujocoArm &plant, const Options &options);
 
 //! The Gen3 in MuJoCo under computed torque, the controller of \e spec at the servo rate (section III).
 RunResult runTorque(const RunSpec &spec, const Options &options, const std::atomic<bool> &stop,

@@ -3,57 +3,17 @@
 #include <cmath>
 
 #include <visp3/core/vpException.h>
-#include <visp3/core/vpMath.h>
-#include <visp3/core/vpRzyxVector.h>
+#include <visp3/vision_sim/vpSimulatedTagCamera.h>
 
 #include "study.h"
 
 namespace study
 {
-vpHomogeneousMatrix paperPose(double x, double y, double z, double tx, double ty, double tz)
-{
-  const vpRotationMatrix R(vpRzyxVector(vpMath::rad(tz), vpMath::rad(ty), vpMath::rad(tx)));
-  return vpHomogeneousMatrix(vpTranslationVector(x, y, z), R);
-}
-
-void toPaperPose(const vpHomogeneousMatrix &M, double p[6])
-{
-  const vpRzyxVector r(M.getRotationMatrix());
-  p[0] = M[0][3];
-  p[1] = M[1][3];
-  p[2] = M[2][3];
-  p[3] = vpMath::deg(r[2]);
-  p[4] = vpMath::deg(r[1]);
-  p[5] = vpMath::deg(r[0]);
-}
-
-vpCameraParameters paperCamera()
-{
-  return vpCameraParameters(1297., 1298., 620.9, 238.2);
-}
-
-vpCameraParameters gen3Camera()
-{
-  return vpCameraParameters(1297.672904, 1298.631344, 620.914026, 238.280325);
-}
-
-double quinticPhase(double t, double tf)
-{
-  const double tau = std::min(1., std::max(0., t / tf));
-  return 2. * M_PI * tau * tau * tau * (10. - 15. * tau + 6. * tau * tau);
-}
-
 vpHomogeneousMatrix Scene::bMcd(double t) const
 {
   if (!tracking)
     return bMcd0;
-  double p0[6];
-  toPaperPose(bMcd0, p0);
-  const double p = quinticPhase(t, tf);
-  const double sp = std::sin(p);
-  // (30)-(31): the position on a circle in the base frame, the orientation angles swinging with sin p.
-  return paperPose(p0[0] + lambda * sp, p0[1] + lambda * (std::cos(p) - 1.), p0[2] + lambda * sp,
-                   p0[3] + alpha_deg * sp, p0[4] + alpha_deg * sp, p0[5] + beta_deg * sp);
+  return vpPaperScene::trackingPose(bMcd0, t, tf, lambda, alpha_deg, beta_deg);
 }
 
 void Scene::desiredObjectTranslation(double t, vpColVector &s, vpColVector &s_dot, vpColVector &s_ddot) const
@@ -91,24 +51,22 @@ Scene makeScene(const std::string &scenario)
   Scene s;
   s.name = scenario;
   if (scenario == "fixed-L1" || scenario == "fixed-L2" || scenario == "fixed-ibvs" || scenario == "tracking-L2") {
-    // Table I; the object 2.5 m above the base, its x axis turned by 180 degrees.
-    s.bMo = paperPose(0., 0., 2.5, 180., 0., 0.);
-    s.bMc0 = paperPose(-0.406, 0.206, 0.700, -15., 0., -50.);
-    s.bMcd0 = paperPose(0.106, 0.006, 1.000, 0., 15., 20.);
+    s.bMo = vpPaperScene::tableI_bMo();
+    s.bMc0 = vpPaperScene::tableI_bMc0();
+    s.bMcd0 = vpPaperScene::tableI_bMcd();
     s.marker_side = 0.2;
-    s.cam = paperCamera();
+    s.cam = vpPaperScene::simulationCamera();
     if (scenario == "tracking-L2") {
       // The camera starts on the trajectory, at rest, so the error measures tracking alone.
       s.tracking = true;
       s.bMc0 = s.bMcd0;
     }
   } else if (scenario == "real-L1" || scenario == "real-L2") {
-    // Table II and the marker of section IV.
-    s.bMo = paperPose(0.39, 0.10, -0.01, 0., 0., 180.);
-    s.bMc0 = paperPose(0.426, -0.180, 0.189, 156., -21., 149.);
-    s.bMcd0 = paperPose(0.372, 0.183, 0.340, 180., 0., 90.);
+    s.bMo = vpPaperScene::tableII_bMo();
+    s.bMc0 = vpPaperScene::tableII_bMc0();
+    s.bMcd0 = vpPaperScene::tableII_bMcd();
     s.marker_side = real_tag_size;
-    s.cam = gen3Camera();
+    s.cam = vpSimulatedTagCamera::getGen3ColorCamera720p();
   } else {
     throw vpException(vpException::badValue,
                       "unknown scenario '%s' (expected fixed-L1, fixed-L2, fixed-ibvs, tracking-L2, real-L1 or "

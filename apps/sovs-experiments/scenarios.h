@@ -8,6 +8,7 @@
 #include <visp3/core/vpCameraParameters.h>
 #include <visp3/core/vpColVector.h>
 #include <visp3/core/vpHomogeneousMatrix.h>
+#include <visp3/sovs/vpPaperScene.h>
 
 namespace study
 {
@@ -34,18 +35,11 @@ struct Scene {
 //! The scene of a scenario name (fixed-L1, fixed-L2, fixed-ibvs, tracking-L2, real-L1, real-L2).
 Scene makeScene(const std::string &scenario);
 
-//! The simulated camera of section III: OV5640 at 1280x720, principal point (620.9, 238.2), focal (1297, 1298) px.
-vpCameraParameters paperCamera();
-const unsigned int image_width = 1280, image_height = 720;
-//! The Gen3 colour camera at 1280x720 (ros_kortex_vision calibration), for the rendered images of section IV.
-vpCameraParameters gen3Camera();
+const unsigned int image_width = vpPaperScene::image_width, image_height = vpPaperScene::image_height;
 //! in [m]: side of the black square of the tag36h11 marker of section IV. The paper does not give its size; at the
 //! Table II start the marker centre projects 63 px above the bottom edge of the 1280x720 image (cy = 238 px), so a
 //! tag wider than 0.028 m starts partly out of view. 0.025 m keeps about 11 px of margin there.
 const double real_tag_size = 0.025;
-
-//! The quintic p(t) from 0 to 2 pi over [0, tf] with zero end velocities and accelerations.
-double quinticPhase(double t, double tf);
 } // namespace study
 
 #endif

@@ -55,8 +55,13 @@ struct Options {
   double occlusion_start = -1.;              //!< in [s]: section IV, hide the marker from this time (< 0: never)
   double occlusion_duration = 1.;            //!< in [s]
   bool real_free_camera = false;
-  std::string velocity_limits = "hard"; //!< plant joint speed limits: nominal (the model file's), hard, none //!<
-                                        //!< section IV on vpSimulatorCamera instead of the Gen3 velocity mode
+  std::string velocity_limits = "hard"; //!< plant joint speed limits: nominal (the model file's), hard, none
+  std::string fo_form = "paper";        //!< form of (26): paper (e(0) through the current L^+) or visp (ViSP's)
+  bool limits_aware = false;            //!< the joint mapping scales the acceleration to stay within the limits
+  unsigned int ik_candidates = 20;      //!< IK solutions compared for the initial posture (see placeArm())
+  double null_damping = 10.;            //!< in [1/s]: damping of the self-motion
+  double null_manipulability = 1.;      //!< in [1/s²]: gain of the manipulability gradient in the null space
+  double null_centring = 1.;            //!< in [1/s²]: gain of the joint centring in the null space
   bool plots = true;
   bool quiet = false;
 };
@@ -77,6 +82,10 @@ struct Metrics {
   double est_err_t = -1.;      //!< in [m]: RMS error of the detected pose (section IV; < 0 otherwise)
   double est_err_r = -1.;      //!< in [deg]
   int lost_frames = 0;         //!< images without an accepted pose (section IV)
+  double dq_peak_ratio = 0.;   //!< largest |dq_i| / dq_max,i the dynamics asked for (> 1: the speed limit acted)
+  double tau_peak_ratio = 0.;  //!< largest |tau_i| / tau_max,i commanded (> 1: the torque limit acted)
+  double sigma_min_J = -1.;    //!< smallest singular value of the 6 x 7 camera Jacobian over the run (< 0: no arm)
+  unsigned long scaled_steps = 0; //!< torque steps whose acceleration the limits-aware mapping scaled down
   bool ok = true;              //!< no limit was hit and the state stayed finite and bounded
   std::string note;            //!< why ok is false, if it is
 };
@@ -87,10 +96,6 @@ struct RunResult {
   std::string csv; //!< path of the time series
 };
 
-//! The paper's pose convention: (x, y, z) in m, angles in degrees, R = Rz(tz) Ry(ty) Rx(tx).
-vpHomogeneousMatrix paperPose(double x, double y, double z, double tx_deg, double ty_deg, double tz_deg);
-//! The inverse: (x, y, z, tx, ty, tz) with angles in degrees.
-void toPaperPose(const vpHomogeneousMatrix &M, double p[6]);
 } // namespace study
 
 #endif

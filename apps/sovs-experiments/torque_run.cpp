@@ -66,7 +66,7 @@ public:
     T = adjoint(bMc_meas) * adjoint(bMc).inverse();
   }
   unsigned int nq() const override { return model.nq(); }
-  void update(const Eigen::VectorXd &q, const Eigen::VectorXd &dq) override
+  void update(const ConstVectorRef &q, const ConstVectorRef &dq) override
   {
     model.update(q, dq);
     cJc = T * model.get_cJc();
@@ -110,60 +110,6 @@ vpColVector toVisp(const Eigen::VectorXd &x)
 }
 } // namespace
 
-vpColVector gen3IkGuess()
-{
-  const double q[7] = {0., 0.26, 3.14, -2.27, 0., 0.96, 1.57};
-  vpColVector g(7);
-  for (unsigned int i = 0; i < 7; ++i)
-    g[i] = q[i];
-  return g;
-}
-
-std::string limitNote(const vpSimulatorMujocoArm &plant)
-{
-  const vpSimulatorMujocoArm::vpLimitStatus &limits = plant.getLimitStatus();
-  std::ostringstream note;
-  if (limits.torque_clamp_steps > 0)
-    note << "torque limit on " << limits.torque_clamp_steps << " steps. ";
-  if (limits.velocity_clamp_steps > 0)
-    note << "velocity limit on " << limits.velocity_clamp_steps << " steps. ";
-  if (limits.joint_limit_steps > 0)
-    note << "joint range on " << limits.joint_limit_steps << " steps. ";
-  return note.str();
-}
-
-RunResult finishRun(const RunSpec &spec, Recorder &recorder, const vpSimulatorMujocoArm *plant, bool stopped, bool ok,
-                    const std::string &note)
-{
-  std::string why = note;
-  const std::string limits = plant ? limitNote(*plant) : std::string();
-  if (!limits.empty())
-    why += limits;
-  if (stopped)
-    why += "interrupted. ";
-  RunResult r;
-  r.spec = spec;
-  r.csv = spec.id() + ".csv";
-  r.metrics = recorder.finish(ok && limits.empty() && !stopped, why);
-  return r;
-}
-
-void applyVelocityLimits(vpSimulatorMujocoArm &plant, const Options &opt)
-{
-  if (opt.velocity_limits == "nominal")
-    return;
-  vpColVector dq_max(plant.nq(), 1e6);
-  if (opt.velocity_limits == "hard") {
-    if (plant.nq() != 7)
-      throw vpException(vpException::badValue, "--velocity-limits hard holds for the 7-joint Gen3, not %u joints",
-                        plant.nq());
-    // Gen3 User Guide, actuator safety table: hard limits 150 deg/s (joints 1-4) and 250 deg/s (joints 5-7).
-    for (unsigned int i = 0; i < 7; ++i)
-      dq_max[i] = vpMath::rad(i < 4 ? 150. : 250.);
-  }
-  plant.setVelocityLimits(dq_max);
-}
-
 RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<bool> &stop, const Progress &progress)
 {
   const Scene scene = makeScene(spec.scenario);
@@ -192,15 +138,14 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
   vpComputedTorque ct(mapping_model);
   const unsigned int n = plant.nq();
   applyVelocityLimits(plant, opt);
-  const vpColVector q0 = plant.setCameraPose(scene.bMc0, gen3IkGuess());
-  // The seventh degree of freedom: its self-motion is damped (10 1/s) and pulled back to the initial posture with
-  // a critically damped spring (25 1/s^2), in the null space of the camera Jacobian so the camera never feels it.
-  // Without the spring, long tracking runs let the elbow drift into a joint range.
-  Eigen::VectorXd q_rest(q0.size());
-  for (unsigned int i = 0; i < q0.size(); ++i)
-    q_rest[i] = q0[i];
-  ct.setNullSpaceDamping(10.);
-  ct.setRestPosture(q_rest, 25.);
+  placeArm(plant, scene, opt);
+  configureNullSpace(ct, model, opt);
+  if (opt.limits_aware) {
+    const vpColVector dq_max = plant.getVelocityLimits(), tau_max = plant.getTorqueLimits();
+    ct.setLimits(Eigen::Map<const Eigen::VectorXd>(dq_max.data, n), Eigen::Map<const Eigen::VectorXd>(tau_max.data, n),
+                 dt_torque);
+  }
+  LimitMonitor limits(plant);
 
   // Features. The translation is c*t_c (L1) or c t_o (L2); the orientation the quaternion of c*Rc.
   vpFeatureTranslationSecondOrder t(spec.feature == Feature::L2 ? vpFeatureTranslationSecondOrder::cMo
@@ -210,7 +155,7 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
   q_star.buildFrom(1., 0., 0., 0.);
   vpFeaturePointSecondOrder p[4], p_star[4];
   const std::array<vpColVector, 4> corners = scene.corners();
-  const vpCameraParameters cam = paperCamera();
+  const vpCameraParameters cam = scene.cam;
 
   auto updateFeatures = [&](double time, const vpHomogeneousMatrix &bMc_meas, const vpHomogeneousMatrix &bMc_true,
                             std::mt19937 &rng) {
@@ -269,6 +214,9 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
     fo_task.addFeature(t, t_star);
     fo_task.addFeature(q, q_star);
     fo.reset(new vpServoFirstOrderAcceleration(fo_task, opt.fo_gamma));
+    fo->setDecayForm(opt.fo_form == "visp" ? vpServoFirstOrderAcceleration::VISP_DECAY
+                                           : vpServoFirstOrderAcceleration::PAPER_DECAY,
+                     opt.fo_mu);
     fo->setFeedForward(spec.controller == Controller::FOFF, dt_servo);
   }
   const unsigned int dim = so.getDimension();
@@ -353,9 +301,16 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
         break;
       }
 
-    ct.compute(q_e, dq_e, a_e, tau_e);
+    try {
+      ct.compute(q_e, dq_e, a_e, tau_e);
+    } catch (const vpException &e) {
+      ok = false;
+      note << "diverged at t = " << time << " s: " << e.getMessage() << ". ";
+      break;
+    }
     for (unsigned int i = 0; i < n; ++i)
       tau[i] = tau_e[i];
+    limits.sample(time, model.get_cJc(), servo.v);
 
     rec.sample(time, bMc, tau);
     if (k % torque_per_log == 0)
@@ -374,11 +329,20 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
     if (k == total || stop)
       break;
     plant.setTorque(tau);
-    plant.step(physics_per_torque);
+    try {
+      plant.step(physics_per_torque);
+    } catch (const vpException &e) {
+      // MuJoCo could not integrate the motion: the run diverged; the study goes on.
+      ok = false;
+      note << "diverged at t = " << time << " s: " << e.getMessage() << ". ";
+      break;
+    }
     if (progress && k % 500 == 0)
       progress(static_cast<double>(k) / static_cast<double>(total));
   }
 
-  return finishRun(spec, rec, &plant, stop, ok, note.str());
+  RunResult r = finishRun(spec, rec, &limits, stop, ok, note.str());
+  r.metrics.scaled_steps = ct.getScaledSteps();
+  return r;
 }
 } // namespace study

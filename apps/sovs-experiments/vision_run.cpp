@@ -65,7 +65,7 @@ RunResult runVision(const RunSpec &spec, const Options &opt, const std::atomic<b
     arm.reset(new vpSimulatorMujocoArm(opt.model_file, "camera_color_optical"));
     arm->setTimeStep(1. / opt.physics_rate);
     applyVelocityLimits(*arm, opt);
-    arm->setCameraPose(scene.bMc0, gen3IkGuess());
+    placeArm(*arm, scene, opt);
     arm->setVelocity(vpRobot::CAMERA_FRAME, vpColVector(6, 0.));
   }
   auto pose = [&]() { return arm ? arm->get_fMc() : free_camera->getPosition(); };
@@ -95,6 +95,11 @@ RunResult runVision(const RunSpec &spec, const Options &opt, const std::atomic<b
                              opt.fd_dt);
 
   const unsigned int n_joints = arm ? arm->nq() : 0;
+  std::unique_ptr<LimitMonitor> limits;
+  if (arm)
+    limits.reset(new LimitMonitor(*arm));
+  bool ok = true;
+  std::string failure;
   Recorder rec(scene, opt.out_dir + "/" + spec.id() + ".csv", 6, n_joints);
   ServoState state;
   state.s = vpColVector(6, 0.);
@@ -158,15 +163,24 @@ RunResult runVision(const RunSpec &spec, const Options &opt, const std::atomic<b
         rec.log(tj, bMcj, state, arm ? arm->getJointPositions() : empty, arm ? arm->getJointVelocities() : empty, tau);
       if (k == total)
         break;
-      if (arm)
-        arm->step();
-      else
+      if (arm) {
+        try {
+          arm->step();
+        } catch (const vpException &e) {
+          ok = false;
+          failure = "diverged at t = " + std::to_string(tj) + " s: " + e.getMessage() + ". ";
+          break;
+        }
+        limits->sample(tj, arm->getModel().get_cJc(), arm->getCameraVelocity());
+      } else
         free_camera->setVelocity(vpRobot::CAMERA_FRAME, state.v);
     }
+    if (!ok)
+      break;
     if (progress && k % 20 == 0)
       progress(static_cast<double>(k) / static_cast<double>(total));
   }
-  RunResult r = finishRun(spec, rec, arm.get(), stop, true, "");
+  RunResult r = finishRun(spec, rec, limits.get(), stop, ok, failure);
   if (detected > 0) {
     r.metrics.est_err_t = std::sqrt(sum_t2 / detected);
     r.metrics.est_err_r = std::sqrt(sum_r2 / detected);

@@ -1,0 +1,125 @@
+// The Gen3 of the study: its speed limits, its initial posture, its null-space objective, and what each run reports
+// of the limits it reached.
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include <Eigen/Eigenvalues>
+
+#include <visp3/core/vpException.h>
+#include <visp3/robot_mujoco/vpMujocoArmModel.h>
+#include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
+#include <visp3/sovs/vpComputedTorque.h>
+
+#include "recorder.h"
+#include "runs.h"
+#include "scenarios.h"
+
+namespace study
+{
+void applyVelocityLimits(vpSimulatorMujocoArm &plant, const Options &opt)
+{
+  if (opt.velocity_limits == "nominal")
+    return;
+  if (opt.velocity_limits == "hard") {
+    plant.setVelocityLimits(plant.getModel().getNumeric("sovs_velocity_limit_hard"));
+    return;
+  }
+  plant.setVelocityLimits(vpColVector(plant.nq(), 1e6));
+}
+
+vpColVector placeArm(vpSimulatorMujocoArm &plant, const Scene &scene, const Options &opt)
+{
+  vpMujocoArmModel::IkParameters params;
+  params.candidates = opt.ik_candidates;
+  return plant.setCameraPose(scene.bMc0, plant.getModel().getKeyframe("home"), params);
+}
+
+void configureNullSpace(vpComputedTorque &ct, const vpMujocoArmModel &model, const Options &opt)
+{
+  ct.setNullSpaceDamping(opt.null_damping);
+  ct.setManipulabilityGain(opt.null_manipulability);
+  ct.setJointCentring(model.getJointLowerLimits(), model.getJointUpperLimits(), opt.null_centring);
+}
+
+LimitMonitor::LimitMonitor(const vpSimulatorMujocoArm &plant_) : plant(plant_) {}
+
+void LimitMonitor::sample(double t, const vpArmModel::Matrix6X &cJc, const vpColVector &v)
+{
+  const Eigen::Matrix<double, 6, 6> A = cJc * cJc.transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(A, Eigen::EigenvaluesOnly);
+  const double sigma = std::sqrt(std::max(eig.eigenvalues()(0), 0.));
+  sigma_min = std::min(sigma_min, sigma);
+  const vpSimulatorMujocoArm::vpLimitStatus &s = plant.getLimitStatus();
+  const vpColVector q = plant.getJointPositions(), dq = plant.getJointVelocities(), tau = plant.getAppliedTorques();
+  const vpColVector dq_max = plant.getVelocityLimits(), tau_max = plant.getTorqueLimits();
+  const Eigen::VectorXd &q_min = plant.getModel().getJointLowerLimits(), &q_max = plant.getModel().getJointUpperLimits();
+  // The joint that is nearest to (or on) its limit when a limit is first reached.
+  auto nearest = [&](int kind) {
+    unsigned int best = 0;
+    double best_ratio = -1.;
+    for (unsigned int i = 0; i < plant.nq(); ++i) {
+      double r = 0.;
+      if (kind == 0)
+        r = std::abs(tau[i]) / tau_max[i];
+      else if (kind == 1)
+        r = std::abs(dq[i]) / dq_max[i];
+      else if (std::isfinite(q_min(i)))
+        r = 1. - std::min(q[i] - q_min(i), q_max(i) - q[i]) / (q_max(i) - q_min(i));
+      if (r > best_ratio) {
+        best_ratio = r;
+        best = i;
+      }
+    }
+    return best;
+  };
+  const unsigned long counts[3] = {s.torque_clamp_steps, s.velocity_clamp_steps, s.joint_limit_steps};
+  for (int kind = 0; kind < 3; ++kind)
+    if (counts[kind] > 0 && first[kind].time < 0.) {
+      first[kind].time = t;
+      first[kind].joint = nearest(kind);
+      first[kind].sigma = sigma;
+      first[kind].speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    }
+}
+
+void LimitMonitor::fill(Metrics &m) const
+{
+  const vpSimulatorMujocoArm::vpLimitStatus &s = plant.getLimitStatus();
+  m.dq_peak_ratio = s.peak_velocity_ratio.maxCoeff();
+  m.tau_peak_ratio = s.peak_torque_ratio.maxCoeff();
+  m.sigma_min_J = std::isfinite(sigma_min) ? sigma_min : -1.;
+}
+
+std::string LimitMonitor::note() const
+{
+  const vpSimulatorMujocoArm::vpLimitStatus &s = plant.getLimitStatus();
+  const char *names[3] = {"torque limit", "speed limit", "joint range"};
+  const unsigned long counts[3] = {s.torque_clamp_steps, s.velocity_clamp_steps, s.joint_limit_steps};
+  std::ostringstream note;
+  for (int kind = 0; kind < 3; ++kind)
+    if (counts[kind] > 0) {
+      note << names[kind] << " on " << counts[kind] << " steps, first at t = " << first[kind].time << " s on joint "
+           << first[kind].joint + 1 << " (sigma_min(J) " << first[kind].sigma << ", camera speed "
+           << first[kind].speed << " m/s). ";
+    }
+  return note.str();
+}
+
+RunResult finishRun(const RunSpec &spec, Recorder &recorder, const LimitMonitor *limits, bool stopped, bool ok,
+                    const std::string &note)
+{
+  std::string why = note;
+  const std::string limit_note = limits ? limits->note() : std::string();
+  why += limit_note;
+  if (stopped)
+    why += "interrupted. ";
+  RunResult r;
+  r.spec = spec;
+  r.csv = spec.id() + ".csv";
+  r.metrics = recorder.finish(ok && limit_note.empty() && !stopped, why);
+  if (limits)
+    limits->fill(r.metrics);
+  return r;
+}
+} // namespace study
