@@ -1,4 +1,5 @@
-# Runs sovs-experiments on one scenario twice with the same seed and checks metrics.csv.
+# Runs sovs-experiments on two scenarios twice with the same seed and checks metrics.csv; every output file of the
+# two runs (metrics.csv, each run's CSV, report.md) must be byte-identical.
 file(REMOVE_RECURSE ${WORK_DIR})
 foreach(run a b)
   execute_process(COMMAND ${EXE} --scenario fixed-L2,tracking-L2 --noise 0,1 --seed 3 --duration 2 --no-plots --quiet
@@ -8,15 +9,27 @@ foreach(run a b)
   endif()
 endforeach()
 
-file(STRINGS ${WORK_DIR}/a/metrics.csv rows_a)
-file(STRINGS ${WORK_DIR}/b/metrics.csv rows_b)
-if(NOT rows_a STREQUAL rows_b)
-  message(FATAL_ERROR "the same seed gave different metrics:\n${rows_a}\n---\n${rows_b}")
+file(GLOB outputs RELATIVE ${WORK_DIR}/a ${WORK_DIR}/a/*.csv ${WORK_DIR}/a/*.md)
+list(LENGTH outputs n_outputs)
+if(n_outputs LESS 18)
+  message(FATAL_ERROR "expected metrics.csv, report.md and 16 run files, found ${n_outputs}: ${outputs}")
 endif()
+foreach(file ${outputs})
+  file(SHA256 ${WORK_DIR}/a/${file} hash_a)
+  if(NOT EXISTS ${WORK_DIR}/b/${file})
+    message(FATAL_ERROR "the second run did not write ${file}")
+  endif()
+  file(SHA256 ${WORK_DIR}/b/${file} hash_b)
+  if(NOT hash_a STREQUAL hash_b)
+    message(FATAL_ERROR "the same seed gave a different ${file}")
+  endif()
+endforeach()
+
+file(STRINGS ${WORK_DIR}/a/metrics.csv rows_a)
 
 list(GET rows_a 0 header)
 foreach(column scenario controller feature edot noise seed t_conv err_t_final err_r_final rms_err_t rms_err_r
-               path_ratio tau_tv tau_max ok)
+               path_ratio tau_tv tau_max dq_peak_ratio tau_peak_ratio sigma_min_J ok)
   string(REGEX MATCH "(^|,)${column}(,|$)" found "${header}")
   if(NOT found)
     message(FATAL_ERROR "metrics.csv has no column '${column}': ${header}")

@@ -105,7 +105,7 @@ MetricsFile::MetricsFile(const std::string &path) : f(path)
     throw vpException(vpException::ioError, "cannot write '%s'", path.c_str());
   f << "scenario,controller,feature,edot,noise,seed,t_conv,err_t_final,err_r_final,rms_err_t,rms_err_r,ss_err_t,path_"
        "ratio,"
-       "img_path_ratio,tau_tv,tau_max,min_margin_px,est_err_t,est_err_r,lost_frames,dq_peak_ratio,tau_peak_ratio,sigma_min_J,"
+       "img_path_ratio,tau_tv,tau_max,v_peak,min_margin_px,est_err_t,est_err_r,lost_frames,dq_peak_ratio,tau_peak_ratio,sigma_min_J,"
        "scaled_steps,ok,note,csv\n";
   f.flush();
 }
@@ -118,7 +118,8 @@ std::string metricsRow(const RunResult &r)
     << ',' << (r.spec.noise ? 1 : 0) << ',' << r.spec.seed << ',' << optional(m.t_conv) << ',' << number(m.err_t_final)
     << ',' << number(m.err_r_final) << ',' << number(m.rms_err_t) << ',' << number(m.rms_err_r) << ','
     << number(m.ss_err_t) << ',' << optional(m.path_ratio) << ',' << optional(m.img_path_ratio) << ','
-    << number(m.tau_tv) << ',' << number(m.tau_max) << ',' << number(m.min_margin_px, 4) << ',' << optional(m.est_err_t)
+    << number(m.tau_tv) << ',' << number(m.tau_max) << ',' << number(m.v_peak, 4) << ','
+    << number(m.min_margin_px, 4) << ',' << optional(m.est_err_t)
     << ',' << optional(m.est_err_r) << ',' << m.lost_frames << ',' << number(m.dq_peak_ratio, 4) << ','
     << number(m.tau_peak_ratio, 4) << ',' << number(m.sigma_min_J, 4) << ',' << m.scaled_steps << ',' << (m.ok ? 1 : 0)
     << ",\"" << m.note << "\","

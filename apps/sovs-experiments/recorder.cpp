@@ -51,7 +51,7 @@ std::array<double, 8> project(const Scene &scene, const vpCameraParameters &cam,
 Recorder::Recorder(const Scene &scene_, const std::string &csv_path, unsigned int n_s_, unsigned int n_joints_)
     : scene(scene_), csv(csv_path), n_s(n_s_), n_joints(n_joints_), rows(0), cam(scene_.cam), path_length(0.),
       tau_tv(0.), tau_max(0.), sum_t2(0.), sum_r2(0.), last_t(0.), has_prev(false), img_start(), img_prev(),
-      img_length(), has_img(false), min_margin(1e9)
+      img_length(), has_img(false), min_margin(1e9), v_peak(0.)
 {
   if (!csv)
     throw vpException(vpException::ioError, "cannot write the time series file '%s'", csv_path.c_str());
@@ -95,7 +95,10 @@ void Recorder::sample(double t, const vpHomogeneousMatrix &bMc, const vpColVecto
     p_start = p;
     tau_prev = tau;
   } else {
-    path_length += (p - p_prev).frobeniusNorm();
+    const double step = (p - p_prev).frobeniusNorm();
+    path_length += step;
+    if (t > last_t)
+      v_peak = std::max(v_peak, step / (t - last_t));
     sum_t2 += et * et;
     sum_r2 += er * er;
     for (unsigned int i = 0; i < tau.size() && i < tau_prev.size(); ++i)
@@ -205,6 +208,7 @@ Metrics Recorder::finish(bool ok, const std::string &note)
   const double duration = time.back() - time.front();
   m.tau_tv = duration > 0. ? tau_tv / duration : 0.;
   m.tau_max = tau_max;
+  m.v_peak = v_peak;
   m.min_margin_px = min_margin;
   return m;
 }

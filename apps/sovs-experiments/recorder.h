@@ -59,7 +59,7 @@ private:
   std::array<double, 8> img_start, img_prev;
   std::array<double, 4> img_length;
   bool has_img;
-  double min_margin;
+  double min_margin, v_peak;
 };
 } // namespace study
 

@@ -1,5 +1,6 @@
 // report.md: the metrics table and each qualitative claim of the paper's sections III and IV, marked reproduced or
 // not from the measured figures. A claim whose runs are missing from the selection is marked "not run".
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -377,10 +378,19 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt)
   // Every run that reached a limit or stopped, with what the plant reported: which limit, first when, on which
   // joint, how well conditioned the arm was and how fast the camera moved.
   md << "\n## Runs that reached a limit or stopped\n\n";
+  double pbvs_speed = 0.;
+  for (const RunResult &r : runs)
+    if (r.spec.feature == Feature::L1 || r.spec.feature == Feature::L2)
+      pbvs_speed = std::max(pbvs_speed, r.metrics.v_peak);
+  md << "For each, what the plant reported: which limit, on how many 1 ms steps, when first, on which joint, and "
+        "the smallest singular value of the camera Jacobian and the camera speed at that moment; then the run's "
+        "peak camera speed. For comparison, the fastest PBVS run moves the camera at "
+     << fmt(pbvs_speed) << " m/s at most.\n\n";
   int not_ok = 0;
   for (const RunResult &r : runs)
     if (!r.metrics.ok) {
-      md << "- " << r.spec.id() << ": " << r.metrics.note << "\n";
+      md << "- " << r.spec.id() << ": " << r.metrics.note << "Peak camera speed " << fmt(r.metrics.v_peak)
+         << " m/s.\n";
       ++not_ok;
     }
   if (not_ok == 0)

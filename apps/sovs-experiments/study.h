@@ -78,6 +78,7 @@ struct Metrics {
   double img_path_ratio = -1.; //!< mean over the 4 corners of the image path length over the start-end distance
   double tau_tv = 0.;          //!< in [N·m/s]: sum of |tau_k - tau_(k-1)| over joints and samples, per second
   double tau_max = 0.;         //!< in [N·m]
+  double v_peak = 0.;          //!< in [m/s]: largest speed of the camera origin
   double min_margin_px = 0.;   //!< smallest distance of a marker corner to the image border (negative: outside)
   double est_err_t = -1.;      //!< in [m]: RMS error of the detected pose (section IV; < 0 otherwise)
   double est_err_r = -1.;      //!< in [deg]
