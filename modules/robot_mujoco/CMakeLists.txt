@@ -1,3 +1,20 @@
+# The MuJoCo-backed arm: the controller's model of a serial arm and the simulated plant.
+# Standalone or inside a ViSP source tree as a contrib module (see modules/sovs/CMakeLists.txt).
+if(COMMAND vp_add_module)
+  find_package(mujoco QUIET)
+  if(NOT mujoco_FOUND)
+    message(STATUS "sovs: MuJoCo not found, the robot_mujoco module is not built")
+    return()
+  endif()
+  include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/sovsContribModule.cmake)
+  vp_add_module(robot_mujoco visp_sovs visp_core visp_robot)
+  vp_glob_module_sources()
+  vp_module_include_directories(${EIGEN3_INCLUDE_DIR})
+  vp_create_module(mujoco::mujoco)
+  sovs_contrib_add_tests()
+  return()
+endif()
+
 find_package(mujoco REQUIRED)
 
 file(GLOB_RECURSE ROBOT_MUJOCO_SOURCES CONFIGURE_DEPENDS src/*.cpp)

@@ -1,3 +1,15 @@
+# The rendered AprilTag camera, its detection and pose.
+# Standalone or inside a ViSP source tree as a contrib module (see modules/sovs/CMakeLists.txt).
+if(COMMAND vp_add_module)
+  include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/sovsContribModule.cmake)
+  vp_add_module(vision_sim visp_core visp_vision visp_detection visp_robot visp_io)
+  vp_glob_module_sources()
+  vp_module_include_directories()
+  vp_create_module()
+  sovs_contrib_add_tests()
+  return()
+endif()
+
 file(GLOB VISION_SIM_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 sovs_add_module(vision_sim SOURCES ${VISION_SIM_SOURCES} DEPENDS visp_core visp_vision visp_detection visp_robot
                                                                   visp_io)

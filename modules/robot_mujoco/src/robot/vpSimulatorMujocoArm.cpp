@@ -6,12 +6,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 
 #include <visp3/core/vpException.h>
+#include <visp3/core/vpExponentialMap.h>
+#include <visp3/core/vpPoseVector.h>
+#include <visp3/core/vpQuaternionVector.h>
+#include <visp3/core/vpRxyzVector.h>
 
 #include "vpMujocoErrorHandler.h"
 
@@ -33,8 +38,9 @@ bool isBad(double x)
 }
 } // namespace
 
-vpSimulatorMujocoArm::vpSimulatorMujocoArm(const std::string &mjcf_file, const std::string &camera_site)
-    : model(mjcf_file, camera_site), m(nullptr), d(nullptr), n(model.nq()), qpos_adr(), dof_adr(), mode(TORQUE_CONTROL),
+vpSimulatorMujocoArm::vpSimulatorMujocoArm(const std::string &mjcf_file, const std::string &camera_site,
+                                           const std::string &effector_site)
+    : vpRobotSimulator(), model(mjcf_file, camera_site), m(nullptr), d(nullptr), n(model.nq()), qpos_adr(), dof_adr(), mode(TORQUE_CONTROL),
       friction_mode(FRICTION_EXPLICIT), kv(100.0), lambda_cam(1e-3), status()
 {
   sovs_mujoco::installHandlers();
@@ -84,6 +90,34 @@ vpSimulatorMujocoArm::vpSimulatorMujocoArm(const std::string &mjcf_file, const s
   resetLimitStatus();
   applyFrictionMode();
   mj_forward(m, d);
+
+  // vpRobot: no Cartesian saturation unless asked for, no sampling-time stepping unless asked for, the joint ranges.
+  delta_t_ = 0.0;
+  nDof = static_cast<int>(n);
+  maxTranslationVelocity = std::numeric_limits<double>::infinity();
+  maxRotationVelocity = std::numeric_limits<double>::infinity();
+  verbose_ = false;
+  if (!effector_site.empty()) {
+    const int e = mj_name2id(m, mjOBJ_SITE, effector_site.c_str());
+    const int c = model.getCameraSiteId();
+    if (e < 0 || m->site_bodyid[e] != m->site_bodyid[c]) {
+      const std::string what = e < 0 ? "does not exist" : "is not on the camera's body";
+      mj_deleteData(d);
+      mj_deleteModel(m);
+      throw vpException(vpException::badValue, "vpSimulatorMujocoArm: the effector site \"%s\" %s",
+                        effector_site.c_str(), what.c_str());
+    }
+    auto sitePose = [&](int id) {
+      const double *p = m->site_pos + 3 * id, *qt = m->site_quat + 4 * id;
+      return vpHomogeneousMatrix(vpTranslationVector(p[0], p[1], p[2]),
+                                 vpRotationMatrix(vpQuaternionVector(qt[1], qt[2], qt[3], qt[0])));
+    };
+    eMc = sitePose(e).inverse() * sitePose(c);
+  }
+  cVe_.buildFrom(eMc.inverse());
+  eVc_.buildFrom(eMc);
+  q_last_displacement = getJointPositions();
+  fMc_last_displacement = get_fMc();
 }
 
 vpSimulatorMujocoArm::~vpSimulatorMujocoArm()
@@ -226,6 +260,9 @@ void vpSimulatorMujocoArm::setTorque(const vpColVector &tau)
   checkVector("setTorque", "tau", tau, n);
   tau_cmd = Eigen::Map<const Eigen::VectorXd>(tau.data, n);
   mode = TORQUE_CONTROL;
+  if (getRobotState() != vpRobot::STATE_FORCE_TORQUE_CONTROL) {
+    vpRobot::setRobotState(vpRobot::STATE_FORCE_TORQUE_CONTROL);
+  }
 }
 
 void vpSimulatorMujocoArm::setVelocity(const vpRobot::vpControlFrameType frame, const vpColVector &vel)
@@ -234,17 +271,180 @@ void vpSimulatorMujocoArm::setVelocity(const vpRobot::vpControlFrameType frame, 
     checkVector("setVelocity", "joint velocity", vel, n);
     dq_des = Eigen::Map<const Eigen::VectorXd>(vel.data, n);
     mode = JOINT_VELOCITY_CONTROL;
-  } else if (frame == vpRobot::CAMERA_FRAME) {
-    checkVector("setVelocity", "camera velocity", vel, 6);
-    v_cam_des = Eigen::Map<const vpArmModel::Vector6>(vel.data);
+  } else if (frame == vpRobot::CAMERA_FRAME || frame == vpRobot::END_EFFECTOR_FRAME ||
+             frame == vpRobot::REFERENCE_FRAME) {
+    checkVector("setVelocity", "twist", vel, 6);
+    vpColVector v_c = vel;
+    if (frame == vpRobot::END_EFFECTOR_FRAME) {
+      v_c = cVe_ * vel;
+    } else if (frame == vpRobot::REFERENCE_FRAME) {
+      // The camera twist expressed in the base frame, about the camera origin: rotate it into the camera frame.
+      const vpRotationMatrix cRf = get_fMc().getRotationMatrix().inverse();
+      v_c = vpVelocityTwistMatrix(vpTranslationVector(), cRf) * vel;
+    }
+    vpColVector v_max(6);
+    for (unsigned int i = 0; i < 3; ++i) {
+      v_max[i] = getMaxTranslationVelocity();
+      v_max[i + 3] = getMaxRotationVelocity();
+    }
+    if (std::isfinite(getMaxTranslationVelocity()) || std::isfinite(getMaxRotationVelocity())) {
+      v_c = vpRobot::saturateVelocities(v_c, v_max, verbose_);
+    }
+    v_cam_des = Eigen::Map<const vpArmModel::Vector6>(v_c.data);
     mode = CAMERA_VELOCITY_CONTROL;
   } else {
     throw vpException(vpException::badValue,
-                      "vpSimulatorMujocoArm::setVelocity: frame %d not supported, use vpRobot::JOINT_STATE (%d) or "
-                      "vpRobot::CAMERA_FRAME (%d)",
+                      "vpSimulatorMujocoArm::setVelocity: frame %d not supported, use vpRobot::JOINT_STATE (%d), "
+                      "CAMERA_FRAME (%d), END_EFFECTOR_FRAME (%d) or REFERENCE_FRAME (%d)",
                       static_cast<int>(frame), static_cast<int>(vpRobot::JOINT_STATE),
-                      static_cast<int>(vpRobot::CAMERA_FRAME));
+                      static_cast<int>(vpRobot::CAMERA_FRAME), static_cast<int>(vpRobot::END_EFFECTOR_FRAME),
+                      static_cast<int>(vpRobot::REFERENCE_FRAME));
   }
+  if (getRobotState() != vpRobot::STATE_VELOCITY_CONTROL) {
+    vpRobot::setRobotState(vpRobot::STATE_VELOCITY_CONTROL);
+  }
+  setRobotFrame(frame);
+  if (delta_t_ > 0.0) {
+    step(static_cast<unsigned int>(std::lround(delta_t_ / m->opt.timestep)));
+  }
+}
+
+void vpSimulatorMujocoArm::getVelocity(const vpRobot::vpControlFrameType frame, vpColVector &vel)
+{
+  if (frame == vpRobot::JOINT_STATE) {
+    vel = getJointVelocities();
+    return;
+  }
+  const vpColVector v_c = getCameraVelocity();
+  if (frame == vpRobot::CAMERA_FRAME) {
+    vel = v_c;
+  } else if (frame == vpRobot::END_EFFECTOR_FRAME) {
+    vel = eVc_ * v_c;
+  } else if (frame == vpRobot::REFERENCE_FRAME) {
+    vel = vpVelocityTwistMatrix(vpTranslationVector(), get_fMc().getRotationMatrix()) * v_c;
+  } else {
+    throw vpException(vpException::badValue, "vpSimulatorMujocoArm::getVelocity: frame %d not supported",
+                      static_cast<int>(frame));
+  }
+}
+
+vpColVector vpSimulatorMujocoArm::getVelocity(const vpRobot::vpControlFrameType frame)
+{
+  vpColVector vel;
+  getVelocity(frame, vel);
+  return vel;
+}
+
+vpColVector vpSimulatorMujocoArm::vectorFromPose(const vpHomogeneousMatrix &M) const
+{
+  const vpRxyzVector r(M.getRotationMatrix());
+  vpColVector p(6);
+  for (unsigned int i = 0; i < 3; ++i) {
+    p[i] = M[i][3];
+    p[i + 3] = r[i];
+  }
+  return p;
+}
+
+vpHomogeneousMatrix vpSimulatorMujocoArm::poseFromVector(const vpColVector &p) const
+{
+  checkVector("setPosition", "pose", p, 6);
+  return vpHomogeneousMatrix(vpTranslationVector(p[0], p[1], p[2]), vpRotationMatrix(vpRxyzVector(p[3], p[4], p[5])));
+}
+
+void vpSimulatorMujocoArm::getPosition(const vpRobot::vpControlFrameType frame, vpColVector &position)
+{
+  if (frame == vpRobot::JOINT_STATE) {
+    position = getJointPositions();
+  } else if (frame == vpRobot::CAMERA_FRAME || frame == vpRobot::REFERENCE_FRAME) {
+    position = vectorFromPose(get_fMc());
+  } else if (frame == vpRobot::END_EFFECTOR_FRAME) {
+    position = vectorFromPose(get_fMc() * eMc.inverse());
+  } else {
+    throw vpException(vpException::badValue, "vpSimulatorMujocoArm::getPosition: frame %d not supported",
+                      static_cast<int>(frame));
+  }
+}
+
+void vpSimulatorMujocoArm::setPosition(const vpRobot::vpControlFrameType frame, const vpColVector &position)
+{
+  if (frame == vpRobot::JOINT_STATE) {
+    setJointPositions(position);
+  } else if (frame == vpRobot::CAMERA_FRAME || frame == vpRobot::REFERENCE_FRAME) {
+    setCameraPose(poseFromVector(position), getJointPositions());
+  } else if (frame == vpRobot::END_EFFECTOR_FRAME) {
+    setCameraPose(poseFromVector(position) * eMc, getJointPositions());
+  } else {
+    throw vpException(vpException::badValue, "vpSimulatorMujocoArm::setPosition: frame %d not supported",
+                      static_cast<int>(frame));
+  }
+}
+
+void vpSimulatorMujocoArm::getDisplacement(const vpRobot::vpControlFrameType frame, vpColVector &displacement)
+{
+  const vpColVector q_now = getJointPositions();
+  const vpHomogeneousMatrix fMc_now = get_fMc();
+  if (frame == vpRobot::JOINT_STATE) {
+    displacement = q_now - q_last_displacement;
+  } else if (frame == vpRobot::CAMERA_FRAME) {
+    displacement = vpColVector(vpPoseVector(fMc_last_displacement.inverse() * fMc_now));
+  } else if (frame == vpRobot::END_EFFECTOR_FRAME) {
+    displacement = vpColVector(vpPoseVector(eMc * fMc_last_displacement.inverse() * fMc_now * eMc.inverse()));
+  } else {
+    throw vpException(vpException::badValue, "vpSimulatorMujocoArm::getDisplacement: frame %d not supported",
+                      static_cast<int>(frame));
+  }
+  q_last_displacement = q_now;
+  fMc_last_displacement = fMc_now;
+}
+
+void vpSimulatorMujocoArm::get_eJe(vpMatrix &eJe_out)
+{
+  vpArmModel::Matrix6X cJc(6, n);
+  model.computeCameraPose(q, &cJc);
+  vpMatrix cJc_v(6, n);
+  for (unsigned int r = 0; r < 6; ++r) {
+    for (unsigned int c = 0; c < n; ++c) {
+      cJc_v[r][c] = cJc(r, c);
+    }
+  }
+  eJe_out = eVc_ * cJc_v;
+}
+
+void vpSimulatorMujocoArm::get_fJe(vpMatrix &fJe_out)
+{
+  vpMatrix eJe_v;
+  get_eJe(eJe_v);
+  const vpRotationMatrix fRe = (get_fMc() * eMc.inverse()).getRotationMatrix();
+  fJe_out = vpVelocityTwistMatrix(vpTranslationVector(), fRe) * eJe_v;
+}
+
+void vpSimulatorMujocoArm::get_cVe(vpVelocityTwistMatrix &cVe_out) const
+{
+  cVe_out = cVe_;
+}
+
+void vpSimulatorMujocoArm::setSamplingTime(const double &T)
+{
+  if (!std::isfinite(T) || T < 0.0) {
+    throw vpException(vpException::badValue,
+                      "vpSimulatorMujocoArm::setSamplingTime: T = %g s must be finite and >= 0", T);
+  }
+  if (T > 0.0 && std::lround(T / m->opt.timestep) < 1) {
+    throw vpException(vpException::badValue,
+                      "vpSimulatorMujocoArm::setSamplingTime: T = %g s is shorter than the physics step %g s", T,
+                      m->opt.timestep);
+  }
+  delta_t_ = T;
+}
+
+vpRobot::vpRobotStateType vpSimulatorMujocoArm::setRobotState(const vpRobot::vpRobotStateType state)
+{
+  if (state == vpRobot::STATE_STOP) {
+    dq_des.setZero();
+    mode = JOINT_VELOCITY_CONTROL;
+  }
+  return vpRobot::setRobotState(state);
 }
 
 void vpSimulatorMujocoArm::computeVelocityLoopTorque()

@@ -12,7 +12,11 @@
 #include <mujoco/mujoco.h>
 
 #include <visp3/core/vpException.h>
+#include <visp3/core/vpExponentialMap.h>
+#include <visp3/core/vpPoseVector.h>
+#include <visp3/core/vpRxyzVector.h>
 #include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
+#include <visp3/sovs/vpPaperScene.h>
 
 #include "gen3TestSupport.h"
 
@@ -329,4 +333,98 @@ TEST(vpSimulatorMujocoArm, BadInputsThrow)
   for (unsigned int i = 0; i < 7; ++i) {
     EXPECT_TRUE(std::isfinite(robot.getJointPositions()[i]));
   }
+}
+
+// Through a plain vpRobot reference, as ViSP code drives robots: with a sampling time each setVelocity() advances the
+// simulation by that time; the positions, velocities and Jacobians agree with each other and with the plant's own
+// getters.
+TEST(vpSimulatorMujocoArm, IsAViSPRobot)
+{
+  vpSimulatorMujocoArm arm(arm_file, camera_site, "end_effector");
+  arm.setCameraPose(vpPaperScene::tableII_bMc0(), gen3_test::homePosture());
+  vpRobotSimulator &robot = arm;
+  robot.setSamplingTime(0.05);
+  EXPECT_EQ(robot.getRobotState(), vpRobot::STATE_STOP);
+
+  // Joint state.
+  vpColVector q;
+  robot.getPosition(vpRobot::JOINT_STATE, q);
+  EXPECT_EQ((q - arm.getJointPositions()).frobeniusNorm(), 0.0);
+
+  // Camera frame: 20 calls of 50 ms move the camera by about 1 s of the commanded twist (first-order lag 10 ms).
+  vpColVector v(6, 0.0);
+  v[2] = 0.05;
+  v[4] = 0.1;
+  const vpHomogeneousMatrix fMc0 = arm.get_fMc();
+  for (int k = 0; k < 20; ++k) {
+    robot.setVelocity(vpRobot::CAMERA_FRAME, v);
+  }
+  EXPECT_EQ(robot.getRobotState(), vpRobot::STATE_VELOCITY_CONTROL);
+  EXPECT_NEAR(arm.getTime(), 1.0, 1e-9);
+  EXPECT_LT((arm.getVelocity(vpRobot::CAMERA_FRAME) - v).frobeniusNorm(), 1e-3);
+  const vpColVector moved = vpExponentialMap::inverse(fMc0.inverse() * arm.get_fMc(), 1.0);
+  EXPECT_LT((moved - v).frobeniusNorm(), 0.02 * v.frobeniusNorm());
+
+  // The pose vector of REFERENCE_FRAME is the camera pose (translation, Rxyz).
+  vpColVector p;
+  robot.getPosition(vpRobot::REFERENCE_FRAME, p);
+  const vpHomogeneousMatrix fMc(vpTranslationVector(p[0], p[1], p[2]), vpRotationMatrix(vpRxyzVector(p[3], p[4], p[5])));
+  EXPECT_LT((vpColVector(vpPoseVector(fMc.inverse() * arm.get_fMc()))).frobeniusNorm(), 1e-12);
+
+  // The camera twist given in the base frame: the same motion as its camera-frame expression.
+  const vpColVector v_f = vpVelocityTwistMatrix(vpTranslationVector(), arm.get_fMc().getRotationMatrix()) * v;
+  robot.setVelocity(vpRobot::REFERENCE_FRAME, v_f);
+  EXPECT_LT((arm.getVelocity(vpRobot::CAMERA_FRAME) - v).frobeniusNorm(), 2e-3);
+
+  // Jacobians: eJe dq is the end-effector twist, cVe eJe dq the camera twist, fJe the same twist in the base frame.
+  vpMatrix eJe, fJe;
+  robot.get_eJe(eJe);
+  robot.get_fJe(fJe);
+  vpVelocityTwistMatrix cVe;
+  arm.get_cVe(cVe);
+  const vpColVector dq = arm.getJointVelocities();
+  EXPECT_LT((cVe * (eJe * dq) - arm.getCameraVelocity()).frobeniusNorm(), 1e-12);
+  EXPECT_LT((eJe * dq - arm.getVelocity(vpRobot::END_EFFECTOR_FRAME)).frobeniusNorm(), 1e-12);
+  const vpRotationMatrix fRe = (arm.get_fMc() * arm.get_eMc().inverse()).getRotationMatrix();
+  EXPECT_LT((fJe * dq - vpVelocityTwistMatrix(vpTranslationVector(), fRe) * (eJe * dq)).frobeniusNorm(), 1e-12);
+  // The end-effector site of the Gen3 file is 6 cm from the camera, on the same body.
+  EXPECT_NEAR(arm.get_eMc().getTranslationVector().frobeniusNorm(), 0.0564, 2e-3);
+
+  // Displacement: joint motion since the last call, and the camera's, in its previous frame.
+  vpColVector d;
+  robot.getDisplacement(vpRobot::JOINT_STATE, d);
+  robot.getDisplacement(vpRobot::CAMERA_FRAME, d);
+  const vpHomogeneousMatrix before = arm.get_fMc();
+  robot.setVelocity(vpRobot::CAMERA_FRAME, v);
+  robot.getDisplacement(vpRobot::CAMERA_FRAME, d);
+  EXPECT_LT((vpColVector(vpPoseVector(before.inverse() * arm.get_fMc())) - d).frobeniusNorm(), 1e-12);
+
+  // STATE_STOP brings the arm to rest.
+  robot.setRobotState(vpRobot::STATE_STOP);
+  arm.step(200);
+  EXPECT_LT(arm.getJointVelocities().frobeniusNorm(), 1e-6);
+
+  // setPosition(JOINT_STATE) and by camera pose.
+  robot.setPosition(vpRobot::JOINT_STATE, gen3_test::homePosture());
+  EXPECT_EQ((arm.getJointPositions() - gen3_test::homePosture()).frobeniusNorm(), 0.0);
+  robot.setPosition(vpRobot::REFERENCE_FRAME, p);
+  EXPECT_LT((vpColVector(vpPoseVector(fMc.inverse() * arm.get_fMc()))).frobeniusNorm(), 1e-6);
+
+  EXPECT_THROW(robot.setVelocity(vpRobot::MIXT_FRAME, v), vpException);
+  EXPECT_THROW(robot.setSamplingTime(-1.0), vpException);
+  EXPECT_THROW(robot.setSamplingTime(1e-4), vpException);
+  EXPECT_THROW(vpSimulatorMujocoArm(arm_file, camera_site, "no_such_site"), vpException);
+}
+
+// The Cartesian saturation of ViSP's robots: a twist beyond getMaxTranslationVelocity() is scaled down.
+TEST(vpSimulatorMujocoArm, SaturatesCameraTwistsLikeViSPRobots)
+{
+  vpSimulatorMujocoArm arm(arm_file, camera_site);
+  arm.setJointPositions(gen3_test::homePosture());
+  arm.setMaxTranslationVelocity(0.02);
+  vpColVector v(6, 0.0);
+  v[0] = 0.05;
+  arm.setVelocity(vpRobot::CAMERA_FRAME, v);
+  arm.step(300);
+  EXPECT_NEAR(arm.getCameraVelocity()[0], 0.02, 1e-4);
 }

@@ -14,7 +14,9 @@
 
 #include <visp3/core/vpColVector.h>
 #include <visp3/core/vpHomogeneousMatrix.h>
+#include <visp3/core/vpVelocityTwistMatrix.h>
 #include <visp3/robot/vpRobot.h>
+#include <visp3/robot/vpRobotSimulator.h>
 #include <visp3/robot_mujoco/vpMujocoArmModel.h>
 
 /*!
@@ -65,17 +67,31 @@
   \f$10^{10}\f$ (where MuJoCo would silently reset the simulation), or when MuJoCo issues a warning. The handlers are
   installed once per process; a handler the application set before keeps its place.
 
+  \b A \b ViSP \b robot. The class is a vpRobotSimulator, hence a vpRobot: code written for a ViSP robot drives it
+  unchanged. setVelocity() takes vpRobot::JOINT_STATE, vpRobot::CAMERA_FRAME, vpRobot::END_EFFECTOR_FRAME and
+  vpRobot::REFERENCE_FRAME (the camera twist expressed in the base frame); a camera-frame twist beyond
+  getMaxTranslationVelocity() / getMaxRotationVelocity() (infinite by default) is saturated as ViSP's robots do. As for
+  vpSimulatorCamera, setSamplingTime() sets how much simulated time each setVelocity() call advances: with the
+  default 0 a call only changes the command and step() advances, as a physics simulation wants; with a sampling time
+  \f$T > 0\f$ each call steps the physics for \f$T\f$, as a servo loop written for a ViSP robot expects.
+  getPosition() and setPosition() use the joint positions (vpRobot::JOINT_STATE) or the camera pose in the base frame
+  (vpRobot::REFERENCE_FRAME and vpRobot::CAMERA_FRAME: \f$(x, y, z, r_x, r_y, r_z)\f$ with vpRxyzVector angles, as
+  vpSimulatorCamera; vpRobot::END_EFFECTOR_FRAME: the same for the end-effector); get_eJe() and get_fJe() give the
+  end-effector Jacobian, get_cVe() the camera-to-end-effector twist transformation. The end-effector frame is an
+  MJCF site on the camera's body (constructor), or the camera frame itself.
+
   \code
   vpSimulatorMujocoArm robot(std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml", "camera_color_optical");
-  robot.setCameraPose(fMc_init, q_guess);          // inverse kinematics, zero velocity
+  robot.setCameraPose(fMc_init, robot.getModel().getKeyframe("home")); // inverse kinematics, zero velocity
+  robot.setSamplingTime(0.05);                      // each setVelocity() advances 50 ms
   vpColVector v(6, 0.0);
   v[2] = 0.05;                                      // 5 cm/s along the optical axis
-  robot.setVelocity(vpRobot::CAMERA_FRAME, v);
-  robot.step(1000);                                 // 1 s
+  for (int k = 0; k < 20; ++k)
+    robot.setVelocity(vpRobot::CAMERA_FRAME, v);    // 1 s in all
   std::cout << robot.get_fMc() << std::endl;
   \endcode
 */
-class VISP_EXPORT vpSimulatorMujocoArm
+class VISP_EXPORT vpSimulatorMujocoArm : public vpRobotSimulator
 {
 public:
   enum vpControlMode {
@@ -109,10 +125,13 @@ public:
   /*!
     \param mjcf_file [in] : MJCF file of the arm (see vpMujocoArmModel for what is read from it).
     \param camera_site [in] : Site holding the camera optical frame.
-    \exception vpException : As vpMujocoArmModel's constructor.
+    \param effector_site [in] : Site of the end-effector frame, on the camera's body; empty: the camera frame.
+    \exception vpException : As vpMujocoArmModel's constructor; vpException::badValue for an unknown effector site or
+    one on another body.
   */
-  vpSimulatorMujocoArm(const std::string &mjcf_file, const std::string &camera_site);
-  ~vpSimulatorMujocoArm();
+  vpSimulatorMujocoArm(const std::string &mjcf_file, const std::string &camera_site,
+                       const std::string &effector_site = "");
+  ~vpSimulatorMujocoArm() override;
   vpSimulatorMujocoArm(const vpSimulatorMujocoArm &) = delete;
   vpSimulatorMujocoArm &operator=(const vpSimulatorMujocoArm &) = delete;
 
@@ -153,13 +172,52 @@ public:
   */
   void setTorque(const vpColVector &tau);
   /*!
-    Velocity command of the internal loop, held until the next command.
-    \param frame [in] : vpRobot::JOINT_STATE (\e vel = joint velocities, rad/s, size nq()) or vpRobot::CAMERA_FRAME
-    (\e vel = camera twist \f$(\upsilon, \omega)\f$ in the camera frame, m/s and rad/s, size 6).
+    Velocity command of the internal loop, held until the next command; switches to velocity control. With a
+    sampling time \f$T > 0\f$ (setSamplingTime()) the physics then advances by \f$T\f$.
+    \param frame [in] : vpRobot::JOINT_STATE (\e vel = joint velocities, rad/s, size nq()); vpRobot::CAMERA_FRAME
+    (\e vel = camera twist \f$(\upsilon, \omega)\f$ in the camera frame, m/s and rad/s, size 6);
+    vpRobot::END_EFFECTOR_FRAME (the end-effector twist in its own frame); vpRobot::REFERENCE_FRAME (the camera twist
+    expressed in the base frame, about the camera origin).
     \exception vpException::badValue, vpException::dimensionError : Other frame, wrong size, non-finite value.
   */
-  void setVelocity(const vpRobot::vpControlFrameType frame, const vpColVector &vel);
+  void setVelocity(const vpRobot::vpControlFrameType frame, const vpColVector &vel) override;
   vpControlMode getControlMode() const { return mode; }
+  /*!
+    Current velocity: joint velocities (vpRobot::JOINT_STATE) or the twist of the camera (vpRobot::CAMERA_FRAME,
+    vpRobot::REFERENCE_FRAME) or of the end-effector (vpRobot::END_EFFECTOR_FRAME), in the frame of setVelocity().
+  */
+  void getVelocity(const vpRobot::vpControlFrameType frame, vpColVector &vel);
+  vpColVector getVelocity(const vpRobot::vpControlFrameType frame);
+
+  /*! \name vpRobot interface */
+  //@{
+  //! Joint positions (rad), or the camera or end-effector pose in the base frame as (x, y, z) [m] and vpRxyzVector
+  //! angles [rad].
+  void getPosition(const vpRobot::vpControlFrameType frame, vpColVector &position) override;
+  using vpRobot::getPosition;
+  /*!
+    Puts the arm at rest at \e position: joint positions, or a camera (end-effector) pose as getPosition() gives it,
+    reached by inverse kinematics from the current posture.
+  */
+  void setPosition(const vpRobot::vpControlFrameType frame, const vpColVector &position) override;
+  //! Change since the last call (or construction): joint positions, or the camera (end-effector) displacement
+  //! in its previous frame as (t, theta u).
+  void getDisplacement(const vpRobot::vpControlFrameType frame, vpColVector &displacement) override;
+  //! End-effector Jacobian in the end-effector frame, 6 x nq().
+  void get_eJe(vpMatrix &eJe) override;
+  //! End-effector Jacobian in the base frame, 6 x nq().
+  void get_fJe(vpMatrix &fJe) override;
+  //! Twist transformation from the end-effector to the camera frame.
+  void get_cVe(vpVelocityTwistMatrix &cVe) const;
+  //! Camera pose in the end-effector frame (identity when the end-effector is the camera).
+  vpHomogeneousMatrix get_eMc() const { return eMc; }
+  //! Simulated time each setVelocity() call advances (s), >= 0; 0 (default): none, see step().
+  void setSamplingTime(const double &T) override;
+  //! STATE_STOP brings the arm to rest (zero joint velocity command); the other states are vpRobot's.
+  vpRobot::vpRobotStateType setRobotState(const vpRobot::vpRobotStateType state) override;
+  //! Nothing to initialise: the arm is ready once constructed.
+  void init() override {}
+  //@}
 
   /*!
     Advances the simulation by \e steps physics steps.
@@ -209,6 +267,8 @@ private:
   void responseColumn(unsigned int j);
   void enforceMotionLimits();
   void checkState(const char *quantity, const mjtNum *x, const std::vector<int> &adr) const;
+  vpHomogeneousMatrix poseFromVector(const vpColVector &p) const;
+  vpColVector vectorFromPose(const vpHomogeneousMatrix &M) const;
 
   vpMujocoArmModel model;
   mjModel *m;
@@ -239,6 +299,10 @@ private:
   Eigen::VectorXd ddq_loop, tau_loop;
   Eigen::Matrix<mjtNum, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> M_rowmajor;
   vpArmModel::Vector6 v_cam_des;
+  vpHomogeneousMatrix eMc;
+  vpVelocityTwistMatrix cVe_, eVc_;
+  vpColVector q_last_displacement;
+  vpHomogeneousMatrix fMc_last_displacement;
 };
 
 #endif
