@@ -1,8 +1,8 @@
-# sovs_add_module(<name> EXPORT_NAME <n> SOURCES ... DEPENDS ...)
+# sovs_add_module(<name> EXPORT_NAME <n> SOURCES ... DEPENDS ... [EXCLUDE <regex>])
 # Builds library visp_<name> from modules/<name>/src, with public headers in modules/<name>/include, exported
-# as sovs::<EXPORT_NAME> (sovs::<name> when not given).
+# as sovs::<EXPORT_NAME> (sovs::<name> when not given). Headers whose path matches EXCLUDE are not installed.
 function(sovs_add_module name)
-  cmake_parse_arguments(M "" "EXPORT_NAME" "SOURCES;DEPENDS" ${ARGN})
+  cmake_parse_arguments(M "" "EXPORT_NAME;EXCLUDE" "SOURCES;DEPENDS" ${ARGN})
   set(target visp_${name})
   add_library(${target} ${M_SOURCES})
   if(NOT M_EXPORT_NAME)
@@ -17,7 +17,11 @@ function(sovs_add_module name)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
   install(TARGETS ${target} EXPORT sovsTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  if(M_EXCLUDE)
+    install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} REGEX "${M_EXCLUDE}" EXCLUDE)
+  else()
+    install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  endif()
 endfunction()
 
 # sovs_add_gtest(<name> <source> LIBS ... [LABELS ...])
@@ -42,26 +46,34 @@ function(sovs_add_benchmark name source)
   target_compile_definitions(${name} PRIVATE SOVS_DATA_DIR="${SOVS_DATA_DIR}")
 endfunction()
 
-# sovs_add_module_tests(<label> LIBS ...): every test/**/*.cpp of the calling module as its own ctest executable.
+# sovs_add_module_tests(<label> LIBS ... [EXCLUDE <regex>]): every test/**/*.cpp of the calling module, except those
+# whose path matches EXCLUDE, as its own ctest executable.
 function(sovs_add_module_tests label)
-  cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "EXCLUDE" "LIBS" ${ARGN})
   if(NOT BUILD_TESTS)
     return()
   endif()
   file(GLOB_RECURSE tests CONFIGURE_DEPENDS test/*.cpp)
+  if(T_EXCLUDE)
+    list(FILTER tests EXCLUDE REGEX "${T_EXCLUDE}")
+  endif()
   foreach(src ${tests})
     get_filename_component(name ${src} NAME_WE)
     sovs_add_gtest(${name} ${src} LIBS ${T_LIBS} LABELS ${label})
   endforeach()
 endfunction()
 
-# sovs_add_module_benchmarks(LIBS ...): every benchmark/*.cpp of the calling module as a Google Benchmark binary.
+# sovs_add_module_benchmarks(LIBS ... [EXCLUDE <regex>]): every benchmark/*.cpp of the calling module, except those
+# whose path matches EXCLUDE, as a Google Benchmark binary.
 function(sovs_add_module_benchmarks)
-  cmake_parse_arguments(B "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(B "" "EXCLUDE" "LIBS" ${ARGN})
   if(NOT BUILD_BENCHMARKS)
     return()
   endif()
   file(GLOB benchmarks CONFIGURE_DEPENDS benchmark/*.cpp)
+  if(B_EXCLUDE)
+    list(FILTER benchmarks EXCLUDE REGEX "${B_EXCLUDE}")
+  endif()
   foreach(src ${benchmarks})
     get_filename_component(name ${src} NAME_WE)
     sovs_add_benchmark(${name} ${src} LIBS ${B_LIBS})

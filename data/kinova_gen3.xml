@@ -15,6 +15,11 @@
     <numeric name="sovs_velocity_limit" data="1.3963 1.3963 1.3963 1.3963 1.2218 1.2218 1.2218"/>
   </custom>
 
+  <!-- Appearance only, for vpMujocoArmRenderer: none of it takes part in the dynamics. -->
+  <visual>
+    <headlight ambient="0.25 0.25 0.25" diffuse="0.45 0.45 0.45" specular="0.1 0.1 0.1"/>
+  </visual>
+
   <default>
     <geom type="capsule" contype="0" conaffinity="0" group="1" rgba="0.75 0.75 0.78 1"/>
     <default class="large_actuator">
@@ -27,6 +32,7 @@
   </default>
 
   <worldbody>
+    <light name="sun" directional="true" pos="0.5 -0.5 3" dir="-0.2 0.3 -1" diffuse="0.5 0.5 0.5"/>
     <body name="base_link">
       <inertial pos="-0.000648 -0.000166 0.084487" mass="1.697"
                 fullinertia="0.004622 0.004495 0.002079 9e-06 6e-05 9e-06"/>

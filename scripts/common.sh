@@ -4,7 +4,8 @@ set -euo pipefail
 
 SOVS_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 SOVS_PACKAGES=(cmake g++ make pkg-config libvisp-dev libeigen3-dev libopencv-dev libmujoco-dev libqhull-dev
-               googletest libgtest-dev libbenchmark-dev gnuplot-nox)
+               googletest libgtest-dev libbenchmark-dev gnuplot-nox
+               libegl-dev libgl1-mesa-dri) # vpMujocoArmRenderer: headless OpenGL (EGL, Mesa's llvmpipe)
 
 sovs_install_packages() {
   local missing=()

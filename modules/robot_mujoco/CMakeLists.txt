@@ -1,7 +1,17 @@
 find_package(mujoco REQUIRED)
 
 file(GLOB_RECURSE ROBOT_MUJOCO_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+# vpMujocoArmRenderer (its header, source, test and benchmark) only when EGL was found (top-level CMakeLists.txt).
+set(no_renderer "")
+if(NOT SOVS_HAVE_ARM_RENDERER)
+  set(no_renderer "ArmRenderer")
+  list(FILTER ROBOT_MUJOCO_SOURCES EXCLUDE REGEX "${no_renderer}")
+endif()
 sovs_add_module(robot_mujoco SOURCES ${ROBOT_MUJOCO_SOURCES} DEPENDS visp_sovs visp_core visp_robot mujoco::mujoco
-                                                                    Eigen3::Eigen)
-sovs_add_module_tests(robot_mujoco LIBS visp_robot_mujoco)
-sovs_add_module_benchmarks(LIBS visp_robot_mujoco)
+                                                                    Eigen3::Eigen EXCLUDE "${no_renderer}")
+if(SOVS_HAVE_ARM_RENDERER)
+  target_link_libraries(visp_robot_mujoco PRIVATE OpenGL::EGL)
+  target_compile_definitions(visp_robot_mujoco PUBLIC SOVS_HAVE_ARM_RENDERER)
+endif()
+sovs_add_module_tests(robot_mujoco LIBS visp_robot_mujoco EXCLUDE "${no_renderer}")
+sovs_add_module_benchmarks(LIBS visp_robot_mujoco EXCLUDE "${no_renderer}")
