@@ -5,6 +5,43 @@ target_compile_options(sovs-experiments PRIVATE -Wall -Wextra)
 target_compile_definitions(sovs-experiments PRIVATE SOVS_DATA_DIR="${SOVS_DATA_DIR}")
 install(TARGETS sovs-experiments RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
+# Videos of the runs (--video, sovs-video) when the arm renderer was built; otherwise --video says why it is missing.
+if(SOVS_HAVE_ARM_RENDERER)
+  # video.cpp compiled once for the two programs, the test and the benchmark.
+  add_library(sovs-video-frames OBJECT video.cpp)
+  target_link_libraries(sovs-video-frames PUBLIC visp_robot_mujoco visp_vision_sim visp_io)
+  target_compile_options(sovs-video-frames PRIVATE -Wall -Wextra)
+  target_link_libraries(sovs-experiments PRIVATE sovs-video-frames)
+  add_executable(sovs-video video_main.cpp study.cpp scenarios.cpp)
+  target_link_libraries(sovs-video PRIVATE sovs-video-frames)
+  target_compile_options(sovs-video PRIVATE -Wall -Wextra)
+  target_compile_definitions(sovs-video PRIVATE SOVS_DATA_DIR="${SOVS_DATA_DIR}")
+  install(TARGETS sovs-video RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  if(BUILD_TESTS)
+    # Videos of a short section III run and a short section IV run, checked with ffprobe and on decoded frames.
+    sovs_add_gtest(testRunVideo testRunVideo.cpp LIBS sovs-video-frames LABELS app)
+    target_sources(testRunVideo PRIVATE study.cpp scenarios.cpp)
+    target_compile_definitions(testRunVideo PRIVATE SOVS_EXPERIMENTS_EXE="$<TARGET_FILE:sovs-experiments>"
+                                                    SOVS_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/video-test")
+    add_dependencies(testRunVideo sovs-experiments)
+  endif()
+  if(BUILD_BENCHMARKS)
+    sovs_add_benchmark(benchmarkVideoFrame benchmarkVideoFrame.cpp LIBS sovs-video-frames)
+    target_sources(benchmarkVideoFrame PRIVATE study.cpp scenarios.cpp)
+    target_compile_definitions(benchmarkVideoFrame PRIVATE SOVS_EXPERIMENTS_EXE="$<TARGET_FILE:sovs-experiments>"
+                                                           SOVS_BENCHMARK_DIR="${CMAKE_CURRENT_BINARY_DIR}/video-benchmark")
+    add_dependencies(benchmarkVideoFrame sovs-experiments)
+  endif()
+else()
+  target_sources(sovs-experiments PRIVATE video_unavailable.cpp)
+  if(NOT BUILD_ARM_RENDERER)
+    set(missing "sovs was configured with BUILD_ARM_RENDERER=OFF")
+  else()
+    set(missing "EGL was not found when sovs was configured (Debian: apt-get install libegl-dev libgl1-mesa-dri, then reconfigure)")
+  endif()
+  target_compile_definitions(sovs-experiments PRIVATE SOVS_VIDEO_MISSING="${missing}")
+endif()
+
 if(BUILD_TESTS)
   # --help lists every option group.
   add_test(NAME sovs-experiments-help COMMAND sovs-experiments --help)

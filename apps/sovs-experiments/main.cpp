@@ -18,6 +18,7 @@
 #include "output.h"
 #include "runs.h"
 #include "study.h"
+#include "video.h"
 
 namespace
 {
@@ -65,6 +66,7 @@ Section IV (vision in the loop): --real-fo-kp K (0.4), --real-so-kp K (the paper
 Output:
   --out DIR           output folder (default ./results)
   --no-plots          skip the gnuplot figures
+  --video             also write DIR/<run>.mp4, a video of each run (sovs-video makes them for runs on disk)
   --quiet             no progress display
   --list              print the runs that would be made, and exit
   --help              this text
@@ -116,17 +118,6 @@ std::vector<T> parseList(const std::string &option, const std::string &value,
   }
   return out;
 }
-
-std::string defaultModel(const char *argv0)
-{
-  // The installed data folder next to the binary, then the source tree's.
-  const std::string exe_dir = vpIoTools::getParent(vpIoTools::getAbsolutePathname(argv0));
-  for (const std::string &candidate :
-       {exe_dir + "/../share/sovs/kinova_gen3.xml", std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml"})
-    if (vpIoTools::checkFilename(candidate))
-      return candidate;
-  return std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
-}
 } // namespace
 
 int main(int argc, char **argv)
@@ -134,7 +125,7 @@ int main(int argc, char **argv)
   using namespace study;
   try {
     Options opt;
-    opt.model_file = defaultModel(argv[0]);
+    opt.model_file = defaultModelFile(argv[0]);
     std::set<std::string> scenarios = {"fixed-L1", "fixed-L2", "fixed-ibvs", "tracking-L2", "real-L1", "real-L2"};
     std::vector<Controller> controllers = {Controller::FO, Controller::FOFF, Controller::SO};
     std::vector<Feature> features = {Feature::L1, Feature::L2, Feature::G1, Feature::G2, Feature::G3};
@@ -143,7 +134,7 @@ int main(int argc, char **argv)
     // Noisy runs are repeated over 5 seeds so that a claim does not rest on one draw of the noise.
     std::vector<unsigned int> seeds = {1, 2, 3, 4, 5};
     double duration = -1.;
-    bool list_only = false;
+    bool list_only = false, video = false;
 
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
@@ -243,7 +234,10 @@ int main(int argc, char **argv)
         opt.out_dir = value();
       else if (a == "--no-plots")
         opt.plots = false;
-      else if (a == "--quiet")
+      else if (a == "--video") {
+        checkVideoSupport();
+        video = true;
+      } else if (a == "--quiet")
         opt.quiet = true;
       else if (a == "--list")
         list_only = true;
@@ -291,6 +285,8 @@ int main(int argc, char **argv)
                   << ", final " << res.metrics.err_t_final * 1000 << " mm / " << res.metrics.err_r_final << " deg"
                   << (res.metrics.ok ? "" : "  [not ok: " + res.metrics.note + "]") << std::endl;
       }
+      if (video)
+        writeRunVideo(r, opt, stop_requested);
     }
     if (stop_requested)
       std::cout << "\ninterrupted: " << done.size() << " of " << runs.size() << " runs kept" << std::endl;

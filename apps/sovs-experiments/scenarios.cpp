@@ -37,6 +37,11 @@ vpCameraParameters gen3Camera()
   return vpCameraParameters(1297.672904, 1298.631344, 620.914026, 238.280325);
 }
 
+vpHomogeneousMatrix renderedTagInMarker()
+{
+  return vpHomogeneousMatrix(0., 0., 0., M_PI, 0., 0.);
+}
+
 double quinticPhase(double t, double tf)
 {
   const double tau = std::min(1., std::max(0., t / tf));

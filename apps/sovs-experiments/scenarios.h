@@ -44,6 +44,11 @@ vpCameraParameters gen3Camera();
 //! tag wider than 0.028 m starts partly out of view. 0.025 m keeps about 11 px of margin there.
 const double real_tag_size = 0.025;
 
+//! oMtag: the frame of vpSimulatedTagCamera's tag in the paper's marker frame. The paper's marker frame has z out of
+//! the marker face, towards the viewer (OpenCV's ArUco convention); the rendered tag's frame has z into the face
+//! (ViSP's with setZAlignedWithCameraAxis(true)): a half turn about x.
+vpHomogeneousMatrix renderedTagInMarker();
+
 //! The quintic p(t) from 0 to 2 pi over [0, tf] with zero end velocities and accelerations.
 double quinticPhase(double t, double tf);
 } // namespace study

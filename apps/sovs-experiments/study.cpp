@@ -2,8 +2,20 @@
 
 #include <sstream>
 
+#include <visp3/core/vpIoTools.h>
+
 namespace study
 {
+std::string defaultModelFile(const char *argv0)
+{
+  const std::string exe_dir = vpIoTools::getParent(vpIoTools::getAbsolutePathname(argv0));
+  for (const std::string &candidate :
+       {exe_dir + "/../share/sovs/kinova_gen3.xml", std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml"})
+    if (vpIoTools::checkFilename(candidate))
+      return candidate;
+  return std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
+}
+
 const char *name(Controller c)
 {
   return c == Controller::FO ? "FO" : (c == Controller::FOFF ? "FOFF" : "SO");

@@ -87,6 +87,9 @@ struct RunResult {
   std::string csv; //!< path of the time series
 };
 
+//! The Gen3 MJCF: the installed data folder next to the program \e argv0, else the source tree's.
+std::string defaultModelFile(const char *argv0);
+
 //! The paper's pose convention: (x, y, z) in m, angles in degrees, R = Rz(tz) Ry(ty) Rx(tx).
 vpHomogeneousMatrix paperPose(double x, double y, double z, double tx_deg, double ty_deg, double tz_deg);
 //! The inverse: (x, y, z, tx, ty, tz) with angles in degrees.

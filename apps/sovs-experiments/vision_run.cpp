@@ -73,9 +73,7 @@ RunResult runVision(const RunSpec &spec, const Options &opt, const std::atomic<b
   vpColVector v_command(6, 0.);
   auto velocity = [&]() { return arm ? arm->getCameraVelocity() : v_command; };
 
-  // The paper's marker frame has z out of the marker face, towards the viewer (OpenCV's ArUco convention); the
-  // rendered tag's frame has z into the face (ViSP's with setZAlignedWithCameraAxis(true)): a half turn about x.
-  const vpHomogeneousMatrix oMtag(0., 0., 0., M_PI, 0., 0.);
+  const vpHomogeneousMatrix oMtag = renderedTagInMarker();
   vpSimulatedTagCamera camera(scene.cam, image_width, image_height, scene.marker_side);
   vpTagPoseEstimator estimator(scene.marker_side, 0, scene.cam);
   vpImage<unsigned char> I;

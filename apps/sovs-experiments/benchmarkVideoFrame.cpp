@@ -1,0 +1,66 @@
+/*
+  Cost of one 1280x720 video frame of a run, composed from its CSV: the arm rendered by vpMujocoArmRenderer with its
+  decorations, the camera's view (the rendered tag for section IV) and the strip of plots. The runs are made once by
+  sovs-experiments (10 s, SO-PBVS, Table I and Table II). The encoding, by ffmpeg in its own process, overlaps with
+  the composition and is not included.
+
+  Run: ./benchmarkVideoFrame --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+*/
+#include <cstdlib>
+#include <string>
+
+#include <benchmark/benchmark.h>
+
+#include <visp3/core/vpIoTools.h>
+
+#include "video.h"
+
+namespace
+{
+std::string makeRun(const std::string &scenario, const std::string &id)
+{
+  const std::string dir = std::string(SOVS_BENCHMARK_DIR) + "/" + scenario, csv = dir + "/" + id + ".csv";
+  if (!vpIoTools::checkFilename(csv)) {
+    const std::string command = std::string(SOVS_EXPERIMENTS_EXE) + " --scenario " + scenario +
+                                " --controller SO --edot fd,Lv --noise 0 --duration 10 --no-plots --quiet --out " + dir;
+    if (std::system(command.c_str()) != 0)
+      return "";
+  }
+  return csv;
+}
+
+void composeFrames(benchmark::State &state, const std::string &scenario, const std::string &id)
+{
+  const std::string csv = makeRun(scenario, id);
+  if (csv.empty()) {
+    state.SkipWithError("sovs-experiments could not make the run");
+    return;
+  }
+  const study::RunLog log(csv);
+  study::VideoOptions options;
+  options.model_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
+  study::FrameComposer composer(scenario, log, options);
+  vpImage<vpRGBa> F;
+  unsigned int k = 0;
+  for (auto _ : state) {
+    composer.compose(k, F);
+    benchmark::DoNotOptimize(F.bitmap);
+    k = (k + 1) % composer.frames();
+  }
+}
+
+void BM_VideoFrameSectionIII(benchmark::State &state)
+{
+  composeFrames(state, "fixed-L1", "fixed-L1_SO_L1_Lv_noise0_seed1");
+}
+
+void BM_VideoFrameSectionIV(benchmark::State &state)
+{
+  composeFrames(state, "real-L1", "real-L1_SO_L1_fd_noise0_seed1");
+}
+} // namespace
+
+// The renderer works in llvmpipe's threads: wall time is what a video costs.
+BENCHMARK(BM_VideoFrameSectionIII)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_VideoFrameSectionIV)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_MAIN();
