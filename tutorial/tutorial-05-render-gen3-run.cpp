@@ -1,0 +1,80 @@
+//! \example tutorial-05-render-gen3-run.cpp
+//! Pictures of a run, without a display: the second-order PBVS of tutorial 03 on the simulated Gen3, rendered by
+//! MuJoCo offscreen (EGL) 25 times per second of simulated time, with the desired camera pose drawn as a frame.
+#include <iostream>
+
+#include <visp3/core/vpRzyxVector.h>
+#include <visp3/io/vpVideoWriter.h>
+#include <visp3/robot_mujoco/vpMujocoArmModel.h>
+#include <visp3/robot_mujoco/vpMujocoArmRenderer.h>
+#include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
+#include <visp3/sovs/vpComputedTorque.h>
+#include <visp3/sovs/vpFeatureQuaternion.h>
+#include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
+#include <visp3/sovs/vpServoSecondOrder.h>
+
+int main()
+{
+  try {
+    const std::string gen3 = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
+    vpSimulatorMujocoArm robot(gen3, "camera_color_optical");
+    vpMujocoArmModel model(gen3, "camera_color_optical");
+    vpComputedTorque torque(model);
+    const vpHomogeneousMatrix bMc0(vpTranslationVector(-0.406, 0.206, 0.700), // Table I, R = Rz Ry Rx
+                                   vpRotationMatrix(vpRzyxVector(vpMath::rad(-50), 0, vpMath::rad(-15))));
+    const vpHomogeneousMatrix bMcd(vpTranslationVector(0.106, 0.006, 1.000),
+                                   vpRotationMatrix(vpRzyxVector(vpMath::rad(20), vpMath::rad(15), 0)));
+    vpColVector q_guess(7, 0.);
+    q_guess[1] = 0.26, q_guess[2] = 3.14, q_guess[3] = -2.27, q_guess[5] = 0.96, q_guess[6] = 1.57;
+    robot.setCameraPose(bMc0, q_guess);
+
+    vpFeatureTranslationSecondOrder t(vpFeatureTranslationSecondOrder::cdMc);
+    vpFeatureQuaternion q(vpFeatureQuaternion::cdRc);
+    vpServoSecondOrder task;
+    task.addFeature(t);
+    task.addFeature(q);
+    task.setGains(11.56, 6.8);
+
+    // A fixed viewpoint from behind the robot that sees the arm at the start and at the goal.
+    vpMujocoArmRenderer renderer(gen3, 640, 540);
+    const vpColVector q_goal = model.inverseKinematics(bMcd, robot.getJointPositions());
+    renderer.fitViewpoint({robot.getJointPositions(), q_goal}, {vpTranslationVector(0., 0., 0.)}, vpMath::rad(300),
+                          vpMath::rad(-18));
+    renderer.addFloor(0., vpColor(118, 120, 124));
+    renderer.addFrame(bMcd, 0.15); // the desired camera pose: x red, y green, z blue
+    vpImage<vpRGBa> I;
+    vpVideoWriter writer;
+    writer.setFileName("tutorial-05-%03d.png");
+
+    vpColVector tau(7), a(6);
+    for (unsigned int k = 0; k <= 4000; ++k) { // 4 s at 1 kHz
+      const vpColVector q_j = robot.getJointPositions(), dq_j = robot.getJointVelocities();
+      if (k % 50 == 0) { // the visual law at 20 Hz
+        const vpHomogeneousMatrix cdMc = bMcd.inverse() * robot.get_fMc();
+        t.buildFrom(cdMc);
+        q.buildFrom(cdMc);
+        task.computeControlLaw(robot.getCameraVelocity(), a);
+      }
+      if (k % 40 == 0) { // a picture every 40 ms
+        renderer.setJointPositions(q_j);
+        renderer.render(I);
+        if (k == 0)
+          writer.open(I);
+        writer.saveFrame(I);
+      }
+      tau = torque.compute(q_j, dq_j, a);
+      robot.setTorque(tau);
+      robot.step();
+    }
+    writer.close();
+    const double residual = task.getError().frobeniusNorm();
+    std::cout << "final error norm: " << residual << "; pictures tutorial-05-000.png to tutorial-05-100.png"
+              << std::endl
+              << "as a video: ffmpeg -framerate 25 -i tutorial-05-%03d.png -pix_fmt yuv420p tutorial-05.mp4"
+              << std::endl;
+    return residual < 1e-3 ? EXIT_SUCCESS : EXIT_FAILURE;
+  } catch (const vpException &e) {
+    std::cerr << "Catch an exception: " << e.getMessage() << std::endl;
+    return EXIT_FAILURE;
+  }
+}
