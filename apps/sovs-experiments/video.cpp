@@ -305,8 +305,12 @@ vpHomogeneousMatrix poseAt(const RunLog &log, const char *const names[6], size_t
   return paperPose(p[0], p[1], p[2], p[3], p[4], p[5]);
 }
 
+// Columns of the recorder's CSV: camera and desired camera poses, pixel coordinates of the marker's corners.
 const char *const camera_columns[6] = {"x", "y", "z", "tx", "ty", "tz"};
 const char *const desired_columns[6] = {"xd", "yd", "zd", "txd", "tyd", "tzd"};
+const char *const corner_u[4] = {"px_u0", "px_u1", "px_u2", "px_u3"};
+const char *const corner_v[4] = {"px_v0", "px_v1", "px_v2", "px_v3"};
+const char *const plot_columns[3] = {"err_t", "err_r", "tau_norm"}; // the strip, left to right
 
 } // namespace
 
@@ -334,12 +338,15 @@ public:
       q_columns.push_back(&log.column(name));
     }
     // Every other column the frames read: a missing one is named here rather than found in the middle of a video.
-    for (const char *name :
-         {"err_t", "err_r", "tau_norm", "px_u0", "px_v0", "px_u1", "px_v1", "px_u2", "px_v2", "px_u3", "px_v3"})
+    for (const char *name : plot_columns)
       log.column(name);
     for (int i = 0; i < 6; ++i) {
       log.column(camera_columns[i]);
       log.column(desired_columns[i]);
+    }
+    for (int i = 0; i < 4; ++i) {
+      log.column(corner_u[i]);
+      log.column(corner_v[i]);
     }
 
     const double t0 = time.front(), duration = time.back() - time.front();
@@ -443,8 +450,10 @@ private:
     small_font->drawText(background, "their paths in the image", vpImagePoint(legend_v + 26, view_left + 34),
                          text_color);
 
-    for (unsigned int p = 0; p < 3; ++p)
+    for (unsigned int p = 0; p < 3; ++p) {
+      setPlotRange(p);
       drawAxes(p);
+    }
   }
 
   Rect plotArea(unsigned int p) const
@@ -453,26 +462,25 @@ private:
     return {x0 + 58., strip_top + 36., x0 + frame_width / 3. - 16., frame_height - 26.};
   }
 
-  void plotRange(unsigned int p, double &y_max, double &scale) const
+  // The vertical range of plot p: 0 to the run's largest value (finite ones), rounded up to a tick.
+  void setPlotRange(unsigned int p)
   {
-    const char *name = p == 0 ? "err_t" : (p == 1 ? "err_r" : "tau_norm");
-    scale = p == 0 ? 1000. : 1.; // position error in mm
-    y_max = 0.;
-    for (double y : log.column(name))
+    plot_scale[p] = p == 0 ? 1000. : 1.; // position error in mm
+    double y_max = 0.;
+    for (double y : log.column(plot_columns[p]))
       if (std::isfinite(y))
-        y_max = std::max(y_max, scale * y);
+        y_max = std::max(y_max, plot_scale[p] * y);
     if (!(y_max > 0.))
       y_max = 1.;
     const double step = tickStep(1.05 * y_max);
-    y_max = step * std::ceil(1.05 * y_max / step);
+    plot_max[p] = step * std::ceil(1.05 * y_max / step);
   }
 
   void drawAxes(unsigned int p)
   {
     const Rect a = plotArea(p);
     const Rect all = {0., 0., frame_width - 1., frame_height - 1.};
-    double y_max = 0., scale = 1.;
-    plotRange(p, y_max, scale);
+    const double y_max = plot_max[p];
     const double y_step = tickStep(y_max);
     for (double y = 0.; y <= y_max * (1. + 1e-9); y += y_step) {
       const double v = a.bottom - (a.bottom - a.top) * y / y_max;
@@ -498,13 +506,11 @@ private:
 
   void drawPlot(unsigned int p, size_t row, vpImage<vpRGBa> &F) const
   {
-    static const char *const names[3] = {"err_t", "err_r", "tau_norm"};
     static const char *const titles[3] = {"position error |c*t_c| (mm)", "rotation error, angle of c*R_c (deg)",
                                           "torque norm |tau| (N m)"};
-    const std::vector<double> &time = log.column("time"), &y = log.column(names[p]);
+    const std::vector<double> &time = log.column("time"), &y = log.column(plot_columns[p]);
     const Rect a = plotArea(p);
-    double y_max = 0., scale = 1.;
-    plotRange(p, y_max, scale);
+    const double y_max = plot_max[p], scale = plot_scale[p];
     const double t0 = time.front(), duration = std::max(t_end - t0, 1e-9);
     auto u_of = [&](size_t i) { return a.left + (a.right - a.left) * (time[i] - t0) / duration; };
     auto v_of = [&](size_t i) { return a.bottom - (a.bottom - a.top) * scale * y[i] / y_max; };
@@ -623,10 +629,8 @@ private:
     }
     // Pixel coordinates of the logged corners (full-size image) at half size.
     auto half = [](double x) { return 0.5 * (x + 0.5) - 0.5; };
-    const char *const u_names[4] = {"px_u0", "px_u1", "px_u2", "px_u3"}, *const v_names[4] = {"px_v0", "px_v1", "px_v2",
-                                                                                              "px_v3"};
     for (int i = 0; i < 4; ++i) {
-      const std::vector<double> &pu = log.column(u_names[i]), &pv = log.column(v_names[i]);
+      const std::vector<double> &pu = log.column(corner_u[i]), &pv = log.column(corner_v[i]);
       for (unsigned int j = 1; j <= k; ++j)
         drawClippedLine(F, view, view_left + half(pu[frame_rows[j - 1]]), view_top + half(pv[frame_rows[j - 1]]),
                         view_left + half(pu[frame_rows[j]]), view_top + half(pv[frame_rows[j]]), sight_color);
@@ -635,8 +639,8 @@ private:
     const std::array<vpColVector, 4> P = scene.corners();
     double u_now[4], v_now[4];
     for (int i = 0; i < 4; ++i) {
-      u_now[i] = view_left + half(log.column(u_names[i])[row]);
-      v_now[i] = view_top + half(log.column(v_names[i])[row]);
+      u_now[i] = view_left + half(log.column(corner_u[i])[row]);
+      v_now[i] = view_top + half(log.column(corner_v[i])[row]);
     }
     for (int i = 0; i < 4; ++i) {
       const int j = (i + 1) % 4;
@@ -660,6 +664,7 @@ private:
   std::vector<const std::vector<double> *> q_columns;
   std::vector<size_t> frame_rows;
   double t_end = 0.;
+  double plot_max[3] = {1., 1., 1.}, plot_scale[3] = {1., 1., 1.};
   vpCameraParameters half_cam;
   std::unique_ptr<vpSimulatedTagCamera> tag_camera;
   vpImage<vpRGBa> background, arm_image, tag_rgba;
