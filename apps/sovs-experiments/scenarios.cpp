@@ -9,6 +9,11 @@
 
 namespace study
 {
+vpHomogeneousMatrix renderedTagInMarker()
+{
+  return vpHomogeneousMatrix(0., 0., 0., M_PI, 0., 0.);
+}
+
 vpHomogeneousMatrix Scene::bMcd(double t) const
 {
   if (!tracking)

@@ -40,6 +40,11 @@ const unsigned int image_width = vpPaperScene::image_width, image_height = vpPap
 //! Table II start the marker centre projects 63 px above the bottom edge of the 1280x720 image (cy = 238 px), so a
 //! tag wider than 0.028 m starts partly out of view. 0.025 m keeps about 11 px of margin there.
 const double real_tag_size = 0.025;
+
+//! oMtag: the frame of vpSimulatedTagCamera's tag in the paper's marker frame. The paper's marker frame has z out of
+//! the marker face, towards the viewer (OpenCV's ArUco convention); the rendered tag's frame has z into the face
+//! (ViSP's with setZAlignedWithCameraAxis(true)): a half turn about x.
+vpHomogeneousMatrix renderedTagInMarker();
 } // namespace study
 
 #endif

@@ -97,6 +97,9 @@ struct RunResult {
   std::string csv; //!< path of the time series
 };
 
+//! The Gen3 MJCF: the installed data folder next to the program \e argv0, else the source tree's.
+std::string defaultModelFile(const char *argv0);
+
 } // namespace study
 
 #endif

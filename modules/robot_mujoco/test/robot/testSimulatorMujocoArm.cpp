@@ -321,7 +321,7 @@ TEST(vpSimulatorMujocoArm, BadInputsThrow)
     EXPECT_NE(std::string(e.getMessage()).find("size 6"), std::string::npos) << e.getMessage();
   }
   EXPECT_THROW(robot.setVelocity(vpRobot::CAMERA_FRAME, vpColVector(7, 0.0)), vpException);
-  EXPECT_THROW(robot.setVelocity(vpRobot::REFERENCE_FRAME, vpColVector(6, 0.0)), vpException);
+  EXPECT_THROW(robot.setVelocity(vpRobot::MIXT_FRAME, vpColVector(6, 0.0)), vpException);
   vpColVector v(6, 0.0);
   v[5] = std::numeric_limits<double>::infinity();
   EXPECT_THROW(robot.setVelocity(vpRobot::CAMERA_FRAME, v), vpException);
