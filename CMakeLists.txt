@@ -30,6 +30,11 @@ if(SOVS_SANITIZE)
 endif()
 
 include(GNUInstallDirs)
+# Installed programs and libraries find the sovs libraries next to them, from any prefix: $ORIGIN for the libraries,
+# $ORIGIN/<bin-to-lib> for the programs; the libraries' own dependencies (ViSP, MuJoCo) stay on the link path.
+file(RELATIVE_PATH SOVS_BIN_TO_LIB "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_LIBDIR}")
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${SOVS_BIN_TO_LIB};$ORIGIN")
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH TRUE)
 include(CMakePackageConfigHelpers)
 include(cmake/sovsModule.cmake)
 
@@ -38,7 +43,11 @@ if(BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
 if(BUILD_BENCHMARKS)
-  find_package(benchmark REQUIRED)
+  find_package(benchmark QUIET)
+  if(NOT benchmark_FOUND)
+    message(STATUS "sovs: Google Benchmark not found (Debian: libbenchmark-dev): the benchmarks are not built")
+    set(BUILD_BENCHMARKS OFF)
+  endif()
 endif()
 # The arm renderer draws with MuJoCo's OpenGL renderer in an EGL context: no window system needed.
 set(SOVS_HAVE_ARM_RENDERER OFF)

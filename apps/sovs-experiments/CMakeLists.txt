@@ -47,6 +47,12 @@ if(BUILD_TESTS)
   add_test(NAME sovs-experiments-help COMMAND sovs-experiments --help)
   set_tests_properties(sovs-experiments-help PROPERTIES LABELS app PASS_REGULAR_EXPRESSION
                        "--scenario.*--controller.*--feature.*--edot.*--noise.*--seeds.*--duration.*--servo-rate.*--out")
+  # Without gnuplot on the PATH the study still runs and says, in one line, that it draws no figure.
+  add_test(NAME sovs-experiments-without-gnuplot
+           COMMAND ${CMAKE_COMMAND} -E env PATH=/nonexistent $<TARGET_FILE:sovs-experiments> --scenario fixed-L1
+                   --controller SO --noise 0 --duration 0.2 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/without-gnuplot)
+  set_tests_properties(sovs-experiments-without-gnuplot PROPERTIES LABELS app PASS_REGULAR_EXPRESSION
+                       "gnuplot not found, no figures drawn")
   # A bad option is refused with a message naming it.
   add_test(NAME sovs-experiments-bad-option COMMAND sovs-experiments --controller PID)
   set_tests_properties(sovs-experiments-bad-option PROPERTIES LABELS app WILL_FAIL TRUE)

@@ -7,6 +7,11 @@ execute_process(COMMAND ${CMAKE_COMMAND} --install ${SOVS_BINARY_DIR} --prefix $
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "installing sovs into ${prefix} failed (${rc})")
 endif()
+# The installed programs start from the prefix: their install RPATH finds the sovs libraries.
+execute_process(COMMAND ${prefix}/bin/sovs-experiments --help RESULT_VARIABLE rc OUTPUT_VARIABLE help ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT help MATCHES "Usage: sovs-experiments")
+  message(FATAL_ERROR "the installed sovs-experiments --help failed (${rc}): ${err}")
+endif()
 # A library built with the sanitizers needs their runtime first in the program that loads it.
 set(flags "")
 if(SANITIZE)

@@ -1,5 +1,10 @@
-// Second-order PBVS step through the installed headers and library: prints the first acceleration command.
+// Through the installed headers and libraries: a second-order PBVS step (prints the first acceleration command),
+// and the simulated Gen3 driven as a plain ViSP robot.
 #include <iostream>
+#include <string>
+#include <type_traits>
+
+#include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
 
 #include <visp3/sovs/vpFeatureQuaternion.h>
 #include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
@@ -26,5 +31,21 @@ int main()
                 << std::endl;
       return 1;
     }
+
+  // The installed model file, found from the package's data folder.
+  static_assert(std::is_base_of<vpRobot, vpSimulatorMujocoArm>::value, "vpSimulatorMujocoArm must be a vpRobot");
+  vpSimulatorMujocoArm arm(std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml", "camera_color_optical");
+  arm.setPosition(vpRobot::JOINT_STATE, arm.getModel().getKeyframe("home"));
+  vpRobot &robot = arm;
+  arm.setSamplingTime(0.1);
+  vpColVector v(6, 0.);
+  v[2] = 0.05;
+  robot.setVelocity(vpRobot::CAMERA_FRAME, v);
+  vpColVector d;
+  robot.getDisplacement(vpRobot::JOINT_STATE, d);
+  if (robot.getRobotState() != vpRobot::STATE_VELOCITY_CONTROL || d.frobeniusNorm() <= 0.) {
+    std::cerr << "the arm did not move as a vpRobot in velocity control" << std::endl;
+    return 1;
+  }
   return 0;
 }
