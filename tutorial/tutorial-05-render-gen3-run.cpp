@@ -3,7 +3,6 @@
 //! MuJoCo offscreen (EGL) 25 times per second of simulated time, with the desired camera pose drawn as a frame.
 #include <iostream>
 
-#include <visp3/core/vpRzyxVector.h>
 #include <visp3/io/vpVideoWriter.h>
 #include <visp3/robot_mujoco/vpMujocoArmModel.h>
 #include <visp3/robot_mujoco/vpMujocoArmRenderer.h>
@@ -11,6 +10,7 @@
 #include <visp3/sovs/vpComputedTorque.h>
 #include <visp3/sovs/vpFeatureQuaternion.h>
 #include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
+#include <visp3/sovs/vpPaperScene.h>
 #include <visp3/sovs/vpServoSecondOrder.h>
 
 int main()
@@ -20,13 +20,8 @@ int main()
     vpSimulatorMujocoArm robot(gen3, "camera_color_optical");
     vpMujocoArmModel model(gen3, "camera_color_optical");
     vpComputedTorque torque(model);
-    const vpHomogeneousMatrix bMc0(vpTranslationVector(-0.406, 0.206, 0.700), // Table I, R = Rz Ry Rx
-                                   vpRotationMatrix(vpRzyxVector(vpMath::rad(-50), 0, vpMath::rad(-15))));
-    const vpHomogeneousMatrix bMcd(vpTranslationVector(0.106, 0.006, 1.000),
-                                   vpRotationMatrix(vpRzyxVector(vpMath::rad(20), vpMath::rad(15), 0)));
-    vpColVector q_guess(7, 0.);
-    q_guess[1] = 0.26, q_guess[2] = 3.14, q_guess[3] = -2.27, q_guess[5] = 0.96, q_guess[6] = 1.57;
-    robot.setCameraPose(bMc0, q_guess);
+    const vpHomogeneousMatrix bMc0 = vpPaperScene::tableI_bMc0(), bMcd = vpPaperScene::tableI_bMcd(); // Table I
+    robot.setCameraPose(bMc0, model.getKeyframe("home"));
 
     vpFeatureTranslationSecondOrder t(vpFeatureTranslationSecondOrder::cdMc);
     vpFeatureQuaternion q(vpFeatureQuaternion::cdRc);

@@ -11,19 +11,16 @@
 #include <benchmark/benchmark.h>
 
 #include <visp3/core/vpMath.h>
+#include <visp3/robot_mujoco/vpMujocoArmModel.h>
 #include <visp3/robot_mujoco/vpMujocoArmRenderer.h>
 
 namespace
 {
 const std::string arm_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
-const double home[7] = {0.0, 0.26179939, 3.14159265, -2.26892803, 0.0, 0.95993109, 1.57079633};
-
+// The model's "home" keyframe.
 vpColVector homePosture()
 {
-  vpColVector q(7);
-  for (unsigned int i = 0; i < 7; ++i)
-    q[i] = home[i];
-  return q;
+  return vpMujocoArmModel(arm_file, "camera_color_optical").getKeyframe("home");
 }
 
 void renderFrames(benchmark::State &state, bool decorated)
