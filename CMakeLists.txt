@@ -73,6 +73,13 @@ endif()
 if(BUILD_TESTS)
   add_subdirectory(test)
 endif()
+# The documentation needs Doxygen, and the tutorials for its figures (tutorial 5 needs the arm renderer).
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND AND BUILD_TUTORIALS AND SOVS_HAVE_ARM_RENDERER)
+  add_subdirectory(doc)
+else()
+  message(STATUS "sovs: no doc target (needs Doxygen, the tutorials and the arm renderer)")
+endif()
 
 install(DIRECTORY data/ DESTINATION ${SOVS_INSTALL_DATA_DIR})
 

@@ -1,6 +1,7 @@
 //! \example tutorial-01-so-pbvs-camera.cpp
 //! Second-order PBVS on ViSP's free-flying camera: the quaternion features, the acceleration law (20), and its
 //! integration into the velocity commands that vpSimulatorCamera (like any velocity-controlled robot) accepts.
+#include <fstream>
 #include <iostream>
 
 #include <visp3/robot/vpSimulatorCamera.h>
@@ -33,6 +34,8 @@ int main()
     task.setGains(11.56, 6.8); // critically damped: kd^2 = 4 kp
 
     vpCameraVelocityIntegrator integrator; // starts at rest
+    std::ofstream log("tutorial-01.csv");  // time (s), |e|, for the figure of the documentation
+    log << "t,e\n";
     for (unsigned int k = 0; k <= 600; ++k) {
       const vpHomogeneousMatrix cdMc = wMcd.inverse() * robot.getPosition();
       t.buildFrom(cdMc);
@@ -40,7 +43,7 @@ int main()
 
       const vpColVector a = task.computeControlLaw(integrator.getVelocity());
       robot.setVelocity(vpRobot::CAMERA_FRAME, integrator.integrate(a, dt));
-
+      log << k * dt << ',' << task.getError().frobeniusNorm() << '\n';
       if (k % 100 == 0)
         std::cout << "t = " << k * dt << " s  |e| = " << task.getError().frobeniusNorm() << std::endl;
     }

@@ -1,7 +1,9 @@
 //! \example tutorial-02-so-ibvs-camera.cpp
 //! Second-order IBVS on four image points with ViSP's free-flying camera, for each of the three interaction matrix
 //! choices of the paper: current (G1), desired (G2) and mean (G3).
+#include <fstream>
 #include <iostream>
+#include <string>
 
 #include <visp3/core/vpPoint.h>
 #include <visp3/robot/vpSimulatorCamera.h>
@@ -42,14 +44,17 @@ int main()
       const vpHomogeneousMatrix wMo; // the target defines the world frame
       robot.setPosition(wMo * cMo.inverse());
       vpCameraVelocityIntegrator integrator;
+      const char *name =
+          type == vpServo::CURRENT ? "G1 (current)" : (type == vpServo::DESIRED ? "G2 (desired)" : "G3 (mean)");
+      std::ofstream log(std::string("tutorial-02-") + std::string(name).substr(0, 2) + ".csv"); // time (s), |e|
+      log << "t,e\n";
       for (unsigned int k = 0; k <= 800; ++k) {
         project(P, robot.getPosition().inverse() * wMo, p);
         const vpColVector a = task.computeControlLaw(integrator.getVelocity());
         robot.setVelocity(vpRobot::CAMERA_FRAME, integrator.integrate(a, dt));
+        log << k * dt << ',' << task.getError().frobeniusNorm() << '\n';
       }
       const double residual = task.getError().frobeniusNorm();
-      const char *name =
-          type == vpServo::CURRENT ? "G1 (current)" : (type == vpServo::DESIRED ? "G2 (desired)" : "G3 (mean)");
       std::cout << name << ": image error norm after 8 s = " << residual << std::endl;
       failures += residual < 1e-4 ? 0 : 1;
     }

@@ -1,6 +1,7 @@
 //! \example tutorial-03-so-pbvs-gen3-torque.cpp
 //! Second-order PBVS at torque level on the simulated Kinova Gen3: the camera acceleration of (20) becomes joint
 //! accelerations (23) and joint torques by computed torque (24), which MuJoCo applies to the arm.
+#include <fstream>
 #include <iostream>
 
 #include <visp3/robot_mujoco/vpMujocoArmModel.h>
@@ -31,6 +32,8 @@ int main()
     task.setGains(11.56, 6.8);
 
     vpColVector tau(7), a(6);
+    std::ofstream log("tutorial-03.csv"); // time (s), |e|, |tau| (N m), for the figure of the documentation
+    log << "t,e,tau\n";
     for (unsigned int k = 0; k <= 6000; ++k) { // 6 s at 1 kHz
       const vpColVector q_j = robot.getJointPositions(), dq_j = robot.getJointVelocities();
       if (k % 50 == 0) { // the visual law at 20 Hz, its acceleration held in between
@@ -42,6 +45,8 @@ int main()
       tau = torque.compute(q_j, dq_j, a);
       robot.setTorque(tau);
       robot.step();
+      if (k % 10 == 0)
+        log << k / 1000. << ',' << task.getError().frobeniusNorm() << ',' << tau.frobeniusNorm() << '\n';
       if (k % 1000 == 0)
         std::cout << "t = " << k / 1000. << " s  |e| = " << task.getError().frobeniusNorm()
                   << "  |tau| = " << tau.frobeniusNorm() << " N m" << std::endl;

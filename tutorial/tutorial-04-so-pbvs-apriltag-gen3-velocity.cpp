@@ -2,6 +2,7 @@
 //! Vision in the loop at velocity level, as on the real Gen3 (the paper's section IV): a tag36h11 marker is
 //! rendered from the camera pose, ViSP detects it and estimates its pose, and the second-order PBVS acceleration is
 //! integrated into camera velocity commands for the arm's own velocity controller.
+#include <fstream>
 #include <iostream>
 
 #include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
@@ -28,8 +29,11 @@ int main()
                                    cdMo);
     servo.setGains(4.5, 2 * std::sqrt(4.5)); // the paper's kp, critically damped
 
-    const double dt = 0.05; // 20 Hz vision
+    const double dt = 0.05;     // 20 Hz vision
+    robot.setSamplingTime(dt); // as a ViSP robot: each setVelocity() advances dt of simulated time
     vpImage<unsigned char> I;
+    std::ofstream log("tutorial-04.csv"); // time (s), |e|, for the figure of the documentation
+    log << "t,e\n";
     for (unsigned int k = 0; k <= 120; ++k) {
       camera.acquire(I, robot.get_fMc().inverse() * bMo);
       vpColVector v;
@@ -37,8 +41,8 @@ int main()
         v = servo.update(estimator.get_cMo(), robot.getCameraVelocity(), dt);
       else
         v = servo.updateWithoutMeasurement(dt); // brake smoothly until the tag is seen again
-      robot.setVelocity(vpRobot::CAMERA_FRAME, v);
-      robot.step(50); // 1 kHz physics
+      robot.setVelocity(vpRobot::CAMERA_FRAME, v); // 50 steps of 1 ms physics
+      log << k * dt << ',' << servo.getError().frobeniusNorm() << '\n';
       if (k % 20 == 0)
         std::cout << "t = " << k * dt << " s  |e| = " << servo.getError().frobeniusNorm() << std::endl;
     }
