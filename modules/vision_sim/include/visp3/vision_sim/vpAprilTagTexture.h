@@ -42,7 +42,7 @@
   }
   \endcode
 */
-class vpAprilTagTexture
+class VISP_EXPORT vpAprilTagTexture
 {
 public:
   static constexpr unsigned int nbDataBits = 36;      //!< Payload bits of a tag36h11 code.

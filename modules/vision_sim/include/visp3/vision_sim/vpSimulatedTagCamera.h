@@ -70,7 +70,7 @@
   }
   \endcode
 */
-class vpSimulatedTagCamera
+class VISP_EXPORT vpSimulatedTagCamera
 {
 public:
   static constexpr unsigned int gen3Width = 1280; //!< Gen3 colour stream width used by default, in px.

@@ -88,7 +88,7 @@
   }
   \endcode
 */
-class vpTagPoseEstimator
+class VISP_EXPORT vpTagPoseEstimator
 {
 public:
   //! Outcome of the last track() call.
