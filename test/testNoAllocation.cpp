@@ -1,11 +1,12 @@
-// The hot path of vpServoSecondOrder (feature updates from a pose, then the non-allocating control law) must not
-// touch the heap: count every operator new while it runs.
+// The hot path of vpServoSecondOrder (feature updates from a pose, then the non-allocating control law, with every
+// e-dot estimator and the desired camera motion) must not touch the heap: count every operator new while it runs.
 #include <atomic>
 #include <cstdlib>
 #include <new>
 
 #include <gtest/gtest.h>
 
+#include <visp3/core/vpExponentialMap.h>
 #include <visp3/core/vpMath.h>
 #include <visp3/sovs/vpCameraVelocityIntegrator.h>
 #include <visp3/sovs/vpFeaturePointSecondOrder.h>
@@ -57,34 +58,43 @@ vpHomogeneousMatrix poseAt(int k)
 TEST(NoAllocation, PBVSStep)
 {
   const vpHomogeneousMatrix cdMo(-0.486, 0.030, 1.422, M_PI, 0., 0.);
+  vpColVector v_star(6, 0.), a_star(6, 0.);
+  v_star[0] = 0.05;
+  v_star[5] = 0.1;
+  a_star[2] = 0.2;
   for (vpFeatureTranslationSecondOrder::vpFeatureTranslationRepresentationType type :
-       {vpFeatureTranslationSecondOrder::cdMc, vpFeatureTranslationSecondOrder::cMo}) {
-    vpFeatureTranslationSecondOrder t(type), td(type);
-    vpFeatureQuaternion q(vpFeatureQuaternion::cdRc);
-    td.buildFrom(type == vpFeatureTranslationSecondOrder::cMo ? cdMo : vpHomogeneousMatrix());
-    vpServoSecondOrder task;
-    task.addFeature(t, td);
-    task.addFeature(q);
-    task.setGains(11.56, 6.8);
-    task.setErrorDerivative(vpServoSecondOrder::ERROR_DERIVATIVE_FINITE_DIFFERENCE, 0.05);
-    vpCameraVelocityIntegrator integrator;
-    vpColVector a(6);
-    std::vector<vpHomogeneousMatrix> M, cMo;
-    for (int k = 0; k < 100; ++k) {
-      M.push_back(poseAt(k));
-      cMo.push_back(M.back().inverse() * cdMo);
+       {vpFeatureTranslationSecondOrder::cdMc, vpFeatureTranslationSecondOrder::cMo})
+    for (vpServoSecondOrder::vpErrorDerivativeType edot :
+         {vpServoSecondOrder::ERROR_DERIVATIVE_FINITE_DIFFERENCE, vpServoSecondOrder::ERROR_DERIVATIVE_FROM_MOTION,
+          vpServoSecondOrder::ERROR_DERIVATIVE_OBSERVER}) {
+      vpFeatureTranslationSecondOrder t(type), td(type);
+      vpFeatureQuaternion q(vpFeatureQuaternion::cdRc);
+      td.buildFrom(type == vpFeatureTranslationSecondOrder::cMo ? cdMo : vpHomogeneousMatrix());
+      vpServoSecondOrder task;
+      task.addFeature(t, td);
+      task.addFeature(q);
+      task.setGains(11.56, 6.8);
+      task.setErrorDerivative(edot, 0.05);
+      vpCameraVelocityIntegrator integrator;
+      vpColVector a(6);
+      // Closed loop at 20 Hz on a kinematic camera, whose pose update (which allocates) is left out of the count.
+      vpHomogeneousMatrix cdMc = poseAt(0);
+      long counted = 0;
+      for (int k = 0; k < 100; ++k) {
+        const vpHomogeneousMatrix cMo = cdMc.inverse() * cdMo;
+        const long before = allocations.load();
+        t.buildFrom(type == vpFeatureTranslationSecondOrder::cMo ? cMo : cdMc);
+        q.buildFrom(cdMc);
+        if (edot == vpServoSecondOrder::ERROR_DERIVATIVE_FROM_MOTION)
+          task.setDesiredCameraMotion(v_star, a_star);
+        task.computeControlLaw(integrator.getVelocity(), a);
+        integrator.integrate(a, 0.05);
+        counted += allocations.load() - before;
+        cdMc = cdMc * vpExponentialMap::direct(integrator.getVelocity(), 0.05);
+      }
+      EXPECT_EQ(counted, 0) << "translation type " << type << ", e-dot estimator " << edot;
+      EXPECT_TRUE(std::isfinite(a.frobeniusNorm()));
     }
-
-    const long before = allocations.load();
-    for (int k = 0; k < 100; ++k) {
-      t.buildFrom(type == vpFeatureTranslationSecondOrder::cMo ? cMo[k] : M[k]);
-      q.buildFrom(M[k]);
-      task.computeControlLaw(integrator.getVelocity(), a);
-      integrator.integrate(a, 0.05);
-    }
-    EXPECT_EQ(allocations.load() - before, 0) << "translation type " << type;
-    EXPECT_TRUE(std::isfinite(a.frobeniusNorm()));
-  }
 }
 
 TEST(NoAllocation, IBVSStep)

@@ -1,6 +1,8 @@
 // One visual servoing control step: feature update from a pose, then the control law. ViSP's first-order PBVS
 // (vpFeatureTranslation + vpFeatureThetaU through vpServo::computeControlLaw()) runs beside the second-order laws, in
-// the same binary, on the same poses. Each benchmark also reports the worst step seen.
+// the same binary, on the same poses. Each benchmark also reports the worst step seen. The L_s^2 step is timed with
+// each e-dot estimator that needs more than L v: the desired camera motion (FROM_MOTION, its twist and acceleration
+// given at each step) and the observer.
 #include <algorithm>
 #include <chrono>
 #include <vector>
@@ -93,8 +95,11 @@ void BM_SO_PBVS_L1(benchmark::State &state)
   });
 }
 
+// L_s^2 with the estimator of state.range(0).
 void BM_SO_PBVS_L2(benchmark::State &state)
 {
+  const vpServoSecondOrder::vpErrorDerivativeType type =
+      static_cast<vpServoSecondOrder::vpErrorDerivativeType>(state.range(0));
   const std::vector<vpHomogeneousMatrix> M = poses();
   vpFeatureTranslationSecondOrder t(vpFeatureTranslationSecondOrder::cMo), td(vpFeatureTranslationSecondOrder::cMo);
   vpFeatureQuaternion q(vpFeatureQuaternion::cdRc);
@@ -105,9 +110,13 @@ void BM_SO_PBVS_L2(benchmark::State &state)
   task.addFeature(t, td);
   task.addFeature(q);
   task.setGains(11.56, 6.8);
-  vpColVector v(6, 0.), a(6);
+  task.setErrorDerivative(type, 0.05);
+  vpColVector v(6, 0.), a(6), v_star(6, 0.), a_star(6, 0.);
   v[0] = 0.05;
   v[4] = 0.1;
+  v_star[1] = 0.04;
+  v_star[5] = 0.2;
+  a_star[0] = 0.1;
   // The c t_o poses are computed outside the timed loop, as a pose estimator would deliver them.
   std::vector<vpHomogeneousMatrix> cMo;
   for (const vpHomogeneousMatrix &cdMc : M)
@@ -117,6 +126,8 @@ void BM_SO_PBVS_L2(benchmark::State &state)
     const size_t i = k++ % M.size();
     t.buildFrom(cMo[i]);
     q.buildFrom(M[i]);
+    if (type == vpServoSecondOrder::ERROR_DERIVATIVE_FROM_MOTION)
+      task.setDesiredCameraMotion(v_star, a_star);
     task.computeControlLaw(v, a);
     benchmark::DoNotOptimize(a.data);
   });
@@ -161,6 +172,10 @@ void BM_SO_IBVS_4points(benchmark::State &state)
 
 BENCHMARK(BM_ViSP_FO_PBVS);
 BENCHMARK(BM_SO_PBVS_L1);
-BENCHMARK(BM_SO_PBVS_L2);
+BENCHMARK(BM_SO_PBVS_L2)
+    ->ArgName("edot")
+    ->Arg(vpServoSecondOrder::ERROR_DERIVATIVE_LV)
+    ->Arg(vpServoSecondOrder::ERROR_DERIVATIVE_FROM_MOTION)
+    ->Arg(vpServoSecondOrder::ERROR_DERIVATIVE_OBSERVER);
 BENCHMARK(BM_SO_IBVS_4points);
 BENCHMARK_MAIN();

@@ -3,32 +3,34 @@
 #define vpFeatureCheck_h
 
 #include <cmath>
+#include <cstdio>
+#include <initializer_list>
 
 #include <Eigen/Core>
 
-#include <visp3/visual_features/vpFeatureException.h>
+#include <visp3/core/vpException.h>
 
 namespace sovs_detail
 {
 // Largest deviation of R^T R from the identity accepted as a rotation.
 const double orthonormalityTolerance = 1e-6;
 
-inline void checkFinite(double value, const char *feature, const char *name)
+// Throws vpException::badValue naming where (class::method) and the parameter unless value is finite.
+inline void checkFinite(double value, const char *where, const char *name)
 {
   if (!std::isfinite(value))
-    throw vpFeatureException(vpFeatureException::badInitializationError, "%s: %s is not finite (%g)", feature, name,
-                             value);
+    throw vpException(vpException::badValue, "%s: %s is not finite (%g)", where, name, value);
 }
 
-// Throws vpFeatureException::badInitializationError unless R is a finite rotation matrix.
-inline void checkRotation(const double R[3][3], const char *feature)
+// Throws vpException::badValue unless R is a finite rotation matrix.
+inline void checkRotation(const double R[3][3], const char *where)
 {
   double worst = 0.;
   for (unsigned int i = 0; i < 3; ++i)
     for (unsigned int j = 0; j < 3; ++j) {
       if (!std::isfinite(R[i][j]))
-        throw vpFeatureException(vpFeatureException::badInitializationError,
-                                 "%s: rotation entry (%u, %u) is not finite (%g)", feature, i, j, R[i][j]);
+        throw vpException(vpException::badValue, "%s: rotation entry (%u, %u) is not finite (%g)", where, i, j,
+                          R[i][j]);
       double dot = 0.;
       for (unsigned int k = 0; k < 3; ++k)
         dot += R[k][i] * R[k][j];
@@ -38,8 +40,28 @@ inline void checkRotation(const double R[3][3], const char *feature)
                      R[0][1] * (R[1][0] * R[2][2] - R[1][2] * R[2][0]) +
                      R[0][2] * (R[1][0] * R[2][1] - R[1][1] * R[2][0]);
   if (worst > orthonormalityTolerance || det <= 0.)
-    throw vpFeatureException(vpFeatureException::badInitializationError,
-                             "%s: the matrix is not a rotation (max |R^T R - I| = %g, det = %g)", feature, worst, det);
+    throw vpException(vpException::badValue, "%s: the matrix is not a rotation (max |R^T R - I| = %g, det = %g)", where,
+                      worst, det);
+}
+
+// Throws vpException::fatalError naming the first non-finite entry of a computed block and the feature's parameters:
+// finite inputs can still overflow (|t| = 1e300, Z = 1e-300), and no caller must receive such a result silently.
+template <typename Derived>
+inline void checkFiniteResult(const Eigen::MatrixBase<Derived> &M, const char *where, const char *name,
+                              std::initializer_list<double> parameters)
+{
+  if (M.allFinite())
+    return;
+  char values[256];
+  int used = 0;
+  for (double p : parameters)
+    if (used >= 0 && used < static_cast<int>(sizeof(values)))
+      used += std::snprintf(values + used, sizeof(values) - static_cast<size_t>(used), used ? ", %g" : "%g", p);
+  for (Eigen::Index i = 0; i < M.rows(); ++i)
+    for (Eigen::Index j = 0; j < M.cols(); ++j)
+      if (!std::isfinite(M(i, j)))
+        throw vpException(vpException::fatalError, "%s: %s(%d, %d) = %g is not finite for the parameters (%s)", where,
+                          name, static_cast<int>(i), static_cast<int>(j), M(i, j), values);
 }
 
 inline Eigen::Matrix3d skew(const Eigen::Vector3d &w)

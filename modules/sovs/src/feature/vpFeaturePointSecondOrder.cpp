@@ -3,7 +3,7 @@
 #include <visp3/core/vpMeterPixelConversion.h>
 #include <visp3/core/vpDisplay.h>
 #include <visp3/sovs/vpFeaturePointSecondOrder.h>
-#include <visp3/visual_features/vpFeatureException.h>
+#include <visp3/core/vpException.h>
 
 #include "vpFeatureCheck.h"
 
@@ -27,24 +27,24 @@ void vpFeaturePointSecondOrder::init()
 
 void vpFeaturePointSecondOrder::set_x(double x)
 {
-  sovs_detail::checkFinite(x, "vpFeaturePointSecondOrder", "x");
+  sovs_detail::checkFinite(x, "vpFeaturePointSecondOrder::set_x", "x");
   s[0] = x;
   flags[0] = true;
 }
 
 void vpFeaturePointSecondOrder::set_y(double y)
 {
-  sovs_detail::checkFinite(y, "vpFeaturePointSecondOrder", "y");
+  sovs_detail::checkFinite(y, "vpFeaturePointSecondOrder::set_y", "y");
   s[1] = y;
   flags[1] = true;
 }
 
 void vpFeaturePointSecondOrder::set_Z(double Z_)
 {
-  sovs_detail::checkFinite(Z_, "vpFeaturePointSecondOrder", "Z");
+  sovs_detail::checkFinite(Z_, "vpFeaturePointSecondOrder::set_Z", "Z");
   if (Z_ <= 0.)
-    throw vpFeatureException(vpFeatureException::badInitializationError,
-                             "vpFeaturePointSecondOrder: the depth Z = %g m must be > 0 (point behind the camera)", Z_);
+    throw vpException(vpException::badValue,
+                      "vpFeaturePointSecondOrder::set_Z: the depth Z = %g m must be > 0 (point behind the camera)", Z_);
   Z = Z_;
   flags[2] = true;
 }
@@ -60,7 +60,7 @@ vpFeaturePointSecondOrder &vpFeaturePointSecondOrder::buildFrom(double x, double
 void vpFeaturePointSecondOrder::computeInteraction(const Twist &v, unsigned int select, InteractionBlock L,
                                                    InteractionBlock L_dot) const
 {
-  checkInitialized("vpFeaturePointSecondOrder");
+  checkInitialized("vpFeaturePointSecondOrder::computeInteraction");
   const double x = s[0], y = s[1];
   const double rho = 1. / Z;
   Eigen::Matrix<double, 2, 6> Lf;
@@ -74,6 +74,9 @@ void vpFeaturePointSecondOrder::computeInteraction(const Twist &v, unsigned int 
   Eigen::Matrix<double, 2, 6> Lf_dot;
   Lf_dot << -rho_dot, 0, xd * rho + x * rho_dot, xd * y + x * yd, -2 * x * xd, yd, 0, -rho_dot, yd * rho + y * rho_dot,
       2 * y * yd, -xd * y - x * yd, -xd;
+  const char *where = "vpFeaturePointSecondOrder::computeInteraction";
+  sovs_detail::checkFiniteResult(Lf, where, "L", {x, y, Z});
+  sovs_detail::checkFiniteResult(Lf_dot, where, "L_dot", {x, y, Z});
 
   Eigen::Index row = 0;
   for (unsigned int i = 0; i < 2; ++i) {
@@ -83,6 +86,11 @@ void vpFeaturePointSecondOrder::computeInteraction(const Twist &v, unsigned int 
     L_dot.row(row) = Lf_dot.row(i);
     ++row;
   }
+}
+
+bool vpFeaturePointSecondOrder::hasSameTypeAs(const vpBasicFeatureSecondOrder &other) const
+{
+  return dynamic_cast<const vpFeaturePointSecondOrder *>(&other) != nullptr;
 }
 
 void vpFeaturePointSecondOrder::print(unsigned int select) const

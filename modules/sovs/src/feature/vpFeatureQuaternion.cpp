@@ -3,7 +3,7 @@
 #include <Eigen/Geometry>
 
 #include <visp3/sovs/vpFeatureQuaternion.h>
-#include <visp3/visual_features/vpFeatureException.h>
+#include <visp3/core/vpException.h>
 
 #include "vpFeatureCheck.h"
 
@@ -46,13 +46,13 @@ void vpFeatureQuaternion::setFeatureQuaternionType(vpFeatureQuaternionRotationRe
 void vpFeatureQuaternion::setQuaternion(double w, double x, double y, double z)
 {
   if (!std::isfinite(w) || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
-    throw vpFeatureException(vpFeatureException::badInitializationError,
-                             "vpFeatureQuaternion: the quaternion (%g, %g, %g, %g) is not finite", w, x, y, z);
+    throw vpException(vpException::badValue,
+                      "vpFeatureQuaternion::buildFrom: the quaternion (%g, %g, %g, %g) is not finite", w, x, y, z);
   const double n = std::sqrt(w * w + x * x + y * y + z * z);
   if (std::fabs(n - 1.) > unitNormTolerance)
-    throw vpFeatureException(vpFeatureException::badInitializationError,
-                             "vpFeatureQuaternion: the quaternion (%g, %g, %g, %g) has norm %.9g, not 1", w, x, y, z,
-                             n);
+    throw vpException(vpException::badValue,
+                      "vpFeatureQuaternion::buildFrom: the quaternion (%g, %g, %g, %g) has norm %.9g, not 1", w, x, y,
+                      z, n);
   // q and -q are the same rotation: keep the one with q0 >= 0, the rotation by at most pi.
   const double sign = (w < 0.) ? -1. : 1.;
   q0 = sign * w / n;
@@ -65,7 +65,7 @@ void vpFeatureQuaternion::setQuaternion(double w, double x, double y, double z)
 
 void vpFeatureQuaternion::setFromRotation(const double R[3][3])
 {
-  sovs_detail::checkRotation(R, "vpFeatureQuaternion");
+  sovs_detail::checkRotation(R, "vpFeatureQuaternion::buildFrom");
 
   // Shepperd's method: divide by the largest of the four candidates for accuracy at any angle.
   const double tr = R[0][0] + R[1][1] + R[2][2];
@@ -132,30 +132,62 @@ vpFeatureQuaternion &vpFeatureQuaternion::buildFrom(double w, double x, double y
   return *this;
 }
 
+void vpFeatureQuaternion::computeAngular(const Eigen::Vector3d &w, const Eigen::Vector3d &w_cd, Eigen::Matrix3d &Lw,
+                                         Eigen::Matrix3d &Lw_dot, Eigen::Matrix3d &Lw_cd,
+                                         Eigen::Matrix3d &Lw_cd_dot) const
+{
+  checkInitialized("vpFeatureQuaternion::computeInteraction");
+  const Eigen::Vector3d q(s[0], s[1], s[2]);
+  // Both types share L_w = sigma/2 (q0 I + sigma [q]x) and L_cd,w = -sigma/2 (q0 I - sigma [q]x), with sigma = +1 for
+  // cdRc (q_dot = q o w / 2 - w* o q / 2) and sigma = -1 for cRcd (the conjugate), and q0_dot = -sigma/2 q^T (w - w*).
+  const double sigma = (rotation == cdRc) ? 1. : -1.;
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  Lw = 0.5 * sigma * (q0 * I + sigma * skew(q));
+  Lw_cd = -0.5 * sigma * (q0 * I - sigma * skew(q));
+  const Eigen::Vector3d q_dot = Lw * w + Lw_cd * w_cd;
+  const double q0_dot = -0.5 * sigma * q.dot(w - w_cd);
+  Lw_dot = 0.5 * sigma * (q0_dot * I + sigma * skew(q_dot));
+  Lw_cd_dot = -0.5 * sigma * (q0_dot * I - sigma * skew(q_dot));
+  const char *where = "vpFeatureQuaternion::computeInteraction";
+  sovs_detail::checkFiniteResult(Lw_dot, where, "L_dot angular block", {q0, s[0], s[1], s[2]});
+  sovs_detail::checkFiniteResult(Lw_cd_dot, where, "L_cd_dot angular block", {q0, s[0], s[1], s[2]});
+}
+
 void vpFeatureQuaternion::computeInteraction(const Twist &v, unsigned int select, InteractionBlock L,
                                              InteractionBlock L_dot) const
 {
-  checkInitialized("vpFeatureQuaternion");
-  const Eigen::Vector3d q(s[0], s[1], s[2]);
-  const Eigen::Vector3d w = v.tail<3>();
-  // Both types share L_w = sigma/2 (q0 I + sigma [q]x) with sigma = +1 for cdRc (right product q o w) and
-  // sigma = -1 for cRcd (left product (-w) o q), and q0_dot = -sigma/2 q^T w.
-  const double sigma = (rotation == cdRc) ? 1. : -1.;
-  const Eigen::Matrix3d Lw = 0.5 * sigma * (q0 * Eigen::Matrix3d::Identity() + sigma * skew(q));
-  const Eigen::Vector3d q_dot = Lw * w;
-  const double q0_dot = -0.5 * sigma * q.dot(w);
-  const Eigen::Matrix3d Lw_dot = 0.5 * sigma * (q0_dot * Eigen::Matrix3d::Identity() + sigma * skew(q_dot));
-
+  Eigen::Matrix3d Lw, Lw_dot, Lw_cd, Lw_cd_dot;
+  computeAngular(v.tail<3>(), Eigen::Vector3d::Zero(), Lw, Lw_dot, Lw_cd, Lw_cd_dot);
   Eigen::Index row = 0;
-  for (unsigned int i = 0; i < 3; ++i) {
-    if (!(FEATURE_LINE[i] & select))
-      continue;
-    L.row(row).head<3>().setZero();
-    L.row(row).tail<3>() = Lw.row(i);
-    L_dot.row(row).head<3>().setZero();
-    L_dot.row(row).tail<3>() = Lw_dot.row(i);
-    ++row;
-  }
+  for (unsigned int i = 0; i < 3; ++i)
+    if (FEATURE_LINE[i] & select) {
+      L.row(row) << 0., 0., 0., Lw.row(i);
+      L_dot.row(row) << 0., 0., 0., Lw_dot.row(i);
+      ++row;
+    }
+}
+
+void vpFeatureQuaternion::computeInteractionWithDesiredMotion(const Twist &v, const Twist &v_cd, unsigned int select,
+                                                              InteractionBlock L, InteractionBlock L_dot,
+                                                              InteractionBlock L_cd, InteractionBlock L_cd_dot) const
+{
+  Eigen::Matrix3d Lw, Lw_dot, Lw_cd, Lw_cd_dot;
+  computeAngular(v.tail<3>(), v_cd.tail<3>(), Lw, Lw_dot, Lw_cd, Lw_cd_dot);
+  Eigen::Index row = 0;
+  for (unsigned int i = 0; i < 3; ++i)
+    if (FEATURE_LINE[i] & select) {
+      L.row(row) << 0., 0., 0., Lw.row(i);
+      L_dot.row(row) << 0., 0., 0., Lw_dot.row(i);
+      L_cd.row(row) << 0., 0., 0., Lw_cd.row(i);
+      L_cd_dot.row(row) << 0., 0., 0., Lw_cd_dot.row(i);
+      ++row;
+    }
+}
+
+bool vpFeatureQuaternion::hasSameTypeAs(const vpBasicFeatureSecondOrder &other) const
+{
+  const vpFeatureQuaternion *q = dynamic_cast<const vpFeatureQuaternion *>(&other);
+  return q != nullptr && q->rotation == rotation;
 }
 
 void vpFeatureQuaternion::print(unsigned int select) const

@@ -3,20 +3,20 @@
 #include <Eigen/Geometry>
 
 #include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
-#include <visp3/visual_features/vpFeatureException.h>
+#include <visp3/core/vpException.h>
 
 #include "vpFeatureCheck.h"
 
 using sovs_detail::skew;
 
 vpFeatureTranslationSecondOrder::vpFeatureTranslationSecondOrder()
-    : vpBasicFeatureSecondOrder(), translation(cdMc), cdRc{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}
+    : vpBasicFeatureSecondOrder(), translation(cdMc), R{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}
 {
   init();
 }
 
 vpFeatureTranslationSecondOrder::vpFeatureTranslationSecondOrder(vpFeatureTranslationRepresentationType r)
-    : vpBasicFeatureSecondOrder(), translation(r), cdRc{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}
+    : vpBasicFeatureSecondOrder(), translation(r), R{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}
 {
   init();
 }
@@ -38,41 +38,41 @@ void vpFeatureTranslationSecondOrder::setFeatureTranslationType(vpFeatureTransla
 }
 
 vpFeatureTranslationSecondOrder &vpFeatureTranslationSecondOrder::buildFrom(double tx, double ty, double tz,
-                                                                            const double R[3][3])
+                                                                            const double R_[3][3])
 {
-  sovs_detail::checkRotation(R, "vpFeatureTranslationSecondOrder");
+  sovs_detail::checkRotation(R_, "vpFeatureTranslationSecondOrder::buildFrom");
   set_t(tx, ty, tz);
   for (unsigned int i = 0; i < 3; ++i)
     for (unsigned int j = 0; j < 3; ++j)
-      cdRc[i][j] = R[i][j];
+      R[i][j] = R_[i][j];
   return *this;
 }
 
 vpFeatureTranslationSecondOrder &vpFeatureTranslationSecondOrder::buildFrom(const vpHomogeneousMatrix &M)
 {
   // Read the entries in place: getRotationMatrix() and getTranslationVector() would allocate.
-  double R[3][3];
+  double Rm[3][3];
   for (unsigned int i = 0; i < 3; ++i)
     for (unsigned int j = 0; j < 3; ++j)
-      R[i][j] = M[i][j];
-  return buildFrom(M[0][3], M[1][3], M[2][3], R);
+      Rm[i][j] = M[i][j];
+  return buildFrom(M[0][3], M[1][3], M[2][3], Rm);
 }
 
 vpFeatureTranslationSecondOrder &vpFeatureTranslationSecondOrder::buildFrom(const vpTranslationVector &t,
-                                                                            const vpRotationMatrix &R)
+                                                                            const vpRotationMatrix &R_)
 {
   double Rm[3][3];
   for (unsigned int i = 0; i < 3; ++i)
     for (unsigned int j = 0; j < 3; ++j)
-      Rm[i][j] = R[i][j];
+      Rm[i][j] = R_[i][j];
   return buildFrom(t[0], t[1], t[2], Rm);
 }
 
 vpFeatureTranslationSecondOrder &vpFeatureTranslationSecondOrder::set_t(double tx, double ty, double tz)
 {
-  sovs_detail::checkFinite(tx, "vpFeatureTranslationSecondOrder", "tx");
-  sovs_detail::checkFinite(ty, "vpFeatureTranslationSecondOrder", "ty");
-  sovs_detail::checkFinite(tz, "vpFeatureTranslationSecondOrder", "tz");
+  sovs_detail::checkFinite(tx, "vpFeatureTranslationSecondOrder::set_t", "tx");
+  sovs_detail::checkFinite(ty, "vpFeatureTranslationSecondOrder::set_t", "ty");
+  sovs_detail::checkFinite(tz, "vpFeatureTranslationSecondOrder::set_t", "tz");
   s[0] = tx;
   s[1] = ty;
   s[2] = tz;
@@ -81,34 +81,80 @@ vpFeatureTranslationSecondOrder &vpFeatureTranslationSecondOrder::set_t(double t
   return *this;
 }
 
-void vpFeatureTranslationSecondOrder::computeInteraction(const Twist &v, unsigned int select, InteractionBlock L,
-                                                         InteractionBlock L_dot) const
+void vpFeatureTranslationSecondOrder::computeFull(const Twist &v, const Twist &v_cd, Matrix36 &Lf, Matrix36 &Lf_dot,
+                                                  Matrix36 &Lf_cd, Matrix36 &Lf_cd_dot) const
 {
-  checkInitialized("vpFeatureTranslationSecondOrder");
-  Eigen::Matrix<double, 3, 6> Lf, Lf_dot;
-  const Eigen::Vector3d w = v.tail<3>();
+  checkInitialized("vpFeatureTranslationSecondOrder::computeInteraction");
+  const Eigen::Vector3d t(s[0], s[1], s[2]);
+  const Eigen::Vector3d w = v.tail<3>(), w_cd = v_cd.tail<3>();
+  Eigen::Matrix3d Rm;
+  for (unsigned int i = 0; i < 3; ++i)
+    for (unsigned int j = 0; j < 3; ++j)
+      Rm(i, j) = R[i][j];
+
+  // The translation column of the relative pose's rate (see the class documentation).
   if (translation == cdMc) {
-    Eigen::Matrix3d R;
-    for (unsigned int i = 0; i < 3; ++i)
-      for (unsigned int j = 0; j < 3; ++j)
-        R(i, j) = cdRc[i][j];
-    Lf << R, Eigen::Matrix3d::Zero();
-    Lf_dot << R * skew(w), Eigen::Matrix3d::Zero();
+    const Eigen::Vector3d t_dot = Rm * v.head<3>() - v_cd.head<3>() + t.cross(w_cd);
+    Lf << Rm, Eigen::Matrix3d::Zero();
+    Lf_dot << Rm * skew(w) - skew(w_cd) * Rm, Eigen::Matrix3d::Zero();
+    Lf_cd << -Eigen::Matrix3d::Identity(), skew(t);
+    Lf_cd_dot << Eigen::Matrix3d::Zero(), skew(t_dot);
   } else {
-    // cMo and cMcd: the translation is a point fixed in the scene seen from the camera, s_dot = -v + [s]x w.
-    const Eigen::Vector3d t(s[0], s[1], s[2]);
-    const Eigen::Vector3d t_dot = -v.head<3>() + t.cross(w);
+    // cMo and cMcd: a point fixed in the scene (cMo) or in c* (cMcd) seen from the camera.
+    Eigen::Vector3d t_dot = -v.head<3>() + t.cross(w);
+    if (translation == cMcd) {
+      t_dot += Rm * v_cd.head<3>();
+      Lf_cd << Rm, Eigen::Matrix3d::Zero();
+      Lf_cd_dot << Rm * skew(w_cd) - skew(w) * Rm, Eigen::Matrix3d::Zero();
+    } else {
+      Lf_cd.setZero();
+      Lf_cd_dot.setZero();
+    }
     Lf << -Eigen::Matrix3d::Identity(), skew(t);
     Lf_dot << Eigen::Matrix3d::Zero(), skew(t_dot);
   }
+  const char *where = "vpFeatureTranslationSecondOrder::computeInteraction";
+  sovs_detail::checkFiniteResult(Lf, where, "L", {s[0], s[1], s[2]});
+  sovs_detail::checkFiniteResult(Lf_dot, where, "L_dot", {s[0], s[1], s[2]});
+  sovs_detail::checkFiniteResult(Lf_cd_dot, where, "L_cd_dot", {s[0], s[1], s[2]});
+}
+
+void vpFeatureTranslationSecondOrder::computeInteraction(const Twist &v, unsigned int select, InteractionBlock L,
+                                                         InteractionBlock L_dot) const
+{
+  Matrix36 Lf, Lf_dot, Lf_cd, Lf_cd_dot;
+  computeFull(v, Twist::Zero(), Lf, Lf_dot, Lf_cd, Lf_cd_dot);
   Eigen::Index row = 0;
-  for (unsigned int i = 0; i < 3; ++i) {
-    if (!(FEATURE_LINE[i] & select))
-      continue;
-    L.row(row) = Lf.row(i);
-    L_dot.row(row) = Lf_dot.row(i);
-    ++row;
-  }
+  for (unsigned int i = 0; i < 3; ++i)
+    if (FEATURE_LINE[i] & select) {
+      L.row(row) = Lf.row(i);
+      L_dot.row(row) = Lf_dot.row(i);
+      ++row;
+    }
+}
+
+void vpFeatureTranslationSecondOrder::computeInteractionWithDesiredMotion(const Twist &v, const Twist &v_cd,
+                                                                          unsigned int select, InteractionBlock L,
+                                                                          InteractionBlock L_dot, InteractionBlock L_cd,
+                                                                          InteractionBlock L_cd_dot) const
+{
+  Matrix36 Lf, Lf_dot, Lf_cd, Lf_cd_dot;
+  computeFull(v, v_cd, Lf, Lf_dot, Lf_cd, Lf_cd_dot);
+  Eigen::Index row = 0;
+  for (unsigned int i = 0; i < 3; ++i)
+    if (FEATURE_LINE[i] & select) {
+      L.row(row) = Lf.row(i);
+      L_dot.row(row) = Lf_dot.row(i);
+      L_cd.row(row) = Lf_cd.row(i);
+      L_cd_dot.row(row) = Lf_cd_dot.row(i);
+      ++row;
+    }
+}
+
+bool vpFeatureTranslationSecondOrder::hasSameTypeAs(const vpBasicFeatureSecondOrder &other) const
+{
+  const vpFeatureTranslationSecondOrder *t = dynamic_cast<const vpFeatureTranslationSecondOrder *>(&other);
+  return t != nullptr && t->translation == translation;
 }
 
 void vpFeatureTranslationSecondOrder::print(unsigned int select) const

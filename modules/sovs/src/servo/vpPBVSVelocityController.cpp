@@ -1,15 +1,25 @@
 #include <cmath>
 
+#include <visp3/core/vpException.h>
 #include <visp3/sovs/vpPBVSVelocityController.h>
-#include <visp3/vs/vpServoException.h>
 
 vpPBVSVelocityController::vpPBVSVelocityController(vpLawType law_, vpTranslationType translation_,
                                                    const vpHomogeneousMatrix &cdMo_)
     : law(law_), translation(translation_),
       t(translation_ == TRANSLATION_CMO ? vpFeatureTranslationSecondOrder::cMo : vpFeatureTranslationSecondOrder::cdMc),
       t_star(t.getFeatureTranslationType()), q(vpFeatureQuaternion::cdRc), q_star(vpFeatureQuaternion::cdRc),
-      tau_stop(0.2), braking(false), v(6, 0.), e(6, 0.), a(6, 0.)
+      tau_stop(0.2), gainsSet(false), braking(false), v(6, 0.), e(6, 0.), a(6, 0.)
 {
+  if (law != FIRST_ORDER && law != SECOND_ORDER)
+    throw vpException(vpException::badValue,
+                      "vpPBVSVelocityController::vpPBVSVelocityController: the law type %d is not FIRST_ORDER (0) or "
+                      "SECOND_ORDER (1)",
+                      static_cast<int>(law));
+  if (translation != TRANSLATION_CDMC && translation != TRANSLATION_CMO)
+    throw vpException(vpException::badValue,
+                      "vpPBVSVelocityController::vpPBVSVelocityController: the translation type %d is not "
+                      "TRANSLATION_CDMC (0) or TRANSLATION_CMO (1)",
+                      static_cast<int>(translation));
   setDesiredPose(cdMo_);
   buildFeatures(cdMo_); // at the goal until the first measurement
   if (law == FIRST_ORDER) {
@@ -37,11 +47,13 @@ void vpPBVSVelocityController::setGains(double kp, double kd)
 {
   if (law == FIRST_ORDER) {
     if (!std::isfinite(kp) || kp < 0.)
-      throw vpServoException(vpServoException::servoError, "vpPBVSVelocityController: kp = %g must be >= 0", kp);
+      throw vpException(vpException::badValue, "vpPBVSVelocityController::setGains: kp = %g must be finite and >= 0",
+                        kp);
     fo.setLambda(kp);
   } else {
     so.setGains(kp, kd);
   }
+  gainsSet = true;
 }
 
 void vpPBVSVelocityController::setErrorDerivative(vpServoSecondOrder::vpErrorDerivativeType type, double dt)
@@ -52,8 +64,8 @@ void vpPBVSVelocityController::setErrorDerivative(vpServoSecondOrder::vpErrorDer
 void vpPBVSVelocityController::setStopTimeConstant(double tau)
 {
   if (!std::isfinite(tau) || tau <= 0.)
-    throw vpServoException(vpServoException::servoError,
-                           "vpPBVSVelocityController: the stop time constant %g s must be > 0", tau);
+    throw vpException(vpException::badValue,
+                      "vpPBVSVelocityController::setStopTimeConstant: the time constant tau = %g s must be > 0", tau);
   tau_stop = tau;
 }
 
@@ -71,7 +83,10 @@ const vpColVector &vpPBVSVelocityController::update(const vpHomogeneousMatrix &c
                                                     double dt)
 {
   if (!std::isfinite(dt) || dt <= 0.)
-    throw vpServoException(vpServoException::servoError, "vpPBVSVelocityController: dt = %g s must be > 0", dt);
+    throw vpException(vpException::badValue, "vpPBVSVelocityController::update: dt = %g s must be > 0", dt);
+  if (law == SECOND_ORDER && !gainsSet)
+    throw vpException(vpException::notInitialized,
+                      "vpPBVSVelocityController::update: the gains were never set; call setGains(kp, kd) first");
   buildFeatures(cMo);
   if (law == FIRST_ORDER) {
     v = fo.computeControlLaw();
@@ -90,7 +105,8 @@ const vpColVector &vpPBVSVelocityController::update(const vpHomogeneousMatrix &c
 const vpColVector &vpPBVSVelocityController::updateWithoutMeasurement(double dt)
 {
   if (!std::isfinite(dt) || dt <= 0.)
-    throw vpServoException(vpServoException::servoError, "vpPBVSVelocityController: dt = %g s must be > 0", dt);
+    throw vpException(vpException::badValue,
+                      "vpPBVSVelocityController::updateWithoutMeasurement: dt = %g s must be > 0", dt);
   v *= std::exp(-dt / tau_stop);
   a = 0.;
   integrator.reset(v);

@@ -1,9 +1,14 @@
+#include <algorithm>
 #include <cmath>
+#include <typeinfo>
 
 #include <Eigen/Geometry>
 
+#include <visp3/core/vpException.h>
+#include <visp3/sovs/vpFeaturePointSecondOrder.h>
+#include <visp3/sovs/vpFeatureQuaternion.h>
+#include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
 #include <visp3/sovs/vpServoSecondOrder.h>
-#include <visp3/vs/vpServoException.h>
 
 namespace
 {
@@ -24,19 +29,79 @@ vpColVector toVisp(const Eigen::VectorXd &x)
   return out;
 }
 
-void checkFiniteVector(const vpColVector &x, const char *name)
+void checkFiniteVector(const vpColVector &x, const char *where, const char *name)
 {
   for (unsigned int i = 0; i < x.size(); ++i)
     if (!std::isfinite(x[i]))
-      throw vpServoException(vpServoException::servoError, "vpServoSecondOrder: %s[%u] is not finite (%g)", name, i,
-                             x[i]);
+      throw vpException(vpException::badValue, "%s: %s[%u] is not finite (%g)", where, name, i, x[i]);
+}
+
+// Throws vpException::fatalError naming the first non-finite component of a computed vector.
+void checkFiniteResult(const Eigen::VectorXd &x, const char *name)
+{
+  if (x.allFinite())
+    return;
+  for (Eigen::Index i = 0; i < x.size(); ++i)
+    if (!std::isfinite(x[i]))
+      throw vpException(vpException::fatalError,
+                        "vpServoSecondOrder::computeControlLaw: %s[%d] = %g is not finite: check the features", name,
+                        static_cast<int>(i), x[i]);
+}
+
+// The sovs features, whose error() is the plain s - s* of vpBasicFeature, computed in place on the hot path.
+bool hasDifferenceError(const vpBasicFeatureSecondOrder &s)
+{
+  const std::type_info &t = typeid(s);
+  return t == typeid(vpFeatureTranslationSecondOrder) || t == typeid(vpFeatureQuaternion) ||
+         t == typeid(vpFeaturePointSecondOrder);
+}
+
+const char *edotName(vpServoSecondOrder::vpErrorDerivativeType type)
+{
+  switch (type) {
+  case vpServoSecondOrder::ERROR_DERIVATIVE_LV:
+    return "L v";
+  case vpServoSecondOrder::ERROR_DERIVATIVE_LV_MINUS_SDOT:
+    return "L v - s*_dot";
+  case vpServoSecondOrder::ERROR_DERIVATIVE_FINITE_DIFFERENCE:
+    return "finite difference";
+  case vpServoSecondOrder::ERROR_DERIVATIVE_FROM_MOTION:
+    return "the desired camera motion";
+  case vpServoSecondOrder::ERROR_DERIVATIVE_OBSERVER:
+    return "observer";
+  }
+  return "?";
 }
 } // namespace
 
 vpServoSecondOrder::vpServoSecondOrder()
     : dim(0), lType(vpServo::CURRENT), edotType(ERROR_DERIVATIVE_LV), kp(0.), kd(0.), dt_fd(0.), threshold(1e-6),
-      hasPrevious(false), rank(0)
+      omega_o(15.), gainsSet(false), motionSet(false), hasPrevious(false), rank(0), v_cd(Vector6::Zero()),
+      v_cd_dot(Vector6::Zero()), obs_gain(Eigen::Vector3d::Zero())
 {
+}
+
+vpServoSecondOrder::~vpServoSecondOrder()
+{
+  for (const Entry &f : features) {
+    if (!f.alive)
+      continue;
+    vpBasicFeatureSecondOrder *held[2] = {f.s, f.owned_star ? nullptr : f.s_star};
+    for (vpBasicFeatureSecondOrder *p : held)
+      if (p != nullptr) {
+        std::vector<vpServoSecondOrder *> &tasks = p->tasks;
+        const auto it = std::find(tasks.begin(), tasks.end(), this);
+        if (it != tasks.end())
+          tasks.erase(it);
+      }
+  }
+}
+
+void vpServoSecondOrder::forgetFeature(const vpBasicFeatureSecondOrder *p)
+{
+  for (Entry &f : features)
+    if (f.s == p || f.s_star == p)
+      f.alive = false;
 }
 
 void vpServoSecondOrder::addFeature(vpBasicFeatureSecondOrder &s, vpBasicFeatureSecondOrder &s_star,
@@ -54,40 +119,50 @@ void vpServoSecondOrder::addEntry(vpBasicFeatureSecondOrder &s, vpBasicFeatureSe
 {
   const unsigned int d = s.getDimension(select);
   if (d == 0)
-    throw vpServoException(vpServoException::noFeatureError,
-                           "vpServoSecondOrder::addFeature: the selection 0x%x keeps no component of the feature",
-                           select);
-  if (s_star == nullptr) {
-    // Zero desired value: the feature's own duplicate, as vpServo does.
+    throw vpException(vpException::badValue,
+                      "vpServoSecondOrder::addFeature: the selection 0x%x keeps no component of the feature", select);
+  const bool owned = (s_star == nullptr);
+  if (owned) {
+    // Zero desired value: the feature's own duplicate, as vpServo does; marked as vpServo's so that it counts as
+    // built, as the init() state of vpServo's duplicates does.
     ownedDesired.emplace_back(static_cast<vpBasicFeatureSecondOrder *>(s.duplicate()));
     s_star = ownedDesired.back().get();
+    s_star->setDeallocate(vpBasicFeature::vpServo);
   }
+  Entry f{&s, s_star, select, d, owned, hasDifferenceError(s)};
+  checkEntry(f, static_cast<unsigned int>(features.size()), "vpServoSecondOrder::addFeature");
   if (s_star->getDimension(select) != d)
     throw vpException(vpException::dimensionError,
                       "vpServoSecondOrder::addFeature: s has %u selected components but s* has %u", d,
                       s_star->getDimension(select));
-  features.push_back(Entry{&s, s_star, select, d});
+  features.push_back(f);
+  s.tasks.push_back(this);
+  if (!owned)
+    s_star->tasks.push_back(this);
   dim += d;
   resize();
+}
+
+void vpServoSecondOrder::checkEntry(const Entry &f, unsigned int index, const char *where) const
+{
+  if (!f.alive)
+    throw vpException(vpException::notInitialized,
+                      "%s: feature %u or its desired feature was destroyed while the task still held it", where, index);
+  if (!f.s->hasSameTypeAs(*f.s_star))
+    throw vpException(vpException::badValue,
+                      "%s: the desired feature of feature %u (%s) is not of the type and representation of the "
+                      "current one (%s)",
+                      where, index, typeid(*f.s_star).name(), typeid(*f.s).name());
 }
 
 void vpServoSecondOrder::resize()
 {
   const Eigen::Index n = dim;
-  e.setZero(n);
-  e_prev.setZero(n);
-  e_dot.setZero(n);
-  sd_dot.setZero(n);
-  sd_ddot.setZero(n);
-  rhs.setZero(n);
-  values.setZero(n);
-  values_star.setZero(n);
-  L.setZero(n, 6);
-  L_dot.setZero(n, 6);
-  L_star.setZero(n, 6);
-  L_star_dot.setZero(n, 6);
-  L_hat.setZero(n, 6);
-  L_hat_dot.setZero(n, 6);
+  for (Eigen::VectorXd *x : {&e, &e_prev, &e_dot, &sd_dot, &sd_ddot, &rhs, &values, &values_star, &r_star, &d_star,
+                             &obs_e, &obs_e_dot, &obs_d, &obs_nu, &u})
+    x->setZero(n);
+  for (MatrixX6 *M : {&L, &L_dot, &L_star, &L_star_dot, &L_hat, &L_hat_dot, &L_cd, &L_cd_dot})
+    M->setZero(n, 6);
   Lp.setZero(6, n);
   hasPrevious = false;
 }
@@ -95,30 +170,81 @@ void vpServoSecondOrder::resize()
 void vpServoSecondOrder::setInteractionMatrixType(const vpServo::vpServoIteractionMatrixType &type)
 {
   if (type != vpServo::CURRENT && type != vpServo::DESIRED && type != vpServo::MEAN)
-    throw vpServoException(vpServoException::servoError,
-                           "vpServoSecondOrder: interaction matrix type %d is not CURRENT, DESIRED or MEAN",
-                           static_cast<int>(type));
+    throw vpException(vpException::badValue,
+                      "vpServoSecondOrder::setInteractionMatrixType: type %d is not CURRENT, DESIRED or MEAN",
+                      static_cast<int>(type));
   lType = type;
 }
 
 void vpServoSecondOrder::setGains(double kp_, double kd_)
 {
   if (!std::isfinite(kp_) || kp_ < 0.)
-    throw vpServoException(vpServoException::servoError, "vpServoSecondOrder: kp = %g must be finite and >= 0", kp_);
+    throw vpException(vpException::badValue, "vpServoSecondOrder::setGains: kp = %g must be finite and >= 0", kp_);
   if (!std::isfinite(kd_) || kd_ < 0.)
-    throw vpServoException(vpServoException::servoError, "vpServoSecondOrder: kd = %g must be finite and >= 0", kd_);
+    throw vpException(vpException::badValue, "vpServoSecondOrder::setGains: kd = %g must be finite and >= 0", kd_);
   kp = kp_;
   kd = kd_;
+  gainsSet = true;
 }
 
 void vpServoSecondOrder::setErrorDerivative(vpErrorDerivativeType type, double dt)
 {
-  if (type == ERROR_DERIVATIVE_FINITE_DIFFERENCE && !(std::isfinite(dt) && dt > 0.))
-    throw vpServoException(vpServoException::servoError,
-                           "vpServoSecondOrder: the finite-difference time step dt = %g s must be > 0", dt);
+  const int t = static_cast<int>(type);
+  if (t < ERROR_DERIVATIVE_LV || t > ERROR_DERIVATIVE_OBSERVER)
+    throw vpException(vpException::badValue,
+                      "vpServoSecondOrder::setErrorDerivative: the estimator %d is not one of ERROR_DERIVATIVE_LV (0) "
+                      "to ERROR_DERIVATIVE_OBSERVER (4)",
+                      t);
+  const bool needs_dt = (type == ERROR_DERIVATIVE_FINITE_DIFFERENCE || type == ERROR_DERIVATIVE_OBSERVER);
+  if (needs_dt && !(std::isfinite(dt) && dt > 0.))
+    throw vpException(vpException::badValue, "vpServoSecondOrder::setErrorDerivative: the period dt = %g s must be > 0",
+                      dt);
   edotType = type;
   dt_fd = dt;
   hasPrevious = false;
+  updateObserverGains();
+}
+
+void vpServoSecondOrder::setObserverBandwidth(double omega)
+{
+  if (!std::isfinite(omega) || omega <= 0.)
+    throw vpException(vpException::badValue,
+                      "vpServoSecondOrder::setObserverBandwidth: omega_o = %g rad/s must be finite and > 0", omega);
+  omega_o = omega;
+  hasPrevious = false;
+  updateObserverGains();
+}
+
+void vpServoSecondOrder::updateObserverGains()
+{
+  if (dt_fd <= 0.)
+    return;
+  // Eigenvalues of (I - K C) A at the discrete images of a third-order Butterworth pattern of radius omega_o, the
+  // pole pattern of the steady-state Kalman filter of this chain of integrators driven by white noise on d_dot.
+  // With (z - z1)(z^2 - 2 r cos(th) z + r^2) = z^3 + c2 z^2 + c1 z + c0 (derivation in the class documentation):
+  const double T = dt_fd, wT = omega_o * T;
+  const double z1 = std::exp(-wT), r = std::exp(-0.5 * wT), th = 0.5 * std::sqrt(3.) * wT;
+  const double c2 = -(z1 + 2. * r * std::cos(th)), c1 = r * r + 2. * z1 * r * std::cos(th), c0 = -z1 * r * r;
+  obs_gain << 1. + c0, (3. - 3. * c0 - c1 + c2) / (2. * T), (1. + c0 + c1 + c2) / (T * T);
+}
+
+void vpServoSecondOrder::setDesiredCameraMotion(const vpColVector &v_star, const vpColVector &a_star)
+{
+  const char *where = "vpServoSecondOrder::setDesiredCameraMotion";
+  if (v_star.size() != 6)
+    throw vpException(vpException::dimensionError, "%s: v_star must have 6 values (v, w), got %u", where,
+                      v_star.size());
+  if (a_star.size() != 6)
+    throw vpException(vpException::dimensionError, "%s: a_star must have 6 values, got %u", where, a_star.size());
+  checkFiniteVector(v_star, where, "v_star");
+  checkFiniteVector(a_star, where, "a_star");
+  for (unsigned int i = 0; i < 6; ++i) {
+    v_cd[i] = v_star[i];
+    v_cd_dot[i] = a_star[i];
+  }
+  // Classical acceleration to body-twist rate: v_dot = a + [v x w; 0].
+  v_cd_dot.head<3>() += v_cd.head<3>().cross(v_cd.tail<3>());
+  motionSet = true;
 }
 
 void vpServoSecondOrder::setDesiredFeatureRate(const vpColVector &s_star_dot)
@@ -127,7 +253,7 @@ void vpServoSecondOrder::setDesiredFeatureRate(const vpColVector &s_star_dot)
     throw vpException(vpException::dimensionError,
                       "vpServoSecondOrder::setDesiredFeatureRate: s*_dot has %u values, the task has dimension %u",
                       s_star_dot.size(), dim);
-  checkFiniteVector(s_star_dot, "s*_dot");
+  checkFiniteVector(s_star_dot, "vpServoSecondOrder::setDesiredFeatureRate", "s*_dot");
   for (unsigned int i = 0; i < dim; ++i)
     sd_dot[i] = s_star_dot[i];
 }
@@ -139,7 +265,7 @@ void vpServoSecondOrder::setDesiredFeatureAcceleration(const vpColVector &s_star
                       "vpServoSecondOrder::setDesiredFeatureAcceleration: s*_ddot has %u values, the task has "
                       "dimension %u",
                       s_star_ddot.size(), dim);
-  checkFiniteVector(s_star_ddot, "s*_ddot");
+  checkFiniteVector(s_star_ddot, "vpServoSecondOrder::setDesiredFeatureAcceleration", "s*_ddot");
   for (unsigned int i = 0; i < dim; ++i)
     sd_ddot[i] = s_star_ddot[i];
 }
@@ -147,8 +273,8 @@ void vpServoSecondOrder::setDesiredFeatureAcceleration(const vpColVector &s_star
 void vpServoSecondOrder::setPseudoInverseThreshold(double t)
 {
   if (!std::isfinite(t) || t < 0. || t >= 1.)
-    throw vpServoException(vpServoException::servoError,
-                           "vpServoSecondOrder: the pseudo-inverse threshold %g must be in [0, 1)", t);
+    throw vpException(vpException::badValue,
+                      "vpServoSecondOrder::setPseudoInverseThreshold: the threshold %g must be in [0, 1)", t);
   threshold = t;
 }
 
@@ -164,48 +290,85 @@ vpColVector vpServoSecondOrder::computeControlLaw(const vpColVector &v)
   return a;
 }
 
+void vpServoSecondOrder::computeError(const Entry &f, Eigen::Index row)
+{
+  if (f.own_error) {
+    f.s->selectedValues(f.select, values.data() + row);
+    f.s_star->selectedValues(f.select, values_star.data() + row);
+    e.segment(row, f.dim) = values.segment(row, f.dim) - values_star.segment(row, f.dim);
+    return;
+  }
+  const vpColVector ek = f.s->error(*f.s_star, f.select);
+  if (ek.size() != f.dim)
+    throw vpException(vpException::dimensionError,
+                      "vpServoSecondOrder::computeControlLaw: error() of feature at row %d returned %u values for %u "
+                      "selected components",
+                      static_cast<int>(row), ek.size(), f.dim);
+  for (unsigned int i = 0; i < f.dim; ++i)
+    e[row + i] = ek[i];
+}
+
 void vpServoSecondOrder::computeControlLaw(const vpColVector &v, vpColVector &a)
 {
+  const char *where = "vpServoSecondOrder::computeControlLaw";
   if (features.empty())
-    throw vpServoException(vpServoException::noFeatureError,
-                           "vpServoSecondOrder::computeControlLaw: no feature was added to the task");
+    throw vpException(vpException::notInitialized, "%s: no feature was added to the task; call addFeature() first",
+                      where);
+  if (!gainsSet)
+    throw vpException(vpException::notInitialized, "%s: the gains were never set; call setGains(kp, kd) first", where);
+  if (edotType == ERROR_DERIVATIVE_FROM_MOTION && !motionSet)
+    throw vpException(vpException::notInitialized,
+                      "%s: ERROR_DERIVATIVE_FROM_MOTION needs the desired camera motion; call "
+                      "setDesiredCameraMotion() first",
+                      where);
   if (v.size() != 6)
-    throw vpException(vpException::dimensionError,
-                      "vpServoSecondOrder::computeControlLaw: the camera twist must have 6 values, got %u", v.size());
-  checkFiniteVector(v, "v");
+    throw vpException(vpException::dimensionError, "%s: the camera twist must have 6 values, got %u", where, v.size());
+  checkFiniteVector(v, where, "v");
   Vector6 tw;
   for (unsigned int i = 0; i < 6; ++i)
     tw[i] = v[i];
 
   const Vector6 zero = Vector6::Zero();
   Eigen::Index row = 0;
-  for (const Entry &f : features) {
-    f.s->computeInteraction(tw, f.select, L.middleRows(row, f.dim), L_dot.middleRows(row, f.dim));
-    f.s->selectedValues(f.select, values.data() + row);
-    f.s_star->selectedValues(f.select, values_star.data() + row);
-    if (lType != vpServo::CURRENT)
-      f.s_star->computeInteraction(zero, f.select, L_star.middleRows(row, f.dim), L_star_dot.middleRows(row, f.dim));
+  for (unsigned int k = 0; k < features.size(); ++k) {
+    const Entry &f = features[k];
+    checkEntry(f, k, where);
+    if (!f.owned_star && !f.s_star->isInitialized())
+      throw vpException(vpException::notInitialized,
+                        "%s: the desired feature of feature %u was never built; call its buildFrom() first", where, k);
+    auto Lk = L.middleRows(row, f.dim), Lk_dot = L_dot.middleRows(row, f.dim);
+    auto Lk_star = L_star.middleRows(row, f.dim), Lk_star_dot = L_star_dot.middleRows(row, f.dim);
+    if (motionSet)
+      f.s->computeInteractionWithDesiredMotion(tw, v_cd, f.select, Lk, Lk_dot, L_cd.middleRows(row, f.dim),
+                                               L_cd_dot.middleRows(row, f.dim));
+    else
+      f.s->computeInteraction(tw, f.select, Lk, Lk_dot);
+    computeError(f, row);
+
+    // A scene feature's s* is seen from c*, which moves with v_cd; a relative feature's s* is constant. The type can
+    // change with the features' setters, so it is read at every call.
+    const bool relative = f.s->dependsOnDesiredFrame();
+    const bool star_moves = motionSet && !relative;
+    if (star_moves || lType != vpServo::CURRENT)
+      f.s_star->computeInteraction(star_moves ? v_cd : zero, f.select, Lk_star, Lk_star_dot);
+    if (motionSet) {
+      auto r = r_star.segment(row, f.dim), d = d_star.segment(row, f.dim);
+      if (relative) {
+        r.noalias() = L_cd.middleRows(row, f.dim).lazyProduct(v_cd);
+        d.noalias() = L_cd.middleRows(row, f.dim).lazyProduct(v_cd_dot);
+        d.noalias() += L_cd_dot.middleRows(row, f.dim).lazyProduct(v_cd);
+      } else {
+        r.noalias() = -Lk_star.lazyProduct(v_cd);
+        d.noalias() = -Lk_star.lazyProduct(v_cd_dot);
+        d.noalias() -= Lk_star_dot.lazyProduct(v_cd);
+      }
+    }
     row += f.dim;
   }
-  e = values - values_star;
+  checkFiniteResult(e, "e");
 
-  switch (edotType) {
-  case ERROR_DERIVATIVE_LV:
-    e_dot.noalias() = L.lazyProduct(tw);
-    break;
-  case ERROR_DERIVATIVE_LV_MINUS_SDOT:
-    e_dot.noalias() = L.lazyProduct(tw);
-    e_dot -= sd_dot;
-    break;
-  case ERROR_DERIVATIVE_FINITE_DIFFERENCE:
-    if (hasPrevious) {
-      e_dot = (e - e_prev) / dt_fd;
-    } else {
-      e_dot.noalias() = L.lazyProduct(tw);
-      e_dot -= sd_dot;
-    }
-    break;
-  }
+  estimateErrorDerivative(tw);
+  checkFiniteResult(e_dot, "e_dot");
   e_prev = e;
   hasPrevious = true;
 
@@ -224,11 +387,16 @@ void vpServoSecondOrder::computeControlLaw(const vpColVector &v, vpColVector &a)
     break;
   }
 
-  // (20): a = L_hat^+ (s*_ddot - kd e_dot - kp e - L [v x w; 0] - L_hat_dot v)
+  // (20) with the desired motion: a = L_hat^+ (s*_ddot - d* - kd e_dot - kp e - L [v x w; 0] - L_hat_dot v), where
+  // the observer's d_hat stands for the unknown part of -d*.
   Vector6 coriolis;
   coriolis.head<3>() = tw.head<3>().cross(tw.tail<3>());
   coriolis.tail<3>().setZero();
   rhs = sd_ddot - kd * e_dot - kp * e;
+  if (motionSet)
+    rhs -= d_star;
+  if (edotType == ERROR_DERIVATIVE_OBSERVER)
+    rhs -= obs_d;
   rhs.noalias() -= L.lazyProduct(coriolis);
   rhs.noalias() -= L_hat_dot.lazyProduct(tw);
   pseudoInverse();
@@ -236,13 +404,67 @@ void vpServoSecondOrder::computeControlLaw(const vpColVector &v, vpColVector &a)
   if (a.size() != 6)
     a.resize(6, false);
   const Vector6 acc = Lp.lazyProduct(rhs);
-  for (unsigned int i = 0; i < 6; ++i) {
+  for (unsigned int i = 0; i < 6; ++i)
     if (!std::isfinite(acc[i]))
-      throw vpServoException(vpServoException::servoError,
-                             "vpServoSecondOrder::computeControlLaw: acceleration component %u is not finite (%g): "
-                             "check the features",
-                             i, acc[i]);
+      throw vpException(vpException::fatalError, "%s: acceleration component %u is not finite (%g): check the features",
+                        where, i, acc[i]);
+  for (unsigned int i = 0; i < 6; ++i)
     a[i] = acc[i];
+
+  if (edotType == ERROR_DERIVATIVE_OBSERVER) {
+    // What the commanded acceleration makes of e_ddot until the next call: the observer's input.
+    u.noalias() = L.lazyProduct(acc + coriolis);
+    u.noalias() += L_dot.lazyProduct(tw);
+    u -= sd_ddot;
+    if (motionSet)
+      u += d_star;
+  }
+}
+
+void vpServoSecondOrder::estimateErrorDerivative(const Vector6 &tw)
+{
+  // e_dot from the twists alone: exact for a fixed s* (LV) or a known motion of it.
+  auto fromTwists = [&] {
+    e_dot.noalias() = L.lazyProduct(tw);
+    e_dot -= sd_dot;
+    if (motionSet)
+      e_dot += r_star;
+  };
+  switch (edotType) {
+  case ERROR_DERIVATIVE_LV:
+    e_dot.noalias() = L.lazyProduct(tw);
+    break;
+  case ERROR_DERIVATIVE_LV_MINUS_SDOT:
+    e_dot.noalias() = L.lazyProduct(tw);
+    e_dot -= sd_dot;
+    break;
+  case ERROR_DERIVATIVE_FINITE_DIFFERENCE:
+    if (hasPrevious)
+      e_dot = (e - e_prev) / dt_fd;
+    else
+      fromTwists();
+    break;
+  case ERROR_DERIVATIVE_FROM_MOTION:
+    fromTwists();
+    break;
+  case ERROR_DERIVATIVE_OBSERVER:
+    if (hasPrevious) {
+      // Prediction over T with the previous call's u and d_hat held, then correction by the measured error.
+      const double T = dt_fd;
+      obs_e += T * obs_e_dot + 0.5 * T * T * (u + obs_d);
+      obs_e_dot += T * (u + obs_d);
+      obs_nu = e - obs_e;
+      obs_e += obs_gain[0] * obs_nu;
+      obs_e_dot += obs_gain[1] * obs_nu;
+      obs_d += obs_gain[2] * obs_nu;
+    } else {
+      fromTwists();
+      obs_e = e;
+      obs_e_dot = e_dot;
+      obs_d.setZero();
+    }
+    e_dot = obs_e_dot;
+    break;
   }
 }
 
@@ -251,6 +473,11 @@ void vpServoSecondOrder::pseudoInverse()
   // L^+ = (L^T L)^+ L^T through the 6x6 normal matrix: fixed size, no allocation. Lazy products keep Eigen's
   // blocked GEMM, made for large matrices, out of these 6 x n ones.
   const Matrix6 A = L_hat.transpose().lazyProduct(L_hat);
+  if (!A.allFinite())
+    throw vpException(vpException::fatalError,
+                      "vpServoSecondOrder::computeControlLaw: L^T L is not finite (the interaction matrix reaches %g): "
+                      "check the features",
+                      L_hat.cwiseAbs().maxCoeff());
 
   // Well-conditioned case (all PBVS and IBVS tasks away from singularities): invert by Cholesky. The 1-norm
   // condition number is within a factor 6 of lambda_max / lambda_min; below 1e10 every singular value is far above
@@ -294,6 +521,14 @@ vpColVector vpServoSecondOrder::getErrorDerivative() const
 {
   return toVisp(e_dot);
 }
+vpColVector vpServoSecondOrder::getObserverDisturbance() const
+{
+  return toVisp(edotType == ERROR_DERIVATIVE_OBSERVER ? obs_d : Eigen::VectorXd(Eigen::VectorXd::Zero(dim)));
+}
+vpColVector vpServoSecondOrder::getDesiredMotionFeedForward() const
+{
+  return toVisp(motionSet ? Eigen::VectorXd(-d_star) : Eigen::VectorXd(Eigen::VectorXd::Zero(dim)));
+}
 vpMatrix vpServoSecondOrder::getInteractionMatrix() const
 {
   return toVisp(Eigen::MatrixXd(L));
@@ -314,11 +549,15 @@ vpMatrix vpServoSecondOrder::getPseudoInverse() const
 void vpServoSecondOrder::print(std::ostream &os) const
 {
   const char *types[] = {"CURRENT", "DESIRED", "MEAN"};
-  const char *edots[] = {"L v", "L v - s*_dot", "finite difference"};
   os << "Second-order visual servoing task: " << features.size() << " feature(s), dimension " << dim << "\n"
-     << "  kp = " << kp << " 1/s^2, kd = " << kd << " 1/s, interaction matrix "
-     << types[lType == vpServo::DESIRED ? 1 : (lType == vpServo::MEAN ? 2 : 0)] << ", e_dot from " << edots[edotType];
-  if (edotType == ERROR_DERIVATIVE_FINITE_DIFFERENCE)
+     << "  kp = " << kp << " 1/s^2, kd = " << kd << " 1/s" << (gainsSet ? "" : " (not set)") << ", interaction matrix "
+     << types[lType == vpServo::DESIRED ? 1 : (lType == vpServo::MEAN ? 2 : 0)] << ", e_dot from "
+     << edotName(edotType);
+  if (edotType == ERROR_DERIVATIVE_FINITE_DIFFERENCE || edotType == ERROR_DERIVATIVE_OBSERVER)
     os << " (dt = " << dt_fd << " s)";
+  if (edotType == ERROR_DERIVATIVE_OBSERVER)
+    os << ", observer bandwidth " << omega_o << " rad/s";
+  if (motionSet)
+    os << "\n  desired camera twist " << v_cd.transpose();
   os << "\n  e = " << e.transpose() << "\n  e_dot = " << e_dot.transpose() << "\n  rank = " << rank << std::endl;
 }

@@ -1,5 +1,6 @@
 // The second-order model (16): along an analytic camera motion with varying twist and known classical acceleration,
-// the numerical s_ddot equals L (a + [v x w; 0]) + L_dot v for every feature type.
+// the numerical s_ddot equals L (a + [v x w; 0]) + L_dot v for every feature type, and with the desired frame moving
+// as well, the terms of its twist and acceleration complete it.
 #include <cstdio>
 #include <functional>
 #include <memory>
@@ -145,4 +146,68 @@ TEST(SecondOrderModel, ImagePoint)
       return std::unique_ptr<vpBasicFeatureSecondOrder>(std::move(f));
     };
   });
+}
+
+namespace
+{
+// Builds the feature from the camera pose and the desired camera pose in the world.
+typedef std::function<std::unique_ptr<vpBasicFeatureSecondOrder>(const vpHomogeneousMatrix &wMc,
+                                                                 const vpHomogeneousMatrix &wMcd)>
+    TwoFrameBuilder;
+
+template <typename Feature, typename Type> TwoFrameBuilder relativeBuilder(Type type, bool from_cdMc)
+{
+  return [type, from_cdMc](const vpHomogeneousMatrix &wMc, const vpHomogeneousMatrix &wMcd) {
+    std::unique_ptr<Feature> f(new Feature(type));
+    f->buildFrom(from_cdMc ? wMcd.inverse() * wMc : wMc.inverse() * wMcd);
+    return std::unique_ptr<vpBasicFeatureSecondOrder>(std::move(f));
+  };
+}
+
+// The second-order model with both frames moving along analytic motions of varying twist:
+// s_ddot = L v_dot + L_dot v + L_cd v*_dot + L_cd_dot v*. These features are bounded (|s| < 2), so the rounding of the
+// second difference, 50 eps |s| / h^2, stays below 1e-9 and truncation far below: 1e-8 is ten times that (2.3e-9
+// measured). The desired frame's terms must reach 1e-2 so that leaving either out would fail.
+const double two_frame_tolerance = 1e-8;
+void checkTwoFrameModel(const char *name, unsigned int seed, const TwoFrameBuilder &build)
+{
+  Random rng(seed);
+  double worst = 0., largest_cd = 0.;
+  for (unsigned int k = 0; k < samples; ++k) {
+    const AnalyticMotion camera = AnalyticMotion::random(rng, rng.pose(0.5, M_PI / 3.));
+    const AnalyticMotion desired = AnalyticMotion::random(rng, rng.pose(0.5, M_PI / 3.));
+    Eigen::VectorXd s[5];
+    for (int i = 0; i < 5; ++i)
+      s[i] = toEigenX(build(camera.wMc((i - 2) * h), desired.wMc((i - 2) * h))->get_s());
+    const Eigen::VectorXd s_ddot_fd = (-s[0] + 16. * s[1] - 30. * s[2] + 16. * s[3] - s[4]) / (12. * h * h);
+
+    const Vector6 v = camera.twist(0.), a = camera.acceleration(0.);
+    const Vector6 v_cd = desired.twist(0.), a_cd = desired.acceleration(0.);
+    std::unique_ptr<vpBasicFeatureSecondOrder> f = build(camera.wMc(0.), desired.wMc(0.));
+    const Eigen::MatrixXd L = toEigen(f->interaction());
+    const Eigen::MatrixXd L_dot = toEigen(f->interactionDerivative(toVisp(v), toVisp(v_cd)));
+    const Eigen::MatrixXd L_cd = toEigen(f->interactionDesiredFrame());
+    const Eigen::MatrixXd L_cd_dot = toEigen(f->interactionDesiredFrameDerivative(toVisp(v), toVisp(v_cd)));
+    const Eigen::VectorXd cd_terms = L_cd * twistRate(v_cd, a_cd) + L_cd_dot * v_cd;
+    const Eigen::VectorXd s_ddot = L * twistRate(v, a) + L_dot * v + cd_terms;
+
+    const double dev = (s_ddot - s_ddot_fd).cwiseAbs().maxCoeff();
+    EXPECT_LT(dev, two_frame_tolerance) << name << " sample " << k;
+    worst = std::max(worst, dev);
+    largest_cd = std::max(largest_cd, cd_terms.cwiseAbs().maxCoeff());
+  }
+  EXPECT_GT(largest_cd, 1e-2) << name << ": the motions do not exercise the desired frame's terms";
+  std::printf("%-22s c* moving: max |s_ddot - FD| = %.2e   (max |L_cd v*_dot + L_cd_dot v*| = %.2f)\n", name, worst,
+              largest_cd);
+}
+} // namespace
+
+TEST(SecondOrderModel, DesiredFrameMovingRelativeFeatures)
+{
+  checkTwoFrameModel("quaternion cdRc", 21, relativeBuilder<vpFeatureQuaternion>(vpFeatureQuaternion::cdRc, true));
+  checkTwoFrameModel("quaternion cRcd", 22, relativeBuilder<vpFeatureQuaternion>(vpFeatureQuaternion::cRcd, false));
+  checkTwoFrameModel("translation cdMc", 23,
+                     relativeBuilder<vpFeatureTranslationSecondOrder>(vpFeatureTranslationSecondOrder::cdMc, true));
+  checkTwoFrameModel("translation cMcd", 24,
+                     relativeBuilder<vpFeatureTranslationSecondOrder>(vpFeatureTranslationSecondOrder::cMcd, false));
 }

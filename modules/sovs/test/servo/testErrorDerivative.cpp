@@ -159,3 +159,71 @@ TEST(ErrorDerivative, TrackingAMovingDesiredFeature)
   EXPECT_GT(lv, 0.02);
   EXPECT_GT(lv, 100. * std::max(lv_sdot, fd));
 }
+
+namespace
+{
+// The desired camera translates with a constant acceleration A (in the base frame), from rest, without rotating. For
+// s = (c* t_c, q) the error then obeys e_ddot = c*Rc a + d exactly, with the constant d = -c*Rb A on the translation
+// and 0 on the rotation: the observer's model holds, and with a law at 20 Hz its estimate must converge to d, and the
+// error to zero, which no estimator of the paper achieves.
+struct ObserverRun {
+  double d_error_1s = 0.; // max |d_hat - d| at t = 1 s, relative to |d|
+  double d_error = 0.;    // max |d_hat - d| at the end (m/s^2)
+  double e_final = 0.;    // max |e| at the end
+  double e_dot_final = 0.;
+};
+
+ObserverRun constantAcceleration(vpServoSecondOrder::vpErrorDerivativeType type)
+{
+  const double T = 0.05;
+  const Eigen::Vector3d A(0.05, -0.03, 0.02);
+  const Eigen::Matrix3d bRcd = rotationOf(scene.bMcd);
+  const Eigen::Vector3d d_true = -bRcd.transpose() * A;
+  vpFeatureTranslationSecondOrder t(vpFeatureTranslationSecondOrder::cdMc);
+  vpFeatureQuaternion q;
+  vpServoSecondOrder task;
+  task.addFeature(t);
+  task.addFeature(q);
+  task.setGains(paperKp, paperKd);
+  task.setErrorDerivative(type, T);
+  FreeFlyingCamera camera(scene.bMcd);
+  ObserverRun r;
+  for (unsigned int k = 0; k <= 200; ++k) {
+    const double time = k * T;
+    const vpHomogeneousMatrix bMcd = makePose(bRcd, translationOf(scene.bMcd) + 0.5 * A * time * time);
+    const vpHomogeneousMatrix cdMc = bMcd.inverse() * camera.wMc;
+    t.buildFrom(cdMc);
+    q.buildFrom(cdMc);
+    const vpColVector a = task.computeControlLaw(toVisp(camera.v));
+    const Eigen::VectorXd d_hat = toEigenX(task.getObserverDisturbance());
+    const double d_error =
+        std::max((d_hat.head<3>() - d_true).cwiseAbs().maxCoeff(), d_hat.tail<3>().cwiseAbs().maxCoeff());
+    if (k == 20)
+      r.d_error_1s = d_error / d_true.cwiseAbs().maxCoeff();
+    r.d_error = d_error;
+    r.e_final = task.getError().infinityNorm();
+    r.e_dot_final = task.getErrorDerivative().infinityNorm();
+    camera.step(toEigen(a), T, 50);
+  }
+  return r;
+}
+} // namespace
+
+TEST(ErrorDerivative, ObserverRejectsAConstantDesiredAcceleration)
+{
+  const ObserverRun obs = constantAcceleration(vpServoSecondOrder::ERROR_DERIVATIVE_OBSERVER);
+  const ObserverRun lv = constantAcceleration(vpServoSecondOrder::ERROR_DERIVATIVE_LV);
+  std::printf("constant desired acceleration, 20 Hz: observer |d_hat - d| %.1e (relative) at 1 s, %.1e m/s^2 at 10 s, "
+              "|e| %.1e, |e_dot| %.1e at 10 s; L v: |e| %.2e at 10 s\n",
+              obs.d_error_1s, obs.d_error, obs.e_final, obs.e_dot_final, lv.e_final);
+  // The observer's slowest eigenvalues (default 15 rad/s) have the modulus e^{-0.375} = 0.69 per period, 5e-4 after
+  // 20 periods (3.6e-4 measured). After 200 periods only rounding is left (1e-13 measured): 1e-11 leaves two decades
+  // for the rounding of other compilers and flags, eleven below |d|.
+  EXPECT_LT(obs.d_error_1s, 1e-3);
+  EXPECT_LT(obs.d_error, 1e-11);
+  EXPECT_LT(obs.e_final, 1e-11);
+  EXPECT_LT(obs.e_dot_final, 1e-11);
+  // L v damps the camera's own velocity instead of the error's rate: the error grows with the desired frame's speed,
+  // to kd |v*| / kp ~ 0.3 m at 10 s.
+  EXPECT_GT(lv.e_final, 0.1);
+}

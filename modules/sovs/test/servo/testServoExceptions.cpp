@@ -1,5 +1,9 @@
-// Bad inputs to the tasks and the integrator are refused with a coded exception whose message names the value.
+// Bad inputs to the tasks and the integrator are refused with a coded exception whose message names the value. The
+// second-order task and the PBVS controller follow the codes of vpException: badValue for a bad value,
+// dimensionError for a size, notInitialized for a call before its setup, fatalError for a non-finite result.
 #include <limits>
+#include <memory>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -8,8 +12,8 @@
 #include <visp3/sovs/vpFeatureQuaternion.h>
 #include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
 #include <visp3/sovs/vpServoFirstOrderAcceleration.h>
+#include <visp3/sovs/vpPBVSVelocityController.h>
 #include <visp3/sovs/vpServoSecondOrder.h>
-#include <visp3/visual_features/vpFeatureException.h>
 #include <visp3/vs/vpServoException.h>
 
 #include "../sovsTestSupport.h"
@@ -21,6 +25,8 @@ namespace
 const double NaN = std::numeric_limits<double>::quiet_NaN();
 const int servoError = vpServoException::servoError;
 const int dimensionError = vpException::dimensionError;
+const int badValue = vpException::badValue;
+const int notInitialized = vpException::notInitialized;
 
 // A valid 6-dimensional PBVS task.
 struct Task {
@@ -42,21 +48,42 @@ struct Task {
 TEST(ServoExceptions, EmptyTask)
 {
   vpServoSecondOrder task;
-  EXPECT_TRUE(throwsWith<vpServoException>([&] { task.computeControlLaw(vpColVector(6, 0.)); },
-                                           vpServoException::noFeatureError, {"no feature"}));
+  task.setGains(1., 1.);
+  EXPECT_TRUE(throwsWith<vpException>([&] { task.computeControlLaw(vpColVector(6, 0.)); }, notInitialized,
+                                      {"vpServoSecondOrder::computeControlLaw", "no feature", "addFeature()"}));
 }
 
-TEST(ServoExceptions, FeatureAndDesiredOfDifferentSizes)
+TEST(ServoExceptions, DesiredFeatureOfAnotherType)
 {
-  vpFeatureTranslationSecondOrder t;
+  vpFeatureTranslationSecondOrder t(vpFeatureTranslationSecondOrder::cdMc), t_cMo(vpFeatureTranslationSecondOrder::cMo);
+  vpFeatureQuaternion q(vpFeatureQuaternion::cdRc), q_cRcd(vpFeatureQuaternion::cRcd);
   vpFeaturePointSecondOrder p;
   vpServoSecondOrder task;
-  EXPECT_TRUE(throwsWith<vpException>([&] { task.addFeature(t, p); }, dimensionError, {"3", "s* has 2"}));
-  // The sizes are compared after selection: two translation components against the two of the point are fine.
-  EXPECT_NO_THROW(
-      task.addFeature(t, p, vpFeatureTranslationSecondOrder::selectTx() | vpFeatureTranslationSecondOrder::selectTy()));
-  EXPECT_TRUE(throwsWith<vpServoException>([&] { task.addFeature(t, 0u); }, vpServoException::noFeatureError, {"0x0"}));
-  EXPECT_EQ(task.getDimension(), 2u);
+  // Another feature class, even with as many selected components as a point has.
+  EXPECT_TRUE(throwsWith<vpException>([&] { task.addFeature(t, q); }, badValue,
+                                      {"vpServoSecondOrder::addFeature", "feature 0", "type and representation"}));
+  EXPECT_TRUE(throwsWith<vpException>(
+      [&] {
+        task.addFeature(t, p,
+                        vpFeatureTranslationSecondOrder::selectTx() | vpFeatureTranslationSecondOrder::selectTy());
+      },
+      badValue, {"vpFeaturePointSecondOrder"}));
+  // The same class in another representation.
+  EXPECT_TRUE(throwsWith<vpException>([&] { task.addFeature(t, t_cMo); }, badValue, {"type and representation"}));
+  EXPECT_TRUE(throwsWith<vpException>([&] { task.addFeature(q, q_cRcd); }, badValue, {"type and representation"}));
+  EXPECT_TRUE(throwsWith<vpException>([&] { task.addFeature(t, 0u); }, badValue, {"0x0", "keeps no component"}));
+  EXPECT_EQ(task.getDimension(), 0u);
+
+  // A representation changed after addFeature() is caught at the next step.
+  vpFeatureTranslationSecondOrder t_star(vpFeatureTranslationSecondOrder::cdMc);
+  t.buildFrom(vpHomogeneousMatrix(0.1, 0., 0., 0., 0., 0.));
+  t_star.buildFrom(vpHomogeneousMatrix());
+  task.addFeature(t, t_star);
+  task.setGains(1., 1.);
+  EXPECT_NO_THROW(task.computeControlLaw(vpColVector(6, 0.)));
+  t_star.setFeatureTranslationType(vpFeatureTranslationSecondOrder::cMo);
+  EXPECT_TRUE(throwsWith<vpException>([&] { task.computeControlLaw(vpColVector(6, 0.)); }, badValue,
+                                      {"vpServoSecondOrder::computeControlLaw", "type and representation"}));
 }
 
 TEST(ServoExceptions, TwistThatIsNotSixLongOrNotFinite)
@@ -66,7 +93,8 @@ TEST(ServoExceptions, TwistThatIsNotSixLongOrNotFinite)
       throwsWith<vpException>([&] { T.task.computeControlLaw(vpColVector(5, 0.)); }, dimensionError, {"6", "got 5"}));
   vpColVector v(6, 0.);
   v[2] = NaN;
-  EXPECT_TRUE(throwsWith<vpServoException>([&] { T.task.computeControlLaw(v); }, servoError, {"v[2]", "nan"}));
+  EXPECT_TRUE(throwsWith<vpException>([&] { T.task.computeControlLaw(v); }, badValue,
+                                      {"vpServoSecondOrder::computeControlLaw", "v[2]", "nan"}));
 
   vpCameraVelocityIntegrator integrator;
   EXPECT_TRUE(throwsWith<vpException>([&] { integrator.integrate(vpColVector(4, 0.), 0.01); }, dimensionError,
@@ -90,9 +118,10 @@ TEST(ServoExceptions, TwistThatIsNotSixLongOrNotFinite)
 TEST(ServoExceptions, NegativeOrNonFiniteGains)
 {
   Task T;
-  EXPECT_TRUE(throwsWith<vpServoException>([&] { T.task.setGains(-1., 6.8); }, servoError, {"kp = -1"}));
-  EXPECT_TRUE(throwsWith<vpServoException>([&] { T.task.setGains(11.56, -2.5); }, servoError, {"kd = -2.5"}));
-  EXPECT_TRUE(throwsWith<vpServoException>([&] { T.task.setGains(NaN, 1.); }, servoError, {"kp = nan"}));
+  EXPECT_TRUE(throwsWith<vpException>([&] { T.task.setGains(-1., 6.8); }, badValue,
+                                      {"vpServoSecondOrder::setGains", "kp = -1"}));
+  EXPECT_TRUE(throwsWith<vpException>([&] { T.task.setGains(11.56, -2.5); }, badValue, {"kd = -2.5"}));
+  EXPECT_TRUE(throwsWith<vpException>([&] { T.task.setGains(NaN, 1.); }, badValue, {"kp = nan"}));
   // The refused gains left the previous ones in place.
   EXPECT_EQ(T.task.getKp(), paperKp);
   EXPECT_EQ(T.task.getKd(), paperKd);
@@ -108,12 +137,14 @@ TEST(ServoExceptions, NegativeOrNonFiniteGains)
 TEST(ServoExceptions, TimeStepNotPositive)
 {
   Task T;
-  EXPECT_TRUE(throwsWith<vpServoException>(
-      [&] { T.task.setErrorDerivative(vpServoSecondOrder::ERROR_DERIVATIVE_FINITE_DIFFERENCE, 0.); }, servoError,
-      {"dt = 0 s"}));
-  EXPECT_TRUE(throwsWith<vpServoException>(
-      [&] { T.task.setErrorDerivative(vpServoSecondOrder::ERROR_DERIVATIVE_FINITE_DIFFERENCE, -0.01); }, servoError,
+  EXPECT_TRUE(throwsWith<vpException>(
+      [&] { T.task.setErrorDerivative(vpServoSecondOrder::ERROR_DERIVATIVE_FINITE_DIFFERENCE, 0.); }, badValue,
+      {"vpServoSecondOrder::setErrorDerivative", "dt = 0 s"}));
+  EXPECT_TRUE(throwsWith<vpException>(
+      [&] { T.task.setErrorDerivative(vpServoSecondOrder::ERROR_DERIVATIVE_FINITE_DIFFERENCE, -0.01); }, badValue,
       {"dt = -0.01 s"}));
+  EXPECT_TRUE(throwsWith<vpException>(
+      [&] { T.task.setErrorDerivative(vpServoSecondOrder::ERROR_DERIVATIVE_OBSERVER, NaN); }, badValue, {"dt = nan"}));
   // The other estimators need no time step.
   EXPECT_NO_THROW(T.task.setErrorDerivative(vpServoSecondOrder::ERROR_DERIVATIVE_LV_MINUS_SDOT));
 
@@ -141,17 +172,20 @@ TEST(ServoExceptions, DesiredRatesOfTheWrongSize)
                                       {"7 values", "dimension 6"}));
   vpColVector bad(6, 0.);
   bad[1] = NaN;
-  EXPECT_TRUE(throwsWith<vpServoException>([&] { T.task.setDesiredFeatureRate(bad); }, servoError, {"s*_dot[1]"}));
-  EXPECT_TRUE(
-      throwsWith<vpServoException>([&] { T.task.setDesiredFeatureAcceleration(bad); }, servoError, {"s*_ddot[1]"}));
+  EXPECT_TRUE(throwsWith<vpException>([&] { T.task.setDesiredFeatureRate(bad); }, badValue,
+                                      {"vpServoSecondOrder::setDesiredFeatureRate", "s*_dot[1]"}));
+  EXPECT_TRUE(throwsWith<vpException>([&] { T.task.setDesiredFeatureAcceleration(bad); }, badValue, {"s*_ddot[1]"}));
 }
 
 TEST(ServoExceptions, OtherSettings)
 {
   Task T;
-  EXPECT_TRUE(throwsWith<vpServoException>([&] { T.task.setPseudoInverseThreshold(1.5); }, servoError, {"1.5"}));
-  EXPECT_TRUE(throwsWith<vpServoException>([&] { T.task.setInteractionMatrixType(vpServo::USER_DEFINED); }, servoError,
-                                           {"CURRENT, DESIRED or MEAN"}));
+  EXPECT_TRUE(throwsWith<vpException>([&] { T.task.setPseudoInverseThreshold(1.5); }, badValue,
+                                      {"vpServoSecondOrder::setPseudoInverseThreshold", "1.5"}));
+  EXPECT_TRUE(throwsWith<vpException>([&] { T.task.setInteractionMatrixType(vpServo::USER_DEFINED); }, badValue,
+                                      {"CURRENT, DESIRED or MEAN"}));
+  EXPECT_TRUE(throwsWith<vpException>([&] { T.task.setObserverBandwidth(0.); }, badValue,
+                                      {"vpServoSecondOrder::setObserverBandwidth", "omega_o = 0"}));
 }
 
 TEST(ServoExceptions, FeatureUsedBeforeBuildFrom)
@@ -163,9 +197,177 @@ TEST(ServoExceptions, FeatureUsedBeforeBuildFrom)
   task.addFeature(t);
   task.addFeature(q);
   task.setGains(1., 1.);
-  EXPECT_TRUE(throwsWith<vpFeatureException>([&] { task.computeControlLaw(vpColVector(6, 0.)); },
-                                             vpFeatureException::notInitializedError,
-                                             {"vpFeatureTranslationSecondOrder", "buildFrom"}));
+  EXPECT_TRUE(throwsWith<vpException>([&] { task.computeControlLaw(vpColVector(6, 0.)); }, notInitialized,
+                                      {"vpFeatureTranslationSecondOrder::computeInteraction", "buildFrom"}));
   t.buildFrom(vpHomogeneousMatrix(0.1, 0., 0., 0., 0., 0.));
   EXPECT_NO_THROW(task.computeControlLaw(vpColVector(6, 0.)));
+}
+
+TEST(ServoExceptions, GainsNeverSet)
+{
+  // Without setGains() the law would command a = 0 with the error at 0.37 m: a call before the setup.
+  vpFeatureTranslationSecondOrder t(vpFeatureTranslationSecondOrder::cdMc);
+  vpFeatureQuaternion q;
+  const vpHomogeneousMatrix cdMc(0.1, -0.2, 0.3, 0.2, -0.1, 0.4);
+  t.buildFrom(cdMc);
+  q.buildFrom(cdMc);
+  vpServoSecondOrder task;
+  task.addFeature(t);
+  task.addFeature(q);
+  EXPECT_TRUE(throwsWith<vpException>([&] { task.computeControlLaw(vpColVector(6, 0.)); }, notInitialized,
+                                      {"vpServoSecondOrder::computeControlLaw", "setGains(kp, kd)"}));
+  task.setGains(paperKp, paperKd);
+  EXPECT_GT(task.computeControlLaw(vpColVector(6, 0.)).frobeniusNorm(), 1.);
+
+  const vpHomogeneousMatrix cdMo(0., 0., 1., 0., 0., 0.);
+  vpPBVSVelocityController so(vpPBVSVelocityController::SECOND_ORDER, vpPBVSVelocityController::TRANSLATION_CDMC, cdMo);
+  EXPECT_TRUE(throwsWith<vpException>([&] { so.update(cdMc.inverse() * cdMo, vpColVector(6, 0.), 0.05); },
+                                      notInitialized, {"vpPBVSVelocityController::update", "setGains(kp, kd)"}));
+  so.setGains(4.5, 0.5);
+  EXPECT_GT(so.update(cdMc.inverse() * cdMo, vpColVector(6, 0.), 0.05).frobeniusNorm(), 0.);
+  // The first-order law runs on vpServo, which has a default gain.
+  vpPBVSVelocityController fo(vpPBVSVelocityController::FIRST_ORDER, vpPBVSVelocityController::TRANSLATION_CDMC, cdMo);
+  EXPECT_NO_THROW(fo.update(cdMc.inverse() * cdMo, vpColVector(6, 0.), 0.05));
+}
+
+TEST(ServoExceptions, DesiredFeatureNeverBuilt)
+{
+  vpFeatureTranslationSecondOrder t(vpFeatureTranslationSecondOrder::cMo), t_star(vpFeatureTranslationSecondOrder::cMo);
+  vpFeatureQuaternion q;
+  t.buildFrom(vpHomogeneousMatrix(0.1, 0., 1., 0., 0., 0.));
+  q.buildFrom(vpHomogeneousMatrix());
+  vpServoSecondOrder task;
+  task.addFeature(t, t_star);
+  task.addFeature(q);
+  task.setGains(1., 1.);
+  EXPECT_TRUE(throwsWith<vpException>(
+      [&] { task.computeControlLaw(vpColVector(6, 0.)); }, notInitialized,
+      {"vpServoSecondOrder::computeControlLaw", "desired feature of feature 0", "never built"}));
+  t_star.buildFrom(vpHomogeneousMatrix(0., 0., 1., 0., 0., 0.));
+  EXPECT_NO_THROW(task.computeControlLaw(vpColVector(6, 0.)));
+}
+
+TEST(ServoExceptions, ErrorDerivativeOutsideTheList)
+{
+  Task T;
+  T.task.setErrorDerivative(vpServoSecondOrder::ERROR_DERIVATIVE_FINITE_DIFFERENCE, 0.01);
+  for (int bad : {-1, 5, 42}) {
+    EXPECT_TRUE(throwsWith<vpException>(
+        [&] { T.task.setErrorDerivative(static_cast<vpServoSecondOrder::vpErrorDerivativeType>(bad), 0.01); }, badValue,
+        {"vpServoSecondOrder::setErrorDerivative", std::to_string(bad), "ERROR_DERIVATIVE_OBSERVER"}));
+  }
+  // The refused value left the estimator as it was.
+  EXPECT_EQ(T.task.getErrorDerivativeType(), vpServoSecondOrder::ERROR_DERIVATIVE_FINITE_DIFFERENCE);
+
+  const vpHomogeneousMatrix cdMo(0., 0., 1., 0., 0., 0.);
+  EXPECT_TRUE(throwsWith<vpException>(
+      [&] {
+        vpPBVSVelocityController c(static_cast<vpPBVSVelocityController::vpLawType>(7),
+                                   vpPBVSVelocityController::TRANSLATION_CMO, cdMo);
+      },
+      badValue, {"vpPBVSVelocityController::vpPBVSVelocityController", "law type 7"}));
+  EXPECT_TRUE(throwsWith<vpException>(
+      [&] {
+        vpPBVSVelocityController c(vpPBVSVelocityController::SECOND_ORDER,
+                                   static_cast<vpPBVSVelocityController::vpTranslationType>(-3), cdMo);
+      },
+      badValue, {"translation type -3"}));
+}
+
+TEST(ServoExceptions, DesiredCameraMotion)
+{
+  Task T;
+  const vpColVector six(6, 0.);
+  EXPECT_TRUE(throwsWith<vpException>([&] { T.task.setDesiredCameraMotion(vpColVector(5, 0.), six); }, dimensionError,
+                                      {"vpServoSecondOrder::setDesiredCameraMotion", "v_star", "got 5"}));
+  EXPECT_TRUE(throwsWith<vpException>([&] { T.task.setDesiredCameraMotion(six, vpColVector(7, 0.)); }, dimensionError,
+                                      {"a_star", "got 7"}));
+  vpColVector bad(6, 0.);
+  bad[4] = NaN;
+  EXPECT_TRUE(throwsWith<vpException>([&] { T.task.setDesiredCameraMotion(bad, six); }, badValue,
+                                      {"vpServoSecondOrder::setDesiredCameraMotion", "v_star[4]", "nan"}));
+  bad[4] = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(
+      throwsWith<vpException>([&] { T.task.setDesiredCameraMotion(six, bad); }, badValue, {"a_star[4]", "inf"}));
+  EXPECT_FALSE(T.task.hasDesiredCameraMotion());
+
+  // FROM_MOTION before any desired motion was given.
+  T.task.setErrorDerivative(vpServoSecondOrder::ERROR_DERIVATIVE_FROM_MOTION);
+  EXPECT_TRUE(throwsWith<vpException>(
+      [&] { T.task.computeControlLaw(six); }, notInitialized,
+      {"vpServoSecondOrder::computeControlLaw", "ERROR_DERIVATIVE_FROM_MOTION", "setDesiredCameraMotion()"}));
+  T.task.setDesiredCameraMotion(six, six);
+  EXPECT_NO_THROW(T.task.computeControlLaw(six));
+}
+
+TEST(ServoExceptions, FeatureDestroyedAfterAddFeature)
+{
+  // ViSP's vpServo would read freed memory here; the sovs features tell the task.
+  vpFeatureQuaternion q;
+  q.buildFrom(vpHomogeneousMatrix(0., 0., 0., 0.1, 0.2, 0.3));
+  vpServoSecondOrder task;
+  task.addFeature(q);
+  task.setGains(1., 1.);
+  {
+    vpFeatureTranslationSecondOrder t(vpFeatureTranslationSecondOrder::cMo),
+        t_star(vpFeatureTranslationSecondOrder::cMo);
+    t.buildFrom(vpHomogeneousMatrix(0.1, 0., 1., 0., 0., 0.));
+    t_star.buildFrom(vpHomogeneousMatrix(0., 0., 1., 0., 0., 0.));
+    task.addFeature(t, t_star);
+    EXPECT_NO_THROW(task.computeControlLaw(vpColVector(6, 0.)));
+  }
+  EXPECT_TRUE(throwsWith<vpException>([&] { task.computeControlLaw(vpColVector(6, 0.)); }, notInitialized,
+                                      {"vpServoSecondOrder::computeControlLaw", "feature 1", "destroyed"}));
+
+  // A copy of a feature is a new feature that no task holds; the task keeps the original.
+  vpServoSecondOrder task2;
+  task2.setGains(1., 1.);
+  {
+    vpFeatureQuaternion copy(q);
+    task2.addFeature(q);
+  }
+  EXPECT_NO_THROW(task2.computeControlLaw(vpColVector(6, 0.)));
+}
+
+TEST(ServoExceptions, TaskDestroyedBeforeOrAfterItsFeatures)
+{
+  // Both orders of destruction are fine when the task is not used after its features are gone.
+  std::unique_ptr<vpServoSecondOrder> task(new vpServoSecondOrder);
+  {
+    vpFeatureQuaternion q;
+    q.buildFrom(vpHomogeneousMatrix());
+    task->addFeature(q);
+  }
+  task.reset();
+  vpFeatureQuaternion q;
+  q.buildFrom(vpHomogeneousMatrix());
+  {
+    vpServoSecondOrder scoped;
+    scoped.addFeature(q);
+    scoped.addFeature(q);
+  }
+  // q outlived the task, which detached itself: destroying q now must not call into it (ASan would see it).
+  SUCCEED();
+}
+
+TEST(ServoExceptions, NonFiniteResult)
+{
+  // t = 1e300 is a finite feature, but the normal matrix of the pseudo-inverse overflows: the call throws instead of
+  // returning a NaN command, and names it.
+  vpFeatureTranslationSecondOrder t(vpFeatureTranslationSecondOrder::cMo), t_star(vpFeatureTranslationSecondOrder::cMo);
+  vpFeatureQuaternion q;
+  t.set_t(1e300, 0., 1.);
+  t_star.set_t(0., 0., 1.);
+  q.buildFrom(vpHomogeneousMatrix());
+  vpServoSecondOrder task;
+  task.addFeature(t, t_star);
+  task.addFeature(q);
+  task.setGains(paperKp, paperKd);
+  EXPECT_TRUE(throwsWith<vpException>([&] { task.computeControlLaw(vpColVector(6, 0.)); }, vpException::fatalError,
+                                      {"vpServoSecondOrder::computeControlLaw", "not finite"}));
+  // s - s* overflows: named as the error.
+  t.set_t(1.7e308, 0., 1.);
+  t_star.set_t(-1.7e308, 0., 1.);
+  EXPECT_TRUE(throwsWith<vpException>([&] { task.computeControlLaw(vpColVector(6, 0.)); }, vpException::fatalError,
+                                      {"e[0] = inf"}));
 }

@@ -1,5 +1,5 @@
 // ViSP's own first-order vpServo accepts the sovs features unchanged: same interaction matrix and error, and
-// first-order PBVS converges on vpSimulatorCamera.
+// first-order PBVS converges on vpSimulatorCamera. Both tasks take the error from the features' error().
 #include <cstdio>
 
 #include <gtest/gtest.h>
@@ -7,6 +7,7 @@
 #include <visp3/robot/vpSimulatorCamera.h>
 #include <visp3/sovs/vpFeatureQuaternion.h>
 #include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
+#include <visp3/sovs/vpServoSecondOrder.h>
 #include <visp3/vs/vpServo.h>
 
 #include "../sovsTestSupport.h"
@@ -108,5 +109,66 @@ TEST(VispServoCompatibility, DesiredAndMeanWithImplicitZeroDesiredFeatures)
     EXPECT_NO_THROW(e = runFirstOrderPbvs(false, type, false)) << (type == vpServo::DESIRED ? "DESIRED" : "MEAN");
     EXPECT_GE(e, 0.);
     EXPECT_LT(e, 1e-3);
+  }
+}
+
+namespace
+{
+// A user's feature that overrides error(): here the translation's error weighted per component, as one would to
+// balance meters against quaternion units.
+class WeightedTranslation : public vpFeatureTranslationSecondOrder
+{
+public:
+  explicit WeightedTranslation(vpFeatureTranslationRepresentationType r) : vpFeatureTranslationSecondOrder(r) {}
+  vpColVector error(const vpBasicFeature &s_star, unsigned int select = FEATURE_ALL) override
+  {
+    vpColVector e = vpBasicFeature::error(s_star, select);
+    for (unsigned int i = 0; i < e.size(); ++i)
+      e[i] *= 2. + i;
+    return e;
+  }
+};
+} // namespace
+
+// Both tasks compute e through each feature's error(s*, select), as vpServo::computeError() does: a feature that
+// overrides it gives the same error in vpServo and vpServoSecondOrder, and the sovs features themselves (whose error
+// the second-order task takes in place) give the same error as well.
+TEST(VispServoCompatibility, ErrorThroughTheFeaturesErrorMethod)
+{
+  const vpHomogeneousMatrix bMc = scene.bMc0;
+  const vpHomogeneousMatrix cdMc = scene.bMcd.inverse() * bMc;
+  for (bool weighted : {false, true}) {
+    for (unsigned int select :
+         {static_cast<unsigned int>(vpBasicFeature::FEATURE_ALL),
+          vpFeatureTranslationSecondOrder::selectTx() | vpFeatureTranslationSecondOrder::selectTz()}) {
+      WeightedTranslation tw(vpFeatureTranslationSecondOrder::cMo), tw_star(vpFeatureTranslationSecondOrder::cMo);
+      vpFeatureTranslationSecondOrder tp(vpFeatureTranslationSecondOrder::cMo),
+          tp_star(vpFeatureTranslationSecondOrder::cMo);
+      vpFeatureTranslationSecondOrder &t = weighted ? tw : tp, &t_star = weighted ? tw_star : tp_star;
+      vpFeatureQuaternion q(vpFeatureQuaternion::cdRc), q_star(vpFeatureQuaternion::cdRc);
+      t.buildFrom(bMc.inverse() * scene.bMo);
+      t_star.buildFrom(scene.bMcd.inverse() * scene.bMo);
+      q.buildFrom(cdMc);
+      q_star.buildFrom(vpHomogeneousMatrix());
+
+      vpServo fo;
+      fo.setServo(vpServo::EYEINHAND_CAMERA);
+      fo.setLambda(1.);
+      fo.addFeature(t, t_star, select);
+      fo.addFeature(q, q_star);
+      fo.computeControlLaw();
+      vpServoSecondOrder so;
+      so.addFeature(t, t_star, select);
+      so.addFeature(q, q_star);
+      so.setGains(paperKp, paperKd);
+      so.computeControlLaw(vpColVector(6, 0.));
+
+      const vpColVector e_fo = fo.getError(), e_so = so.getError();
+      ASSERT_EQ(e_fo.size(), e_so.size());
+      EXPECT_LT((e_fo - e_so).frobeniusNorm(), 1e-15) << (weighted ? "weighted" : "plain") << " select " << select;
+      // The override was used: the first component carries its weight 2.
+      const double plain = t.get_s(select)[0] - t_star.get_s(select)[0];
+      EXPECT_NEAR(e_so[0], (weighted ? 2. : 1.) * plain, 1e-15);
+    }
   }
 }

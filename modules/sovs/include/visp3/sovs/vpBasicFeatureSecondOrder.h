@@ -5,17 +5,22 @@
 #ifndef vpBasicFeatureSecondOrder_h
 #define vpBasicFeatureSecondOrder_h
 
+#include <vector>
+
 #include <Eigen/Core>
 
 #include <visp3/core/vpColVector.h>
 #include <visp3/core/vpMatrix.h>
 #include <visp3/visual_features/vpBasicFeature.h>
 
+class vpServoSecondOrder;
+
 /*!
   \class vpBasicFeatureSecondOrder
   \ingroup group_sovs_features
 
-  \brief A vpBasicFeature that also knows \f$\dot{\bf L}_s\f$, the time derivative of its interaction matrix.
+  \brief A vpBasicFeature that also knows \f$\dot{\bf L}_s\f$, the time derivative of its interaction matrix, and how
+  it changes when the desired camera frame \f$c^*\f$ moves.
 
   First-order visual servoing only needs the interaction matrix of (2) in the paper,
   \f[ \dot{\bf s} = {\bf L}_s {\bf v}, \f]
@@ -29,8 +34,32 @@
   adds interactionDerivative() for it. Because it is still a vpBasicFeature, ViSP's own vpServo runs first-order
   servoing with any derived feature unchanged.
 
+  \b A \b moving \b desired \b frame. (2) assumes that only the camera moves. When the desired camera frame
+  \f$c^*\f$ moves too, with the twist \f${\bf v}^* = (v^*, \omega^*)\f$ expressed in \f$c^*\f$ and the classical
+  acceleration \f${\bf a}^*\f$, there are two kinds of features:
+  - features \b relative \b to \f$c^*\f$ (dependsOnDesiredFrame() is true: vpFeatureTranslationSecondOrder::cdMc and
+    cMcd, both vpFeatureQuaternion types) measure the camera in the desired frame, so both motions change them:
+    \f[ \dot{\bf s} = {\bf L}_s {\bf v} + {\bf L}_{s,c^*} {\bf v}^*, \qquad
+        \ddot{\bf s} = {\bf L}_s \dot{\bf v} + \dot{\bf L}_s {\bf v} + {\bf L}_{s,c^*} \dot{\bf v}^*
+                     + \dot{\bf L}_{s,c^*} {\bf v}^*, \f]
+    with \f$\dot{\bf v}^* = {\bf a}^* + [v^* \times \omega^*;\ 0]\f$ and both derivatives taken with both frames
+    moving. Their desired value \f${\bf s}^*\f$ is a constant (0, the camera on \f$c^*\f$): the motion of \f$c^*\f$
+    moves \f${\bf s}\f$, not \f${\bf s}^*\f$.
+  - features \b of \b the \b scene (the default: vpFeatureTranslationSecondOrder::cMo, vpFeaturePointSecondOrder)
+    describe the object seen from the camera and do not depend on \f$c^*\f$: \f${\bf L}_{s,c^*} = 0\f$. Their
+    desired value is the same quantity seen from \f$c^*\f$ (\f${^{c^*}}{\bf t}_o\f$, the point's projection in
+    \f$c^*\f$), so it moves with \f$c^*\f$ by its own interaction matrix, \f$\dot{\bf s}^* = {\bf L}_{s^*}{\bf v}^*\f$
+    and \f$\ddot{\bf s}^* = {\bf L}_{s^*}\dot{\bf v}^* + \dot{\bf L}_{s^*}{\bf v}^*\f$.
+
+  vpServoSecondOrder::setDesiredCameraMotion() uses these terms for \f$\dot{\bf e}\f$ and the feed-forward of (20).
+
   Derived classes implement computeInteraction(), the allocation-free kernel that vpServoSecondOrder calls on its hot
-  path; interaction() and interactionDerivative() are thin allocating wrappers around it.
+  path, and, if they depend on \f$c^*\f$, computeInteractionWithDesiredMotion() and dependsOnDesiredFrame();
+  interaction(), interactionDerivative() and interactionDesiredFrame() are thin allocating wrappers around them.
+
+  \b Lifetime. vpServoSecondOrder keeps the features it is given by reference. A feature tells the tasks that use it
+  when it is destroyed, so that their next computeControlLaw() throws instead of reading freed memory; a feature
+  destroyed after the last use of its task is fine.
 */
 class VISP_EXPORT vpBasicFeatureSecondOrder : public vpBasicFeature
 {
@@ -41,14 +70,30 @@ public:
   typedef Eigen::Ref<Eigen::Matrix<double, Eigen::Dynamic, 6>, 0, Eigen::OuterStride<>> InteractionBlock;
 
   vpBasicFeatureSecondOrder();
-  virtual ~vpBasicFeatureSecondOrder() = default;
+  //! Copies the feature's values; the copy is used by no task.
+  vpBasicFeatureSecondOrder(const vpBasicFeatureSecondOrder &f);
+  //! Copies the feature's values; the tasks that use this feature keep using it.
+  vpBasicFeatureSecondOrder &operator=(const vpBasicFeatureSecondOrder &f);
+  //! Tells the vpServoSecondOrder tasks that still use the feature that it is gone.
+  virtual ~vpBasicFeatureSecondOrder();
 
   vpMatrix interaction(unsigned int select = FEATURE_ALL) override;
+  //! \f$\dot{\bf L}_s\f$ for the camera twist \e v (m/s, rad/s), the desired frame at rest.
   vpMatrix interactionDerivative(const vpColVector &v, unsigned int select = FEATURE_ALL);
+  //! \f$\dot{\bf L}_s\f$ for the camera twist \e v and the desired frame's twist \e v_cd (in \f$c^*\f$).
+  vpMatrix interactionDerivative(const vpColVector &v, const vpColVector &v_cd, unsigned int select = FEATURE_ALL);
+  //! \f${\bf L}_{s,c^*}\f$, the interaction matrix with respect to the desired frame's twist (zero for a scene
+  //! feature).
+  vpMatrix interactionDesiredFrame(unsigned int select = FEATURE_ALL);
+  //! \f$\dot{\bf L}_{s,c^*}\f$ for the camera twist \e v and the desired frame's twist \e v_cd.
+  vpMatrix interactionDesiredFrameDerivative(const vpColVector &v, const vpColVector &v_cd,
+                                             unsigned int select = FEATURE_ALL);
 
   /*!
     Writes the selected rows of \f${\bf L}_s\f$ into \e L and of \f$\dot{\bf L}_s\f$ into \e L_dot, for the camera
-    moving with twist \e v. Both blocks must have getDimension(select) rows. Does not allocate.
+    moving with twist \e v and the desired frame at rest. Both blocks must have getDimension(select) rows. Does not
+    allocate; throws vpException::notInitialized if the feature was never built and vpException::fatalError if a
+    result is not finite.
 
     \param v [in] : Camera twist in the camera frame (m/s, rad/s).
     \param select [in] : Selection of the feature components, as for interaction().
@@ -59,6 +104,32 @@ public:
                                   InteractionBlock L_dot) const = 0;
 
   /*!
+    The kernel of computeInteraction() when the desired frame \f$c^*\f$ moves as well. The default, right for a
+    feature of the scene, is computeInteraction(v, ...) with \f${\bf L}_{s,c^*} = \dot{\bf L}_{s,c^*} = 0\f$.
+
+    \param v [in] : Camera twist in the camera frame (m/s, rad/s).
+    \param v_cd [in] : Twist of the desired camera frame, expressed in it (m/s, rad/s).
+    \param select [in] : Selection of the feature components.
+    \param L [out] : \f${\bf L}_s\f$ rows.
+    \param L_dot [out] : \f$\dot{\bf L}_s\f$ rows, with both frames moving.
+    \param L_cd [out] : \f${\bf L}_{s,c^*}\f$ rows.
+    \param L_cd_dot [out] : \f$\dot{\bf L}_{s,c^*}\f$ rows, with both frames moving.
+  */
+  virtual void computeInteractionWithDesiredMotion(const Twist &v, const Twist &v_cd, unsigned int select,
+                                                   InteractionBlock L, InteractionBlock L_dot, InteractionBlock L_cd,
+                                                   InteractionBlock L_cd_dot) const;
+
+  //! True if the feature measures the camera relative to \f$c^*\f$ (see the class documentation); false by default.
+  virtual bool dependsOnDesiredFrame() const { return false; }
+
+  /*!
+    True if \e other can stand for the desired value of this feature: the same kind of feature with the same
+    representation. The default compares the dynamic types; the sovs features also accept derived classes and compare
+    their representation (a cdMc translation is not the desired value of a cMo one).
+  */
+  virtual bool hasSameTypeAs(const vpBasicFeatureSecondOrder &other) const;
+
+  /*!
     Writes the selected components of \f${\bf s}\f$ into \e values (getDimension(select) entries). Does not allocate.
   */
   void selectedValues(unsigned int select, double *values) const;
@@ -67,10 +138,15 @@ public:
   bool isInitialized() const;
 
 protected:
-  //! Throws vpFeatureException::notInitializedError naming the feature if a component was never set.
-  void checkInitialized(const char *feature_name) const;
-  //! Converts a vpColVector twist, throwing vpFeatureException::sizeMismatchError or badInitializationError.
-  static Twist toTwist(const vpColVector &v);
+  //! Throws vpException::notInitialized naming \e where (class::method) if a component was never set.
+  void checkInitialized(const char *where) const;
+  //! Converts a vpColVector twist, throwing vpException::dimensionError or badValue naming \e where and \e name.
+  static Twist toTwist(const vpColVector &v, const char *where, const char *name);
+
+private:
+  friend class vpServoSecondOrder;
+  // The tasks that hold this feature, told on destruction.
+  std::vector<vpServoSecondOrder *> tasks;
 };
 
 #endif

@@ -24,6 +24,14 @@
                       0 & -\dot\rho & \dot y\rho + y\dot\rho & 2y\dot y & -\dot x y - x\dot y & -\dot x \end{bmatrix}.
 \f]
 
+  \b Moving \b desired \b frame (see vpBasicFeatureSecondOrder). The point is a feature of the scene: it does not
+  depend on \f$c^*\f$ (\f${\bf L}_{s,c^*} = 0\f$). Its desired value \f$(x^*, y^*)\f$ is the projection of the same
+  point in \f$c^*\f$, at the depth \f$Z^*\f$ there, and moves with \f$c^*\f$ by (29) evaluated at
+  \f$(x^*, y^*, Z^*)\f$ with the twist of \f$c^*\f$.
+
+  An \f$x\f$ or a \f$1/Z\f$ so large that \f${\bf L}\f$ or \f$\dot{\bf L}\f$ overflows (\f$x = 10^{300}\f$,
+  \f$Z = 10^{-300}\f$ m) makes computeInteraction() throw vpException::fatalError.
+
   \code
 #include <visp3/sovs/vpFeaturePointSecondOrder.h>
 
@@ -46,6 +54,8 @@ public:
 
   void computeInteraction(const Twist &v, unsigned int select, InteractionBlock L,
                           InteractionBlock L_dot) const override;
+  //! True if \e other is a vpFeaturePointSecondOrder (or derived).
+  bool hasSameTypeAs(const vpBasicFeatureSecondOrder &other) const override;
 
   void display(const vpCameraParameters &cam, const vpImage<unsigned char> &I, const vpColor &color = vpColor::green,
                unsigned int thickness = 1) const override;

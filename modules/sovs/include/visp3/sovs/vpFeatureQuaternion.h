@@ -36,6 +36,20 @@
       \dot{\bf L}_{\bf q} = \begin{bmatrix} {\bf 0}_3 & \dot{\bf B}_1 \end{bmatrix} \f]
   (negated for cRcd), where \f$\dot q\f$ is the quaternion rate for the twist given to interactionDerivative().
 
+  \b Moving \b desired \b frame (see vpBasicFeatureSecondOrder). When \f$c^*\f$ rotates too, with \f$\omega^*\f$
+  expressed in \f$c^*\f$, \f${^{c^*}}\dot{\bf R}_c = {^{c^*}}{\bf R}_c [\omega]_\times - [\omega^*]_\times
+  {^{c^*}}{\bf R}_c\f$, so \f$\dot q = \frac12 q \circ \omega - \frac12 \omega^* \circ q\f$. The left product has the
+  matrix that the paper notes below (12) for a rate in the fixed frame, \f$q_0{\bf I}_3 - [{\bf q}]_\times\f$:
+  \f[ \dot{\bf q} = {\bf B}_1(q)\,\omega - {\bf C}_1(q)\,\omega^*, \qquad
+      {\bf C}_1(q) = \frac{1}{2}\left(q_0 {\bf I}_3 - [{\bf q}]_\times\right), \qquad
+      \dot q_0 = -\frac{1}{2}{\bf q}^\top(\omega - \omega^*), \f]
+  \f[ {\bf L}_{s,c^*} = \begin{bmatrix} {\bf 0}_3 & -{\bf C}_1(q) \end{bmatrix}, \qquad
+      \dot{\bf L}_{s,c^*} = \begin{bmatrix} {\bf 0}_3 & -\dot{\bf C}_1 \end{bmatrix}, \qquad
+      \dot{\bf C}_1 = \frac{1}{2}\left(\dot q_0 {\bf I}_3 - [\dot{\bf q}]_\times\right), \f]
+  and \f$\dot{\bf L}_{\bf q}\f$ as above with the \f$\dot q\f$ of both motions. cRcd negates all four matrices.
+  Both types depend on \f$c^*\f$ (dependsOnDesiredFrame()); the desired value stays the identity, \f${\bf q}^* = 0\f$,
+  and the error \f${\bf e} = {\bf q}\f$ is the camera's orientation in the moving desired frame.
+
   \b Singularity. \f$\det {\bf B}_1 = q_0 / 8\f$: at a rotation of \f$\pi\f$ (\f$q_0 = 0\f$) the interaction matrix
   loses rank along \f${\bf q}\f$. vpServoSecondOrder then truncates that singular value, so the command stays finite;
   close to it the command along the rotation axis grows like \f$1/q_0\f$.
@@ -75,6 +89,13 @@ public:
 
   void computeInteraction(const Twist &v, unsigned int select, InteractionBlock L,
                           InteractionBlock L_dot) const override;
+  void computeInteractionWithDesiredMotion(const Twist &v, const Twist &v_cd, unsigned int select, InteractionBlock L,
+                                           InteractionBlock L_dot, InteractionBlock L_cd,
+                                           InteractionBlock L_cd_dot) const override;
+  //! Both types measure the camera relative to \f$c^*\f$: true.
+  bool dependsOnDesiredFrame() const override { return true; }
+  //! True if \e other is a vpFeatureQuaternion (or derived) of the same rotation type.
+  bool hasSameTypeAs(const vpBasicFeatureSecondOrder &other) const override;
 
   void display(const vpCameraParameters &cam, const vpImage<unsigned char> &I, const vpColor &color = vpColor::green,
                unsigned int thickness = 1) const override;
@@ -97,6 +118,9 @@ public:
   static unsigned int selectQ3();
 
 private:
+  // The angular blocks of L, L_dot, L_cd and L_cd_dot (their linear blocks are zero).
+  void computeAngular(const Eigen::Vector3d &w, const Eigen::Vector3d &w_cd, Eigen::Matrix3d &Lw,
+                      Eigen::Matrix3d &Lw_dot, Eigen::Matrix3d &Lw_cd, Eigen::Matrix3d &Lw_cd_dot) const;
   // Stores the quaternion of the represented rotation, scalar part made non-negative; validates it.
   void setQuaternion(double w, double x, double y, double z);
   // Quaternion extraction from the 9 entries of a rotation, validated as orthonormal.

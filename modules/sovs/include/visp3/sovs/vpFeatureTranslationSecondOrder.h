@@ -31,6 +31,31 @@
   - cMcd: \f${\bf s} = {^{c}}{\bf t}_{c^*}\f$, the desired camera origin in the current frame: also a fixed point,
     so \f${\bf L}\f$ and \f$\dot{\bf L}\f$ take the form of cMo.
 
+  \b Moving \b desired \b frame (see vpBasicFeatureSecondOrder). Let \f$c^*\f$ move with the twist
+  \f${\bf v}^* = (v^*, \omega^*)\f$ expressed in \f$c^*\f$. Writing \f$[{\bf v}]^\wedge\f$ for the 4x4 twist
+  matrix, the relative poses change as
+  \f[ {^{c^*}}\dot{\bf M}_c = {^{c^*}}{\bf M}_c [{\bf v}]^\wedge - [{\bf v}^*]^\wedge\, {^{c^*}}{\bf M}_c, \qquad
+      {^{c}}\dot{\bf M}_{c^*} = {^{c}}{\bf M}_{c^*} [{\bf v}^*]^\wedge - [{\bf v}]^\wedge\, {^{c}}{\bf M}_{c^*}. \f]
+  - cdMc depends on both frames: with \f${\bf R} = {^{c^*}}{\bf R}_c\f$, the translation column gives
+    \f$\dot{\bf s} = {\bf R} v - v^* + {\bf s} \times \omega^*\f$, hence
+    \f[ {\bf L}_{s,c^*} = \begin{bmatrix} -{\bf I}_3 & [{\bf s}]_\times \end{bmatrix}, \qquad
+        \dot{\bf L}_s = \begin{bmatrix} \dot{\bf R} & {\bf 0}_3 \end{bmatrix}, \qquad
+        \dot{\bf L}_{s,c^*} = \begin{bmatrix} {\bf 0}_3 & [\dot{\bf s}]_\times \end{bmatrix}, \qquad
+        \dot{\bf R} = {\bf R} [\omega]_\times - [\omega^*]_\times {\bf R}. \f]
+    \f${\bf s}^* = {^{c^*}}{\bf t}_{c^*} = 0\f$ stays zero; the error \f${\bf e} = {\bf s}\f$ is where the camera is in
+    the moving desired frame.
+  - cMcd depends on both frames: with \f${\bf R} = {^{c}}{\bf R}_{c^*}\f$,
+    \f$\dot{\bf s} = -v + {\bf s} \times \omega + {\bf R} v^*\f$, hence
+    \f[ {\bf L}_{s,c^*} = \begin{bmatrix} {\bf R} & {\bf 0}_3 \end{bmatrix}, \qquad
+        \dot{\bf L}_s = \begin{bmatrix} {\bf 0}_3 & [\dot{\bf s}]_\times \end{bmatrix}, \qquad
+        \dot{\bf L}_{s,c^*} = \begin{bmatrix} \dot{\bf R} & {\bf 0}_3 \end{bmatrix}, \qquad
+        \dot{\bf R} = {\bf R} [\omega^*]_\times - [\omega]_\times {\bf R}; \f]
+    \f${\bf s}^* = 0\f$ as for cdMc.
+  - cMo does not depend on \f$c^*\f$ (\f${\bf L}_{s,c^*} = 0\f$): it is a feature of the scene. Its desired value
+    \f${\bf s}^* = {^{c^*}}{\bf t}_o\f$ is the same point seen from \f$c^*\f$, which moves by the same formulas with
+    \f$c^*\f$ in the role of the camera: \f$\dot{\bf s}^* = -v^* + {\bf s}^* \times \omega^*\f$. The error
+    \f${^{c}}{\bf t}_o - {^{c^*}}{\bf t}_o\f$ compares the object's position in the two frames.
+
   buildFrom() takes \f${^{c^*}}{\bf M}_c\f$ for cdMc, \f${^{c}}{\bf M}_{c^*}\f$ for cMcd and \f${^{c}}{\bf M}_o\f$ for
   cMo, as vpFeatureTranslation does.
 
@@ -68,6 +93,13 @@ public:
 
   void computeInteraction(const Twist &v, unsigned int select, InteractionBlock L,
                           InteractionBlock L_dot) const override;
+  void computeInteractionWithDesiredMotion(const Twist &v, const Twist &v_cd, unsigned int select, InteractionBlock L,
+                                           InteractionBlock L_dot, InteractionBlock L_cd,
+                                           InteractionBlock L_cd_dot) const override;
+  //! True for cdMc and cMcd, which measure the camera relative to \f$c^*\f$; false for cMo.
+  bool dependsOnDesiredFrame() const override { return translation != cMo; }
+  //! True if \e other is a vpFeatureTranslationSecondOrder (or derived) of the same representation type.
+  bool hasSameTypeAs(const vpBasicFeatureSecondOrder &other) const override;
 
   void display(const vpCameraParameters &cam, const vpImage<unsigned char> &I, const vpColor &color = vpColor::green,
                unsigned int thickness = 1) const override;
@@ -78,7 +110,9 @@ public:
   void print(unsigned int select = FEATURE_ALL) const override;
 
   /*!
-    Sets the translation alone. For cdMc the interaction matrix also needs \f${^{c^*}}{\bf R}_c\f$: use buildFrom().
+    Sets the translation alone, keeping the rotation of the last buildFrom() (the identity if none). cdMc also needs
+    \f${^{c^*}}{\bf R}_c\f$ for \f${\bf L}\f$, and cMcd \f${^{c}}{\bf R}_{c^*}\f$ for \f${\bf L}_{s,c^*}\f$: use
+    buildFrom() for them.
   */
   vpFeatureTranslationSecondOrder &set_t(double tx, double ty, double tz);
   double get_Tx() const { return s[0]; }
@@ -92,8 +126,13 @@ public:
   static unsigned int selectTz();
 
 private:
+  typedef Eigen::Matrix<double, 3, 6> Matrix36;
+  // L, L_dot, L_cd and L_cd_dot of all three components.
+  void computeFull(const Twist &v, const Twist &v_cd, Matrix36 &Lf, Matrix36 &Lf_dot, Matrix36 &Lf_cd,
+                   Matrix36 &Lf_cd_dot) const;
+
   vpFeatureTranslationRepresentationType translation;
-  double cdRc[3][3]; // Needed by cdMc only.
+  double R[3][3]; // Rotation of the pose given to buildFrom(): c*Rc for cdMc, cRc* for cMcd (unused for cMo).
 };
 
 #endif

@@ -31,7 +31,8 @@
   \b Lost \b measurement. When an image gives no pose (the marker is hidden, or a pose was rejected as a jump),
   updateWithoutMeasurement() brings the command to rest smoothly: \f${\bf v} \leftarrow {\bf v}\,
   e^{-\delta t/\tau}\f$, continuous in time. When the pose comes back the law resumes from the current command;
-  the finite-difference estimate of \f$\dot{\bf e}\f$ restarts, so the gap never appears as a derivative spike.
+  the finite-difference or observer estimate of \f$\dot{\bf e}\f$ restarts, so the gap never appears as a
+  derivative spike.
 
   \code
   vpPBVSVelocityController servo(vpPBVSVelocityController::SECOND_ORDER, vpPBVSVelocityController::TRANSLATION_CDMC,
@@ -50,8 +51,9 @@
 class VISP_EXPORT vpPBVSVelocityController
 {
 public:
-  typedef enum { FIRST_ORDER, SECOND_ORDER } vpLawType;
-  typedef enum {
+  // The fixed underlying types make any int a valid value, so that the constructor can refuse an unknown one.
+  typedef enum : int { FIRST_ORDER, SECOND_ORDER } vpLawType;
+  typedef enum : int {
     TRANSLATION_CDMC, //!< \f${^{c^*}}{\bf t}_c\f$: the paper's \f${\bf L}_s^1\f$
     TRANSLATION_CMO   //!< \f${^{c}}{\bf t}_o\f$: the paper's \f${\bf L}_s^2\f$
   } vpTranslationType;
@@ -65,7 +67,12 @@ public:
   vpPBVSVelocityController(const vpPBVSVelocityController &) = delete;
   vpPBVSVelocityController &operator=(const vpPBVSVelocityController &) = delete;
 
-  //! \param kp [in] : Proportional gain (1/s for FO, 1/s² for SO). \param kd [in] : Derivative gain (1/s, SO only).
+  /*!
+    Required before the first update() of the SECOND_ORDER law, which otherwise throws vpException::notInitialized;
+    the FIRST_ORDER law keeps vpServo's default gain until it is called.
+    \param kp [in] : Proportional gain (1/s for FO, 1/s² for SO).
+    \param kd [in] : Derivative gain (1/s, SO only).
+  */
   void setGains(double kp, double kd = 0.);
   //! Estimator of \f$\dot{\bf e}\f$ of the SO law (see vpServoSecondOrder::setErrorDerivative()).
   void setErrorDerivative(vpServoSecondOrder::vpErrorDerivativeType type, double dt = 0.);
@@ -105,7 +112,7 @@ private:
   vpServoSecondOrder so;
   vpCameraVelocityIntegrator integrator;
   double tau_stop;
-  bool braking;
+  bool gainsSet, braking;
   vpColVector v, e, a;
 };
 

@@ -37,19 +37,86 @@
   - vpServo::MEAN: \f$\widehat{\bf L}_s = \frac12({\bf L}_s + {\bf L}_{s^*})\f$,
     \f$\dot{\widehat{\bf L}}_s = \frac12 \dot{\bf L}_s\f$.
 
-  \f${\bf L}_s\f$ in the Coriolis term is always the current one. The error derivative \f$\dot{\bf e}\f$ is estimated
-  as chosen with setErrorDerivative() (section III-B):
+  \f${\bf L}_s\f$ in the Coriolis term is always the current one. The error is computed as vpServo::computeError()
+  does, through each feature's vpBasicFeature::error(s*, select), so a feature that overrides error() gives the same
+  error in both tasks. For the sovs feature classes themselves (the dynamic type exactly vpFeatureQuaternion,
+  vpFeatureTranslationSecondOrder or vpFeaturePointSecondOrder), whose error() is \f${\bf s} - {\bf s}^*\f$, the task
+  takes that difference in place, without the allocation of error(); any other feature, derived classes included,
+  goes through error().
+
+  \b A \b moving \b desired \b frame. When the desired camera frame \f$c^*\f$ follows a known trajectory,
+  setDesiredCameraMotion() gives its twist \f${\bf v}^*\f$ and classical acceleration \f${\bf a}^*\f$ (both in
+  \f$c^*\f$). For a feature relative to \f$c^*\f$ (vpBasicFeatureSecondOrder::dependsOnDesiredFrame(): cdMc, cMcd,
+  the quaternions) \f${\bf s}^*\f$ is constant and \f${\bf s}\f$ moves with both frames; for a feature of the scene
+  (cMo, image points) \f${\bf s}\f$ does not depend on \f$c^*\f$ and \f${\bf s}^*\f$, the same quantity seen from
+  \f$c^*\f$, moves with it. In both cases
+  \f[ \dot{\bf e} = {\bf L}_s {\bf v} + {\bf r}^*, \qquad
+      \ddot{\bf e} = {\bf L}_s \dot{\bf v} + \dot{\bf L}_s {\bf v} + {\bf d}^*, \f]
+  \f[ {\bf r}^* = {\bf L}_{s,c^*}{\bf v}^*,\ \ {\bf d}^* = {\bf L}_{s,c^*}\dot{\bf v}^* + \dot{\bf L}_{s,c^*}{\bf v}^*
+      \ \ \textrm{(relative)}, \qquad
+      {\bf r}^* = -{\bf L}_{s^*}{\bf v}^*,\ \ {\bf d}^* = -({\bf L}_{s^*}\dot{\bf v}^* + \dot{\bf L}_{s^*}{\bf v}^*)
+      \ \ \textrm{(scene)}, \f]
+  with \f$\dot{\bf v}^* = {\bf a}^* + [v^* \times \omega^*;\ 0]\f$ and \f$\dot{\bf L}_s\f$ taken with both frames
+  moving. (20) becomes
+  \f[ {\bf a} = \widehat{\bf L}_s^+ \left(\ddot{\bf s}^*_u - {\bf d}^* - k_d \dot{\bf e} - k_p {\bf e}
+      - {\bf L}_s \begin{bmatrix} v \times \omega \\ 0 \end{bmatrix} - \dot{\widehat{\bf L}}_s {\bf v}\right): \f]
+  \f$-{\bf d}^*\f$ is the paper's \f$\ddot{\bf s}^*\f$ for every component, the rotation included, so that
+  setDesiredFeatureRate() and setDesiredFeatureAcceleration() are not needed. What they give,
+  \f$\dot{\bf s}^*_u\f$ and \f$\ddot{\bf s}^*_u\f$ (zero unless set), is added on top: a motion of \f${\bf s}^*\f$
+  relative to \f$c^*\f$. With \f${\bf L}_s^1\f$ this makes tracking possible at all: its \f${\bf s}^* = 0\f$ carries
+  no information about the trajectory, which the paper's section III-B had to rule out for that reason.
+
+  The error derivative \f$\dot{\bf e}\f$ is estimated as chosen with setErrorDerivative():
   - ERROR_DERIVATIVE_LV: \f$\dot{\bf e} = {\bf L}_s {\bf v}\f$ (the default, exact for a fixed \f${\bf s}^*\f$);
-  - ERROR_DERIVATIVE_LV_MINUS_SDOT: \f$\dot{\bf e} = {\bf L}_s {\bf v} - \dot{\bf s}^*\f$ (exact when tracking);
+  - ERROR_DERIVATIVE_LV_MINUS_SDOT: \f$\dot{\bf e} = {\bf L}_s {\bf v} - \dot{\bf s}^*_u\f$ (section III-B);
   - ERROR_DERIVATIVE_FINITE_DIFFERENCE: \f$\dot{\bf e}_k = ({\bf e}_k - {\bf e}_{k-1})/\delta t\f$; the first call,
-    which has no previous error, uses \f${\bf L}_s{\bf v} - \dot{\bf s}^*\f$.
+    which has no previous error, uses \f${\bf L}_s{\bf v} + {\bf r}^* - \dot{\bf s}^*_u\f$;
+  - ERROR_DERIVATIVE_FROM_MOTION: \f$\dot{\bf e} = {\bf L}_s{\bf v} + {\bf r}^* - \dot{\bf s}^*_u\f$, exact when the
+    desired frame's motion is given (setDesiredCameraMotion() is then required);
+  - ERROR_DERIVATIVE_OBSERVER: estimated, with the unknown part of \f$\ddot{\bf e}\f$, by the observer below, for a
+    desired motion that the task is not told.
+
+  \b Observer. Per component, the error obeys \f$\ddot e = u + d\f$, where
+  \f$u = [{\bf L}_s({\bf a} + [v \times \omega; 0]) + \dot{\bf L}_s{\bf v}]_i\f$ (plus any known
+  \f${\bf d}^* - \ddot{\bf s}^*_u\f$) is what the commanded acceleration explains and \f$d\f$ what it does not: the
+  motion of the desired frame, modelled as constant between two calls. A steady-state observer on
+  \f$(e, \dot e, d)\f$, driven by the \f$u\f$ of the previous call and corrected by the measured error,
+  \f[ \hat x^-_k = A \hat x_{k-1} + B u_{k-1}, \quad \hat x_k = \hat x^-_k + K (e_k - \hat e^-_k), \quad
+      A = \begin{bmatrix} 1 & T & T^2/2 \\ 0 & 1 & T \\ 0 & 0 & 1 \end{bmatrix},\ \
+      B = \begin{bmatrix} T^2/2 \\ T \\ 0 \end{bmatrix}, \f]
+  gives \f$\dot e\f$ for the damping and \f$\hat d\f$, fed forward in (20) in place of \f${\bf d}^*\f$. The gain
+  places the eigenvalues of the estimation error dynamics \f$(I - KC)A\f$, \f$C = [1\ 0\ 0]\f$, at the roots of
+  \f$z^3 + c_2 z^2 + c_1 z + c_0\f$:
+  \f[ K = \left(1 + c_0,\ \ \frac{3 - 3c_0 - c_1 + c_2}{2T},\ \ \frac{1 + c_0 + c_1 + c_2}{T^2}\right), \f]
+  with the roots \f$e^{sT}\f$ of the third-order Butterworth pattern \f$s \in \omega_o\{-1,\ e^{\pm 2i\pi/3}\}\f$,
+  the pole pattern of the steady-state Kalman filter of this chain of integrators with white noise on \f$\dot d\f$.
+  A ramp of \f$d\f$ is then followed with the lag \f$\tilde d \approx 2\dot d/\omega_o\f$, against the measurement
+  noise amplified by \f$K_3 \approx \omega_o^3 T\f$. The default \f$\omega_o\f$ = 15 rad/s (setObserverBandwidth())
+  is chosen for a 20 Hz law behind vpPoseFilter, on the paper's tracking trajectory (30)-(31) with the paper's gains
+  and pose noise: it tracks better than the finite difference, with a commanded acceleration smoother than that of
+  \f${\bf L}_s{\bf v} - \dot{\bf s}^*\f$; 20 rad/s tracks closer but about as roughly, 8 rad/s lags more than the
+  finite difference. Without the pose filter the observer passes the pose noise to the command. The first call after
+  a reset starts from \f$\hat e = e\f$, \f$\hat{\dot e} = {\bf L}_s{\bf v} + {\bf r}^* - \dot{\bf s}^*_u\f$,
+  \f$\hat d = 0\f$. The observer assumes a period of exactly \f$T\f$ between calls and a robot that realises the
+  commanded acceleration; it is told nothing about the trajectory.
 
   The pseudo-inverse goes through the 6x6 normal matrix \f$\widehat{\bf L}_s^\top\widehat{\bf L}_s\f$: a
   Cholesky solve when it is well conditioned, otherwise its eigen decomposition, dropping the singular values below
   setPseudoInverseThreshold() times the largest one, so the command stays finite where \f$\widehat{\bf L}_s\f$
   loses rank (a rotation of \f$\pi\f$ for the quaternion features).
 
-  After the features have been added, computeControlLaw(const vpColVector &, vpColVector &) does not allocate.
+  After the features have been added, computeControlLaw(const vpColVector &, vpColVector &) does not allocate for the
+  sovs feature classes (see above for the others).
+
+  \b Lifetime. Like vpServo, the task keeps the features it is given by reference: they must outlive its last
+  computeControlLaw(). A feature destroyed while the task still holds it tells the task, whose next
+  computeControlLaw() throws vpException::notInitialized instead of reading freed memory (one flag per feature
+  and step, in every build type); destroying the features after the task's last use, or the task first, is fine.
+
+  Errors: vpException::badValue for a bad value (non-finite, negative gain, unknown enumerator, a desired feature of
+  another type), vpException::dimensionError for a size, vpException::notInitialized for a call made before its
+  setup (no feature, a feature never built or destroyed, no gains, no desired motion for
+  ERROR_DERIVATIVE_FROM_MOTION), vpException::fatalError for a result that is not finite.
 
   \code
 #include <visp3/sovs/vpFeatureQuaternion.h>
@@ -69,6 +136,13 @@ int main()
   task.addFeature(q);
   task.setGains(11.56, 6.8);
 
+  // The desired frame moves: 5 cm/s along its x axis while turning at 0.1 rad/s about its z axis.
+  vpColVector v_star(6, 0.), a_star(6, 0.);
+  v_star[0] = 0.05;
+  v_star[5] = 0.1;
+  task.setDesiredCameraMotion(v_star, a_star);
+  task.setErrorDerivative(vpServoSecondOrder::ERROR_DERIVATIVE_FROM_MOTION);
+
   vpColVector v(6, 0.); // current camera twist
   vpColVector a = task.computeControlLaw(v);
   std::cout << "camera acceleration: " << a.t() << std::endl;
@@ -78,22 +152,30 @@ int main()
 class VISP_EXPORT vpServoSecondOrder
 {
 public:
-  //! How the error derivative \f$\dot{\bf e}\f$ multiplied by \f$k_d\f$ is obtained.
-  typedef enum {
-    ERROR_DERIVATIVE_LV,               //!< \f${\bf L}_s {\bf v}\f$.
-    ERROR_DERIVATIVE_LV_MINUS_SDOT,    //!< \f${\bf L}_s {\bf v} - \dot{\bf s}^*\f$.
-    ERROR_DERIVATIVE_FINITE_DIFFERENCE //!< \f$({\bf e}_k - {\bf e}_{k-1})/\delta t\f$.
+  //! How the error derivative \f$\dot{\bf e}\f$ multiplied by \f$k_d\f$ is obtained. The fixed underlying type
+  //! makes any int a valid value, so that setErrorDerivative() can refuse an unknown one without undefined behaviour.
+  typedef enum : int {
+    ERROR_DERIVATIVE_LV,                //!< \f${\bf L}_s {\bf v}\f$.
+    ERROR_DERIVATIVE_LV_MINUS_SDOT,     //!< \f${\bf L}_s {\bf v} - \dot{\bf s}^*_u\f$.
+    ERROR_DERIVATIVE_FINITE_DIFFERENCE, //!< \f$({\bf e}_k - {\bf e}_{k-1})/\delta t\f$.
+    ERROR_DERIVATIVE_FROM_MOTION,       //!< \f${\bf L}_s{\bf v} + {\bf r}^* - \dot{\bf s}^*_u\f$, from
+                                        //!< setDesiredCameraMotion().
+    ERROR_DERIVATIVE_OBSERVER           //!< Observer on \f$(e, \dot e, d)\f$, \f$\hat d\f$ fed forward.
   } vpErrorDerivativeType;
 
   vpServoSecondOrder();
   vpServoSecondOrder(const vpServoSecondOrder &) = delete;
   vpServoSecondOrder &operator=(const vpServoSecondOrder &) = delete;
+  //! Detaches the task from the features it still holds.
+  ~vpServoSecondOrder();
 
   /*!
-    Adds a feature and its desired value. Both are kept by reference and must outlive the task; their values are read
-    at each computeControlLaw().
+    Adds a feature and its desired value. Both are kept by reference and must outlive the last computeControlLaw();
+    their values are read at each call. Throws vpException::badValue if \e s_star is not of the type of \e s
+    (vpBasicFeatureSecondOrder::hasSameTypeAs()) or if the selection keeps no component, vpException::dimensionError
+    if \e s_star has another number of selected components.
     \param s [in] : Current feature.
-    \param s_star [in] : Desired feature, of the same dimension.
+    \param s_star [in] : Desired feature, of the same type and representation.
     \param select [in] : Components of the feature used in the task.
   */
   void addFeature(vpBasicFeatureSecondOrder &s, vpBasicFeatureSecondOrder &s_star,
@@ -109,16 +191,32 @@ public:
   void setGains(double kp, double kd);
   /*!
     \param type [in] : Estimator of \f$\dot{\bf e}\f$.
-    \param dt [in] : Period between two calls to computeControlLaw() (s), needed by the finite difference only.
+    \param dt [in] : Period between two calls to computeControlLaw() (s), needed by the finite difference and the
+    observer only.
   */
   void setErrorDerivative(vpErrorDerivativeType type, double dt = 0.);
+  /*!
+    The motion of the desired camera frame \f$c^*\f$, held until the next call; call it before each
+    computeControlLaw() when \f$c^*\f$ follows a trajectory.
+    \param v_star [in] : Twist \f$(v^*, \omega^*)\f$ of \f$c^*\f$, expressed in \f$c^*\f$ (m/s, rad/s).
+    \param a_star [in] : Classical acceleration of \f$c^*\f$, expressed in \f$c^*\f$: acceleration of its origin
+    (m/s²) and angular acceleration (rad/s²).
+  */
+  void setDesiredCameraMotion(const vpColVector &v_star, const vpColVector &a_star);
+  /*!
+    Bandwidth of ERROR_DERIVATIVE_OBSERVER: the eigenvalues of its estimation error dynamics are the discrete images
+    of a Butterworth pattern of radius \f$\omega_o\f$ (see the class documentation), \f$T\f$ the period given to
+    setErrorDerivative().
+    \param omega_o [in] : Bandwidth \f$\omega_o > 0\f$ (rad/s), default 15 rad/s.
+  */
+  void setObserverBandwidth(double omega_o);
   //! Desired feature rate \f$\dot{\bf s}^*\f$ (task dimension). Zero unless set.
   void setDesiredFeatureRate(const vpColVector &s_star_dot);
   //! Desired feature acceleration \f$\ddot{\bf s}^*\f$ (task dimension). Zero unless set.
   void setDesiredFeatureAcceleration(const vpColVector &s_star_ddot);
   //! Relative threshold on the singular values kept by the pseudo-inverse (default 1e-6).
   void setPseudoInverseThreshold(double threshold);
-  //! Forgets the previous error, so that the next finite difference restarts.
+  //! Forgets the previous error and the observer's state, so that the next finite difference or observer restarts.
   void resetErrorDerivative();
 
   /*!
@@ -133,6 +231,12 @@ public:
   unsigned int getDimension() const { return dim; }
   vpColVector getError() const;
   vpColVector getErrorDerivative() const;
+  //! ERROR_DERIVATIVE_OBSERVER's estimate \f$\hat d\f$ of the last call (task dimension, zero otherwise).
+  vpColVector getObserverDisturbance() const;
+  //! The desired-motion part \f$-{\bf d}^*\f$ of \f$\ddot{\bf s}^*\f$ fed forward at the last call.
+  vpColVector getDesiredMotionFeedForward() const;
+  bool hasDesiredCameraMotion() const { return motionSet; }
+  double getObserverBandwidth() const { return omega_o; }
   //! Current \f${\bf L}_s\f$ of the last call.
   vpMatrix getInteractionMatrix() const;
   //! \f$\widehat{\bf L}_s\f$ used for the inversion at the last call.
@@ -158,9 +262,18 @@ private:
     vpBasicFeatureSecondOrder *s_star; // the user's, or a zero feature owned by the task
     unsigned int select;
     unsigned int dim;
+    bool owned_star;   // s_star is the task's own zero feature
+    bool own_error;    // the dynamic type is one of the sovs features, whose error() is s - s*
+    bool alive = true; // cleared when s or s_star is destroyed
   };
 
+  friend class vpBasicFeatureSecondOrder;
+  void forgetFeature(const vpBasicFeatureSecondOrder *f); // called by a feature's destructor
   void addEntry(vpBasicFeatureSecondOrder &s, vpBasicFeatureSecondOrder *s_star, unsigned int select);
+  void checkEntry(const Entry &f, unsigned int index, const char *where) const;
+  void computeError(const Entry &f, Eigen::Index row);
+  void estimateErrorDerivative(const Vector6 &tw);
+  void updateObserverGains();
   void resize();
   void pseudoInverse(); // fills Lp and rank from L_hat
 
@@ -169,12 +282,15 @@ private:
   unsigned int dim;
   vpServo::vpServoIteractionMatrixType lType;
   vpErrorDerivativeType edotType;
-  double kp, kd, dt_fd, threshold;
-  bool hasPrevious;
+  double kp, kd, dt_fd, threshold, omega_o;
+  bool gainsSet, motionSet, hasPrevious;
   unsigned int rank;
-
+  Vector6 v_cd, v_cd_dot;   // twist of c* and its rate, in c*
+  Eigen::Vector3d obs_gain; // observer gain K
   Eigen::VectorXd e, e_prev, e_dot, sd_dot, sd_ddot, rhs, values, values_star;
-  MatrixX6 L, L_dot, L_star, L_star_dot, L_hat, L_hat_dot;
+  Eigen::VectorXd r_star, d_star;                     // desired-motion parts of e_dot and e_ddot
+  Eigen::VectorXd obs_e, obs_e_dot, obs_d, obs_nu, u; // observer state, innovation, commanded part of e_ddot
+  MatrixX6 L, L_dot, L_star, L_star_dot, L_hat, L_hat_dot, L_cd, L_cd_dot;
   Eigen::Matrix<double, 6, Eigen::Dynamic> Lp;
   Eigen::LLT<Matrix6> llt;
   Eigen::SelfAdjointEigenSolver<Matrix6> eig;
