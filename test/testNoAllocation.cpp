@@ -1,5 +1,6 @@
 // The hot path of vpServoSecondOrder (feature updates from a pose, then the non-allocating control law, with every
-// e-dot estimator and the desired camera motion) must not touch the heap: count every operator new while it runs.
+// e-dot estimator and the desired camera motion) and of vpPoseFilter must not touch the heap: count every operator
+// new while they run.
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -12,6 +13,7 @@
 #include <visp3/sovs/vpFeaturePointSecondOrder.h>
 #include <visp3/sovs/vpFeatureQuaternion.h>
 #include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
+#include <visp3/sovs/vpPoseFilter.h>
 #include <visp3/sovs/vpServoSecondOrder.h>
 
 namespace
@@ -95,6 +97,31 @@ TEST(NoAllocation, PBVSStep)
       EXPECT_EQ(counted, 0) << "translation type " << type << ", e-dot estimator " << edot;
       EXPECT_TRUE(std::isfinite(a.frobeniusNorm()));
     }
+}
+
+TEST(NoAllocation, PoseFilterStep)
+{
+  for (vpPoseFilter::vpObjectMotionModel model :
+       {vpPoseFilter::STATIC_OBJECT, vpPoseFilter::CONSTANT_VELOCITY_OBJECT}) {
+    vpPoseFilter filter(model);
+    vpColVector v(6, 0.), a(6, 0.);
+    v[0] = 0.1;
+    v[4] = -0.2;
+    a[2] = 0.3;
+    std::vector<vpHomogeneousMatrix> cMo;
+    for (int k = 0; k < 100; ++k)
+      cMo.push_back(poseAt(k).inverse());
+    const long before = allocations.load();
+    double sum = 0.;
+    for (int k = 0; k < 100; ++k) {
+      sum += filter.correct(cMo[k])[2][3];
+      filter.predict(v, a, 0.05);
+      if (k == 50)
+        filter.reset();
+    }
+    EXPECT_EQ(allocations.load() - before, 0) << "model " << model;
+    EXPECT_TRUE(std::isfinite(sum));
+  }
 }
 
 TEST(NoAllocation, IBVSStep)

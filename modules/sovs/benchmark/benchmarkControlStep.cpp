@@ -2,7 +2,7 @@
 // (vpFeatureTranslation + vpFeatureThetaU through vpServo::computeControlLaw()) runs beside the second-order laws, in
 // the same binary, on the same poses. Each benchmark also reports the worst step seen. The L_s^2 step is timed with
 // each e-dot estimator that needs more than L v: the desired camera motion (FROM_MOTION, its twist and acceleration
-// given at each step) and the observer.
+// given at each step) and the observer, with and without vpPoseFilter in front.
 #include <algorithm>
 #include <chrono>
 #include <vector>
@@ -13,6 +13,7 @@
 #include <visp3/sovs/vpFeaturePointSecondOrder.h>
 #include <visp3/sovs/vpFeatureQuaternion.h>
 #include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
+#include <visp3/sovs/vpPoseFilter.h>
 #include <visp3/sovs/vpServoSecondOrder.h>
 #include <visp3/visual_features/vpFeatureThetaU.h>
 #include <visp3/visual_features/vpFeatureTranslation.h>
@@ -95,11 +96,12 @@ void BM_SO_PBVS_L1(benchmark::State &state)
   });
 }
 
-// L_s^2 with the estimator of state.range(0).
+// L_s^2 with the estimator of state.range(0); range(1) = 1 puts vpPoseFilter in front (correct, then predict).
 void BM_SO_PBVS_L2(benchmark::State &state)
 {
   const vpServoSecondOrder::vpErrorDerivativeType type =
       static_cast<vpServoSecondOrder::vpErrorDerivativeType>(state.range(0));
+  const bool filtered = state.range(1) != 0;
   const std::vector<vpHomogeneousMatrix> M = poses();
   vpFeatureTranslationSecondOrder t(vpFeatureTranslationSecondOrder::cMo), td(vpFeatureTranslationSecondOrder::cMo);
   vpFeatureQuaternion q(vpFeatureQuaternion::cdRc);
@@ -121,14 +123,32 @@ void BM_SO_PBVS_L2(benchmark::State &state)
   std::vector<vpHomogeneousMatrix> cMo;
   for (const vpHomogeneousMatrix &cdMc : M)
     cMo.push_back(cdMc.inverse() * cdMo);
+  vpPoseFilter filter;
+  vpHomogeneousMatrix cdMc;
   size_t k = 0;
   timeSteps(state, [&] {
     const size_t i = k++ % M.size();
-    t.buildFrom(cMo[i]);
-    q.buildFrom(M[i]);
+    if (filtered) {
+      const vpHomogeneousMatrix &cMo_f = filter.correct(cMo[i]);
+      t.buildFrom(cMo_f);
+      // c*Mc = c*Mo (cMo)^-1, written in place: the ViSP product and inverse would allocate.
+      for (unsigned int r = 0; r < 3; ++r)
+        for (unsigned int c = 0; c < 3; ++c) {
+          double x = 0.;
+          for (unsigned int j = 0; j < 3; ++j)
+            x += cdMo[r][j] * cMo_f[c][j];
+          cdMc[r][c] = x;
+        }
+      q.buildFrom(cdMc);
+    } else {
+      t.buildFrom(cMo[i]);
+      q.buildFrom(M[i]);
+    }
     if (type == vpServoSecondOrder::ERROR_DERIVATIVE_FROM_MOTION)
       task.setDesiredCameraMotion(v_star, a_star);
     task.computeControlLaw(v, a);
+    if (filtered)
+      filter.predict(v, a, 0.05);
     benchmark::DoNotOptimize(a.data);
   });
 }
@@ -173,9 +193,10 @@ void BM_SO_IBVS_4points(benchmark::State &state)
 BENCHMARK(BM_ViSP_FO_PBVS);
 BENCHMARK(BM_SO_PBVS_L1);
 BENCHMARK(BM_SO_PBVS_L2)
-    ->ArgName("edot")
-    ->Arg(vpServoSecondOrder::ERROR_DERIVATIVE_LV)
-    ->Arg(vpServoSecondOrder::ERROR_DERIVATIVE_FROM_MOTION)
-    ->Arg(vpServoSecondOrder::ERROR_DERIVATIVE_OBSERVER);
+    ->ArgNames({"edot", "pose_filter"})
+    ->Args({vpServoSecondOrder::ERROR_DERIVATIVE_LV, 0})
+    ->Args({vpServoSecondOrder::ERROR_DERIVATIVE_FROM_MOTION, 0})
+    ->Args({vpServoSecondOrder::ERROR_DERIVATIVE_OBSERVER, 0})
+    ->Args({vpServoSecondOrder::ERROR_DERIVATIVE_OBSERVER, 1});
 BENCHMARK(BM_SO_IBVS_4points);
 BENCHMARK_MAIN();

@@ -8,7 +8,7 @@ vpPBVSVelocityController::vpPBVSVelocityController(vpLawType law_, vpTranslation
     : law(law_), translation(translation_),
       t(translation_ == TRANSLATION_CMO ? vpFeatureTranslationSecondOrder::cMo : vpFeatureTranslationSecondOrder::cdMc),
       t_star(t.getFeatureTranslationType()), q(vpFeatureQuaternion::cdRc), q_star(vpFeatureQuaternion::cdRc),
-      tau_stop(0.2), gainsSet(false), braking(false), v(6, 0.), e(6, 0.), a(6, 0.)
+      tau_stop(0.2), gainsSet(false), braking(false), filtered(false), v(6, 0.), e(6, 0.), a(6, 0.)
 {
   if (law != FIRST_ORDER && law != SECOND_ORDER)
     throw vpException(vpException::badValue,
@@ -61,6 +61,12 @@ void vpPBVSVelocityController::setErrorDerivative(vpServoSecondOrder::vpErrorDer
   so.setErrorDerivative(type, dt);
 }
 
+void vpPBVSVelocityController::setPoseFilter(bool enable)
+{
+  filtered = enable;
+  filter.reset();
+}
+
 void vpPBVSVelocityController::setStopTimeConstant(double tau)
 {
   if (!std::isfinite(tau) || tau <= 0.)
@@ -87,15 +93,19 @@ const vpColVector &vpPBVSVelocityController::update(const vpHomogeneousMatrix &c
   if (law == SECOND_ORDER && !gainsSet)
     throw vpException(vpException::notInitialized,
                       "vpPBVSVelocityController::update: the gains were never set; call setGains(kp, kd) first");
-  buildFeatures(cMo);
+  buildFeatures(filtered ? filter.correct(cMo) : cMo);
   if (law == FIRST_ORDER) {
     v = fo.computeControlLaw();
     e = fo.getError();
+    if (filtered)
+      filter.predict(v, vpColVector(6, 0.), dt);
   } else {
     if (braking)
       so.resetErrorDerivative();
     so.computeControlLaw(v_measured, a);
     e = so.getError();
+    if (filtered)
+      filter.predict(v_measured, a, dt);
     v = integrator.integrate(a, dt);
   }
   braking = false;
@@ -109,6 +119,7 @@ const vpColVector &vpPBVSVelocityController::updateWithoutMeasurement(double dt)
                       "vpPBVSVelocityController::updateWithoutMeasurement: dt = %g s must be > 0", dt);
   v *= std::exp(-dt / tau_stop);
   a = 0.;
+  filter.reset();
   integrator.reset(v);
   braking = true;
   return v;

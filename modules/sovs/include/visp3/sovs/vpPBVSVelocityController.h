@@ -10,6 +10,7 @@
 #include <visp3/sovs/vpCameraVelocityIntegrator.h>
 #include <visp3/sovs/vpFeatureQuaternion.h>
 #include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
+#include <visp3/sovs/vpPoseFilter.h>
 #include <visp3/sovs/vpServoSecondOrder.h>
 #include <visp3/vs/vpServo.h>
 
@@ -33,6 +34,10 @@
   e^{-\delta t/\tau}\f$, continuous in time. When the pose comes back the law resumes from the current command;
   the finite-difference or observer estimate of \f$\dot{\bf e}\f$ restarts, so the gap never appears as a
   derivative spike.
+
+  \b Pose \b filter. setPoseFilter(true) puts a vpPoseFilter in front of either law: each measured pose is corrected
+  by the filter's prediction from the camera's own motion (the measured twist and the commanded acceleration for SO,
+  the velocity command for FO, which the robot is assumed to realise), and a lost measurement resets it.
 
   \code
   vpPBVSVelocityController servo(vpPBVSVelocityController::SECOND_ORDER, vpPBVSVelocityController::TRANSLATION_CDMC,
@@ -79,6 +84,10 @@ public:
   //! Time constant \f$\tau > 0\f$ (s) of the decay to rest while the measurement is missing (default 0.2 s).
   void setStopTimeConstant(double tau);
   void setDesiredPose(const vpHomogeneousMatrix &cdMo);
+  //! Filters the measured pose with vpPoseFilter (off by default); the filter restarts.
+  void setPoseFilter(bool enable);
+  //! The pose filter, to set its noise model.
+  vpPoseFilter &getPoseFilter() { return filter; }
 
   /*!
     One control period with a measurement.
@@ -111,8 +120,9 @@ private:
   vpServo fo;
   vpServoSecondOrder so;
   vpCameraVelocityIntegrator integrator;
+  vpPoseFilter filter;
   double tau_stop;
-  bool gainsSet, braking;
+  bool gainsSet, braking, filtered;
   vpColVector v, e, a;
 };
 

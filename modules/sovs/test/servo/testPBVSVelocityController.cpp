@@ -1,0 +1,97 @@
+// vpPBVSVelocityController with its pose filter, on a camera that realises the velocity commands, at 20 Hz with the
+// paper's pose noise: the filtered law holds the goal closer and commands a smoother velocity, for both laws, and a
+// lost measurement resets the filter without a jump.
+#include <cstdio>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include <visp3/sovs/vpPBVSVelocityController.h>
+
+#include "../sovsTestSupport.h"
+
+using namespace sovs_test;
+
+namespace
+{
+const double T = 0.05;
+const vpHomogeneousMatrix cdMo(0., 0., 0.5, 0., 0., 0.);
+
+struct Result {
+  double rms_t = 0.;  // camera position error over the last 5 s (m)
+  double v_tv = 0.;   // total variation of the velocity command per second
+  double v_jump = 0.; // largest change of the command at the return of the measurement
+};
+
+Result run(vpPBVSVelocityController::vpLawType law, bool filtered, unsigned int seed, bool lose = false)
+{
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> n(0., 1.);
+  vpPBVSVelocityController servo(law, vpPBVSVelocityController::TRANSLATION_CMO, cdMo);
+  servo.setGains(law == vpPBVSVelocityController::FIRST_ORDER ? 2.35 : paperKp, paperKd);
+  servo.setPoseFilter(filtered);
+  // The camera starts 5 cm and 5 deg from the goal; the object is the world frame.
+  vpHomogeneousMatrix wMc = cdMo.inverse() * vpHomogeneousMatrix(0.03, -0.04, 0.02, 0.05, -0.05, 0.06);
+  vpColVector v(6, 0.), v_prev(6, 0.);
+  Result r;
+  double sum = 0.;
+  unsigned int samples = 0;
+  for (unsigned int k = 0; k < 200; ++k) {
+    const double t = k * T;
+    Vector6 dr = Vector6::Zero();
+    for (int i = 3; i < 6; ++i)
+      dr[i] = vpMath::rad(0.5) * n(rng);
+    vpHomogeneousMatrix wMc_meas = wMc * expTwist(dr, 1.);
+    for (unsigned int i = 0; i < 3; ++i)
+      wMc_meas[i][3] += 0.005 * n(rng);
+    const bool lost = lose && t >= 4. && t < 5.;
+    v = lost ? servo.updateWithoutMeasurement(T) : servo.update(wMc_meas.inverse(), v, T);
+    if (k > 0)
+      r.v_tv += (toEigen(v) - toEigen(v_prev)).cwiseAbs().sum() / 10.;
+    if (lose && std::fabs(t - 5.) < 1e-9)
+      r.v_jump = (toEigen(v) - toEigen(v_prev)).cwiseAbs().maxCoeff();
+    v_prev = v;
+    wMc = wMc * expTwist(toEigen(v), T);
+    if (t >= 5.) {
+      sum += translationOf(cdMo * wMc).squaredNorm();
+      ++samples;
+    }
+  }
+  r.rms_t = std::sqrt(sum / samples);
+  return r;
+}
+} // namespace
+
+TEST(PBVSVelocityController, PoseFilterReducesTheNoiseOfBothLaws)
+{
+  for (vpPBVSVelocityController::vpLawType law :
+       {vpPBVSVelocityController::FIRST_ORDER, vpPBVSVelocityController::SECOND_ORDER}) {
+    Result raw, filt;
+    for (unsigned int seed = 1; seed <= 5; ++seed) {
+      const Result a = run(law, false, seed), b = run(law, true, seed);
+      raw.rms_t += a.rms_t / 5.;
+      raw.v_tv += a.v_tv / 5.;
+      filt.rms_t += b.rms_t / 5.;
+      filt.v_tv += b.v_tv / 5.;
+    }
+    const char *name = law == vpPBVSVelocityController::FIRST_ORDER ? "FO" : "SO";
+    std::printf("%s at the goal, 20 Hz, paper's noise: RMS %.2f mm, command TV %.3f without the pose filter; %.2f mm, "
+                "%.3f with it\n",
+                name, 1e3 * raw.rms_t, raw.v_tv, 1e3 * filt.rms_t, filt.v_tv);
+    EXPECT_LT(filt.rms_t, 0.5 * raw.rms_t) << name;
+    EXPECT_LT(filt.v_tv, 0.5 * raw.v_tv) << name;
+  }
+}
+
+TEST(PBVSVelocityController, LostMeasurementResetsThePoseFilter)
+{
+  // 1 s without measurement: the command brakes, the filter restarts from the first pose after the gap, and the law
+  // resumes from the braked command without a spike (the observer and finite difference restart too).
+  const Result r = run(vpPBVSVelocityController::SECOND_ORDER, true, 7, true);
+  std::printf("SO with the pose filter after a 1 s loss: RMS %.2f mm over [5, 10] s, largest command change at the "
+              "return %.3f\n",
+              1e3 * r.rms_t, r.v_jump);
+  EXPECT_TRUE(std::isfinite(r.rms_t));
+  // A step of the noise through the damping alone would move the command by about kd sigma_t = 0.03 m/s.
+  EXPECT_LT(r.v_jump, 0.01);
+}
