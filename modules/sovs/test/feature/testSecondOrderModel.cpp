@@ -166,8 +166,9 @@ template <typename Feature, typename Type> TwoFrameBuilder relativeBuilder(Type 
 
 // The second-order model with both frames moving along analytic motions of varying twist:
 // s_ddot = L v_dot + L_dot v + L_cd v*_dot + L_cd_dot v*. These features are bounded (|s| < 2), so the rounding of the
-// second difference, 50 eps |s| / h^2, stays below 1e-9 and truncation far below: 1e-8 is ten times that (2.3e-9
-// measured). The desired frame's terms must reach 1e-2 so that leaving either out would fail.
+// second difference, 50 eps |s| / h^2, stays below 1e-9 and truncation far below: 1e-8 is ten times that bound and
+// four times the largest deviation measured (2.3e-9). The desired frame's terms must reach 1e-2 so that leaving
+// either out would fail.
 const double two_frame_tolerance = 1e-8;
 void checkTwoFrameModel(const char *name, unsigned int seed, const TwoFrameBuilder &build)
 {

@@ -66,7 +66,8 @@ int main()
   v[4] = 0.1; // rotate about the camera y axis at 0.1 rad/s
   vpMatrix L = q.interaction();                // 3 x 6
   vpMatrix L_dot = q.interactionDerivative(v); // 3 x 6
-  std::cout << "q0 = " << q.get_q0() << "\nL =\n" << L << "\nL_dot =\n" << L_dot << std::endl;
+  vpMatrix L_cd = q.interactionDesiredFrame(); // 3 x 6, for a moving desired frame
+  std::cout << "q0 = " << q.get_q0() << "\nL =\n" << L << "\nL_dot =\n" << L_dot << "\nL_cd =\n" << L_cd << std::endl;
 }
   \endcode
 */

@@ -71,6 +71,13 @@ int main()
   v[2] = 0.05; // move forward at 5 cm/s
   v[5] = 0.2;  // rotate about the optical axis at 0.2 rad/s
   std::cout << t.interaction() << "\n" << t.interactionDerivative(v) << std::endl;
+
+  // c* t_c while the desired frame moves too, at 2 cm/s along its x axis.
+  vpFeatureTranslationSecondOrder td(vpFeatureTranslationSecondOrder::cdMc);
+  td.buildFrom(vpHomogeneousMatrix(0.1, 0., 0., 0., 0., 0.3));
+  vpColVector v_cd(6, 0.);
+  v_cd[0] = 0.02;
+  std::cout << td.interactionDesiredFrame() << "\n" << td.interactionDerivative(v, v_cd) << std::endl;
 }
   \endcode
 */
