@@ -83,25 +83,29 @@ vpServoSecondOrder::vpServoSecondOrder()
 
 vpServoSecondOrder::~vpServoSecondOrder()
 {
+  // Detach from every feature still alive, even when its partner in the entry is gone.
+  auto detach = [this](vpBasicFeatureSecondOrder *p) {
+    std::vector<vpServoSecondOrder *> &tasks = p->tasks;
+    const auto it = std::find(tasks.begin(), tasks.end(), this);
+    if (it != tasks.end())
+      tasks.erase(it);
+  };
   for (const Entry &f : features) {
-    if (!f.alive)
-      continue;
-    vpBasicFeatureSecondOrder *held[2] = {f.s, f.owned_star ? nullptr : f.s_star};
-    for (vpBasicFeatureSecondOrder *p : held)
-      if (p != nullptr) {
-        std::vector<vpServoSecondOrder *> &tasks = p->tasks;
-        const auto it = std::find(tasks.begin(), tasks.end(), this);
-        if (it != tasks.end())
-          tasks.erase(it);
-      }
+    if (f.s_alive)
+      detach(f.s);
+    if (!f.owned_star && f.star_alive)
+      detach(f.s_star);
   }
 }
 
 void vpServoSecondOrder::forgetFeature(const vpBasicFeatureSecondOrder *p)
 {
-  for (Entry &f : features)
-    if (f.s == p || f.s_star == p)
-      f.alive = false;
+  for (Entry &f : features) {
+    if (f.s == p)
+      f.s_alive = false;
+    if (f.s_star == p)
+      f.star_alive = false;
+  }
 }
 
 void vpServoSecondOrder::addFeature(vpBasicFeatureSecondOrder &s, vpBasicFeatureSecondOrder &s_star,
@@ -145,7 +149,7 @@ void vpServoSecondOrder::addEntry(vpBasicFeatureSecondOrder &s, vpBasicFeatureSe
 
 void vpServoSecondOrder::checkEntry(const Entry &f, unsigned int index, const char *where) const
 {
-  if (!f.alive)
+  if (!f.s_alive || !f.star_alive)
     throw vpException(vpException::notInitialized,
                       "%s: feature %u or its desired feature was destroyed while the task still held it", where, index);
   if (!f.s->hasSameTypeAs(*f.s_star))

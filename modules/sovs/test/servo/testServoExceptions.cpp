@@ -346,7 +346,17 @@ TEST(ServoExceptions, TaskDestroyedBeforeOrAfterItsFeatures)
     scoped.addFeature(q);
     scoped.addFeature(q);
   }
-  // q outlived the task, which detached itself: destroying q now must not call into it (ASan would see it).
+  // The desired feature dies first, then the task, then the current feature: the task detached itself from the
+  // survivor, whose destructor must not call into it.
+  vpFeatureTranslationSecondOrder t(vpFeatureTranslationSecondOrder::cdMc);
+  {
+    std::unique_ptr<vpServoSecondOrder> owner(new vpServoSecondOrder);
+    {
+      vpFeatureTranslationSecondOrder t_star(vpFeatureTranslationSecondOrder::cdMc);
+      owner->addFeature(t, t_star);
+    }
+  }
+  // q and t outlived their tasks: destroying them now must not call into a task (ASan would see it).
   SUCCEED();
 }
 

@@ -262,9 +262,10 @@ private:
     vpBasicFeatureSecondOrder *s_star; // the user's, or a zero feature owned by the task
     unsigned int select;
     unsigned int dim;
-    bool owned_star;   // s_star is the task's own zero feature
-    bool own_error;    // the dynamic type is one of the sovs features, whose error() is s - s*
-    bool alive = true; // cleared when s or s_star is destroyed
+    bool owned_star;        // s_star is the task's own zero feature
+    bool own_error;         // the dynamic type is one of the sovs features, whose error() is s - s*
+    bool s_alive = true;    // cleared when s is destroyed
+    bool star_alive = true; // cleared when s_star is destroyed
   };
 
   friend class vpBasicFeatureSecondOrder;
