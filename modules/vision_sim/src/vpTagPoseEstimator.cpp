@@ -13,30 +13,53 @@
 namespace
 {
 const double borderCells = vpAprilTagTexture::blackBorderCells;
+// apriltag thresholds the decimated image in 4x4 tiles and reads past its buffers when a side has no whole tile.
+const unsigned int thresholdTile = 4;
+
+// apriltag's pose (a homography SVD) asserts on non-finite intrinsics, and a negative focal length mirrors the pose.
+void checkCamera(const vpCameraParameters &cam)
+{
+  if (cam.get_projModel() != vpCameraParameters::perspectiveProjWithoutDistortion) {
+    throw vpException(vpException::badValue,
+                      "vpTagPoseEstimator: camera model %d has distortion; give the intrinsics without distortion",
+                      static_cast<int>(cam.get_projModel()));
+  }
+  if (!(std::isfinite(cam.get_px()) && cam.get_px() > 0.0 && std::isfinite(cam.get_py()) && cam.get_py() > 0.0)) {
+    throw vpException(vpException::badValue, "vpTagPoseEstimator: focal lengths px = %g, py = %g px must be > 0",
+                      cam.get_px(), cam.get_py());
+  }
+  if (!(std::isfinite(cam.get_u0()) && std::isfinite(cam.get_v0()))) {
+    throw vpException(vpException::badValue, "vpTagPoseEstimator: principal point (%g, %g) px must be finite",
+                      cam.get_u0(), cam.get_v0());
+  }
 }
+} // namespace
 
 /*!
   \param tagSize [in] : black-border side in m, > 0.
-  \param tagId [in] : tag36h11 identifier to follow; other tags in the image are ignored.
-  \param cam [in] : intrinsic parameters, without distortion.
+  \param tagId [in] : tag36h11 identifier to follow, 0 to 586; other tags in the image are ignored.
+  \param cam [in] : intrinsic parameters without distortion, finite, with px, py > 0.
 
-  \exception vpException::badValue when the tag size is not positive and finite or the id is negative.
+  \exception vpException::badValue when the tag size is not positive and finite, the id is not a tag36h11 id, or
+  the intrinsics are not as above.
 */
 vpTagPoseEstimator::vpTagPoseEstimator(double tagSize, int tagId, const vpCameraParameters &cam)
     : m_tagSize(tagSize), m_tagId(tagId), m_cam(cam),
-      m_detector(vpDetectorAprilTag::TAG_36h11, vpDetectorAprilTag::HOMOGRAPHY_VIRTUAL_VS), m_halfPixelCorrection(true),
-      m_edgeRefinement(true), m_maxRotation(vpMath::rad(10.0)), m_maxTranslation(0.05), m_maxRejections(10),
-      m_status(TAG_LOST), m_hasPose(false), m_nbLostSinceAccepted(0), m_nbRejections(0), m_cMo(), m_cMo_measured(),
-      m_corners()
+      m_detector(vpDetectorAprilTag::TAG_36h11, vpDetectorAprilTag::HOMOGRAPHY_VIRTUAL_VS), m_quadDecimate(2.0f),
+      m_halfPixelCorrection(true), m_edgeRefinement(true), m_maxRotation(vpMath::rad(10.0)), m_maxTranslation(0.05),
+      m_maxRejections(10), m_status(TAG_LOST), m_hasPose(false), m_nbLostSinceAccepted(0), m_nbRejections(0), m_cMo(),
+      m_cMo_measured(), m_corners()
 {
   if (!(std::isfinite(tagSize) && tagSize > 0.0)) {
     throw vpException(vpException::badValue, "vpTagPoseEstimator: tag size %g m must be > 0", tagSize);
   }
-  if (tagId < 0) {
-    throw vpException(vpException::badValue, "vpTagPoseEstimator: tag id %d must be >= 0", tagId);
+  if (tagId < 0 || tagId >= vpAprilTagTexture::getNbIds()) {
+    throw vpException(vpException::badValue, "vpTagPoseEstimator: tag id %d is not a tag36h11 id (0 to %d)", tagId,
+                      vpAprilTagTexture::getNbIds() - 1);
   }
+  checkCamera(cam);
   m_detector.setZAlignedWithCameraAxis(true);
-  m_detector.setAprilTagQuadDecimate(2.0f);
+  m_detector.setAprilTagQuadDecimate(m_quadDecimate);
   m_detector.setAprilTagNbThreads(1);
 }
 
@@ -45,13 +68,16 @@ vpTagPoseEstimator::vpTagPoseEstimator(double tagSize, int tagId, const vpCamera
 
   \return the status of this frame, also given by getStatus().
 
-  \exception vpException::dimensionError when \e I is empty.
+  \exception vpException::dimensionError when a side of \e I is shorter than getMinImageSide().
 */
 vpTagPoseEstimator::vpTagStatus vpTagPoseEstimator::track(const vpImage<unsigned char> &I)
 {
-  if (I.getWidth() == 0 || I.getHeight() == 0) {
-    throw vpException(vpException::dimensionError, "vpTagPoseEstimator::track: image size %ux%u is empty", I.getWidth(),
-                      I.getHeight());
+  const unsigned int side = getMinImageSide();
+  if (I.getWidth() < side || I.getHeight() < side) {
+    throw vpException(vpException::dimensionError,
+                      "vpTagPoseEstimator::track: image size %ux%u, the detector needs at least %ux%u at quad "
+                      "decimation %g",
+                      I.getWidth(), I.getHeight(), side, side, static_cast<double>(m_quadDecimate));
   }
   if (!measure(I)) {
     // The camera may move while the tag is out of sight, so each lost frame widens the next jump test.
@@ -288,19 +314,42 @@ void vpTagPoseEstimator::setJumpThresholds(double maxRotationPerFrame, double ma
 //! Pose method of vpDetectorAprilTag, refined afterwards when the half-pixel correction is on.
 void vpTagPoseEstimator::setPoseEstimationMethod(vpDetectorAprilTag::vpPoseEstimationMethod method)
 {
-  m_detector.setAprilTagPoseEstimationMethod(method);
+  switch (method) {
+  case vpDetectorAprilTag::HOMOGRAPHY:
+  case vpDetectorAprilTag::HOMOGRAPHY_VIRTUAL_VS:
+  case vpDetectorAprilTag::DEMENTHON_VIRTUAL_VS:
+  case vpDetectorAprilTag::LAGRANGE_VIRTUAL_VS:
+  case vpDetectorAprilTag::BEST_RESIDUAL_VIRTUAL_VS:
+  case vpDetectorAprilTag::HOMOGRAPHY_ORTHOGONAL_ITERATION:
+    m_detector.setAprilTagPoseEstimationMethod(method);
+    return;
+  }
+  throw vpException(vpException::badValue,
+                    "vpTagPoseEstimator: pose estimation method %d is not one of vpDetectorAprilTag's",
+                    static_cast<int>(method));
 }
 
 /*!
-  Decimation of the image used for quad detection (decoding and corner refinement use the full image), >= 1.
+  Decimation of the image used for quad detection (decoding and corner refinement use the full image), 1 to 16:
+  beyond, a 1280x720 image is decimated below 80x45 px, where no tag36h11 quad is found.
 */
 void vpTagPoseEstimator::setQuadDecimate(float quadDecimate)
 {
-  if (!(std::isfinite(quadDecimate) && quadDecimate >= 1.0f)) {
-    throw vpException(vpException::badValue, "vpTagPoseEstimator: quad decimate %g must be >= 1",
+  if (!(std::isfinite(quadDecimate) && quadDecimate >= 1.0f && quadDecimate <= 16.0f)) {
+    throw vpException(vpException::badValue, "vpTagPoseEstimator: quad decimate %g must be in [1, 16]",
                       static_cast<double>(quadDecimate));
   }
+  m_quadDecimate = quadDecimate;
   m_detector.setAprilTagQuadDecimate(quadDecimate);
+}
+
+/*!
+  Smallest width and height track() accepts: one 4x4 threshold tile of apriltag after decimation,
+  4 ceil(quad decimate) px (8 px at the default decimation 2).
+*/
+unsigned int vpTagPoseEstimator::getMinImageSide() const
+{
+  return thresholdTile * static_cast<unsigned int>(std::ceil(m_quadDecimate));
 }
 
 //! Threads used by the detector, >= 1.

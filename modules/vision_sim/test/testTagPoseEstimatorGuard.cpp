@@ -190,3 +190,46 @@ TEST(vpTagPoseEstimatorGuard, BadInputsThrowWithTheValue)
   expectMessage([&] { estimator.setQuadDecimate(0.5f); }, vpException::badValue, "0.5");
   expectMessage([&] { estimator.setNbThreads(0); }, vpException::badValue, "0 threads");
 }
+
+// apriltag reads past its buffers on an image without one 4x4 tile after decimation (a SEGV on 1x1 and 3x3 images),
+// asserts on a NaN focal length and mirrors the pose for a negative one: all are refused before detection.
+TEST(vpTagPoseEstimatorGuard, ImageSizeAndIntrinsicsCheckedBeforeDetection)
+{
+  const vpCameraParameters cam = vpSimulatedTagCamera::getGen3ColorCamera720p();
+  auto expectMessage = [](const std::function<void()> &f, int code, const std::string &value) {
+    try {
+      f();
+      FAIL() << "no exception, expected one naming " << value;
+    } catch (const vpException &e) {
+      EXPECT_EQ(e.getCode(), code);
+      EXPECT_NE(std::string(e.getMessage()).find(value), std::string::npos) << e.getMessage();
+    }
+  };
+  vpTagPoseEstimator estimator(0.06, 0, cam);
+  EXPECT_EQ(estimator.getMinImageSide(), 8u);
+  for (const unsigned int side : {1u, 3u, 7u}) {
+    const std::string size = std::to_string(side) + "x" + std::to_string(side);
+    expectMessage([&] { estimator.track(vpImage<unsigned char>(side, side, 0)); }, vpException::dimensionError, size);
+  }
+  expectMessage([&] { estimator.track(vpImage<unsigned char>(720, 7, 0)); }, vpException::dimensionError, "7x720");
+  vpImage<unsigned char> smallest(8, 8, 255);
+  EXPECT_EQ(estimator.track(smallest), vpTagPoseEstimator::TAG_LOST);
+  estimator.setQuadDecimate(3.0f);
+  expectMessage([&] { estimator.track(vpImage<unsigned char>(11, 11, 0)); }, vpException::dimensionError, "12x12");
+  expectMessage([&] { estimator.setQuadDecimate(17.0f); }, vpException::badValue, "17");
+  expectMessage([&] { estimator.setPoseEstimationMethod(static_cast<vpDetectorAprilTag::vpPoseEstimationMethod>(6)); },
+                vpException::badValue, "6");
+
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  expectMessage([&] { vpTagPoseEstimator(0.06, 0, vpCameraParameters(nan, 1298., 620., 238.)); },
+                vpException::badValue, "px = nan");
+  expectMessage([&] { vpTagPoseEstimator(0.06, 0, vpCameraParameters(-1297., 1298., 620., 238.)); },
+                vpException::badValue, "px = -1297");
+  expectMessage([&] { vpTagPoseEstimator(0.06, 0, vpCameraParameters(1297., -5., 620., 238.)); },
+                vpException::badValue, "py = -5");
+  expectMessage([&] { vpTagPoseEstimator(0.06, 0, vpCameraParameters(1297., 1298., inf, 238.)); },
+                vpException::badValue, "(inf, 238)");
+  expectMessage([&] { vpTagPoseEstimator(0.06, 0, vpCameraParameters(1297., 1298., 620., 238., 0.1, -0.1)); },
+                vpException::badValue, "distortion");
+  expectMessage([&] { vpTagPoseEstimator(0.06, 587, cam); }, vpException::badValue, "587");
+}

@@ -123,6 +123,7 @@ public:
   void setPoseEstimationMethod(vpDetectorAprilTag::vpPoseEstimationMethod method);
   void setQuadDecimate(float quadDecimate);
   void setNbThreads(int nbThreads);
+  unsigned int getMinImageSide() const;
 
 private:
   bool measure(const vpImage<unsigned char> &I);
@@ -132,6 +133,7 @@ private:
   int m_tagId;
   vpCameraParameters m_cam;
   vpDetectorAprilTag m_detector;
+  float m_quadDecimate;
   bool m_halfPixelCorrection;
   bool m_edgeRefinement;
   double m_maxRotation;    // rad per frame
