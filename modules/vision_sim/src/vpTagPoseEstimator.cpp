@@ -16,8 +16,27 @@ const double borderCells = vpAprilTagTexture::blackBorderCells;
 // apriltag thresholds the decimated image in 4x4 tiles and reads past its buffers when a side has no whole tile.
 const unsigned int thresholdTile = 4;
 
+// The checks of the constructor's arguments run before the detector is built (its tag family tables take about
+// 0.2 s), so that a bad argument fails at once.
+double checkedTagSize(double tagSize)
+{
+  if (!(std::isfinite(tagSize) && tagSize > 0.0)) {
+    throw vpException(vpException::badValue, "vpTagPoseEstimator: tag size %g m must be > 0", tagSize);
+  }
+  return tagSize;
+}
+
+int checkedTagId(int tagId)
+{
+  if (tagId < 0 || tagId >= vpAprilTagTexture::getNbIds()) {
+    throw vpException(vpException::badValue, "vpTagPoseEstimator: tag id %d is not a tag36h11 id (0 to %d)", tagId,
+                      vpAprilTagTexture::getNbIds() - 1);
+  }
+  return tagId;
+}
+
 // apriltag's pose (a homography SVD) asserts on non-finite intrinsics, and a negative focal length mirrors the pose.
-void checkCamera(const vpCameraParameters &cam)
+const vpCameraParameters &checkedCamera(const vpCameraParameters &cam)
 {
   if (cam.get_projModel() != vpCameraParameters::perspectiveProjWithoutDistortion) {
     throw vpException(vpException::badValue,
@@ -32,6 +51,7 @@ void checkCamera(const vpCameraParameters &cam)
     throw vpException(vpException::badValue, "vpTagPoseEstimator: principal point (%g, %g) px must be finite",
                       cam.get_u0(), cam.get_v0());
   }
+  return cam;
 }
 } // namespace
 
@@ -44,20 +64,12 @@ void checkCamera(const vpCameraParameters &cam)
   the intrinsics are not as above.
 */
 vpTagPoseEstimator::vpTagPoseEstimator(double tagSize, int tagId, const vpCameraParameters &cam)
-    : m_tagSize(tagSize), m_tagId(tagId), m_cam(cam),
+    : m_tagSize(checkedTagSize(tagSize)), m_tagId(checkedTagId(tagId)), m_cam(checkedCamera(cam)),
       m_detector(vpDetectorAprilTag::TAG_36h11, vpDetectorAprilTag::HOMOGRAPHY_VIRTUAL_VS), m_quadDecimate(2.0f),
       m_halfPixelCorrection(true), m_edgeRefinement(true), m_maxRotation(vpMath::rad(10.0)), m_maxTranslation(0.05),
       m_maxRejections(10), m_status(TAG_LOST), m_hasPose(false), m_nbLostSinceAccepted(0), m_nbRejections(0), m_cMo(),
       m_cMo_measured(), m_corners()
 {
-  if (!(std::isfinite(tagSize) && tagSize > 0.0)) {
-    throw vpException(vpException::badValue, "vpTagPoseEstimator: tag size %g m must be > 0", tagSize);
-  }
-  if (tagId < 0 || tagId >= vpAprilTagTexture::getNbIds()) {
-    throw vpException(vpException::badValue, "vpTagPoseEstimator: tag id %d is not a tag36h11 id (0 to %d)", tagId,
-                      vpAprilTagTexture::getNbIds() - 1);
-  }
-  checkCamera(cam);
   m_detector.setZAlignedWithCameraAxis(true);
   m_detector.setAprilTagQuadDecimate(m_quadDecimate);
   m_detector.setAprilTagNbThreads(1);
@@ -291,6 +303,23 @@ void vpTagPoseEstimator::reset()
   m_status = TAG_LOST;
   m_nbLostSinceAccepted = 0;
   m_nbRejections = 0;
+}
+
+/*!
+  New intrinsics (a recalibrated or zoomed camera), checked as the constructor's; the last pose is forgotten
+  (reset()), since it was measured with the old ones.
+*/
+void vpTagPoseEstimator::setCameraParameters(const vpCameraParameters &cam)
+{
+  m_cam = checkedCamera(cam);
+  reset();
+}
+
+//! New black-border side in m, > 0; the last pose is forgotten (reset()).
+void vpTagPoseEstimator::setTagSize(double tagSize)
+{
+  m_tagSize = checkedTagSize(tagSize);
+  reset();
 }
 
 /*!

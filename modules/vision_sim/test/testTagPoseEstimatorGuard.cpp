@@ -233,3 +233,23 @@ TEST(vpTagPoseEstimatorGuard, ImageSizeAndIntrinsicsCheckedBeforeDetection)
                 vpException::badValue, "distortion");
   expectMessage([&] { vpTagPoseEstimator(0.06, 587, cam); }, vpException::badValue, "587");
 }
+
+TEST(vpTagPoseEstimatorGuard, NewIntrinsicsOrTagSizeAreCheckedAndForgetThePose)
+{
+  vpSimulatedTagCamera camera;
+  vpTagPoseEstimator estimator(camera.getTagSize(), camera.getTagId(), camera.getCameraParameters());
+  vpImage<unsigned char> I;
+  camera.acquire(I, view(10.0));
+  ASSERT_EQ(estimator.track(I), vpTagPoseEstimator::TAG_DETECTED);
+  EXPECT_THROW(estimator.setCameraParameters(vpCameraParameters(-1297., 1298., 620., 238.)), vpException);
+  EXPECT_THROW(estimator.setTagSize(std::numeric_limits<double>::infinity()), vpException);
+  EXPECT_TRUE(estimator.hasPose());
+
+  // Twice the tag size, twice the distance: a jump the guard would refuse, accepted as a first pose.
+  estimator.setTagSize(2. * camera.getTagSize());
+  EXPECT_FALSE(estimator.hasPose());
+  ASSERT_EQ(estimator.track(I), vpTagPoseEstimator::TAG_DETECTED);
+  EXPECT_NEAR(estimator.get_cMo()[2][3], 2. * view(10.0)[2][3], 0.002);
+  estimator.setCameraParameters(camera.getCameraParameters());
+  EXPECT_FALSE(estimator.hasPose());
+}

@@ -118,6 +118,8 @@ public:
   void setHalfPixelCorrection(bool correct) { m_halfPixelCorrection = correct; }
   //! Re-locate the black-border edges to sub-pixel precision before the pose refinement (default on).
   void setEdgeRefinement(bool refine) { m_edgeRefinement = refine; }
+  void setCameraParameters(const vpCameraParameters &cam);
+  void setTagSize(double tagSize);
   void setJumpThresholds(double maxRotationPerFrame, double maxTranslationPerFrame);
   void setMaxConsecutiveRejections(unsigned int n) { m_maxRejections = n; }
   void setPoseEstimationMethod(vpDetectorAprilTag::vpPoseEstimationMethod method);
@@ -131,7 +133,7 @@ private:
 
   double m_tagSize;
   int m_tagId;
-  vpCameraParameters m_cam;
+  vpCameraParameters m_cam; // checked, with the tag size and id, before m_detector is built
   vpDetectorAprilTag m_detector;
   float m_quadDecimate;
   bool m_halfPixelCorrection;
