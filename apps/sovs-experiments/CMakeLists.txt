@@ -1,6 +1,12 @@
-add_executable(sovs-experiments main.cpp study.cpp scenarios.cpp recorder.cpp torque_run.cpp output.cpp plots.cpp
-                                report.cpp vision_run.cpp)
-target_link_libraries(sovs-experiments PRIVATE visp_sovs visp_robot_mujoco visp_vision_sim visp_vs visp_io)
+# The option parser on its own, so that test/fuzz can drive it.
+add_library(sovs-experiments-options STATIC options.cpp study.cpp)
+target_link_libraries(sovs-experiments-options PUBLIC visp_core)
+target_compile_options(sovs-experiments-options PRIVATE -Wall -Wextra)
+
+add_executable(sovs-experiments main.cpp scenarios.cpp recorder.cpp torque_run.cpp output.cpp plots.cpp report.cpp
+                                vision_run.cpp)
+target_link_libraries(sovs-experiments PRIVATE sovs-experiments-options visp_sovs visp_robot_mujoco visp_vision_sim
+                                               visp_vs visp_io)
 target_compile_options(sovs-experiments PRIVATE -Wall -Wextra)
 target_compile_definitions(sovs-experiments PRIVATE SOVS_DATA_DIR="${SOVS_DATA_DIR}")
 install(TARGETS sovs-experiments RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -10,12 +16,69 @@ if(BUILD_TESTS)
   add_test(NAME sovs-experiments-help COMMAND sovs-experiments --help)
   set_tests_properties(sovs-experiments-help PROPERTIES LABELS app PASS_REGULAR_EXPRESSION
                        "--scenario.*--controller.*--feature.*--edot.*--noise.*--seeds.*--duration.*--servo-rate.*--out")
-  # A bad option is refused with a message naming it.
-  add_test(NAME sovs-experiments-bad-option COMMAND sovs-experiments --controller PID)
-  set_tests_properties(sovs-experiments-bad-option PROPERTIES LABELS app WILL_FAIL TRUE)
-  add_test(NAME sovs-experiments-bad-option-message COMMAND sovs-experiments --controller PID)
-  set_tests_properties(sovs-experiments-bad-option-message PROPERTIES LABELS app PASS_REGULAR_EXPRESSION
-                       "unknown value 'PID'")
+  # --help states the bounds and the rule of the rates.
+  add_test(NAME sovs-experiments-help-bounds COMMAND sovs-experiments --help)
+  set_tests_properties(sovs-experiments-help-bounds PROPERTIES LABELS app PASS_REGULAR_EXPRESSION
+                       "--seeds N[^\n]*1 <= N <= 1000.*--duration T[^\n]*0.1 <= T <= 600.*physics rate must be an integer multiple of the torque rate.*--sigma-t M[^\n]*0 <= M <= 0.1.*--occlusion T[^\n]*0 <= T <= 600")
+
+  # Bad values are refused before anything is written, with the option and the value in the message.
+  set(refused_out ${CMAKE_CURRENT_BINARY_DIR}/refused)
+  function(sovs_experiments_refuses name expected)
+    sovs_add_refusal_test(sovs-experiments-refuses-${name} sovs-experiments "${expected}" NO_FILE ${refused_out}
+                          --out ${refused_out} ${ARGN})
+  endfunction()
+  sovs_experiments_refuses(controller "--controller: unknown value 'PID'" --controller PID)
+  sovs_experiments_refuses(unknown-option "unknown option '--bogus'" --bogus)
+  sovs_experiments_refuses(missing-value "option --seed needs a value" --seed)
+  sovs_experiments_refuses(sigma-t "--sigma-t -1 is out of bounds: 0 <= M <= 0.1" --sigma-t -1)
+  sovs_experiments_refuses(occlusion "--occlusion -1 is out of bounds: 0 <= T <= 600" --occlusion -1)
+  sovs_experiments_refuses(occlusion-after-end "--occlusion 20 s starts after the end of the section IV runs (15 s)"
+                           --occlusion 20)
+  sovs_experiments_refuses(duration "--duration 1e308 is out of bounds: 0.1 <= T <= 600" --duration 1e308)
+  sovs_experiments_refuses(seeds "--seeds 1000000000 is out of bounds: integer 1 to 1000" --seeds 1000000000 --list)
+  sovs_experiments_refuses(seed-integer "--seed expects an integer, got '2.5'" --seed 2.5)
+  sovs_experiments_refuses(torque-rate "--torque-rate 1e6 is out of bounds: 1 <= R <= 100000" --torque-rate 1e6)
+  sovs_experiments_refuses(torque-rate-multiple
+                           "--physics-rate 1000 Hz must be an integer multiple of --torque-rate 2000 Hz"
+                           --torque-rate 2000)
+  sovs_experiments_refuses(servo-rate-multiple "--torque-rate 1000 Hz must be an integer multiple of --servo-rate 30 Hz"
+                           --servo-rate 30)
+  sovs_experiments_refuses(log-rate-multiple "--torque-rate 1000 Hz must be an integer multiple of --log-rate 300 Hz"
+                           --log-rate 300)
+  sovs_experiments_refuses(physics-rate "--physics-rate 50 is out of bounds: 100 < R <= 100000" --physics-rate 50)
+  sovs_experiments_refuses(gain-nan "--so-kp expects a number, got 'nan'" --so-kp nan)
+  sovs_experiments_refuses(real-so-kd "--real-so-kd -3 is out of bounds: 0 <= K <= 1000" --real-so-kd -3)
+  sovs_experiments_refuses(velocity-limits "--velocity-limits: unknown value 'fast'" --velocity-limits fast)
+  sovs_experiments_refuses(controller-model "the controller's model '/nonexistent.xml' does not exist"
+                           --controller-model /nonexistent.xml)
+  sovs_experiments_refuses(empty-selection "the selection leaves no run" --scenario fixed-ibvs --controller FO)
+
+  # A failed write (the file a link to /dev/full, a full disk) is an error naming the file, and exit status 1.
+  set(one_run --scenario fixed-L1 --controller SO --noise 0 --duration 1 --quiet)
+  foreach(full metrics.csv fixed-L1_SO_L1_Lv_noise0_seed1.csv.part report.md fig2-fixed-L1.gp fig2-fixed-L1.png)
+    set(dir ${CMAKE_CURRENT_BINARY_DIR}/full-disk/${full})
+    set(expected "cannot write '${dir}/${full}' (No space left on device)")
+    if(full MATCHES "png$")
+      set(expected "gnuplot failed to write '${dir}/${full}'")
+    endif()
+    add_test(NAME sovs-experiments-full-disk-${full}
+             COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:sovs-experiments> "-DARGS=${one_run};--out;${dir}" -DDIR=${dir}
+                     -DFULL=${full} "-DEXPECT=${expected}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_write_error.cmake)
+    set_tests_properties(sovs-experiments-full-disk-${full} PROPERTIES LABELS app)
+  endforeach()
+
+  # Ctrl-C and SIGTERM: no half-written time series, a metrics row for every one, the missing runs in report.md.
+  foreach(signal INT TERM)
+    set(status 130)
+    if(signal STREQUAL "TERM")
+      set(status 143)
+    endif()
+    add_test(NAME sovs-experiments-interrupted-${signal}
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_interrupt.sh $<TARGET_FILE:sovs-experiments>
+                     ${CMAKE_CURRENT_BINARY_DIR}/interrupted-${signal} ${signal} ${status})
+    set_tests_properties(sovs-experiments-interrupted-${signal} PROPERTIES LABELS app TIMEOUT 900)
+  endforeach()
+
   # A quick run of one scenario, twice with the same seed: metrics.csv has every row and column asked for, finite
   # values, and the same numbers both times.
   add_test(NAME sovs-experiments-quick-run

@@ -99,14 +99,14 @@ RunResult runOne(const RunSpec &spec, const Options &options, const std::atomic<
   return runTorque(spec, options, stop, progress);
 }
 
-MetricsFile::MetricsFile(const std::string &path) : f(path)
+MetricsFile::MetricsFile(const std::string &path_) : path(path_), f(path_)
 {
-  if (!f)
-    throw vpException(vpException::ioError, "cannot write '%s'", path.c_str());
+  checkWritten(f, path);
   f << "scenario,controller,feature,edot,noise,seed,t_conv,err_t_final,err_r_final,rms_err_t,rms_err_r,ss_err_t,path_"
        "ratio,"
        "img_path_ratio,tau_tv,tau_max,min_margin_px,est_err_t,est_err_r,lost_frames,ok,note,csv\n";
   f.flush();
+  checkWritten(f, path);
 }
 
 std::string metricsRow(const RunResult &r)
@@ -127,5 +127,6 @@ void MetricsFile::append(const RunResult &r)
 {
   f << metricsRow(r) << '\n';
   f.flush();
+  checkWritten(f, path);
 }
 } // namespace study

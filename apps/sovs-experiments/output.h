@@ -21,7 +21,7 @@ std::vector<RunSpec> planRuns(const std::set<std::string> &scenarios, const std:
 //! Runs one spec with the simulation its scenario needs.
 RunResult runOne(const RunSpec &spec, const Options &options, const std::atomic<bool> &stop, const Progress &progress);
 
-//! metrics.csv, written one row per finished run and flushed at once.
+//! metrics.csv, written one row per finished run and flushed at once; a failed write throws vpException::ioError.
 class MetricsFile
 {
 public:
@@ -29,14 +29,17 @@ public:
   void append(const RunResult &r);
 
 private:
+  std::string path;
   std::ofstream f;
 };
 
 //! The metrics.csv line of a run, without its newline (also used by the tests of determinism).
 std::string metricsRow(const RunResult &r);
 
+//! The gnuplot figures; a script that cannot be written or a figure gnuplot fails to draw throws vpException::ioError.
 void writeFigures(const std::vector<RunResult> &runs, const Options &options);
-void writeReport(const std::vector<RunResult> &runs, const Options &options);
+//! report.md for the runs made; \e missing, the planned runs an interruption left out, are named at its top.
+void writeReport(const std::vector<RunResult> &runs, const Options &options, const std::vector<RunSpec> &missing);
 } // namespace study
 
 #endif

@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 
+#include <visp3/core/vpException.h>
 #include <visp3/core/vpIoTools.h>
 
 #include "output.h"
@@ -69,6 +70,27 @@ std::string label(const RunSpec &s)
   if (s.edot != EDot::None && s.scenario.rfind("fixed", 0) != 0)
     l += std::string(" (") + name(s.edot) + ")";
   return l;
+}
+
+// A PNG file ends with its IEND chunk: a figure cut short by a full disk does not.
+bool completePng(const std::string &path)
+{
+  const char iend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', '\xae', '\x42', '\x60', '\x82'};
+  std::ifstream f(path, std::ios::binary);
+  char tail[12] = {};
+  return f.seekg(-12, std::ios::end) && f.read(tail, 12) && std::equal(tail, tail + 12, iend);
+}
+
+// Runs gnuplot on DIR/<file>.gp, which draws DIR/<file>.png; its messages go to DIR/<file>.log, kept if it fails.
+// gnuplot exits with 0 when the PNG could not be written, so the PNG itself is checked.
+void draw(const Options &opt, const std::string &file)
+{
+  const std::string base = opt.out_dir + "/" + file;
+  const std::string cmd = "gnuplot '" + base + ".gp' 2> '" + base + ".log'";
+  if (std::system(cmd.c_str()) != 0 || !completePng(base + ".png"))
+    throw vpException(vpException::ioError, "gnuplot failed to write '%s.png' from '%s.gp' (see '%s.log')",
+                      base.c_str(), base.c_str(), base.c_str());
+  vpIoTools::remove(base + ".log");
 }
 
 struct Panel {
@@ -172,11 +194,8 @@ void writeFigure(const std::string &file, const std::string &title, const std::v
       }
   gp << "unset multiplot\n";
   gp.close();
-  const std::string cmd = "gnuplot '" + script + "' 2> '" + opt.out_dir + "/" + file + ".log'";
-  if (std::system(cmd.c_str()) != 0)
-    std::cerr << "sovs-experiments: gnuplot failed on " << script << " (see " << file << ".log)" << std::endl;
-  else
-    vpIoTools::remove(opt.out_dir + "/" + file + ".log");
+  checkWritten(gp, script);
+  draw(opt, file);
 }
 // Figs. 5-8: the section IV runs of one feature: 3D path, error and velocity command side by side, and the image
 // trajectories of the tag corners, one panel per controller, with the polygon seen at the start.
@@ -187,7 +206,8 @@ void writeRealFigures(const std::string &path_file, const std::string &image_fil
     return;
   const char *colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b"};
   {
-    std::ofstream gp(opt.out_dir + "/" + path_file + ".gp");
+    const std::string script = opt.out_dir + "/" + path_file + ".gp";
+    std::ofstream gp(script);
     gp << "set terminal pngcairo size 1800,550 font 'Sans,10'\nset output '" << opt.out_dir << "/" << path_file
        << ".png'\nset datafile separator ','\nset multiplot layout 1,3 title '" << title
        << "' font 'Sans,13'\nset grid\nset key top right font 'Sans,8'\n";
@@ -216,9 +236,12 @@ void writeRealFigures(const std::string &path_file, const std::string &image_fil
       gp << "\n";
     }
     gp << "unset multiplot\n";
+    gp.close();
+    checkWritten(gp, script);
   }
   {
-    std::ofstream gp(opt.out_dir + "/" + image_file + ".gp");
+    const std::string script = opt.out_dir + "/" + image_file + ".gp";
+    std::ofstream gp(script);
     gp << "set terminal pngcairo size 1800,450 font 'Sans,10'\nset output '" << opt.out_dir << "/" << image_file
        << ".png'\nset datafile separator ','\nset multiplot layout 1," << runs.size() << " title '" << title
        << ": tag corners in the image (grey: the tag at the start)' font 'Sans,13'\n"
@@ -240,14 +263,11 @@ void writeRealFigures(const std::string &path_file, const std::string &image_fil
       gp << "\n";
     }
     gp << "unset multiplot\n";
+    gp.close();
+    checkWritten(gp, script);
   }
-  for (const std::string &f : {path_file, image_file}) {
-    const std::string cmd = "gnuplot '" + opt.out_dir + "/" + f + ".gp' 2> '" + opt.out_dir + "/" + f + ".log'";
-    if (std::system(cmd.c_str()) != 0)
-      std::cerr << "sovs-experiments: gnuplot failed on " << f << ".gp (see " << f << ".log)" << std::endl;
-    else
-      vpIoTools::remove(opt.out_dir + "/" + f + ".log");
-  }
+  draw(opt, path_file);
+  draw(opt, image_file);
 }
 } // namespace
 

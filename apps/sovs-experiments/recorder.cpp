@@ -1,6 +1,7 @@
 #include "recorder.h"
 
 #include <cmath>
+#include <cstdio>
 #include <iomanip>
 
 #include <visp3/core/vpException.h>
@@ -49,12 +50,11 @@ std::array<double, 8> project(const Scene &scene, const vpCameraParameters &cam,
 } // namespace
 
 Recorder::Recorder(const Scene &scene_, const std::string &csv_path, unsigned int n_s_, unsigned int n_joints_)
-    : scene(scene_), csv(csv_path), n_s(n_s_), n_joints(n_joints_), rows(0), cam(scene_.cam), path_length(0.),
-      tau_tv(0.), tau_max(0.), sum_t2(0.), sum_r2(0.), last_t(0.), has_prev(false), img_start(), img_prev(),
-      img_length(), has_img(false), min_margin(1e9)
+    : scene(scene_), path(csv_path), part_path(csv_path + ".part"), csv(part_path), committed(false), n_s(n_s_),
+      n_joints(n_joints_), rows(0), cam(scene_.cam), path_length(0.), tau_tv(0.), tau_max(0.), sum_t2(0.), sum_r2(0.),
+      last_t(0.), has_prev(false), img_start(), img_prev(), img_length(), has_img(false), min_margin(1e9)
 {
-  if (!csv)
-    throw vpException(vpException::ioError, "cannot write the time series file '%s'", csv_path.c_str());
+  checkWritten(csv, part_path);
   csv << std::setprecision(9) << "time";
   header(csv, "s", n_s);
   header(csv, "sd", n_s);
@@ -68,11 +68,24 @@ Recorder::Recorder(const Scene &scene_, const std::string &csv_path, unsigned in
   csv << ",x,y,z,tx,ty,tz,xd,yd,zd,txd,tyd,tzd,err_t,err_r,px_u0,px_v0,px_u1,px_v1,px_u2,px_v2,px_u3,px_v3,tau_norm,v_"
          "norm,w_norm,"
          "a_lin_norm,a_ang_norm\n";
+  checkWritten(csv, part_path);
 }
 
 Recorder::~Recorder()
 {
-  csv.flush();
+  if (!committed) {
+    csv.close();
+    std::remove(part_path.c_str());
+  }
+}
+
+void Recorder::commit()
+{
+  csv.close();
+  checkWritten(csv, part_path);
+  if (std::rename(part_path.c_str(), path.c_str()) != 0)
+    throw vpException(vpException::ioError, "cannot rename '%s' to '%s'", part_path.c_str(), path.c_str());
+  committed = true;
 }
 
 void Recorder::errors(double t, const vpHomogeneousMatrix &bMc, double &et, double &er) const
@@ -150,14 +163,15 @@ void Recorder::log(double t, const vpHomogeneousMatrix &bMc, const ServoState &s
     csv << ',' << x;
   csv << ',' << tau.frobeniusNorm() << ',' << norm3(servo.v, 0) << ',' << norm3(servo.v, 3) << ',' << norm3(servo.a, 0)
       << ',' << norm3(servo.a, 3) << '\n';
-  // A run cut short keeps what it had written.
-  if (++rows % 50 == 0)
+  // A full disk shows within 50 rows, not at the end of the run.
+  if (++rows % 50 == 0) {
     csv.flush();
+    checkWritten(csv, part_path);
+  }
 }
 
 Metrics Recorder::finish(bool ok, const std::string &note)
 {
-  csv.flush();
   Metrics m;
   m.ok = ok;
   m.note = note;

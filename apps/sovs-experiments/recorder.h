@@ -27,12 +27,15 @@ class Recorder
 public:
   /*!
     \param scene [in] : The scene (object, desired trajectory, marker corners).
-    \param csv_path [in] : Time series file, written as the run goes and flushed regularly.
+    \param csv_path [in] : Time series file. It is written as csv_path + ".part" as the run goes, and renamed by
+    commit(); a run that ends without commit() (interrupted, or an exception) leaves no file.
     \param n_s [in] : Task dimension.
     \param n_joints [in] : Number of joints (0 for a free-flying camera).
   */
   Recorder(const Scene &scene, const std::string &csv_path, unsigned int n_s, unsigned int n_joints);
   ~Recorder();
+  Recorder(const Recorder &) = delete;
+  Recorder &operator=(const Recorder &) = delete;
 
   //! Every control (torque) step: accumulates the metrics. \e tau may be empty (no torque).
   void sample(double t, const vpHomogeneousMatrix &bMc, const vpColVector &tau);
@@ -41,13 +44,17 @@ public:
            const vpColVector &dq, const vpColVector &tau);
   //! Computes the metrics; \e ok and \e note come from the caller's limit and divergence checks.
   Metrics finish(bool ok, const std::string &note);
+  //! The run is complete: the time series gets its final name. \exception vpException::ioError : a failed write.
+  void commit();
 
   //! True position (m) and rotation (deg) errors against the desired pose at time t.
   void errors(double t, const vpHomogeneousMatrix &bMc, double &err_t, double &err_r) const;
 
 private:
   const Scene &scene;
+  std::string path, part_path;
   std::ofstream csv;
+  bool committed;
   unsigned int n_s, n_joints, rows;
   vpCameraParameters cam;
 

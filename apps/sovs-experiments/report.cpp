@@ -98,12 +98,11 @@ const Controller FO = Controller::FO, FOFF = Controller::FOFF, SO = Controller::
 const EDot None = EDot::None, Lv = EDot::Lv, LvSd = EDot::LvSd, Fd = EDot::Fd;
 } // namespace
 
-void writeReport(const std::vector<RunResult> &runs, const Options &opt)
+void writeReport(const std::vector<RunResult> &runs, const Options &opt, const std::vector<RunSpec> &missing_runs)
 {
   const std::string path = opt.out_dir + "/report.md";
   std::ofstream md(path);
-  if (!md)
-    throw vpException(vpException::ioError, "cannot write '%s'", path.c_str());
+  checkWritten(md, path);
   Lookup L(runs);
   std::vector<Claim> claims;
 
@@ -331,6 +330,13 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt)
      << " s; noise sigma_t = " << opt.sigma_t << " m, sigma_r = " << opt.sigma_r_deg << " deg, " << opt.sigma_px
      << " px (IBVS). Controller model: mass x" << opt.mass_scale << ", friction x" << opt.friction_scale
      << ". Noisy runs are made once per seed; the claims use their mean over the seeds.\n\n";
+  if (!missing_runs.empty()) {
+    md << "**The study was interrupted** after " << runs.size() << " of " << runs.size() + missing_runs.size()
+       << " runs; a claim that needs a missing run is marked \"not run\". Missing runs:";
+    for (size_t i = 0; i < missing_runs.size(); ++i)
+      md << (i ? ", " : " ") << missing_runs[i].id();
+    md << ".\n\n";
+  }
 
   int reproduced = 0, refuted = 0, missing = 0;
   for (const Claim &c : claims)
@@ -368,5 +374,7 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt)
   for (const char *f : {"fig2-fixed-L1", "fig2-fixed-L2", "fig3-ibvs", "fig4-tracking", "fig5-real-L1", "fig6-real-L2",
                         "fig7-real-L1-image", "fig8-real-L2-image"})
     md << "- [" << f << ".png](" << f << ".png)\n";
+  md.close();
+  checkWritten(md, path);
 }
 } // namespace study

@@ -25,7 +25,8 @@ std::string limitNote(const vpSimulatorMujocoArm &plant);
 
 class Recorder;
 
-//! The result of a run: its metrics, not ok if a limit was hit (plant may be null) or the run was stopped.
+//! The result of a run: its metrics, not ok if a limit was hit (plant may be null); a run not stopped gets its time
+//! series committed (Recorder::commit()), a stopped one is not complete.
 RunResult finishRun(const RunSpec &spec, Recorder &recorder, const vpSimulatorMujocoArm *plant, bool stopped, bool ok,
                     const std::string &note);
 

@@ -1,6 +1,10 @@
 #include "study.h"
 
+#include <cerrno>
+#include <cstring>
 #include <sstream>
+
+#include <visp3/core/vpException.h>
 
 namespace study
 {
@@ -37,6 +41,16 @@ const char *name(EDot e)
   default:
     return "-";
   }
+}
+
+void checkWritten(const std::ostream &f, const std::string &path)
+{
+  if (f.good())
+    return;
+  // The failed write is the last system call, so errno says why (ENOSPC on a full disk).
+  const int err = errno;
+  throw vpException(vpException::ioError, "cannot write '%s'%s%s%s", path.c_str(), err ? " (" : "",
+                    err ? std::strerror(err) : "", err ? ")" : "");
 }
 
 std::string RunSpec::id() const

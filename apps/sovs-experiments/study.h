@@ -2,6 +2,7 @@
 #ifndef sovs_study_h
 #define sovs_study_h
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -42,7 +43,7 @@ struct Options {
   double torque_rate = 1000.;                //!< in [Hz]: joint mapping and computed torque
   double physics_rate = 1000.;               //!< in [Hz]: MuJoCo time step
   double log_rate = 100.;                    //!< in [Hz]: rows of the per-run CSV
-  double fd_dt = 0.05;                       //!< in [s]: finite-difference step of e-dot (the paper's delta t)
+  double fd_dt = 0.05;                       //!< in [s]: finite-difference step of e-dot, the servo period
   double sigma_t = 0.005;                    //!< in [m]: pose noise, per axis
   double sigma_r_deg = 0.5;                  //!< in [deg]: orientation noise, per axis of a rotation vector
   double sigma_px = 2.;                      //!< in [px]: image-point noise (IBVS)
@@ -54,9 +55,8 @@ struct Options {
   double real_so_kp = -1., real_so_kd = -1.; //!< section IV SO gains; < 0: the paper's per run (see vision_run.cpp)
   double occlusion_start = -1.;              //!< in [s]: section IV, hide the marker from this time (< 0: never)
   double occlusion_duration = 1.;            //!< in [s]
-  bool real_free_camera = false;
-  std::string velocity_limits = "hard"; //!< plant joint speed limits: nominal (the model file's), hard, none //!<
-                                        //!< section IV on vpSimulatorCamera instead of the Gen3 velocity mode
+  bool real_free_camera = false;             //!< section IV on vpSimulatorCamera instead of the Gen3 velocity mode
+  std::string velocity_limits = "hard";      //!< plant joint speed limits: nominal (the model file's), hard, none
   bool plots = true;
   bool quiet = false;
 };
@@ -84,8 +84,12 @@ struct Metrics {
 struct RunResult {
   RunSpec spec;
   Metrics metrics;
-  std::string csv; //!< path of the time series
+  std::string csv;      //!< path of the time series
+  bool complete = true; //!< false when the run was interrupted: its time series was discarded
 };
+
+//! Throws vpException::ioError naming \e path (and the system's reason) unless every write to \e f succeeded.
+void checkWritten(const std::ostream &f, const std::string &path);
 
 //! The paper's pose convention: (x, y, z) in m, angles in degrees, R = Rz(tz) Ry(ty) Rx(tx).
 vpHomogeneousMatrix paperPose(double x, double y, double z, double tx_deg, double ty_deg, double tz_deg);

@@ -29,13 +29,13 @@ namespace
 {
 const char *camera_site = "camera_color_optical";
 
-unsigned int stepsPer(double slow_rate, double fast_rate, const char *what)
+unsigned int stepsPer(double slow_rate, const char *slow, double fast_rate, const char *fast)
 {
   const double r = fast_rate / slow_rate;
   const long n = std::lround(r);
   if (n < 1 || std::fabs(r - static_cast<double>(n)) > 1e-9)
-    throw vpException(vpException::badValue, "the %s (%g Hz) must be an integer multiple of the slower rate (%g Hz)",
-                      what, fast_rate, slow_rate);
+    throw vpException(vpException::badValue, "the %s (%g Hz) must be an integer multiple of the %s (%g Hz)", fast,
+                      fast_rate, slow, slow_rate);
   return static_cast<unsigned int>(n);
 }
 
@@ -145,6 +145,10 @@ RunResult finishRun(const RunSpec &spec, Recorder &recorder, const vpSimulatorMu
   r.spec = spec;
   r.csv = spec.id() + ".csv";
   r.metrics = recorder.finish(ok && limits.empty() && !stopped, why);
+  // An interrupted run leaves no time series: every CSV in the folder has its metrics row.
+  r.complete = !stopped;
+  if (r.complete)
+    recorder.commit();
   return r;
 }
 
@@ -174,8 +178,8 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
   if (spec.controller == Controller::SO && spec.edot == EDot::None)
     throw vpException(vpException::badValue, "run %s: the SO controller needs an e-dot estimator", spec.id().c_str());
 
-  const unsigned int physics_per_torque = stepsPer(opt.torque_rate, opt.physics_rate, "physics rate");
-  const unsigned int torque_per_servo = stepsPer(opt.servo_rate, opt.torque_rate, "torque rate");
+  const unsigned int physics_per_torque = stepsPer(opt.torque_rate, "torque rate", opt.physics_rate, "physics rate");
+  const unsigned int torque_per_servo = stepsPer(opt.servo_rate, "servo rate", opt.torque_rate, "torque rate");
   const double dt_torque = 1. / opt.torque_rate, dt_servo = 1. / opt.servo_rate;
   const unsigned int torque_per_log =
       std::max(1u, static_cast<unsigned int>(std::lround(opt.torque_rate / std::min(opt.log_rate, opt.torque_rate))));

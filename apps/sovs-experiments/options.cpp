@@ -1,0 +1,318 @@
+#include "options.h"
+
+#include <cmath>
+#include <functional>
+#include <iomanip>
+#include <sstream>
+#include <utility>
+
+#include <visp3/core/vpException.h>
+#include <visp3/core/vpIoTools.h>
+
+#include "../option_values.h"
+
+namespace study
+{
+namespace
+{
+using sovs_apps::aboveZero;
+using sovs_apps::Bounds;
+using sovs_apps::closed;
+using sovs_apps::parseInteger;
+using sovs_apps::parseNumber;
+
+// One option of the table: its line in --help and what its value does ("" metavar: a flag, no value).
+struct Option {
+  std::string name, metavar, help;
+  std::function<void(CommandLine &, const std::string &)> apply;
+};
+
+struct Section {
+  std::string title;
+  std::vector<Option> options;
+};
+
+template <typename T> using Names = std::vector<std::pair<std::string, T>>;
+
+template <typename T> std::string join(const Names<T> &names)
+{
+  std::string s;
+  for (const auto &n : names)
+    s += (s.empty() ? "" : ", ") + n.first;
+  return s;
+}
+
+// A comma-separated list of names; an empty item is skipped, an unknown one is refused.
+template <typename T>
+std::vector<T> parseList(const std::string &option, const std::string &value, const Names<T> &names)
+{
+  std::vector<T> out;
+  std::stringstream ss(value);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (item.empty())
+      continue;
+    bool found = false;
+    for (const auto &n : names)
+      if (n.first == item) {
+        out.push_back(n.second);
+        found = true;
+      }
+    if (!found)
+      throw vpException(vpException::badValue, "%s: unknown value '%s' (expected %s)", option.c_str(), item.c_str(),
+                        join(names).c_str());
+  }
+  return out;
+}
+
+// The factories of the table's lines.
+Option number(const char *name, const char *metavar, const char *help, Bounds b, double Options::*field)
+{
+  return {name, metavar, std::string(help) + "; " + b.text(metavar),
+          [=](CommandLine &c, const std::string &v) { c.options.*field = parseNumber(name, v, metavar, b); }};
+}
+
+Option number(const char *name, const char *metavar, const char *help, Bounds b, double CommandLine::*field)
+{
+  return {name, metavar, std::string(help) + "; " + b.text(metavar),
+          [=](CommandLine &c, const std::string &v) { c.*field = parseNumber(name, v, metavar, b); }};
+}
+
+Option flag(const char *name, const char *help, bool Options::*field, bool value)
+{
+  return {name, "", help, [=](CommandLine &c, const std::string &) { c.options.*field = value; }};
+}
+
+Option flag(const char *name, const char *help, bool CommandLine::*field)
+{
+  return {name, "", help, [=](CommandLine &c, const std::string &) { c.*field = true; }};
+}
+
+template <typename T>
+Option list(const char *name, const char *help, const Names<T> &names, std::vector<T> CommandLine::*field)
+{
+  return {name, "LIST", join(names) + help,
+          [=](CommandLine &c, const std::string &v) { c.*field = parseList(name, v, names); }};
+}
+
+// A value among names, kept as given.
+Option choice(const char *name, const char *metavar, const char *help, const std::vector<std::string> &names,
+              std::string Options::*field)
+{
+  Names<std::string> table;
+  for (const std::string &n : names)
+    table.push_back({n, n});
+  return {name, metavar, help, [=](CommandLine &c, const std::string &v) {
+            for (const auto &n : table)
+              if (n.first == v) {
+                c.options.*field = v;
+                return;
+              }
+            throw vpException(vpException::badValue, "%s: unknown value '%s' (expected %s)", name, v.c_str(),
+                              join(table).c_str());
+          }};
+}
+
+Option path(const char *name, const char *metavar, const char *help, std::string Options::*field)
+{
+  return {name, metavar, help, [=](CommandLine &c, const std::string &v) {
+            if (v.empty())
+              throw vpException(vpException::badValue, "%s expects a path, got ''", name);
+            c.options.*field = v;
+          }};
+}
+
+const Names<std::string> scenario_names = {{"fixed-L1", "fixed-L1"},     {"fixed-L2", "fixed-L2"},
+                                           {"fixed-ibvs", "fixed-ibvs"}, {"tracking-L2", "tracking-L2"},
+                                           {"real-L1", "real-L1"},       {"real-L2", "real-L2"}};
+
+// Every option, in the order of --help. Adding one is a line here (and its field in Options or CommandLine).
+const std::vector<Section> &table()
+{
+  static const std::vector<Section> sections = {
+      {"Selection (each list is comma-separated; by default the whole study runs):",
+       {{"--scenario", "LIST", join(scenario_names),
+         [](CommandLine &c, const std::string &v) {
+           const std::vector<std::string> s = parseList("--scenario", v, scenario_names);
+           c.scenarios = std::set<std::string>(s.begin(), s.end());
+         }},
+        list("--controller", "",
+             Names<Controller>{{"FO", Controller::FO}, {"FOFF", Controller::FOFF}, {"SO", Controller::SO}},
+             &CommandLine::controllers),
+        list("--feature", " (the scenario fixes L1/L2; fixed-ibvs uses G1, G2, G3)",
+             Names<Feature>{{"L1", Feature::L1},
+                            {"L2", Feature::L2},
+                            {"G1", Feature::G1},
+                            {"G2", Feature::G2},
+                            {"G3", Feature::G3}},
+             &CommandLine::features),
+        list("--edot", " (SO only)", Names<EDot>{{"Lv", EDot::Lv}, {"Lv-sd", EDot::LvSd}, {"fd", EDot::Fd}},
+             &CommandLine::edots),
+        list("--noise", "", Names<bool>{{"0", false}, {"1", true}}, &CommandLine::noises),
+        {"--seeds", "N",
+         "seeds 1..N for the noisy runs (default 5; noise-free runs do not depend on it); integer 1 <= N <= 1000",
+         [](CommandLine &c, const std::string &v) {
+           const unsigned long n = parseInteger("--seeds", v, 1, 1000);
+           c.seeds.clear();
+           for (unsigned int s = 1; s <= n; ++s)
+             c.seeds.push_back(s);
+         }},
+        {"--seed", "S", "a single seed S; integer 1 <= S <= 4294967295",
+         [](CommandLine &c, const std::string &v) {
+           c.seeds = {static_cast<unsigned int>(parseInteger("--seed", v, 1, 4294967295ul))};
+         }},
+        number("--duration", "T", "run length in s (default 10 for section III, 15 for section IV)", closed(0.1, 600.),
+               &CommandLine::duration)}},
+      {"Rates (Hz); the physics rate must be an integer multiple of the torque rate, the torque rate of the servo and\n"
+       "log rates:",
+       {number("--servo-rate", "R", "measurement and visual law (default 20)", closed(1., 1e5), &Options::servo_rate),
+        number("--torque-rate", "R", "joint mapping and computed torque (default 1000)", closed(1., 1e5),
+               &Options::torque_rate),
+        number("--physics-rate", "R", "MuJoCo time step (default 1000), above the plant's 100 1/s velocity-loop gain",
+               Bounds{100., 1e5, true}, &Options::physics_rate),
+        number("--log-rate", "R", "rows of the per-run CSV (default 100); must divide the torque rate", aboveZero(1e5),
+               &Options::log_rate),
+        number("--fd-dt", "T", "finite-difference step of e-dot in s (default the servo period)", aboveZero(1.),
+               &Options::fd_dt)}},
+      {"Noise (section III); the noisy pose also enters the adjoint of the joint mapping (21)-(23), as in the paper:",
+       {number("--sigma-t", "M", "position noise per axis in m (default 0.005)", closed(0., 0.1), &Options::sigma_t),
+        number("--sigma-r", "DEG", "orientation noise per axis in deg (default 0.5)", closed(0., 10.),
+               &Options::sigma_r_deg),
+        number("--sigma-px", "PX", "image-point noise in px, IBVS (default 2)", closed(0., 50.), &Options::sigma_px),
+        flag("--exact-mapping", "the joint mapping uses the encoders' kinematics, not the noisy pose",
+             &Options::noisy_mapping, false)}},
+      {"Gains (the paper's by default):",
+       {number("--so-kp", "K", "SO proportional gain in 1/s^2 (default 11.56)", aboveZero(1e4), &Options::so_kp),
+        number("--so-kd", "K", "SO derivative gain in 1/s (default 6.8)", aboveZero(1e3), &Options::so_kd),
+        number("--fo-kp", "K", "FO gain lambda in 1/s (default 2.35)", aboveZero(100.), &Options::fo_kp),
+        number("--fo-mu", "MU", "the mu of (26) in 1/s (default 2.35)", closed(0., 100.), &Options::fo_mu),
+        number("--fo-gamma", "G", "the gamma of (27)-(28) in 1/s (default 8)", aboveZero(1e3), &Options::fo_gamma)}},
+      {"Model:",
+       {path("--model", "FILE", "plant MJCF (default the built-in Gen3)", &Options::model_file),
+        path("--controller-model", "FILE", "MJCF of the controller's model (default the plant's)",
+             &Options::controller_model_file),
+        number("--mass-scale", "S", "controller model mass / plant mass (default 1)", closed(0.1, 10.),
+               &Options::mass_scale),
+        number("--friction-scale", "S", "controller model friction / plant friction (default 1)", closed(0., 10.),
+               &Options::friction_scale),
+        choice("--velocity-limits", "L",
+               "nominal|hard|none: the plant's joint speed limits: the model file's (for the Gen3 the URDF's\n"
+               "1.40 / 1.22 rad/s), the Gen3 User Guide hard limits (150 / 250 deg/s, the default), or none",
+               {"nominal", "hard", "none"}, &Options::velocity_limits)}},
+      {"Section IV (vision in the loop):",
+       {number("--real-fo-kp", "K", "FO gain in 1/s (default 0.4)", aboveZero(100.), &Options::real_fo_kp),
+        number("--real-so-kp", "K", "SO kp in 1/s^2 (default the paper's per run: 6, 4.5, 5)", aboveZero(1e4),
+               &Options::real_so_kp),
+        number("--real-so-kd", "K", "SO kd in 1/s (default 2 sqrt(kp); the paper prints 0.5)", closed(0., 1e3),
+               &Options::real_so_kd),
+        number("--occlusion", "T", "hide the marker from T s (default never); T below the run length", closed(0., 600.),
+               &Options::occlusion_start),
+        number("--occlusion-duration", "T", "in s (default 1)", aboveZero(600.), &Options::occlusion_duration),
+        flag("--free-camera", "vpSimulatorCamera instead of the Gen3", &Options::real_free_camera, true)}},
+      {"Output:",
+       {path("--out", "DIR", "output folder (default ./results)", &Options::out_dir),
+        flag("--no-plots", "skip the gnuplot figures", &Options::plots, false),
+        flag("--quiet", "no progress display", &Options::quiet, true),
+        flag("--list", "print the runs that would be made, and exit", &CommandLine::list),
+        flag("--help", "this text", &CommandLine::help)}},
+  };
+  return sections;
+}
+
+const Option *find(const std::string &name)
+{
+  for (const Section &s : table())
+    for (const Option &o : s.options)
+      if (o.name == name)
+        return &o;
+  return nullptr;
+}
+
+// n = fast / slow must be an integer: each slow step is n fast steps.
+void checkDivides(const char *slow_name, double slow, const char *fast_name, double fast)
+{
+  const double n = fast / slow;
+  if (n < 1. || std::fabs(n - std::round(n)) > 1e-9 * n)
+    throw vpException(vpException::badValue, "%s %g Hz must be an integer multiple of %s %g Hz", fast_name, fast,
+                      slow_name, slow);
+}
+
+void checkFile(const char *what, const std::string &file)
+{
+  if (!file.empty() && !vpIoTools::checkFilename(file))
+    throw vpException(vpException::ioError, "%s '%s' does not exist", what, file.c_str());
+}
+
+// What involves several options, once they are all read.
+void checkTogether(CommandLine &c)
+{
+  Options &o = c.options;
+  checkDivides("--servo-rate", o.servo_rate, "--torque-rate", o.torque_rate);
+  checkDivides("--torque-rate", o.torque_rate, "--physics-rate", o.physics_rate);
+  checkDivides("--log-rate", o.log_rate, "--torque-rate", o.torque_rate);
+  if (o.fd_dt < 0.)
+    o.fd_dt = 1. / o.servo_rate;
+  const double vision_duration = c.duration > 0. ? c.duration : 15.;
+  if (c.duration > 0. && c.duration < 1. / o.servo_rate)
+    throw vpException(vpException::badValue, "--duration %g s is shorter than one servo period (%g s)", c.duration,
+                      1. / o.servo_rate);
+  if (o.occlusion_start >= vision_duration)
+    throw vpException(vpException::badValue, "--occlusion %g s starts after the end of the section IV runs (%g s)",
+                      o.occlusion_start, vision_duration);
+  checkFile("the robot model", o.model_file);
+  checkFile("the controller's model", o.controller_model_file);
+}
+
+std::string wrap(const std::string &help, size_t indent)
+{
+  std::string out;
+  for (char ch : help)
+    out += ch == '\n' ? "\n" + std::string(indent, ' ') : std::string(1, ch);
+  return out;
+}
+} // namespace
+
+CommandLine parseCommandLine(int argc, const char *const argv[], const std::string &default_model)
+{
+  CommandLine c;
+  c.options.model_file = default_model;
+  c.options.fd_dt = -1.; // the servo period unless given
+  for (int i = 1; i < argc; ++i) {
+    const std::string name = argv[i];
+    const Option *o = find(name);
+    if (o == nullptr)
+      throw vpException(vpException::badValue, "unknown option '%s' (see --help)", name.c_str());
+    if (o->metavar.empty()) {
+      o->apply(c, "");
+      continue;
+    }
+    if (i + 1 >= argc)
+      throw vpException(vpException::badValue, "option %s needs a value (see --help)", name.c_str());
+    o->apply(c, argv[++i]);
+  }
+  if (!c.help)
+    checkTogether(c);
+  return c;
+}
+
+std::string usage()
+{
+  std::ostringstream s;
+  s << "sovs-experiments: the simulation study of Ribeiro et al., \"Second-Order Position-Based Visual\n"
+       "Servoing of a Robot Manipulator\", on a simulated Kinova Gen3 (MuJoCo) under computed torque.\n\n"
+       "Usage: sovs-experiments [options]\n";
+  const size_t column = 26;
+  for (const Section &section : table()) {
+    s << "\n" << section.title << "\n";
+    for (const Option &o : section.options) {
+      const std::string left = "  " + o.name + (o.metavar.empty() ? "" : " " + o.metavar);
+      s << std::left << std::setw(static_cast<int>(column)) << left << (left.size() >= column ? " " : "")
+        << wrap(o.help, column) << "\n";
+    }
+  }
+  s << "\nWrites DIR/<run>.csv (time series), DIR/metrics.csv (one row per run), DIR/fig-*.png and DIR/report.md.\n"
+       "Each time series is written as <run>.csv.part and renamed when its run is complete. An interrupted study\n"
+       "(Ctrl-C, SIGTERM) keeps the runs already made and writes the report for them, naming the missing runs.\n";
+  return s.str();
+}
+} // namespace study

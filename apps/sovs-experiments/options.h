@@ -1,0 +1,41 @@
+// The command line of sovs-experiments: every option, its bounds and its help line in one table (options.cpp).
+#ifndef sovs_options_h
+#define sovs_options_h
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include "study.h"
+
+namespace study
+{
+//! What the command line selects (the runs) and sets (the options shared by all runs).
+struct CommandLine {
+  Options options;
+  std::set<std::string> scenarios = {"fixed-L1", "fixed-L2", "fixed-ibvs", "tracking-L2", "real-L1", "real-L2"};
+  std::vector<Controller> controllers = {Controller::FO, Controller::FOFF, Controller::SO};
+  std::vector<Feature> features = {Feature::L1, Feature::L2, Feature::G1, Feature::G2, Feature::G3};
+  std::vector<EDot> edots = {EDot::Lv, EDot::LvSd, EDot::Fd};
+  std::vector<bool> noises = {false, true};
+  //! Noisy runs are repeated over 5 seeds so that a claim does not rest on one draw of the noise.
+  std::vector<unsigned int> seeds = {1, 2, 3, 4, 5};
+  double duration = -1.; //!< in [s]; < 0: each scenario's default
+  bool list = false;     //!< print the runs and exit
+  bool help = false;     //!< print usage() and exit
+};
+
+/*!
+  Reads argv[1] to argv[argc - 1], then checks what involves several options (the rates divide one another, the
+  occlusion starts within the run). Nothing is created on disk.
+  \param default_model [in] : The plant's MJCF file unless --model is given.
+  \exception vpException::badValue : Unknown option, missing value, value out of its bounds (the message names the
+  option and the value); vpException::ioError : a model file that does not exist.
+*/
+CommandLine parseCommandLine(int argc, const char *const argv[], const std::string &default_model);
+
+//! The --help text, with each option's default and bounds.
+std::string usage();
+} // namespace study
+
+#endif
