@@ -12,8 +12,10 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <visp3/core/vpImagePoint.h>
+#include <visp3/core/vpIoTools.h>
 #include <visp3/core/vpRzyxVector.h>
 #include <visp3/core/vpThetaUVector.h>
 #include <visp3/core/vpTime.h>
@@ -25,6 +27,7 @@
 #include <visp3/sovs/vpPBVSVelocityController.h>
 #include <visp3/vision_sim/vpSimulatedTagCamera.h>
 #include <visp3/vision_sim/vpTagPoseEstimator.h>
+#include "../option_values.h"
 #ifdef VISP_HAVE_V4L2
 #include <visp3/sensor/vpV4l2Grabber.h>
 #endif
@@ -61,57 +64,120 @@ struct Options {
   bool no_display = false, check = false, help = false;
 };
 
+// The bounds of the numeric options, stated by usage() and enforced by parseOptions().
+const sovs_apps::Bounds tag_size_bounds = sovs_apps::aboveZero(1.), duration_bounds = sovs_apps::aboveZero(3600.);
+// At 20 Hz the sampled loop needs kp dt < 2 (FO) and kd dt < 2 (SO).
+const sovs_apps::Bounds gain_bounds = sovs_apps::aboveZero(40.);
+const int max_tag_id = 586; // tag36h11 has 587 ids
+
 void usage(const char *name)
 {
   std::cout << "Usage: " << name << " [options]\n"
             << "  --source sim | v4l2:/dev/videoN | opencv:N | seq:path/%04d.png   image source (sim)\n"
             << "  --robot gen3-sim | camera-sim        simulated Gen3 in camera-velocity mode, or vpSimulatorCamera\n"
-            << "  --tag-size <m> (0.025)  --tag-id <id> (0)\n"
+            << "  --tag-size <m> (0.025; " << tag_size_bounds.text("size") << ")  --tag-id <id> (0; 0 to " << max_tag_id
+            << ")\n"
             << "  --intrinsics <file.xml> [--camera-name <name>]   default: Gen3 colour 1280x720\n"
             << "  --law FO | SO-fd | SO-Lv (SO-Lv)  --feature L1 | L2 (L1)\n"
             << "  --kp <gain> --kd <gain>   default FO 0.4; SO kp 6 (fd) / 4.5 (Lv) with L1, 5 with L2; kd 2 sqrt(kp)\n"
-            << "  --cdMo x y z rx ry rz     desired tag pose in the camera, m and deg, R = Rz Ry Rx (Table II)\n"
-            << "  --duration <s> (10)  --csv <file>  --no-display\n"
+            << "                            " << gain_bounds.text("kp") << ", " << gain_bounds.text("kd")
+            << " (the 20 Hz loop needs kp dt, kd dt < 2); FO takes no kd\n"
+            << "  --cdMo x y z rx ry rz     desired tag pose in the camera, m and deg, R = Rz Ry Rx (Table II); z > 0\n"
+            << "  --duration <s> (10; " << duration_bounds.text("T") << ")  --csv <file>  --no-display\n"
             << "  --check                   exit 1 unless the final error is below 2 mm and 0.5 deg\n";
 }
 
-bool parseOptions(int argc, char **argv, Options &o)
+std::string oneOf(const std::string &option, const std::string &value, const std::vector<std::string> &names)
 {
-  const std::map<std::string, std::string *> text = {{"--source", &o.source},
-                                                     {"--robot", &o.robot},
-                                                     {"--intrinsics", &o.intrinsics},
-                                                     {"--camera-name", &o.camera_name},
-                                                     {"--law", &o.law},
-                                                     {"--feature", &o.feature},
-                                                     {"--csv", &o.csv}};
-  const std::map<std::string, double *> number = {
-      {"--tag-size", &o.tag_size}, {"--kp", &o.kp}, {"--kd", &o.kd}, {"--duration", &o.duration}};
-  const std::map<std::string, bool *> flag = {
-      {"--no-display", &o.no_display}, {"--check", &o.check}, {"--help", &o.help}};
+  std::string list;
+  for (const std::string &n : names) {
+    if (n == value)
+      return value;
+    list += (list.empty() ? "" : ", ") + n;
+  }
+  throw vpException(vpException::badValue, "%s: unknown value '%s' (expected %s)", option.c_str(), value.c_str(),
+                    list.c_str());
+}
+
+// The image source: sim, or a kind and its argument (v4l2:/dev/video0, opencv:0, seq:images/%04d.png).
+void checkSource(const std::string &source)
+{
+  const std::string kind = source.substr(0, source.find(':'));
+  const std::string arg = source.find(':') == std::string::npos ? "" : source.substr(source.find(':') + 1);
+  if (kind == "sim" && arg.empty())
+    return;
+  if ((kind == "v4l2" || kind == "seq") && !arg.empty())
+    return;
+  if (kind == "opencv") {
+    sovs_apps::parseInteger("--source opencv:N", arg, 0, 255);
+    return;
+  }
+  throw vpException(vpException::badValue,
+                    "--source: '%s' is none of sim, v4l2:/dev/videoN, opencv:N, seq:path/%%04d.png", source.c_str());
+}
+
+// Every value is checked where it is read, and the message names the option and the value.
+Options parseOptions(int argc, char **argv)
+{
+  Options o;
+  bool kd_given = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    const int values = a == "--cdMo" ? 6 : (text.count(a) || number.count(a) || a == "--tag-id" ? 1 : 0);
-    if (i + values >= argc)
-      throw vpException(vpException::badValue, "option %s needs %d value(s)", a.c_str(), values);
-    if (text.count(a)) {
-      *text.at(a) = argv[++i];
-    } else if (number.count(a)) {
-      *number.at(a) = std::stod(argv[++i]);
+    auto value = [&](int k = 1) -> std::string {
+      if (i + k >= argc)
+        throw vpException(vpException::badValue, "option %s needs %d value(s) (see --help)", a.c_str(), k);
+      return argv[++i];
+    };
+    if (a == "--source") {
+      o.source = value();
+      checkSource(o.source);
+    } else if (a == "--robot") {
+      o.robot = oneOf(a, value(), {"gen3-sim", "camera-sim"});
+    } else if (a == "--intrinsics") {
+      o.intrinsics = value();
+      if (!vpIoTools::checkFilename(o.intrinsics))
+        throw vpException(vpException::ioError, "--intrinsics: '%s' does not exist", o.intrinsics.c_str());
+    } else if (a == "--camera-name") {
+      o.camera_name = value();
+    } else if (a == "--law") {
+      o.law = oneOf(a, value(), {"FO", "SO-fd", "SO-Lv"});
+    } else if (a == "--feature") {
+      o.feature = oneOf(a, value(), {"L1", "L2"});
+    } else if (a == "--csv") {
+      o.csv = value();
+      if (o.csv.empty())
+        throw vpException(vpException::badValue, "--csv expects a file name, got ''");
+    } else if (a == "--tag-size") {
+      o.tag_size = sovs_apps::parseNumber(a, value(), "size", tag_size_bounds);
     } else if (a == "--tag-id") {
-      o.tag_id = std::stoi(argv[++i]);
+      o.tag_id = static_cast<int>(sovs_apps::parseInteger(a, value(), 0, max_tag_id));
+    } else if (a == "--kp") {
+      o.kp = sovs_apps::parseNumber(a, value(), "kp", gain_bounds);
+    } else if (a == "--kd") {
+      o.kd = sovs_apps::parseNumber(a, value(), "kd", gain_bounds);
+      kd_given = true;
+    } else if (a == "--duration") {
+      o.duration = sovs_apps::parseNumber(a, value(), "T", duration_bounds);
     } else if (a == "--cdMo") {
       double p[6];
-      for (double &pi : p)
-        pi = std::stod(argv[++i]);
+      const char *names[6] = {"x", "y", "z", "rx", "ry", "rz"};
+      for (int k = 0; k < 6; ++k)
+        p[k] = sovs_apps::parseNumber("--cdMo " + std::string(names[k]), value(6 - k), names[k],
+                                      k == 2 ? sovs_apps::aboveZero(10.) : sovs_apps::closed(-1e3, 1e3));
       o.cdMo = paperPose(p[0], p[1], p[2], p[3], p[4], p[5]);
-    } else if (flag.count(a)) {
-      *flag.at(a) = true;
+    } else if (a == "--no-display") {
+      o.no_display = true;
+    } else if (a == "--check") {
+      o.check = true;
+    } else if (a == "--help") {
+      o.help = true;
     } else {
-      return false;
+      throw vpException(vpException::badValue, "unknown option '%s' (see --help)", a.c_str());
     }
   }
-  return (o.law == "FO" || o.law == "SO-fd" || o.law == "SO-Lv") && (o.feature == "L1" || o.feature == "L2") &&
-         (o.robot == "gen3-sim" || o.robot == "camera-sim") && o.tag_size > 0. && o.duration > 0.;
+  if (kd_given && o.law == "FO")
+    throw vpException(vpException::badValue, "--kd %g: the FO law has no derivative gain", o.kd);
+  return o;
 }
 
 // What the loop needs from a robot: camera-frame velocity control. A real robot plugs in here: derive from this
@@ -252,11 +318,11 @@ bool show(const vpImage<unsigned char> &I, const vpTagPoseEstimator &estimator, 
 
 int main(int argc, char **argv)
 {
-  Options o;
   try {
-    if (!parseOptions(argc, argv, o) || o.help) {
+    const Options o = parseOptions(argc, argv);
+    if (o.help) {
       usage(argv[0]);
-      return o.help ? EXIT_SUCCESS : EXIT_FAILURE;
+      return EXIT_SUCCESS;
     }
     vpCameraParameters cam = vpSimulatedTagCamera::getGen3ColorCamera720p();
     vpXmlParserCamera parser;
@@ -290,8 +356,12 @@ int main(int argc, char **argv)
     vpImage<unsigned char> I;
     std::unique_ptr<vpDisplay> display;
     std::ofstream csv(o.csv);
-    if (!csv)
-      throw vpException(vpException::ioError, "cannot write %s", o.csv.c_str());
+    // A log that cannot be written stops the loop (the robot stops as it is destroyed): a run is not made blind.
+    auto checkLog = [&]() {
+      if (!csv)
+        throw vpException(vpException::ioError, "cannot write %s", o.csv.c_str());
+    };
+    checkLog();
     csv << "t,detected,e0,e1,e2,e3,e4,e5,v0,v1,v2,v3,v4,v5\n";
     const double t0 = vpTime::measureTimeMs();
     double t = 0., t_prev = 0.;
@@ -317,6 +387,7 @@ int main(int argc, char **argv)
       for (unsigned int i = 0; i < 12; ++i)
         csv << "," << (i < 6 ? servo.getError()[i] : v[i - 6]);
       csv << "\n";
+      checkLog();
       if (display && !show(I, estimator, cam, o, detected))
         break;
       if (simulated) {
@@ -326,6 +397,8 @@ int main(int argc, char **argv)
       }
     }
     robot->setVelocity(vpColVector(6, 0.));
+    csv.close();
+    checkLog();
 
     // The error a real program knows: the last measured pose against the desired one.
     const vpHomogeneousMatrix cdMc = o.cdMo * estimator.get_cMo().inverse();
