@@ -9,8 +9,6 @@
 
 #include <gtest/gtest.h>
 
-#include <visp3/core/vpMath.h>
-#include <visp3/core/vpRzyxVector.h>
 #include <visp3/robot_mujoco/vpMujocoArmModel.h>
 #include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
 #include <visp3/sovs/vpComputedTorque.h>
@@ -18,20 +16,14 @@
 #include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
 #include <visp3/sovs/vpServoSecondOrder.h>
 
+#include "gen3PaperScene.h"
+
 namespace
 {
-const std::string arm_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
-const char *camera_site = "camera_color_optical";
+using namespace gen3_paper;
 const double kp = 11.56, kd = 6.8; // the paper's gains (1/s², 1/s), critically damped: kd² = 4 kp
 const double torque_rate = 1000.;  // Hz, the torque loop and the physics step
 const double duration = 6.;        // s
-
-// The paper's pose convention: (x, y, z) in m, R = Rz(tz) Ry(ty) Rx(tx), angles in degrees, in the base frame.
-vpHomogeneousMatrix paperPose(double x, double y, double z, double tx, double ty, double tz)
-{
-  return vpHomogeneousMatrix(vpTranslationVector(x, y, z),
-                             vpRotationMatrix(vpRzyxVector(vpMath::rad(tz), vpMath::rad(ty), vpMath::rad(tx))));
-}
 
 // e(t) = (e0 + (e0_dot + lambda e0) t) exp(-lambda t), lambda = kd / 2, the solution of (19) at critical damping.
 double criticallyDamped(double e0, double e0_dot, double t)
@@ -52,23 +44,13 @@ struct Outcome {
 // and computed torque every 1 ms step, physics at 1 ms.
 Outcome run(bool use_cMo, unsigned int torque_per_servo)
 {
-  const vpHomogeneousMatrix bMo = paperPose(0., 0., 2.5, 180., 0., 0.);
-  const vpHomogeneousMatrix bMc0 = paperPose(-0.406, 0.206, 0.700, -15., 0., -50.);
-  const vpHomogeneousMatrix bMcd = paperPose(0.106, 0.006, 1.000, 0., 15., 20.);
+  const vpHomogeneousMatrix bMo = gen3_paper::bMo(), bMcd = gen3_paper::bMcd();
 
   vpSimulatorMujocoArm plant(arm_file, camera_site);
   plant.setTimeStep(1. / torque_rate);
-  // Gen3 User Guide hard limits, 150 deg/s (joints 1-4) and 250 deg/s (joints 5-7): the URDF's nominal 80 / 70 deg/s
-  // would clip the Table I motion at the paper's gains (500-700 clamped steps, 14-25 % off the closed form), and the
-  // test would measure the clamp, not the law.
-  vpColVector dq_max(7);
-  for (unsigned int i = 0; i < 7; ++i)
-    dq_max[i] = vpMath::rad(i < 4 ? 150. : 250.);
+  const vpColVector dq_max = hardSpeedLimits();
   plant.setVelocityLimits(dq_max);
-
-  vpColVector q_guess(7, 0.); // near the Table I postures, so the IK lands on the same branch as the study
-  q_guess[1] = 0.26, q_guess[2] = 3.14, q_guess[3] = -2.27, q_guess[5] = 0.96, q_guess[6] = 1.57;
-  const vpColVector q0 = plant.setCameraPose(bMc0, q_guess);
+  const vpColVector q0 = plant.setCameraPose(bMc0(), ikGuess());
 
   vpMujocoArmModel model(arm_file, camera_site);
   vpComputedTorque ct(model);
