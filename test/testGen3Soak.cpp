@@ -165,7 +165,7 @@ TEST(Gen3Soak, SecondOrderPbvsWithNoiseAndJumpsStaysHealthy)
 
   EXPECT_LT(worst_norm_error, 1e-12);
   // Measured over the hour: 0.51 mm and 0.050 deg left by the noise 10 s after a jump, where a jump that was not
-  // absorbed would leave 2 to 6 cm and 5 to 11 deg; the bounds leave a factor of 6.
+  // absorbed would leave at least 4 cm and 8 deg (the smallest jump); the bounds leave a factor of 6.
   EXPECT_LT(worst_final_t, 3e-3);
   EXPECT_LT(worst_final_r, vpMath::rad(0.3));
   EXPECT_EQ(limits.torque_clamp_steps, 0u);
