@@ -65,7 +65,7 @@ struct Options {
 };
 
 // The bounds of the numeric options, stated by usage() and enforced by parseOptions().
-const sovs_apps::Bounds tag_size_bounds = sovs_apps::aboveZero(1.), duration_bounds = sovs_apps::aboveZero(3600.);
+const sovs_apps::Bounds tag_size_bounds = sovs_apps::closed(1e-4, 1.), duration_bounds = sovs_apps::aboveZero(3600.);
 // At 20 Hz the sampled loop needs kp dt < 2 (FO) and kd dt < 2 (SO).
 const sovs_apps::Bounds gain_bounds = sovs_apps::aboveZero(40.);
 const int max_tag_id = 586; // tag36h11 has 587 ids

@@ -18,10 +18,11 @@ const unsigned int thresholdTile = 4;
 
 // The checks of the constructor's arguments run before the detector is built (its tag family tables take about
 // 0.2 s), so that a bad argument fails at once.
+// From 0.1 mm to 100 m: a 1e-300 m tag underflows the pose's SVD (GSL aborts), and no camera resolves the first.
 double checkedTagSize(double tagSize)
 {
-  if (!(std::isfinite(tagSize) && tagSize > 0.0)) {
-    throw vpException(vpException::badValue, "vpTagPoseEstimator: tag size %g m must be > 0", tagSize);
+  if (!(tagSize >= 1e-4 && tagSize <= 100.0)) {
+    throw vpException(vpException::badValue, "vpTagPoseEstimator: tag size %g m must be in [0.0001, 100] m", tagSize);
   }
   return tagSize;
 }
@@ -35,7 +36,10 @@ int checkedTagId(int tagId)
   return tagId;
 }
 
-// apriltag's pose (a homography SVD) asserts on non-finite intrinsics, and a negative focal length mirrors the pose.
+// apriltag's pose asserts (aborts) on non-finite intrinsics, on focal lengths of 1e6 px or a principal point 5e5 px
+// away (its orthogonal iteration meets a singular matrix), and a negative focal length mirrors the pose. The bounds
+// are those of real cameras: a focal length of 1 px (a pixel 45 deg wide) to 1e5 px, pixels at most 4 times higher
+// than wide or the converse, a principal point within 1e5 px of the image origin.
 const vpCameraParameters &checkedCamera(const vpCameraParameters &cam)
 {
   if (cam.get_projModel() != vpCameraParameters::perspectiveProjWithoutDistortion) {
@@ -43,25 +47,32 @@ const vpCameraParameters &checkedCamera(const vpCameraParameters &cam)
                       "vpTagPoseEstimator: camera model %d has distortion; give the intrinsics without distortion",
                       static_cast<int>(cam.get_projModel()));
   }
-  if (!(std::isfinite(cam.get_px()) && cam.get_px() > 0.0 && std::isfinite(cam.get_py()) && cam.get_py() > 0.0)) {
-    throw vpException(vpException::badValue, "vpTagPoseEstimator: focal lengths px = %g, py = %g px must be > 0",
-                      cam.get_px(), cam.get_py());
+  const double px = cam.get_px(), py = cam.get_py(), u0 = cam.get_u0(), v0 = cam.get_v0();
+  if (!(px >= 1.0 && px <= 1e5 && py >= 1.0 && py <= 1e5)) {
+    throw vpException(vpException::badValue,
+                      "vpTagPoseEstimator: focal lengths px = %g, py = %g px must be in [1, 1e5]", px, py);
   }
-  if (!(std::isfinite(cam.get_u0()) && std::isfinite(cam.get_v0()))) {
-    throw vpException(vpException::badValue, "vpTagPoseEstimator: principal point (%g, %g) px must be finite",
-                      cam.get_u0(), cam.get_v0());
+  if (!(py <= 4.0 * px && px <= 4.0 * py)) {
+    throw vpException(vpException::badValue,
+                      "vpTagPoseEstimator: focal lengths px = %g, py = %g px differ by more than a factor of 4", px,
+                      py);
+  }
+  if (!(std::fabs(u0) <= 1e5 && std::fabs(v0) <= 1e5)) {
+    throw vpException(vpException::badValue,
+                      "vpTagPoseEstimator: principal point (%g, %g) px must be within 1e5 px of the image origin", u0,
+                      v0);
   }
   return cam;
 }
 } // namespace
 
 /*!
-  \param tagSize [in] : black-border side in m, > 0.
+  \param tagSize [in] : black-border side in m, 0.0001 to 100.
   \param tagId [in] : tag36h11 identifier to follow, 0 to 586; other tags in the image are ignored.
-  \param cam [in] : intrinsic parameters without distortion, finite, with px, py > 0.
+  \param cam [in] : intrinsic parameters without distortion: px and py in [1, 1e5] px and within a factor of 4 of
+  each other, u0 and v0 within 1e5 px of 0.
 
-  \exception vpException::badValue when the tag size is not positive and finite, the id is not a tag36h11 id, or
-  the intrinsics are not as above.
+  \exception vpException::badValue when the tag size, the id or the intrinsics are not as above.
 */
 vpTagPoseEstimator::vpTagPoseEstimator(double tagSize, int tagId, const vpCameraParameters &cam)
     : m_tagSize(checkedTagSize(tagSize)), m_tagId(checkedTagId(tagId)), m_cam(checkedCamera(cam)),
@@ -173,6 +184,10 @@ bool vpTagPoseEstimator::measure(const vpImage<unsigned char> &I)
         return false;
       }
     }
+  }
+  // A tag behind the camera is the pose solver failing (seen with extreme intrinsics), not a measurement.
+  if (!(cMo[2][3] > 0.0)) {
+    return false;
   }
   m_cMo_measured = cMo;
   return true;
@@ -315,7 +330,7 @@ void vpTagPoseEstimator::setCameraParameters(const vpCameraParameters &cam)
   reset();
 }
 
-//! New black-border side in m, > 0; the last pose is forgotten (reset()).
+//! New black-border side in m, 0.0001 to 100; the last pose is forgotten (reset()).
 void vpTagPoseEstimator::setTagSize(double tagSize)
 {
   m_tagSize = checkedTagSize(tagSize);

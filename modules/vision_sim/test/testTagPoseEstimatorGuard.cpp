@@ -221,17 +221,30 @@ TEST(vpTagPoseEstimatorGuard, ImageSizeAndIntrinsicsCheckedBeforeDetection)
                 vpException::badValue, "6");
 
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
-  expectMessage([&] { vpTagPoseEstimator(0.06, 0, vpCameraParameters(nan, 1298., 620., 238.)); },
-                vpException::badValue, "px = nan");
+  expectMessage([&] { vpTagPoseEstimator(0.06, 0, vpCameraParameters(nan, 1298., 620., 238.)); }, vpException::badValue,
+                "px = nan");
   expectMessage([&] { vpTagPoseEstimator(0.06, 0, vpCameraParameters(-1297., 1298., 620., 238.)); },
                 vpException::badValue, "px = -1297");
-  expectMessage([&] { vpTagPoseEstimator(0.06, 0, vpCameraParameters(1297., -5., 620., 238.)); },
-                vpException::badValue, "py = -5");
+  expectMessage([&] { vpTagPoseEstimator(0.06, 0, vpCameraParameters(1297., -5., 620., 238.)); }, vpException::badValue,
+                "py = -5");
   expectMessage([&] { vpTagPoseEstimator(0.06, 0, vpCameraParameters(1297., 1298., inf, 238.)); },
                 vpException::badValue, "(inf, 238)");
   expectMessage([&] { vpTagPoseEstimator(0.06, 0, vpCameraParameters(1297., 1298., 620., 238., 0.1, -0.1)); },
                 vpException::badValue, "distortion");
   expectMessage([&] { vpTagPoseEstimator(0.06, 587, cam); }, vpException::badValue, "587");
+  // Found by fuzzing: a focal length below one pixel put the tag behind the camera, a 1e-300 m tag made the pose's SVD
+  // abort.
+  expectMessage([&] { vpTagPoseEstimator(0.06, 0, vpCameraParameters(0.5, 76.8, 31.5, 31.5)); }, vpException::badValue,
+                "px = 0.5");
+  expectMessage([&] { vpTagPoseEstimator(1e-300, 0, cam); }, vpException::badValue, "1e-300 m");
+  // Also found by fuzzing: apriltag's orthogonal iteration aborts on a focal length of 1e6 px or a principal point
+  // 5e5 px away, and pixels 1e5 times higher than wide put the tag behind the camera.
+  expectMessage([&] { vpTagPoseEstimator(0.06, 0, vpCameraParameters(1e6, 1e6, 620., 238.)); }, vpException::badValue,
+                "px = 1e+06");
+  expectMessage([&] { vpTagPoseEstimator(0.06, 0, vpCameraParameters(1297., 1298., 5e5, 238.)); },
+                vpException::badValue, "(500000, 238)");
+  expectMessage([&] { vpTagPoseEstimator(0.06, 0, vpCameraParameters(1., 1e5, 620., 238.)); }, vpException::badValue,
+                "factor of 4");
 }
 
 TEST(vpTagPoseEstimatorGuard, NewIntrinsicsOrTagSizeAreCheckedAndForgetThePose)
