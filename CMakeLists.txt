@@ -9,6 +9,7 @@ option(BUILD_ROBOT_MUJOCO "Build the MuJoCo-backed simulated arm module" ON)
 option(BUILD_VISION_SIM "Build the rendered-AprilTag camera module" ON)
 option(BUILD_SHARED_LIBS "Build the modules as shared libraries, as ViSP does" ON)
 option(SOVS_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(SOVS_FUZZ "Build the libFuzzer targets of test/fuzz, with AddressSanitizer and UBSan (clang only)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -24,6 +25,15 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 if(SOVS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SOVS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SOVS_FUZZ needs clang's libFuzzer: configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage for libFuzzer in every target; the fuzzers themselves link -fsanitize=fuzzer (test/fuzz).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -52,8 +62,13 @@ endif()
 if(BUILD_TESTS)
   add_subdirectory(test)
 endif()
+if(BUILD_TESTS OR SOVS_FUZZ)
+  add_subdirectory(test/fuzz)
+endif()
 
 install(DIRECTORY data/ DESTINATION ${SOVS_INSTALL_DATA_DIR})
+# The licence and the notices that the BSD-licensed sources of the data ask a binary distribution to carry.
+install(FILES LICENSE NOTICE CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 set(SOVS_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/sovs)
 install(EXPORT sovsTargets NAMESPACE sovs:: DESTINATION ${SOVS_CMAKE_DIR})

@@ -1,0 +1,35 @@
+# Fuzz targets: the second-order control law, the tag pose estimator and the option parser of sovs-experiments.
+# With SOVS_FUZZ (clang) each is a libFuzzer binary, which scripts/run-fuzz runs; otherwise each replays its seed
+# corpus (corpus/<target>) and its regression inputs (regressions/<target>, what fuzzing found) as a ctest case.
+function(sovs_add_fuzzer name)
+  cmake_parse_arguments(F "" "" "LIBS" ${ARGN})
+  if(SOVS_FUZZ)
+    add_executable(${name} ${name}.cpp)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  else()
+    add_executable(${name} ${name}.cpp replayInputs.cpp)
+    set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
+      list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
+    endif()
+    add_test(NAME ${name} COMMAND ${name} ${inputs})
+    set_tests_properties(${name} PROPERTIES LABELS fuzz)
+  endif()
+  target_link_libraries(${name} PRIVATE ${F_LIBS})
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  target_compile_definitions(${name} PRIVATE SOVS_DATA_DIR="${SOVS_DATA_DIR}")
+endfunction()
+
+sovs_add_fuzzer(fuzzServoSecondOrder LIBS visp_sovs)
+if(BUILD_VISION_SIM)
+  sovs_add_fuzzer(fuzzTagPoseEstimator LIBS visp_vision_sim)
+endif()
+if(TARGET sovs-experiments-options)
+  sovs_add_fuzzer(fuzzExperimentOptions LIBS sovs-experiments-options)
+endif()
+
+if(SOVS_FUZZ AND BUILD_VISION_SIM)
+  # Writes the seed corpus committed in corpus/ (rerun it when an input layout changes).
+  add_executable(makeSeedCorpus makeSeedCorpus.cpp)
+  target_link_libraries(makeSeedCorpus PRIVATE visp_vision_sim)
+endif()
