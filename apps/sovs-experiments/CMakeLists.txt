@@ -21,6 +21,12 @@ if(BUILD_TESTS)
   set_tests_properties(sovs-experiments-help-bounds PROPERTIES LABELS app PASS_REGULAR_EXPRESSION
                        "--seeds N[^\n]*1 <= N <= 1000.*--duration T[^\n]*0.1 <= T <= 600.*physics rate must be an integer multiple of the torque rate.*--sigma-t M[^\n]*0 <= M <= 0.1.*--occlusion T[^\n]*0 <= T <= 600")
 
+  # A value repeated in a list is one run, not two runs writing the same time series.
+  add_test(NAME sovs-experiments-repeated-values
+           COMMAND sovs-experiments --scenario fixed-L1,fixed-L1 --controller SO,SO,FO --noise 0,0 --list)
+  set_tests_properties(sovs-experiments-repeated-values PROPERTIES LABELS app PASS_REGULAR_EXPRESSION
+                       "^fixed-L1_SO_L1_Lv_noise0_seed1\nfixed-L1_FO_L1_noise0_seed1\n$")
+
   # Bad values are refused before anything is written, with the option and the value in the message.
   set(refused_out ${CMAKE_CURRENT_BINARY_DIR}/refused)
   function(sovs_experiments_refuses name expected)

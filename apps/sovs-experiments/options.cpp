@@ -1,5 +1,6 @@
 #include "options.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <iomanip>
@@ -42,7 +43,8 @@ template <typename T> std::string join(const Names<T> &names)
   return s;
 }
 
-// A comma-separated list of names; an empty item is skipped, an unknown one is refused.
+// A comma-separated list of names; an empty or repeated item is skipped (a repeated run would overwrite its own time
+// series), an unknown one is refused.
 template <typename T>
 std::vector<T> parseList(const std::string &option, const std::string &value, const Names<T> &names)
 {
@@ -55,7 +57,8 @@ std::vector<T> parseList(const std::string &option, const std::string &value, co
     bool found = false;
     for (const auto &n : names)
       if (n.first == item) {
-        out.push_back(n.second);
+        if (std::find(out.begin(), out.end(), n.second) == out.end())
+          out.push_back(n.second);
         found = true;
       }
     if (!found)
