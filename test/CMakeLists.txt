@@ -15,13 +15,13 @@ add_test(NAME testInstalledPackage
 set_tests_properties(testInstalledPackage PROPERTIES LABELS integration TIMEOUT 900 RUN_SERIAL TRUE)
 if(BUILD_ROBOT_MUJOCO)
   sovs_add_gtest(testGen3SecondOrderPD testGen3SecondOrderPD.cpp LIBS visp_sovs visp_robot_mujoco LABELS integration)
-  # One hour of simulated time at 1 kHz (about a minute in Release); 5 minutes under the sanitizers, which run the
-  # same code about 10 times slower.
+  # One hour of simulated time at 1 kHz (about a minute in Release). Under the sanitizers, which run the same code
+  # about 10 times slower, 5 minutes and no memory check: AddressSanitizer keeps freed blocks in quarantine.
   sovs_add_gtest(testGen3Soak testGen3Soak.cpp LIBS visp_sovs visp_robot_mujoco LABELS soak)
   if(SOVS_SANITIZE)
-    target_compile_definitions(testGen3Soak PRIVATE SOVS_SOAK_SECONDS=300.)
+    target_compile_definitions(testGen3Soak PRIVATE SOVS_SOAK_SECONDS=300. SOVS_SOAK_CHECK_MEMORY=0)
   else()
-    target_compile_definitions(testGen3Soak PRIVATE SOVS_SOAK_SECONDS=3600.)
+    target_compile_definitions(testGen3Soak PRIVATE SOVS_SOAK_SECONDS=3600. SOVS_SOAK_CHECK_MEMORY=1)
   endif()
   set_tests_properties(testGen3Soak PROPERTIES TIMEOUT 1200)
 endif()

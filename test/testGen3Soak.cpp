@@ -2,7 +2,8 @@
 // (0.5 cm, 0.5 deg) and a desired pose that jumps every 10 s among reachable poses near the Table I goal: no
 // exception, every command and state finite, the quaternion feature of unit norm to 1e-12, every jump converged
 // before the next, no limit reached, and the resident memory flat after the first minute.
-// One hour of simulated time (SOVS_SOAK_SECONDS, shorter under the sanitizers, see test/CMakeLists.txt).
+// One hour of simulated time (SOVS_SOAK_SECONDS; shorter and without the memory check under the sanitizers, see
+// test/CMakeLists.txt).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -172,7 +173,7 @@ TEST(Gen3Soak, SecondOrderPbvsWithNoiseAndJumpsStaysHealthy)
   EXPECT_EQ(limits.velocity_clamp_steps, 0u);
   EXPECT_EQ(limits.joint_limit_steps, 0u);
   // The loop allocates a few vectors per step and frees them: a leak of one byte per step would add 3.6 MB per hour.
-  if (rss_minute > 0.) {
+  if (SOVS_SOAK_CHECK_MEMORY && rss_minute > 0.) {
     EXPECT_LT(rss_end - rss_minute, 1e6) << "resident memory grew after the first minute";
   }
 }
