@@ -68,7 +68,8 @@ private:
 
 class Recorder;
 
-//! The result of a run: its metrics, not ok if a limit was reached (limits may be null) or the run was stopped.
+//! The result of a run: its metrics, not ok if a limit was reached (limits may be null); a run not stopped gets its
+//! time series committed (Recorder::commit()), a stopped one is not complete.
 RunResult finishRun(const RunSpec &spec, Recorder &recorder, const LimitMonitor *limits, bool stopped, bool ok,
                     const std::string &note);
 

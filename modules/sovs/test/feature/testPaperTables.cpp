@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <visp3/core/vpExponentialMap.h>
 #include <visp3/sovs/vpFeatureQuaternion.h>
 #include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
 
@@ -148,4 +149,41 @@ TEST(PaperTables, PoseConventionIsRzRyRx)
   const double expected[6] = {0.1, -0.2, 0.3, 10, 20, 30};
   for (unsigned int i = 0; i < 6; ++i)
     EXPECT_NEAR(p[i], expected[i], 1e-12);
+}
+
+// The analytic motion of the tracking circle (30)-(31) against five-point differences of the pose on SE(3): with
+// f(s) = log(M(t)^-1 M(t+s)), v* = f'(0) and v*_dot = f''(0). With h = 1e-3 s the truncation is ~h^4 |f^(5)| < 1e-11
+// and the rounding of f'' ~eps / h^2 = 2e-10; 1e-8 leaves a margin over both, a wrong term gives errors of order 0.1.
+// At rest (t <= 0, t >= tf) the motion is zero.
+TEST(PaperScene, TrackingMotionIsTheDerivativeOfThePose)
+{
+  const vpHomogeneousMatrix bMcd0 = vpPaperScene::tableI_bMcd();
+  double worst_v = 0., worst_a = 0.;
+  for (int k = 1; k < 100; ++k) {
+    const double t = 0.05 * k, h = 1e-3;
+    const vpHomogeneousMatrix M_inv = vpPaperScene::trackingPose(bMcd0, t).inverse();
+    auto f = [&](double s) { return vpExponentialMap::inverse(M_inv * vpPaperScene::trackingPose(bMcd0, t + s), 1.); };
+    const vpColVector v_fd = (f(-2. * h) - 8. * f(-h) + 8. * f(h) - f(2. * h)) / (12. * h);
+    vpColVector a_fd = (-1. * f(-2. * h) + 16. * f(-h) + 16. * f(h) - f(2. * h)) / (12. * h * h);
+    a_fd[0] -= v_fd[1] * v_fd[5] - v_fd[2] * v_fd[4];
+    a_fd[1] -= v_fd[2] * v_fd[3] - v_fd[0] * v_fd[5];
+    a_fd[2] -= v_fd[0] * v_fd[4] - v_fd[1] * v_fd[3];
+    vpColVector v, a;
+    vpPaperScene::trackingMotion(bMcd0, t, v, a);
+    worst_v = std::max(worst_v, (v - v_fd).frobeniusNorm());
+    worst_a = std::max(worst_a, (a - a_fd).frobeniusNorm());
+    // The stencil reaches past the ends near t = 0 and t = tf, where the phase is only twice differentiable.
+    if (t >= 0.01 && t <= 4.99) {
+      ASSERT_LT((v - v_fd).frobeniusNorm(), 1e-8) << "t = " << t;
+      // The second-difference stencil's truncation error reaches 1.2e-8 near t = tf; a wrong term is 1e-3 or more.
+      ASSERT_LT((a - a_fd).frobeniusNorm(), 1e-7) << "t = " << t;
+    }
+  }
+  std::printf("tracking motion against finite differences: %.1e (twist), %.1e (acceleration)\n", worst_v, worst_a);
+  for (double t : {-1., 0., 5., 7.}) {
+    vpColVector v, a;
+    vpPaperScene::trackingMotion(bMcd0, t, v, a);
+    EXPECT_EQ(v.frobeniusNorm(), 0.) << "t = " << t;
+    EXPECT_EQ(a.frobeniusNorm(), 0.) << "t = " << t;
+  }
 }

@@ -25,35 +25,19 @@ const double T = 0.05;       // period of the law and of the measurements (s)
 const double duration = 10.; // the study's run length (s)
 const double sigma_t = 0.005, sigma_r = vpMath::rad(0.5);
 
-// (30)-(31) as sovs-experiments builds them: a quintic phase from 0 to 2 pi over 5 s, the position on a circle of
-// 0.1 m and the paper's angles swinging by (5, 5, 20) deg with sin p, about the Table I desired pose.
+// (30)-(31) about the Table I desired pose, as sovs-experiments builds them (vpPaperScene).
 vpHomogeneousMatrix bMcd(double t)
 {
-  const double tau = std::min(1., std::max(0., t / 5.));
-  const double p = 2. * M_PI * tau * tau * tau * (10. - 15. * tau + 6. * tau * tau);
-  const double sp = std::sin(p), lambda = 0.1;
-  return paperPose(0.106 + lambda * sp, 0.006 + lambda * (std::cos(p) - 1.), 1.000 + lambda * sp, 0. + 5. * sp,
-                   15. + 5. * sp, 20. + 20. * sp);
+  return vpPaperScene::trackingPose(scene.bMcd, t);
 }
 
-Vector6 logSE3(const vpHomogeneousMatrix &M)
-{
-  return toEigen(vpExponentialMap::inverse(M, 1.));
-}
-
-// Twist of c* in c* by central differences on SE(3) (h = 1e-4: truncation h^2 |v_ddot| / 6 < 1e-8), and its
-// classical acceleration from the twist rate, a = v_dot - [v x w; 0].
+// The twist of c* in c* and its classical acceleration.
 void desiredMotion(double t, Vector6 &v, Vector6 &a)
 {
-  const double h = 1e-4;
-  auto twist = [&](double ti) {
-    const vpHomogeneousMatrix M = bMcd(ti);
-    return Vector6((logSE3(M.inverse() * bMcd(ti + h)) - logSE3(M.inverse() * bMcd(ti - h))) / (2. * h));
-  };
-  v = twist(t);
-  const Vector6 v_dot = (twist(t + h) - twist(t - h)) / (2. * h);
-  a = v_dot;
-  a.head<3>() -= v.head<3>().cross(v.tail<3>());
+  vpColVector v_star, a_star;
+  vpPaperScene::trackingMotion(scene.bMcd, t, v_star, a_star);
+  v = toEigen(v_star);
+  a = toEigen(a_star);
 }
 
 // c* t_o and its two derivatives by five-point differences, as the study gives them to L v - s*_dot.

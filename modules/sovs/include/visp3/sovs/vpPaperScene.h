@@ -83,6 +83,19 @@ public:
   */
   static vpHomogeneousMatrix trackingPose(const vpHomogeneousMatrix &bMcd0, double t, double tf = 5.,
                                           double lambda = 0.1, double alpha_deg = 5., double beta_deg = 20.);
+  /*!
+    The motion of the desired camera frame \f$c^*\f$ of trackingPose() at time \e t, for
+    vpServoSecondOrder::setDesiredCameraMotion().
+    \param v_star [out] : Twist of \f$c^*\f$ in \f$c^*\f$ (m/s, rad/s).
+    \param a_star [out] : Its classical acceleration in \f$c^*\f$ (m/s², rad/s²): the acceleration of the origin
+    of \f$c^*\f$ and its angular acceleration, \f${\bf a}^* = \dot{\bf v}^* - [v^* \times \omega^*;\ 0]\f$.
+    Both are analytic: with \f${\bf R} = {\bf R}_z(\theta_z){\bf R}_y(\theta_y){\bf R}_x(\theta_x)\f$,
+    \f$v^* = {\bf R}^\top\dot{\bf p}\f$, \f$\omega^* = {\bf E}(\theta)\dot\theta\f$ with the columns
+    \f${\bf x}\f$, \f${\bf R}_x^\top{\bf y}\f$, \f${\bf R}_x^\top{\bf R}_y^\top{\bf z}\f$, and
+    \f${\bf a}^* = ({\bf R}^\top\ddot{\bf p},\ \dot{\bf E}\dot\theta + {\bf E}\ddot\theta)\f$.
+  */
+  static void trackingMotion(const vpHomogeneousMatrix &bMcd0, double t, vpColVector &v_star, vpColVector &a_star,
+                             double tf = 5., double lambda = 0.1, double alpha_deg = 5., double beta_deg = 20.);
 };
 
 #endif

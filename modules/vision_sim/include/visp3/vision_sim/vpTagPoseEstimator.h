@@ -118,11 +118,14 @@ public:
   void setHalfPixelCorrection(bool correct) { m_halfPixelCorrection = correct; }
   //! Re-locate the black-border edges to sub-pixel precision before the pose refinement (default on).
   void setEdgeRefinement(bool refine) { m_edgeRefinement = refine; }
+  void setCameraParameters(const vpCameraParameters &cam);
+  void setTagSize(double tagSize);
   void setJumpThresholds(double maxRotationPerFrame, double maxTranslationPerFrame);
   void setMaxConsecutiveRejections(unsigned int n) { m_maxRejections = n; }
   void setPoseEstimationMethod(vpDetectorAprilTag::vpPoseEstimationMethod method);
   void setQuadDecimate(float quadDecimate);
   void setNbThreads(int nbThreads);
+  unsigned int getMinImageSide() const;
 
 private:
   bool measure(const vpImage<unsigned char> &I);
@@ -130,8 +133,9 @@ private:
 
   double m_tagSize;
   int m_tagId;
-  vpCameraParameters m_cam;
+  vpCameraParameters m_cam; // checked, with the tag size and id, before m_detector is built
   vpDetectorAprilTag m_detector;
+  float m_quadDecimate;
   bool m_halfPixelCorrection;
   bool m_edgeRefinement;
   double m_maxRotation;    // rad per frame
