@@ -127,7 +127,8 @@ Option path(const char *name, const char *metavar, const char *help, std::string
 
 const Names<std::string> scenario_names = {{"fixed-L1", "fixed-L1"},     {"fixed-L2", "fixed-L2"},
                                            {"fixed-ibvs", "fixed-ibvs"}, {"tracking-L2", "tracking-L2"},
-                                           {"real-L1", "real-L1"},       {"real-L2", "real-L2"}};
+                                           {"tracking-L1", "tracking-L1"}, {"real-L1", "real-L1"},
+                                           {"real-L2", "real-L2"}};
 
 // Every option, in the order of --help. Adding one is a line here (and its field in Options or CommandLine).
 const std::vector<Section> &table()
@@ -149,7 +150,14 @@ const std::vector<Section> &table()
                             {"G2", Feature::G2},
                             {"G3", Feature::G3}},
              &CommandLine::features),
-        list("--edot", " (SO only)", Names<EDot>{{"Lv", EDot::Lv}, {"Lv-sd", EDot::LvSd}, {"fd", EDot::Fd}},
+        list("--edot",
+             " (SO only; Lv-sd tracking-L2 and motion tracking only,\n"
+             "observer any PBVS scenario; tracking-L1 takes motion and observer only)",
+             Names<EDot>{{"Lv", EDot::Lv},
+                         {"Lv-sd", EDot::LvSd},
+                         {"fd", EDot::Fd},
+                         {"motion", EDot::Motion},
+                         {"observer", EDot::Observer}},
              &CommandLine::edots),
         list("--noise", "", Names<bool>{{"0", false}, {"1", true}}, &CommandLine::noises),
         {"--seeds", "N",
@@ -183,7 +191,11 @@ const std::vector<Section> &table()
                &Options::sigma_r_deg),
         number("--sigma-px", "PX", "image-point noise in px, IBVS (default 2)", closed(0., 50.), &Options::sigma_px),
         flag("--exact-mapping", "the joint mapping uses the encoders' kinematics, not the noisy pose",
-             &Options::noisy_mapping, false)}},
+             &Options::noisy_mapping, false),
+        flag("--pose-filter",
+             "a pose filter (vpPoseFilter) in front of every PBVS controller, the mapping's adjoint included\n"
+             "(--edot observer always has one)",
+             &Options::pose_filter, true)}},
       {"Gains (the paper's by default):",
        {number("--so-kp", "K", "SO proportional gain in 1/s^2 (default 11.56)", aboveZero(1e4), &Options::so_kp),
         number("--so-kd", "K", "SO derivative gain in 1/s (default 6.8)", aboveZero(1e3), &Options::so_kd),

@@ -42,30 +42,51 @@ std::vector<RunSpec> planRuns(const std::set<std::string> &scenarios, const std:
                               const std::vector<bool> &noises, const std::vector<unsigned int> &seeds, double duration)
 {
   std::vector<RunSpec> runs;
-  const std::vector<std::string> order = {"fixed-L1", "fixed-L2", "fixed-ibvs", "tracking-L2", "real-L1", "real-L2"};
+  const std::vector<std::string> order = {"fixed-L1",    "fixed-L2", "fixed-ibvs", "tracking-L2",
+                                          "tracking-L1", "real-L1",  "real-L2"};
   for (const std::string &sc : order) {
     if (!scenarios.count(sc))
       continue;
     const bool real = sc.rfind("real-", 0) == 0;
-    const bool tracking = sc == "tracking-L2";
+    const bool tracking = sc.rfind("tracking-", 0) == 0;
+    const bool ibvs = sc == "fixed-ibvs";
     std::vector<std::pair<Controller, Feature>> pairs;
-    if (sc == "fixed-ibvs") {
+    if (ibvs) {
       for (Feature f : {Feature::G1, Feature::G2, Feature::G3})
         if (has(features, f) && has(controllers, Controller::SO))
           pairs.push_back({Controller::SO, f});
     } else {
-      const Feature f = (sc == "fixed-L1" || sc == "real-L1") ? Feature::L1 : Feature::L2;
+      const Feature f = (sc == "fixed-L1" || sc == "real-L1" || sc == "tracking-L1") ? Feature::L1 : Feature::L2;
       if (!has(features, f))
         continue;
+      // tracking-L1 is beyond the paper, which could not track with L_s^1: SO with the two new estimators only.
       for (Controller c : controllers)
-        if (!(real && c == Controller::FOFF))
+        if (!(real && c == Controller::FOFF) && !(sc == "tracking-L1" && c != Controller::SO))
           pairs.push_back({c, f});
     }
     // The estimators of e-dot that each scenario compares: L v alone at a fixed reference (section III-A), all
-    // three for tracking (III-B), the finite difference and L v on the real robot (IV).
+    // three for tracking (III-B), the finite difference and L v on the real robot (IV). Beyond the paper: the
+    // desired frame's motion given wherever it moves (at a fixed reference it would be L v exactly), and the pose
+    // filter with the observer in every PBVS scenario.
+    auto applies = [&](EDot e) {
+      switch (e) {
+      case EDot::Lv:
+        return sc != "tracking-L1";
+      case EDot::LvSd:
+        return sc == "tracking-L2";
+      case EDot::Fd:
+        return sc == "tracking-L2" || real;
+      case EDot::Motion:
+        return tracking;
+      case EDot::Observer:
+        return !ibvs;
+      default:
+        return false;
+      }
+    };
     std::vector<EDot> scenario_edots;
     for (EDot e : edots)
-      if (tracking || (real && e != EDot::LvSd) || (!tracking && !real && e == EDot::Lv))
+      if (applies(e))
         scenario_edots.push_back(e);
     for (unsigned int seed : seeds)
       for (bool noise : noises) {

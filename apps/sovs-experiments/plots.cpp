@@ -67,7 +67,7 @@ std::string label(const RunSpec &s)
     l = std::string("SO-IBVS ") + name(s.feature);
   else if (s.controller == Controller::SO && s.scenario.rfind("fixed-", 0) == 0 && s.scenario != "fixed-ibvs")
     l = std::string("SO-PBVS ") + name(s.feature);
-  if (s.edot != EDot::None && s.scenario.rfind("fixed", 0) != 0)
+  if (s.edot != EDot::None && (s.scenario.rfind("fixed", 0) != 0 || s.edot != EDot::Lv))
     l += std::string(" (") + name(s.edot) + ")";
   return l;
 }
@@ -111,7 +111,7 @@ void writeFigure(const std::string &file, const std::string &title, const std::v
      << "set multiplot layout 3,4 title '" << title << "' font 'Sans,14'\n"
      << "set key top right font 'Sans,8'\n"
      << "set grid\n";
-  const char *colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b"};
+  const char *colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf"};
   const std::vector<Panel> left = {{"torque norm", "t (s)", "|tau| (N m)", "", "tau_norm", ""},
                                    {"image plane", "u (px)", "v (px)", "", "", ""},
                                    {"3D camera path", "", "", "", "", ""}};
@@ -141,7 +141,7 @@ void writeFigure(const std::string &file, const std::string &title, const std::v
             const std::string csv = opt.out_dir + "/" + runs[i]->csv;
             std::map<std::string, int> c = columns(csv);
             gp << (i ? ", " : "") << "'" << csv << "' every ::1 using " << c["x"] << ":" << c["y"] << ":" << c["z"]
-               << " with lines lw 2 lc rgb '" << colors[i % 6] << "' title '" << label(runs[i]->spec) << "'";
+               << " with lines lw 2 lc rgb '" << colors[i % 8] << "' title '" << label(runs[i]->spec) << "'";
           }
           const std::string csv0 = opt.out_dir + "/" + runs[0]->csv;
           std::map<std::string, int> c = columns(csv0);
@@ -158,7 +158,7 @@ void writeFigure(const std::string &file, const std::string &title, const std::v
             std::map<std::string, int> c = columns(csv);
             for (int k = 0; k < 4; ++k)
               gp << (i || k ? ", " : "") << "'" << csv << "' every ::1 using " << c["px_u" + std::to_string(k)] << ":"
-                 << c["px_v" + std::to_string(k)] << " with lines lc rgb '" << colors[i % 6] << "' "
+                 << c["px_v" + std::to_string(k)] << " with lines lc rgb '" << colors[i % 8] << "' "
                  << (k == 0 ? "title '" + label(runs[i]->spec) + "'" : "notitle");
           }
           gp << "\n";
@@ -184,11 +184,11 @@ void writeFigure(const std::string &file, const std::string &title, const std::v
           const std::string csv = opt.out_dir + "/" + runs[i]->csv;
           std::map<std::string, int> c = columns(csv);
           gp << (i ? ", " : "") << "'" << csv << "' every ::1 using " << c["time"] << ":" << c[p.y]
-             << " with lines lw 1.5 lc rgb '" << colors[i % 6] << "' title '" << label(runs[i]->spec)
+             << " with lines lw 1.5 lc rgb '" << colors[i % 8] << "' title '" << label(runs[i]->spec)
              << (bounded(*runs[i]) ? "" : " (diverged, clipped)") << "'";
           if (!p.y2.empty())
             gp << ", '" << csv << "' every ::1 using " << c["time"] << ":" << c[p.y2]
-               << " axes x1y2 with lines dt 2 lc rgb '" << colors[i % 6] << "' notitle";
+               << " axes x1y2 with lines dt 2 lc rgb '" << colors[i % 8] << "' notitle";
         }
         gp << "\n";
       }
@@ -204,7 +204,7 @@ void writeRealFigures(const std::string &path_file, const std::string &image_fil
 {
   if (runs.empty())
     return;
-  const char *colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b"};
+  const char *colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf"};
   {
     const std::string script = opt.out_dir + "/" + path_file + ".gp";
     std::ofstream gp(script);
@@ -217,7 +217,7 @@ void writeRealFigures(const std::string &path_file, const std::string &image_fil
       const std::string csv = opt.out_dir + "/" + runs[i]->csv;
       std::map<std::string, int> c = columns(csv);
       gp << (i ? ", " : "") << "'" << csv << "' every ::1 using " << c["x"] << ":" << c["y"] << ":" << c["z"]
-         << " with lines lw 2 lc rgb '" << colors[i % 6] << "' title '" << label(runs[i]->spec) << "'";
+         << " with lines lw 2 lc rgb '" << colors[i % 8] << "' title '" << label(runs[i]->spec) << "'";
     }
     gp << "\nset xlabel 't (s)'\n";
     const char *panels[2][5] = {{"error (solid: position, dashed: rotation)", "m", "deg", "err_t", "err_r"},
@@ -229,9 +229,9 @@ void writeRealFigures(const std::string &path_file, const std::string &image_fil
         const std::string csv = opt.out_dir + "/" + runs[i]->csv;
         std::map<std::string, int> c = columns(csv);
         gp << (i ? ", " : "") << "'" << csv << "' every ::1 using " << c["time"] << ":" << c[p[3]]
-           << " with lines lw 1.5 lc rgb '" << colors[i % 6] << "' title '" << label(runs[i]->spec) << "', '" << csv
+           << " with lines lw 1.5 lc rgb '" << colors[i % 8] << "' title '" << label(runs[i]->spec) << "', '" << csv
            << "' every ::1 using " << c["time"] << ":" << c[p[4]] << " axes x1y2 with lines dt 2 lc rgb '"
-           << colors[i % 6] << "' notitle";
+           << colors[i % 8] << "' notitle";
       }
       gp << "\n";
     }
@@ -293,11 +293,16 @@ void writeFigures(const std::vector<RunResult> &runs, const Options &opt)
   writeFigure("fig3-ibvs", "SO-PBVS (L_s^1, L_s^2) against SO-IBVS (G^1, G^2, G^3) (cf. Fig. 3)",
               select([](const RunSpec &s) {
                 return s.scenario == "fixed-ibvs" ||
-                       ((s.scenario == "fixed-L1" || s.scenario == "fixed-L2") && s.controller == Controller::SO);
+                       ((s.scenario == "fixed-L1" || s.scenario == "fixed-L2") && s.controller == Controller::SO &&
+                        s.edot == EDot::Lv);
               }),
               opt);
-  writeFigure("fig4-tracking", "Tracking with L_s^2: FO, FOFF and SO with three e-dot estimates (cf. Fig. 4)",
+  writeFigure("fig4-tracking",
+              "Tracking with L_s^2: FO, FOFF and SO with the three e-dot estimates of the paper and two beyond it (cf. "
+              "Fig. 4)",
               select([](const RunSpec &s) { return s.scenario == "tracking-L2"; }), opt);
+  writeFigure("fig9-tracking-L1", "Tracking with L_s^1 (beyond the paper): SO with the desired motion and the observer",
+              select([](const RunSpec &s) { return s.scenario == "tracking-L1"; }), opt);
   writeRealFigures("fig5-real-L1", "fig7-real-L1-image",
                    "Rendered tag, velocity-level PBVS on the Gen3, L_s^1 (cf. Figs. 5, 7)",
                    select([](const RunSpec &s) { return s.scenario == "real-L1"; }), opt);

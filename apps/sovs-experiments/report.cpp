@@ -96,7 +96,128 @@ Claim claim(const std::string &where, const std::string &text, const std::vector
 }
 
 const Controller FO = Controller::FO, FOFF = Controller::FOFF, SO = Controller::SO;
-const EDot None = EDot::None, Lv = EDot::Lv, LvSd = EDot::LvSd, Fd = EDot::Fd;
+const EDot None = EDot::None, Lv = EDot::Lv, LvSd = EDot::LvSd, Fd = EDot::Fd, Motion = EDot::Motion,
+           Observer = EDot::Observer;
+
+const char *verdictText(int verdict, const char *yes, const char *no)
+{
+  return verdict == 1 ? yes : (verdict == 0 ? no : "not run");
+}
+
+// The checks of the issue "Tracking beyond the paper", from the means over the seeds of tracking-L2.
+std::vector<Claim> beyondChecks(Lookup &L)
+{
+  const char *sc = "tracking-L2";
+  const Feature f = Feature::L2;
+  const Metrics *mo = L.get(sc, SO, f, Motion, false), *mon = L.get(sc, SO, f, Motion, true),
+                *ob = L.get(sc, SO, f, Observer, false), *obn = L.get(sc, SO, f, Observer, true),
+                *fd = L.get(sc, SO, f, Fd, false), *fdn = L.get(sc, SO, f, Fd, true),
+                *sdn = L.get(sc, SO, f, LvSd, true), *fon = L.get(sc, FO, f, None, true),
+                *ffn = L.get(sc, FOFF, f, None, true);
+  std::vector<Claim> c;
+  c.push_back(claim("a", "SO motion, noise-free: RMS error at most 2 mm and 0.2 deg", {mo}, [&](std::ostringstream &ev) {
+    ev << fmt(1000 * mo->rms_err_t) << " mm, " << fmt(mo->rms_err_r) << " deg";
+    return mo->rms_err_t <= 0.002 && mo->rms_err_r <= 0.2;
+  }));
+  c.push_back(claim("a", "SO motion, noisy: RMS error at most 4 mm and 0.4 deg", {mon}, [&](std::ostringstream &ev) {
+    ev << fmt(1000 * mon->rms_err_t) << " mm, " << fmt(mon->rms_err_r) << " deg";
+    return mon->rms_err_t <= 0.004 && mon->rms_err_r <= 0.4;
+  }));
+  c.push_back(claim("a", "SO motion, noisy: tau_tv at most 1.2 times SO Lv-sd's", {mon, sdn},
+                    [&](std::ostringstream &ev) {
+                      ev << "tau_tv motion " << fmt(mon->tau_tv) << ", Lv-sd " << fmt(sdn->tau_tv) << " N m/s (ratio "
+                         << fmt(mon->tau_tv / sdn->tau_tv) << ")";
+                      return mon->tau_tv <= 1.2 * sdn->tau_tv;
+                    }));
+  c.push_back(claim("b", "SO observer, noisy: RMS position error below SO fd's and every noisy FO/FOFF row's",
+                    {obn, fdn, fon, ffn}, [&](std::ostringstream &ev) {
+                      ev << "observer " << fmt(1000 * obn->rms_err_t) << " mm; fd " << fmt(1000 * fdn->rms_err_t)
+                         << ", FO " << fmt(1000 * fon->rms_err_t) << ", FOFF " << fmt(1000 * ffn->rms_err_t) << " mm";
+                      return obn->rms_err_t < std::min({fdn->rms_err_t, fon->rms_err_t, ffn->rms_err_t});
+                    }));
+  c.push_back(claim("b", "SO observer, noisy: tau_tv at most SO Lv-sd's", {obn, sdn}, [&](std::ostringstream &ev) {
+    ev << "tau_tv observer " << fmt(obn->tau_tv) << ", Lv-sd " << fmt(sdn->tau_tv) << " N m/s";
+    return obn->tau_tv <= sdn->tau_tv;
+  }));
+  c.push_back(claim("b", "SO observer, noise-free: RMS position error at most SO fd's", {ob, fd},
+                    [&](std::ostringstream &ev) {
+                      ev << "observer " << fmt(1000 * ob->rms_err_t) << " mm / " << fmt(ob->rms_err_r) << " deg, fd "
+                         << fmt(1000 * fd->rms_err_t) << " mm / " << fmt(fd->rms_err_r) << " deg";
+                      return ob->rms_err_t <= fd->rms_err_t;
+                    }));
+  return c;
+}
+
+// The section "Beyond the paper": the tracking rows beside the paper's five, the new estimators where the reference is
+// fixed, and the judged checks with their verdicts.
+void writeBeyond(std::ostream &md, Lookup &L, const Options &opt)
+{
+  struct Row {
+    const char *scenario;
+    Controller c;
+    Feature f;
+    EDot e;
+  };
+  const std::vector<Row> tracking = {
+      {"tracking-L2", FO, Feature::L2, None},      {"tracking-L2", FOFF, Feature::L2, None},
+      {"tracking-L2", SO, Feature::L2, Lv},        {"tracking-L2", SO, Feature::L2, LvSd},
+      {"tracking-L2", SO, Feature::L2, Fd},        {"tracking-L2", SO, Feature::L2, Motion},
+      {"tracking-L2", SO, Feature::L2, Observer},  {"tracking-L1", SO, Feature::L1, Motion},
+      {"tracking-L1", SO, Feature::L1, Observer}};
+  md << "\n## Beyond the paper\n\n"
+     << "Two estimates of e-dot that the paper does not have. *motion*: the desired frame's twist and acceleration "
+        "of (30)-(31), given to the task (vpServoSecondOrder::ERROR_DERIVATIVE_FROM_MOTION), which feeds forward the "
+        "desired motion of every component, the rotation included. *observer*: the controller is told nothing about "
+        "the trajectory; a pose filter (vpPoseFilter, static object) predicts the measured pose with the camera's own "
+        "motion and feeds the features and the mapping's adjoint, and an observer (ERROR_DERIVATIVE_OBSERVER) "
+        "estimates e-dot and the unexplained part of e-ddot. tracking-L1, the same moving target with L_s^1, the "
+        "paper could not run. Pose filter in front of the other controllers: "
+     << (opt.pose_filter ? "on (--pose-filter)" : "off") << ". The paper's gains throughout; means over the seeds.\n\n"
+     << "| scenario | controller | e-dot | RMS (mm) | RMS (deg) | tau_tv (N m/s) | noisy RMS (mm) | noisy RMS (deg) | "
+        "noisy tau_tv (N m/s) |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const Row &r : tracking) {
+    const Metrics *m = L.get(r.scenario, r.c, r.f, r.e, false), *n = L.get(r.scenario, r.c, r.f, r.e, true);
+    if (!m && !n)
+      continue;
+    md << "| " << r.scenario << " | " << name(r.c) << " | " << name(r.e);
+    for (const Metrics *x : {m, n})
+      md << " | " << (x ? fmt(1000 * x->rms_err_t) : "not run") << " | " << (x ? fmt(x->rms_err_r) : "-") << " | "
+         << (x ? fmt(x->tau_tv) : "-");
+    md << " |\n";
+  }
+
+  // At a fixed reference the observer is an option beside the paper's estimators.
+  std::vector<Row> fixed;
+  for (const char *sc : {"fixed-L1", "fixed-L2", "real-L1", "real-L2"}) {
+    const Feature f = (std::string(sc) == "fixed-L1" || std::string(sc) == "real-L1") ? Feature::L1 : Feature::L2;
+    for (EDot e : {Lv, Fd, Observer})
+      if (L.get(sc, SO, f, e, false) || L.get(sc, SO, f, e, true))
+        fixed.push_back({sc, SO, f, e});
+  }
+  if (!fixed.empty()) {
+    md << "\nAt a fixed reference (SO only): convergence time and torque variation, noise-free, and the steady-state "
+          "error and torque variation with noise (section IV: the detector's noise, no noisy runs).\n\n"
+       << "| scenario | e-dot | t_conv (s) | tau_tv (N m/s) | noisy steady (mm) | noisy tau_tv (N m/s) |\n"
+       << "|---|---|---|---|---|---|\n";
+    for (const Row &r : fixed) {
+      const Metrics *m = L.get(r.scenario, r.c, r.f, r.e, false), *n = L.get(r.scenario, r.c, r.f, r.e, true);
+      md << "| " << r.scenario << " | " << name(r.e) << " | " << (m ? fmt(m->t_conv) : "not run") << " | "
+         << (m ? fmt(m->tau_tv) : "-") << " | " << (n ? fmt(1000 * n->ss_err_t) : "-") << " | "
+         << (n ? fmt(n->tau_tv) : "-") << " |\n";
+    }
+  }
+
+  const std::vector<Claim> checks = beyondChecks(L);
+  int met = 0, failed = 0, missing = 0;
+  for (const Claim &c : checks)
+    (c.verdict == 1 ? met : (c.verdict == 0 ? failed : missing))++;
+  md << "\n### Judged checks (tracking-L2, means over the seeds)\n\n"
+     << met << " met, " << failed << " not met, " << missing << " not run.\n\n"
+     << "| | check | verdict | measured |\n|---|---|---|---|\n";
+  for (const Claim &c : checks)
+    md << "| " << c.where << " | " << c.text << " | " << verdictText(c.verdict, "met", "**not met**") << " | "
+       << c.evidence << " |\n";
+}
 } // namespace
 
 void writeReport(const std::vector<RunResult> &runs, const Options &opt, const std::vector<RunSpec> &missing_runs)
@@ -334,7 +455,8 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt, const s
      << opt.velocity_limits << "; initial posture: best conditioned of " << opt.ik_candidates
      << " inverse-kinematics solutions; null space: damping " << opt.null_damping << " 1/s, manipulability gradient "
      << opt.null_manipulability << " 1/s², joint centring " << opt.null_centring << " 1/s²; limits-aware mapping "
-     << (opt.limits_aware ? "on" : "off") << ". Noisy runs are made once per seed; the claims use their mean over the "
+     << (opt.limits_aware ? "on" : "off") << "; pose filter in front of every controller "
+     << (opt.pose_filter ? "on" : "off (the observer always has one)") << ". Noisy runs are made once per seed; the claims use their mean over the "
      << "seeds.\n\n";
   if (!missing_runs.empty()) {
     md << "**The study was interrupted** after " << runs.size() << " of " << runs.size() + missing_runs.size()
@@ -352,8 +474,8 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt, const s
      << "| section | claim | verdict | measured |\n|---|---|---|---|\n";
   for (const Claim &c : claims)
     md << "| " << c.where << " | " << c.text << " | "
-       << (c.verdict == 1 ? "reproduced" : (c.verdict == 0 ? "**not reproduced**" : "not run")) << " | " << c.evidence
-       << " |\n";
+       << verdictText(c.verdict, "reproduced", "**not reproduced**") << " | " << c.evidence << " |\n";
+  writeBeyond(md, L, opt);
 
   md << "\n## Metrics\n\n"
      << "t_conv: first time after which the true position and rotation errors both stay below 2 % of their initial "
@@ -403,7 +525,7 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt, const s
     md << "None.\n";
   md << "\n## Figures\n\n";
   for (const char *f : {"fig2-fixed-L1", "fig2-fixed-L2", "fig3-ibvs", "fig4-tracking", "fig5-real-L1", "fig6-real-L2",
-                        "fig7-real-L1-image", "fig8-real-L2-image"})
+                        "fig7-real-L1-image", "fig8-real-L2-image", "fig9-tracking-L1"})
     md << "- [" << f << ".png](" << f << ".png)\n";
   md.close();
   checkWritten(md, path);

@@ -21,6 +21,16 @@ vpHomogeneousMatrix Scene::bMcd(double t) const
   return vpPaperScene::trackingPose(bMcd0, t, tf, lambda, alpha_deg, beta_deg);
 }
 
+void Scene::desiredCameraMotion(double t, vpColVector &v_star, vpColVector &a_star) const
+{
+  if (!tracking) {
+    v_star = vpColVector(6, 0.);
+    a_star = vpColVector(6, 0.);
+    return;
+  }
+  vpPaperScene::trackingMotion(bMcd0, t, v_star, a_star, tf, lambda, alpha_deg, beta_deg);
+}
+
 void Scene::desiredObjectTranslation(double t, vpColVector &s, vpColVector &s_dot, vpColVector &s_ddot) const
 {
   auto at = [&](double ti) { return vpColVector((bMcd(ti).inverse() * bMo).getTranslationVector()); };
@@ -55,13 +65,14 @@ Scene makeScene(const std::string &scenario)
 {
   Scene s;
   s.name = scenario;
-  if (scenario == "fixed-L1" || scenario == "fixed-L2" || scenario == "fixed-ibvs" || scenario == "tracking-L2") {
+  const bool tracking = scenario == "tracking-L2" || scenario == "tracking-L1";
+  if (scenario == "fixed-L1" || scenario == "fixed-L2" || scenario == "fixed-ibvs" || tracking) {
     s.bMo = vpPaperScene::tableI_bMo();
     s.bMc0 = vpPaperScene::tableI_bMc0();
     s.bMcd0 = vpPaperScene::tableI_bMcd();
     s.marker_side = 0.2;
     s.cam = vpPaperScene::simulationCamera();
-    if (scenario == "tracking-L2") {
+    if (tracking) {
       // The camera starts on the trajectory, at rest, so the error measures tracking alone.
       s.tracking = true;
       s.bMc0 = s.bMcd0;
@@ -74,8 +85,8 @@ Scene makeScene(const std::string &scenario)
     s.cam = vpSimulatedTagCamera::getGen3ColorCamera720p();
   } else {
     throw vpException(vpException::badValue,
-                      "unknown scenario '%s' (expected fixed-L1, fixed-L2, fixed-ibvs, tracking-L2, real-L1 or "
-                      "real-L2)",
+                      "unknown scenario '%s' (expected fixed-L1, fixed-L2, fixed-ibvs, tracking-L2, tracking-L1, "
+                      "real-L1 or real-L2)",
                       scenario.c_str());
   }
   return s;

@@ -26,13 +26,16 @@ struct Scene {
 
   //! Desired camera pose at time t.
   vpHomogeneousMatrix bMcd(double t) const;
+  //! The twist of c* in c* at time t and its classical acceleration (vpPaperScene::trackingMotion(); zero for a fixed
+  //! scene), for vpServoSecondOrder::setDesiredCameraMotion().
+  void desiredCameraMotion(double t, vpColVector &v_star, vpColVector &a_star) const;
   //! Desired c* t_o at time t, with its first and second time derivatives.
   void desiredObjectTranslation(double t, vpColVector &s, vpColVector &s_dot, vpColVector &s_ddot) const;
   //! The four marker corners in the object frame.
   std::array<vpColVector, 4> corners() const;
 };
 
-//! The scene of a scenario name (fixed-L1, fixed-L2, fixed-ibvs, tracking-L2, real-L1, real-L2).
+//! The scene of a scenario name (fixed-L1, fixed-L2, fixed-ibvs, tracking-L2, tracking-L1, real-L1, real-L2).
 Scene makeScene(const std::string &scenario);
 
 const unsigned int image_width = vpPaperScene::image_width, image_height = vpPaperScene::image_height;

@@ -49,6 +49,10 @@ const char *name(EDot e)
     return "Lv-sd";
   case EDot::Fd:
     return "fd";
+  case EDot::Motion:
+    return "motion";
+  case EDot::Observer:
+    return "observer";
   default:
     return "-";
   }

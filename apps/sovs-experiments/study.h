@@ -12,7 +12,9 @@ namespace study
 {
 enum class Controller { FO, FOFF, SO };
 enum class Feature { L1, L2, G1, G2, G3 };
-enum class EDot { None, Lv, LvSd, Fd };
+//! The estimators of e-dot: the paper's three, and beyond the paper the desired frame's motion given
+//! (vpServoSecondOrder::ERROR_DERIVATIVE_FROM_MOTION) or told nothing, behind a pose filter (ERROR_DERIVATIVE_OBSERVER).
+enum class EDot { None, Lv, LvSd, Fd, Motion, Observer };
 
 const char *name(Controller c);
 const char *name(Feature f);
@@ -20,7 +22,7 @@ const char *name(EDot e);
 
 //! One simulation run of the study.
 struct RunSpec {
-  std::string scenario; //!< fixed-L1, fixed-L2, fixed-ibvs, tracking-L2, real-L1, real-L2
+  std::string scenario; //!< fixed-L1, fixed-L2, fixed-ibvs, tracking-L2, tracking-L1, real-L1, real-L2
   Controller controller = Controller::SO;
   Feature feature = Feature::L1;
   EDot edot = EDot::None; //!< None for first order
@@ -48,6 +50,7 @@ struct Options {
   double sigma_r_deg = 0.5;                  //!< in [deg]: orientation noise, per axis of a rotation vector
   double sigma_px = 2.;                      //!< in [px]: image-point noise (IBVS)
   bool noisy_mapping = true;                 //!< the noisy pose also enters the adjoint of (21)-(23), as in the paper
+  bool pose_filter = false; //!< a vpPoseFilter in front of every PBVS controller (always for EDot::Observer)
   double so_kp = 11.56, so_kd = 6.8;         //!< SO gains (the paper's)
   double fo_kp = 2.35, fo_mu = 2.35;         //!< FO gain lambda and the mu of (26)
   double fo_gamma = 8.;                      //!< in [1/s]: the gamma of (27)-(28)

@@ -15,6 +15,7 @@
 #include <visp3/sovs/vpFeaturePointSecondOrder.h>
 #include <visp3/sovs/vpFeatureQuaternion.h>
 #include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
+#include <visp3/sovs/vpPoseFilter.h>
 #include <visp3/sovs/vpServoFirstOrderAcceleration.h>
 #include <visp3/sovs/vpServoSecondOrder.h>
 #include <visp3/vs/vpServo.h>
@@ -119,6 +120,10 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
                       spec.id().c_str());
   if (spec.controller == Controller::SO && spec.edot == EDot::None)
     throw vpException(vpException::badValue, "run %s: the SO controller needs an e-dot estimator", spec.id().c_str());
+  if (!pbvs && spec.edot == EDot::Observer)
+    throw vpException(vpException::badValue,
+                      "run %s: the observer works behind the pose filter, which needs a measured pose (PBVS)",
+                      spec.id().c_str());
 
   const unsigned int physics_per_torque = stepsPer(opt.torque_rate, "torque rate", opt.physics_rate, "physics rate");
   const unsigned int torque_per_servo = stepsPer(opt.servo_rate, "servo rate", opt.torque_rate, "torque rate");
@@ -188,6 +193,14 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
   std::mt19937 rng(spec.seed);
   updateFeatures(0., scene.bMc0, scene.bMc0, rng);
 
+  // The pose filter corrects each measured cMo and predicts it to the next measurement with the camera twist and the
+  // commanded acceleration; its output stands for the measured pose everywhere, the mapping's adjoint included. It is
+  // designed for the noise the options describe (the paper's by default), also in the noise-free runs.
+  const bool filtered = pbvs && (opt.pose_filter || spec.edot == EDot::Observer);
+  vpPoseFilter filter;
+  if (opt.sigma_t > 0. && opt.sigma_r_deg > 0.)
+    filter.setMeasurementNoise(opt.sigma_t, vpMath::rad(opt.sigma_r_deg));
+
   vpServoSecondOrder so;
   vpServo fo_task;
   std::unique_ptr<vpServoFirstOrderAcceleration> fo;
@@ -206,6 +219,10 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
     so.setErrorDerivative(vpServoSecondOrder::ERROR_DERIVATIVE_FINITE_DIFFERENCE, opt.fd_dt);
   else if (spec.edot == EDot::LvSd)
     so.setErrorDerivative(vpServoSecondOrder::ERROR_DERIVATIVE_LV_MINUS_SDOT);
+  else if (spec.edot == EDot::Motion)
+    so.setErrorDerivative(vpServoSecondOrder::ERROR_DERIVATIVE_FROM_MOTION);
+  else if (spec.edot == EDot::Observer)
+    so.setErrorDerivative(vpServoSecondOrder::ERROR_DERIVATIVE_OBSERVER, dt_servo);
   if (spec.controller != Controller::SO) {
     fo_task.setServo(vpServo::EYEINHAND_CAMERA);
     fo_task.setInteractionMatrixType(vpServo::CURRENT);
@@ -244,8 +261,10 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
     if (k % torque_per_servo == 0)
       try {
         // Measurement: the pose (noisy or not), the camera twist from the encoders through the controller's model.
-        const vpHomogeneousMatrix bMc_meas =
+        vpHomogeneousMatrix bMc_meas =
             (spec.noise && pbvs) ? noisyPose(bMc, opt.sigma_t, vpMath::rad(opt.sigma_r_deg), rng) : bMc;
+        if (filtered)
+          bMc_meas = scene.bMo * filter.correct(bMc_meas.inverse() * scene.bMo).inverse();
         if (opt.noisy_mapping)
           mapping_model.setMeasuredFrame(bMc, bMc_meas);
         model.update(q_e, dq_e);
@@ -262,8 +281,16 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
             s_star_ddot[i] = sd_ddot[i];
           }
         if (spec.controller == Controller::SO) {
-          so.setDesiredFeatureRate(s_star_dot);
-          so.setDesiredFeatureAcceleration(s_star_ddot);
+          if (spec.edot == EDot::Motion) {
+            // The desired frame's twist and acceleration carry the whole motion of s*: no s*-dot on top.
+            vpColVector v_star, a_star;
+            scene.desiredCameraMotion(time, v_star, a_star);
+            so.setDesiredCameraMotion(v_star, a_star);
+          } else if (spec.edot != EDot::Observer) {
+            // The observer is told nothing about the trajectory.
+            so.setDesiredFeatureRate(s_star_dot);
+            so.setDesiredFeatureAcceleration(s_star_ddot);
+          }
           so.computeControlLaw(servo.v, servo.a);
           servo.e = so.getError();
           servo.e_dot = so.getErrorDerivative();
@@ -274,6 +301,8 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
           servo.e = fo_task.getError();
           servo.e_dot = vpColVector(dim, 0.);
         }
+        if (filtered)
+          filter.predict(servo.v, servo.a, dt_servo);
         servo.s = vpColVector(dim);
         servo.s_star = vpColVector(dim);
         for (unsigned int i = 0; i < dim; ++i)

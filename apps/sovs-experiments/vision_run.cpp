@@ -21,7 +21,8 @@ namespace study
 namespace
 {
 // The paper's section IV gains: FO kp = 0.4; with L1, SO (finite difference) kp = 6 and SO (L v) kp = 4.5; with L2,
-// kp = 5 for both SO variants.
+// kp = 5 for both SO variants. The observer, which like the finite difference estimates e-dot from the measured
+// error, takes the finite difference's gains.
 void gains(const RunSpec &spec, const Options &opt, double &kp, double &kd)
 {
   if (spec.controller != Controller::SO) {
@@ -29,7 +30,7 @@ void gains(const RunSpec &spec, const Options &opt, double &kp, double &kd)
     kd = 0.;
     return;
   }
-  kp = spec.feature == Feature::L2 ? 5. : (spec.edot == EDot::Fd ? 6. : 4.5);
+  kp = spec.feature == Feature::L2 ? 5. : (spec.edot == EDot::Lv ? 4.5 : 6.);
   if (opt.real_so_kp >= 0.)
     kp = opt.real_so_kp;
   // The paper prints "kp = 6/kd = 0.5". Read as kd = 0.5, the loop has a damping ratio of 0.1: the marker leaves the
@@ -87,10 +88,18 @@ RunResult runVision(const RunSpec &spec, const Options &opt, const std::atomic<b
   double kp = 0., kd = 0.;
   gains(spec, opt, kp, kd);
   servo.setGains(kp, kd);
-  if (spec.controller == Controller::SO)
-    servo.setErrorDerivative(spec.edot == EDot::Fd ? vpServoSecondOrder::ERROR_DERIVATIVE_FINITE_DIFFERENCE
-                                                   : vpServoSecondOrder::ERROR_DERIVATIVE_LV,
-                             opt.fd_dt);
+  if (spec.controller == Controller::SO) {
+    if (spec.edot != EDot::Lv && spec.edot != EDot::Fd && spec.edot != EDot::Observer)
+      throw vpException(vpException::badValue, "run %s: section IV takes e-dot Lv, fd or observer", spec.id().c_str());
+    if (spec.edot == EDot::Observer)
+      servo.setErrorDerivative(vpServoSecondOrder::ERROR_DERIVATIVE_OBSERVER, dt);
+    else
+      servo.setErrorDerivative(spec.edot == EDot::Fd ? vpServoSecondOrder::ERROR_DERIVATIVE_FINITE_DIFFERENCE
+                                                     : vpServoSecondOrder::ERROR_DERIVATIVE_LV,
+                               opt.fd_dt);
+  }
+  // Between the tag pose estimate and the law, with its default noise model (the paper's 0.5 cm and 0.5 deg).
+  servo.setPoseFilter(opt.pose_filter || spec.edot == EDot::Observer);
 
   const unsigned int n_joints = arm ? arm->nq() : 0;
   std::unique_ptr<LimitMonitor> limits;
