@@ -67,7 +67,7 @@ if(BUILD_TESTS)
 
   # A value repeated in a list is one run, not two runs writing the same time series.
   add_test(NAME sovs-experiments-repeated-values
-           COMMAND sovs-experiments --scenario fixed-L1,fixed-L1 --controller SO,SO,FO --noise 0,0 --list)
+           COMMAND sovs-experiments --scenario fixed-L1,fixed-L1 --controller SO,SO,FO --edot Lv,Lv --noise 0,0 --list)
   set_tests_properties(sovs-experiments-repeated-values PROPERTIES LABELS app PASS_REGULAR_EXPRESSION
                        "^fixed-L1_SO_L1_Lv_noise0_seed1\nfixed-L1_FO_L1_noise0_seed1\n$")
 
@@ -102,6 +102,22 @@ if(BUILD_TESTS)
   sovs_experiments_refuses(controller-model "the controller's model '/nonexistent.xml' does not exist"
                            --controller-model /nonexistent.xml)
   sovs_experiments_refuses(empty-selection "the selection leaves no run" --scenario fixed-ibvs --controller FO)
+  # The desired frame's motion is planned where the reference moves; at a fixed one it would be L v exactly.
+  sovs_experiments_refuses(edot-motion-fixed "the selection leaves no run" --scenario fixed-L1,fixed-L2,real-L1
+                           --controller SO --edot motion)
+
+  # The estimators beyond the paper, and where each is planned: the observer in every PBVS scenario (with
+  # --pose-filter for the others), the desired motion on the two tracking scenarios, tracking-L1 with SO only.
+  add_test(NAME sovs-experiments-beyond-the-paper
+           COMMAND sovs-experiments --scenario fixed-L1,fixed-ibvs,tracking-L2,tracking-L1,real-L2 --edot motion,observer
+                   --noise 0 --pose-filter --list)
+  set_tests_properties(sovs-experiments-beyond-the-paper PROPERTIES LABELS app PASS_REGULAR_EXPRESSION
+                       "^fixed-L1_FO_L1_noise0_seed1\nfixed-L1_FOFF_L1_noise0_seed1\nfixed-L1_SO_L1_observer_noise0_seed1\ntracking-L2_FO_L2_noise0_seed1\ntracking-L2_FOFF_L2_noise0_seed1\ntracking-L2_SO_L2_motion_noise0_seed1\ntracking-L2_SO_L2_observer_noise0_seed1\ntracking-L1_SO_L1_motion_noise0_seed1\ntracking-L1_SO_L1_observer_noise0_seed1\nreal-L2_FO_L2_noise0_seed1\nreal-L2_SO_L2_observer_noise0_seed1\n$")
+  # --pose-filter in front of FO and SO on the noisy tracking run: less torque variation, no added lag.
+  add_test(NAME sovs-experiments-pose-filter
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_pose_filter.sh $<TARGET_FILE:sovs-experiments>
+                   ${CMAKE_CURRENT_BINARY_DIR}/pose-filter)
+  set_tests_properties(sovs-experiments-pose-filter PROPERTIES LABELS app TIMEOUT 300)
 
   # A failed write (the file a link to /dev/full, a full disk) is an error naming the file, and exit status 1.
   set(one_run --scenario fixed-L1 --controller SO --noise 0 --duration 1 --quiet)

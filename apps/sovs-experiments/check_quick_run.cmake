@@ -11,8 +11,8 @@ endforeach()
 
 file(GLOB outputs RELATIVE ${WORK_DIR}/a ${WORK_DIR}/a/*.csv ${WORK_DIR}/a/*.md)
 list(LENGTH outputs n_outputs)
-if(n_outputs LESS 18)
-  message(FATAL_ERROR "expected metrics.csv, report.md and 16 run files, found ${n_outputs}: ${outputs}")
+if(n_outputs LESS 24)
+  message(FATAL_ERROR "expected metrics.csv, report.md and 22 run files, found ${n_outputs}: ${outputs}")
 endif()
 foreach(file ${outputs})
   file(SHA256 ${WORK_DIR}/a/${file} hash_a)
@@ -36,14 +36,16 @@ foreach(column scenario controller feature edot noise seed t_conv err_t_final er
   endif()
 endforeach()
 
-# fixed-L2: FO, FOFF, SO (Lv); tracking-L2: FO, FOFF, SO with Lv, Lv-sd, fd; each noise-free and noisy.
+# fixed-L2: FO, FOFF, SO with Lv and observer; tracking-L2: FO, FOFF, SO with Lv, Lv-sd, fd, motion and observer; each
+# noise-free and noisy.
 list(LENGTH rows_a n)
 math(EXPR n_runs "${n} - 1")
-if(NOT n_runs EQUAL 16)
-  message(FATAL_ERROR "expected 16 runs in metrics.csv, got ${n_runs}")
+if(NOT n_runs EQUAL 22)
+  message(FATAL_ERROR "expected 22 runs in metrics.csv, got ${n_runs}")
 endif()
-foreach(expected "fixed-L2,FO,L2,-,0,3" "fixed-L2,FOFF,L2,-,1,3" "fixed-L2,SO,L2,Lv,1,3" "tracking-L2,SO,L2,Lv-sd,0,3"
-                 "tracking-L2,SO,L2,fd,1,3" "tracking-L2,FOFF,L2,-,1,3")
+foreach(expected "fixed-L2,FO,L2,-,0,3" "fixed-L2,FOFF,L2,-,1,3" "fixed-L2,SO,L2,Lv,1,3" "fixed-L2,SO,L2,observer,1,3"
+                 "tracking-L2,SO,L2,Lv-sd,0,3" "tracking-L2,SO,L2,fd,1,3" "tracking-L2,FOFF,L2,-,1,3"
+                 "tracking-L2,SO,L2,motion,1,3" "tracking-L2,SO,L2,observer,0,3")
   string(FIND "${rows_a}" "${expected}," pos)
   if(pos EQUAL -1)
     message(FATAL_ERROR "metrics.csv has no row '${expected}'")
