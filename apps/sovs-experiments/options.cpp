@@ -151,8 +151,8 @@ const std::vector<Section> &table()
                             {"G3", Feature::G3}},
              &CommandLine::features),
         list("--edot",
-             " (SO only; Lv-sd tracking-L2 and motion tracking only,\n"
-             "observer any PBVS scenario; tracking-L1 takes motion and observer only)",
+             " (SO only), each where it applies: Lv all but tracking-L1,\n"
+             "Lv-sd tracking-L2, fd tracking-L2 and real-*, motion tracking-*, observer all but fixed-ibvs",
              Names<EDot>{{"Lv", EDot::Lv},
                          {"Lv-sd", EDot::LvSd},
                          {"fd", EDot::Fd},
