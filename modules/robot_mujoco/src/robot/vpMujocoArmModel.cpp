@@ -25,6 +25,9 @@ const double inf = std::numeric_limits<double>::infinity();
 
 template <typename Derived> void checkFinite(const char *where, const char *name, const Eigen::MatrixBase<Derived> &x)
 {
+  if (x.allFinite()) {
+    return;
+  }
   for (Eigen::Index i = 0; i < x.size(); ++i) {
     if (!std::isfinite(x(i))) {
       std::ostringstream os;
@@ -46,6 +49,29 @@ void checkSize(const char *where, const char *name, Eigen::Index size, unsigned 
 double wrapToPi(double x)
 {
   return std::atan2(std::sin(x), std::cos(x));
+}
+
+// The com-based spatial acceleration of every body (mjData::cacc) at qacc = 0: the world's is -g, as MuJoCo seeds
+// it, and each body adds cdof_dot qvel to its parent's. This is the forward pass of mj_rnePostConstraint without the
+// interaction and contact forces that it also computes and the drift does not need.
+void velocityProductAccelerations(const mjModel *m, mjData *d)
+{
+  mju_zero(d->cacc, 6);
+  if (!(m->opt.disableflags & mjDSBL_GRAVITY)) {
+    mju_scl3(d->cacc + 3, m->opt.gravity, -1);
+  }
+  mjtNum cacc[6];
+  for (int b = 1; b < m->nbody; ++b) {
+    const int adr = m->body_dofadr[b], ndof = m->body_dofnum[b];
+    if (ndof == 1) {
+      mju_scl(cacc, d->cdof_dot + 6 * adr, d->qvel[adr], 6);
+    } else if (ndof == 0) {
+      mju_zero(cacc, 6);
+    } else {
+      mju_mulMatTVec(cacc, d->cdof_dot + 6 * adr, d->qvel + adr, ndof, 6);
+    }
+    mju_add(d->cacc + 6 * b, cacc, d->cacc + 6 * m->body_parentid[b], 6);
+  }
 }
 
 // Smallest singular value of a 6 x n Jacobian, from the eigenvalues of J J^T (fixed size).
@@ -216,15 +242,13 @@ void vpMujocoArmModel::update(const ConstVectorRef &q, const ConstVectorRef &dq)
     d->qpos[qpos_adr[i]] = q(i);
     d->qvel[dof_adr[i]] = dq(i);
   }
-  mju_zero(d->qacc, m->nv);
 
   mj_kinematics(m, d);
   mj_comPos(m, d);
   mj_crb(m, d);
   mj_comVel(m, d);
   mj_rne(m, d, 0, d->qfrc_bias);
-  // With qacc = 0 the spatial accelerations of the bodies are the velocity-product terms only.
-  mj_rnePostConstraint(m, d);
+  velocityProductAccelerations(m, d);
 
   mj_fullM(m, M_rowmajor.data(), d->qM);
   mj_jacSite(m, d, jacp.data(), jacr.data(), site_id);

@@ -32,6 +32,9 @@ void checkSize(const char *name, Eigen::Index size, unsigned int expected)
 template <typename Derived>
 void checkFinite(const char *name, const Eigen::MatrixBase<Derived> &x, int code = vpException::badValue)
 {
+  if (x.allFinite()) {
+    return;
+  }
   for (Eigen::Index j = 0; j < x.cols(); ++j) {
     for (Eigen::Index i = 0; i < x.rows(); ++i) {
       if (!std::isfinite(x(i, j))) {
@@ -303,11 +306,13 @@ void vpComputedTorque::resolve(const ConstVectorRef &q, const ConstVectorRef &dq
   if (k_posture > 0.0) {
     ddq0.noalias() -= k_posture * (q - q_rest);
   }
+  // A coefficient-wise product: at n x 6 x n, Eigen's blocked matrix product would cost more than the arithmetic.
   N.setIdentity();
-  N.noalias() -= Jp * cJc;
+  N.noalias() -= Jp.lazyProduct(cJc);
 
   // (23) with the drift: ddq = Jp (s a - a_drift) + N ddq0; ddq holds the part without a, ddq_a the part per unit s.
-  ddq.noalias() = -(Jp * model.get_c_a_drift());
+  ddq.noalias() = Jp * model.get_c_a_drift();
+  ddq = -ddq;
   ddq.noalias() += N * ddq0;
   ddq_a.noalias() = Jp * a;
 

@@ -36,8 +36,9 @@
     which is \f$\mathbb{A}{\bf J}\f$ of (21) in ViSP's (translation, rotation) order;
   - the drift \f${\bf a}_{drift}\f$, the classical camera acceleration at \f$\ddot\theta = 0\f$: linear part
     \f${^f}{\bf R}_c^T\,\ddot{\bf p}\f$ with \f${\bf p}\f$ the camera origin in the base frame, angular part
-    \f${^f}{\bf R}_c^T\dot\omega\f$. MuJoCo 2.2 has no \c mj_jacDot; with \f$\ddot\theta = 0\f$,
-    \c mj_rnePostConstraint propagates the spatial acceleration \f$\dot{\bf J}\dot\theta\f$ along the chain and
+    \f${^f}{\bf R}_c^T\dot\omega\f$. MuJoCo 2.2 has no \c mj_jacDot; with \f$\ddot\theta = 0\f$ the spatial
+    acceleration \f$\dot{\bf J}\dot\theta\f$ of each body is its parent's plus \c cdof_dot \f$\dot\theta\f$, the
+    forward pass of \c mj_rnePostConstraint (computed here without the interaction forces that function adds), and
     \c mj_objectAcceleration turns it into the classical acceleration of the site. MuJoCo seeds that recursion with
     \f$-{\bf g}\f$ at the root (so that accelerometers read the specific force); it is removed here:
     \f${\bf a}_{drift,\upsilon} = {\bf a}_{mj,\upsilon} + {^f}{\bf R}_c^T{\bf g}\f$;
