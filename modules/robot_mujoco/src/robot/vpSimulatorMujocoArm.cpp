@@ -149,6 +149,8 @@ void vpSimulatorMujocoArm::applyFrictionMode()
     m->dof_damping[dof_adr[i]] = native ? Fv(i) : 0.0;
     m->dof_frictionloss[dof_adr[i]] = native ? Fc(i) : 0.0;
   }
+  // The passive forces and the frictionloss constraints of the current state change with them.
+  mj_step1(m, d);
 }
 
 void vpSimulatorMujocoArm::readState()
@@ -171,6 +173,8 @@ void vpSimulatorMujocoArm::setTimeStep(double dt)
                       dt, kv, kv * dt);
   }
   m->opt.timestep = dt;
+  // The constraints' impedance depends on the time step.
+  mj_step1(m, d);
 }
 
 void vpSimulatorMujocoArm::setState(const vpColVector &q_, const vpColVector &dq_)
@@ -241,9 +245,18 @@ vpColVector vpSimulatorMujocoArm::getLimitTorques() const
   return toVisp(tau_stop);
 }
 
-vpHomogeneousMatrix vpSimulatorMujocoArm::get_fMc()
+vpHomogeneousMatrix vpSimulatorMujocoArm::get_fMc() const
 {
-  return model.computeCameraPose(q);
+  const int c = model.getCameraSiteId();
+  const mjtNum *xpos = d->site_xpos + 3 * c, *xmat = d->site_xmat + 9 * c;
+  vpHomogeneousMatrix fMc;
+  for (unsigned int r = 0; r < 3; ++r) {
+    for (unsigned int k = 0; k < 3; ++k) {
+      fMc[r][k] = xmat[3 * r + k];
+    }
+    fMc[r][3] = xpos[r];
+  }
+  return fMc;
 }
 
 vpColVector vpSimulatorMujocoArm::getCameraVelocity()
@@ -701,31 +714,22 @@ void vpSimulatorMujocoArm::step(unsigned int steps)
     }
 
     // mj_step split so that the end-of-step velocity is known, and bounded, before the integration; MuJoCo's own
-    // checks (which would reset the simulation) never see a bad value because the plant checks first.
+    // checks (which would reset the simulation) never see a bad value because the plant checks first. Its first
+    // half, mj_step1 (kinematics, inertia, bias and passive forces), was computed for this state when the state was
+    // set or at the end of the previous step.
     sovs_mujoco::takeLastWarning();
     int warnings[mjNWARNING];
     for (int w = 0; w < mjNWARNING; ++w) {
       warnings[w] = d->warning[w].number;
     }
     q_before = q;
-    mj_step1(m, d);
     mj_fwdActuation(m, d);
     mj_fwdAcceleration(m, d);
     mj_fwdConstraint(m, d);
     checkState("acceleration (rad/s²)", d->qacc, dof_adr);
     enforceMotionLimits();
     mj_Euler(m, d);
-    for (int w = 0; w < mjNWARNING; ++w) {
-      if (d->warning[w].number != warnings[w]) {
-        const std::string text = sovs_mujoco::takeLastWarning();
-        std::ostringstream os;
-        os << "vpSimulatorMujocoArm::step: MuJoCo warning " << w << " at t = " << d->time << " s";
-        if (!text.empty()) {
-          os << ": " << text;
-        }
-        throw vpException(vpException::fatalError, os.str());
-      }
-    }
+    checkWarnings(warnings);
     checkState("position (rad)", d->qpos, qpos_adr);
     checkState("velocity (rad/s)", d->qvel, dof_adr);
     // The bounds hold to rounding in FRICTION_EXPLICIT; the projection removes what the nearly linear response of
@@ -738,10 +742,28 @@ void vpSimulatorMujocoArm::step(unsigned int steps)
         d->qpos[qpos_adr[i]] = q_before(i) + dt * v;
       }
     }
+    // The first half of the next step, at the new state: get_fMc() reads its kinematics.
+    mj_step1(m, d);
+    checkWarnings(warnings);
     status.torque_clamp_steps += status.torque_active ? 1 : 0;
     status.velocity_clamp_steps += status.velocity_active ? 1 : 0;
     status.joint_limit_steps += status.joint_limit_active ? 1 : 0;
     readState();
+  }
+}
+
+void vpSimulatorMujocoArm::checkWarnings(const int *warnings) const
+{
+  for (int w = 0; w < mjNWARNING; ++w) {
+    if (d->warning[w].number != warnings[w]) {
+      const std::string text = sovs_mujoco::takeLastWarning();
+      std::ostringstream os;
+      os << "vpSimulatorMujocoArm::step: MuJoCo warning " << w << " at t = " << d->time << " s";
+      if (!text.empty()) {
+        os << ": " << text;
+      }
+      throw vpException(vpException::fatalError, os.str());
+    }
   }
 }
 

@@ -160,8 +160,8 @@ public:
   vpColVector getAppliedTorques() const;
   //! Torques (N·m) that the speed limits and joint stops applied at the last step() (zero when none acted).
   vpColVector getLimitTorques() const;
-  //! Camera pose in the base frame at the current state.
-  vpHomogeneousMatrix get_fMc();
+  //! Camera pose in the base frame at the current state, from the kinematics that the simulation has computed there.
+  vpHomogeneousMatrix get_fMc() const;
   //! Camera twist (m/s, rad/s) in the camera frame at the current state, (translation, rotation).
   vpColVector getCameraVelocity();
 
@@ -267,6 +267,7 @@ private:
   void responseColumn(unsigned int j);
   void enforceMotionLimits();
   void checkState(const char *quantity, const mjtNum *x, const std::vector<int> &adr) const;
+  void checkWarnings(const int *warnings) const;
   vpHomogeneousMatrix poseFromVector(const vpColVector &p) const;
   vpColVector vectorFromPose(const vpHomogeneousMatrix &M) const;
 
