@@ -69,8 +69,8 @@ public:
   void update(const ConstVectorRef &q, const ConstVectorRef &dq) override
   {
     model.update(q, dq);
-    cJc = T * model.get_cJc();
-    drift = T * model.get_c_a_drift();
+    cJc.noalias() = T * model.get_cJc();
+    drift.noalias() = T * model.get_c_a_drift();
   }
   vpHomogeneousMatrix get_fMc() const override { return model.get_fMc(); }
   const Matrix6X &get_cJc() const override { return cJc; }
@@ -232,6 +232,8 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
   const unsigned long total = static_cast<unsigned long>(std::lround(spec.duration * opt.torque_rate));
   double e0_t = -1.;
 
+  vpHomogeneousMatrix bMc_meas;
+
   for (unsigned long k = 0; k <= total; ++k) {
     const double time = k * dt_torque;
     const vpColVector qv = plant.getJointPositions(), dqv = plant.getJointVelocities();
@@ -240,15 +242,26 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
       dq_e[i] = dqv[i];
     }
     const vpHomogeneousMatrix bMc = plant.get_fMc();
+    const bool servo_step = k % torque_per_servo == 0;
 
-    if (k % torque_per_servo == 0)
+    // Measurement: the pose, noisy or not, which the joint mapping also sees when the mapping is noisy.
+    if (servo_step) {
+      bMc_meas = (spec.noise && pbvs) ? noisyPose(bMc, opt.sigma_t, vpMath::rad(opt.sigma_r_deg), rng) : bMc;
+      if (opt.noisy_mapping)
+        mapping_model.setMeasuredFrame(bMc, bMc_meas);
+    }
+    // One evaluation of the controller's model per torque step, for the law and for (23)-(24).
+    try {
+      mapping_model.update(q_e, dq_e);
+    } catch (const vpException &e) {
+      ok = false;
+      note << "diverged at t = " << time << " s: " << e.getMessage() << ". ";
+      break;
+    }
+
+    if (servo_step)
       try {
-        // Measurement: the pose (noisy or not), the camera twist from the encoders through the controller's model.
-        const vpHomogeneousMatrix bMc_meas =
-            (spec.noise && pbvs) ? noisyPose(bMc, opt.sigma_t, vpMath::rad(opt.sigma_r_deg), rng) : bMc;
-        if (opt.noisy_mapping)
-          mapping_model.setMeasuredFrame(bMc, bMc_meas);
-        model.update(q_e, dq_e);
+        // The camera twist from the encoders through the controller's model.
         const Eigen::Matrix<double, 6, 1> v_e = model.get_cJc() * dq_e;
         servo.v = toVisp(v_e);
         updateFeatures(time, bMc_meas, bMc, rng);
@@ -302,7 +315,7 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
       }
 
     try {
-      ct.compute(q_e, dq_e, a_e, tau_e);
+      ct.computeFromUpdatedModel(q_e, dq_e, a_e, tau_e);
     } catch (const vpException &e) {
       ok = false;
       note << "diverged at t = " << time << " s: " << e.getMessage() << ". ";
