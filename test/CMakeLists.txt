@@ -1,6 +1,11 @@
 # Cross-module tests: comparisons with ViSP's first-order PBVS, allocation checks, the installed package.
 sovs_add_gtest(testCompareFirstOrderPBVS testCompareFirstOrderPBVS.cpp LIBS visp_sovs visp_robot LABELS integration)
-sovs_add_gtest(testNoAllocation testNoAllocation.cpp LIBS visp_sovs LABELS integration)
+if(BUILD_ROBOT_MUJOCO)
+  sovs_add_gtest(testNoAllocation testNoAllocation.cpp LIBS visp_sovs visp_robot_mujoco LABELS integration)
+  target_compile_definitions(testNoAllocation PRIVATE SOVS_HAVE_ROBOT_MUJOCO)
+else()
+  sovs_add_gtest(testNoAllocation testNoAllocation.cpp LIBS visp_sovs LABELS integration)
+endif()
 if(BUILD_ROBOT_MUJOCO AND BUILD_VISION_SIM)
   sovs_add_gtest(testVisionInTheLoop testVisionInTheLoop.cpp LIBS visp_sovs visp_vision_sim visp_robot_mujoco visp_robot
                  LABELS integration)

@@ -1,5 +1,6 @@
-// The hot path of vpServoSecondOrder (feature updates from a pose, then the non-allocating control law) must not
-// touch the heap: count every operator new while it runs.
+// The hot paths must not touch the heap: vpServoSecondOrder (feature updates from a pose, then the non-allocating
+// control law) and, with MuJoCo, the 1 kHz torque step (model update, (23)-(24), a plant step). Count every heap
+// allocation while they run.
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -12,12 +13,19 @@
 #include <visp3/sovs/vpFeatureQuaternion.h>
 #include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
 #include <visp3/sovs/vpServoSecondOrder.h>
+#ifdef SOVS_HAVE_ROBOT_MUJOCO
+#include <visp3/robot_mujoco/vpMujocoArmModel.h>
+#include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
+#include <visp3/sovs/vpComputedTorque.h>
+#endif
 
 namespace
 {
 std::atomic<long> allocations{0};
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+// AddressSanitizer owns malloc: count operator new only.
 void *operator new(std::size_t n)
 {
   ++allocations;
@@ -45,6 +53,30 @@ void operator delete[](void *p, std::size_t) noexcept
 {
   std::free(p);
 }
+#else
+// Count malloc, calloc and realloc, which operator new, ViSP's arrays and Eigen's dynamic matrices all go through;
+// glibc's own entry points do the work.
+extern "C" {
+void *__libc_malloc(std::size_t n);
+void *__libc_calloc(std::size_t count, std::size_t n);
+void *__libc_realloc(void *p, std::size_t n);
+void *malloc(std::size_t n)
+{
+  ++allocations;
+  return __libc_malloc(n);
+}
+void *calloc(std::size_t count, std::size_t n)
+{
+  ++allocations;
+  return __libc_calloc(count, n);
+}
+void *realloc(void *p, std::size_t n)
+{
+  ++allocations;
+  return __libc_realloc(p, n);
+}
+}
+#endif
 
 namespace
 {
@@ -109,3 +141,52 @@ TEST(NoAllocation, IBVSStep)
     EXPECT_EQ(allocations.load() - before, 0) << "interaction matrix type " << type;
   }
 }
+
+#ifdef SOVS_HAVE_ROBOT_MUJOCO
+// The torque loop of sovs-experiments once sized: the controller's model evaluated at the plant's state, the joint
+// mapping (23) and computed torque (24) with the study's null-space terms, then 1 ms of physics. Both entry points of
+// vpComputedTorque, with and without the limits-aware mapping.
+TEST(NoAllocation, TorqueStep)
+{
+  const std::string arm_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
+  vpMujocoArmModel model(arm_file, "camera_color_optical");
+  vpSimulatorMujocoArm plant(arm_file, "camera_color_optical");
+  const vpColVector home = model.getKeyframe("home");
+  for (bool limits_aware : {false, true}) {
+    vpComputedTorque ct(model);
+    ct.setNullSpaceDamping(10.);
+    ct.setManipulabilityGain(1.);
+    ct.setJointCentring(model.getJointLowerLimits(), model.getJointUpperLimits(), 1.);
+    if (limits_aware)
+      ct.setLimits(model.getVelocityLimits(), model.getTorqueLimits(), 1e-3);
+    plant.setJointPositions(home);
+    Eigen::VectorXd q(7), dq(7), tau(7);
+    vpArmModel::Vector6 a;
+    a << 0.2, -0.1, 0.3, 0.5, -0.4, 0.2; // m/s², rad/s²
+    vpColVector tau_v(7);
+    ct.compute(Eigen::Map<const Eigen::VectorXd>(home.data, 7), Eigen::VectorXd::Zero(7), a, tau);
+    plant.step(); // sizes the per-thread state of the MuJoCo warning handler
+
+    const long before = allocations.load();
+    for (int k = 0; k < 1000; ++k) {
+      const mjModel *m = plant.getMjModel();
+      const mjData *d = plant.getMjData();
+      for (int i = 0; i < 7; ++i) {
+        q[i] = d->qpos[m->jnt_qposadr[i]];
+        dq[i] = d->qvel[m->jnt_dofadr[i]];
+      }
+      if (k % 2 == 0) {
+        ct.compute(q, dq, a, tau);
+      } else {
+        model.update(q, dq);
+        ct.computeFromUpdatedModel(q, dq, a, tau);
+      }
+      Eigen::Map<Eigen::VectorXd>(tau_v.data, 7) = tau;
+      plant.setTorque(tau_v);
+      plant.step();
+    }
+    EXPECT_EQ(allocations.load() - before, 0) << (limits_aware ? "limits-aware mapping" : "plain mapping");
+    EXPECT_TRUE(tau.allFinite());
+  }
+}
+#endif
