@@ -1,8 +1,8 @@
 /*
   Cost of one 1 kHz torque-control step on the Gen3 (model update, SO-PBVS law (20), joint mapping (23), computed
-  torque (24)) and speed of the closed loop with the MuJoCo plant. Each benchmark reports the mean (Google
-  Benchmark's time) and, as counters, the mean, 99.9th percentile and worst single step in microseconds: a real-time
-  loop is bounded by its worst case.
+  torque (24)) beside one step of the MuJoCo plant, and speed of the closed loop. Each benchmark reports the mean
+  (Google Benchmark's time) and, as counters, the mean, 99.9th percentile and worst single step in microseconds: a
+  real-time loop is bounded by its worst case.
 
   Run: ./benchmarkMujocoTorqueLoop --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 */
@@ -49,15 +49,16 @@ public:
     }
   }
   double mean() const { return count ? total / static_cast<double>(count) : 0.0; }
-  void report(benchmark::State &state)
+  //! Counters \e prefix mean_us, p999_us and worst_us.
+  void report(benchmark::State &state, const std::string &prefix = "")
   {
-    state.counters["mean_us"] = mean();
-    state.counters["worst_us"] = worst;
+    state.counters[prefix + "mean_us"] = mean();
+    state.counters[prefix + "worst_us"] = worst;
     if (!samples.empty()) {
       const std::size_t k =
           std::min(samples.size() - 1, static_cast<std::size_t>(0.999 * static_cast<double>(samples.size())));
       std::nth_element(samples.begin(), samples.begin() + static_cast<std::ptrdiff_t>(k), samples.end());
-      state.counters["p999_us"] = samples[k];
+      state.counters[prefix + "p999_us"] = samples[k];
     }
   }
 
@@ -71,7 +72,8 @@ private:
 
 // The controller side of one control period: the model evaluated once at the measured state, the SO-PBVS law (20)
 // on the camera pose and twist it gives (L_s^1: translation cdMc and quaternion cdRc, s* = 0), then the joint mapping
-// (23) and computed torque (24) on the same model evaluation. The null-space terms are those of sovs-experiments.
+// (23) and computed torque (24) on the same model evaluation. The null-space terms are sovs-experiments' defaults
+// (damping 10 1/s, manipulability and joint centring 1 1/s²).
 class TorqueLoop
 {
 public:
@@ -83,7 +85,8 @@ public:
     task.addFeature(r);
     task.setGains(11.56, 6.8); // the paper's gains, 1/s² and 1/s
     ct.setNullSpaceDamping(10.0);
-    ct.setRestPosture(q0, 25.0);
+    ct.setManipulabilityGain(1.0);
+    ct.setJointCentring(model.getJointLowerLimits(), model.getJointUpperLimits(), 1.0);
     a_e.setZero();
   }
 
@@ -195,44 +198,57 @@ void BM_ComputedTorque(benchmark::State &state)
 }
 BENCHMARK(BM_ComputedTorque);
 
-// One 1 kHz torque-loop step with the law at the same rate: model update, SO-PBVS (20), (23) and (24).
+// One 1 kHz torque-loop step: model update, (23) and (24), and the SO-PBVS law (20) every range(0) steps, its
+// acceleration held in between (50: sovs-experiments' 20 Hz servo rate; 1: the law at every step). The mean is over
+// the steps; the 99.9th percentile and the worst case are the steps that evaluate the law.
 void BM_TorqueLoopStep(benchmark::State &state)
 {
+  const long torque_per_servo = state.range(0);
   MovingLoop loop;
   StepTimer timer;
+  long k = 0;
   for (auto _ : state) {
     timer.start();
-    loop.step();
+    loop.step(k++ % torque_per_servo == 0);
     timer.stop();
     benchmark::DoNotOptimize(loop.tau.data());
   }
   timer.report(state);
 }
-BENCHMARK(BM_TorqueLoopStep);
+BENCHMARK(BM_TorqueLoopStep)->ArgName("torque_per_servo")->Arg(50)->Arg(1);
 
-// One physics step of the plant in torque mode (1 ms of simulated time).
+// One physics step of the plant in torque mode (1 ms of simulated time), with zero torque from the home posture: the
+// arm falls onto its joint stops and rests there, so the speed and range limits act on most steps and each such step
+// solves for the stop torques (vpSimulatorMujocoArm::step()). The plant's step in the closed loop, where no limit
+// acts, is timed by BM_ClosedLoop10s.
 void BM_PlantStep(benchmark::State &state)
 {
   vpSimulatorMujocoArm plant(arm_file, camera_site);
   plant.setJointPositions(home);
   plant.setTorque(vpColVector(7, 0.0));
   StepTimer timer;
+  long limited = 0;
   for (auto _ : state) {
     timer.start();
     plant.step();
     timer.stop();
+    const vpSimulatorMujocoArm::vpLimitStatus &limits = plant.getLimitStatus();
+    limited += limits.velocity_active || limits.joint_limit_active;
   }
   timer.report(state);
+  state.counters["limited_fraction"] = static_cast<double>(limited) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_PlantStep);
 
 // A 10 s closed-loop run at 1 kHz from the Table I start to its goal: controller step + plant step, the law every
-// range(0) torque steps (1: 1 kHz; 50: the study's default 20 Hz). real_time_factor = 10 s / wall-clock time;
-// e_final = |e| at the end, to show that the loop timed is the converging one.
+// range(0) torque steps (1: 1 kHz; 50: the study's default 20 Hz). The counters without prefix time the two together,
+// ctrl_ the controller side (state read, law, (23), (24), torque command) and plant_ the physics step;
+// real_time_factor = 10 s / wall-clock time; e_final = |e| at the end, to show that the loop timed is the converging
+// one.
 void BM_ClosedLoop10s(benchmark::State &state)
 {
   const unsigned int steps = 10000, torque_per_servo = static_cast<unsigned int>(state.range(0));
-  StepTimer timer, run_timer;
+  StepTimer timer, ctrl_timer, plant_timer, run_timer;
   double e_final = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
@@ -246,13 +262,17 @@ void BM_ClosedLoop10s(benchmark::State &state)
     run_timer.start();
     for (unsigned int k = 0; k < steps; ++k) {
       timer.start();
+      ctrl_timer.start();
       const vpColVector q_meas = plant.getJointPositions(), dq_meas = plant.getJointVelocities();
       loop.q = Eigen::Map<const Eigen::VectorXd>(q_meas.data, 7);
       loop.dq = Eigen::Map<const Eigen::VectorXd>(dq_meas.data, 7);
       loop.step(k % torque_per_servo == 0);
       Eigen::Map<Eigen::VectorXd>(tau.data, 7) = loop.tau;
       plant.setTorque(tau);
+      ctrl_timer.stop();
+      plant_timer.start();
       plant.step();
+      plant_timer.stop();
       timer.stop();
     }
     run_timer.stop();
@@ -260,6 +280,8 @@ void BM_ClosedLoop10s(benchmark::State &state)
     benchmark::DoNotOptimize(plant.getJointPositions().data);
   }
   timer.report(state);
+  ctrl_timer.report(state, "ctrl_");
+  plant_timer.report(state, "plant_");
   state.counters["real_time_factor"] = 10.0e6 / run_timer.mean();
   state.counters["e_final"] = e_final;
 }
