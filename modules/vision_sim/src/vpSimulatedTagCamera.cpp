@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include <visp3/core/vpException.h>
 #include <visp3/core/vpImageFilter.h>
 #include <visp3/core/vpMeterPixelConversion.h>
+#include <visp3/core/vpPixelMeterConversion.h>
+#include <visp3/core/vpRect.h>
+#include <visp3/core/vpTriangle.h>
 
 namespace
 {
@@ -15,6 +19,39 @@ const unsigned int maxImageSide = 8192; // px, guards against a width/height rea
 // degenerate there, and no real lens focuses that close.
 const double minDepth = 0.01; // m
 const unsigned int defaultSupersampling = 1;
+
+// vpImage<unsigned char>::getValue(i, j) of ViSP 3.5 (bilinear, in 16-bit fixed point), inline and without its range
+// checks, for 0 <= i <= rows - 1 and 0 <= j <= cols - 1.
+inline unsigned char interpolate(const vpImage<unsigned char> &I, double i, double j)
+{
+  const int64_t precision = 1 << 16;
+  const int64_t y = static_cast<int64_t>(i * precision), x = static_cast<int64_t>(j * precision);
+  const int64_t rratio = y & 0xFFFF, cratio = x & 0xFFFF;
+  const int64_t rfrac = precision - rratio, cfrac = precision - cratio;
+  const int64_t x_ = x >> 16, y_ = y >> 16;
+  const int64_t width = I.getWidth(), height = I.getHeight();
+  const unsigned char *p = I.bitmap + y_ * width + x_;
+  if (y_ + 1 < height && x_ + 1 < width) {
+    return static_cast<unsigned char>(((p[0] * rfrac + p[width] * rratio) * cfrac + (p[1] * rfrac + p[width + 1] * rratio) * cratio) >> 32);
+  } else if (y_ + 1 < height) {
+    return static_cast<unsigned char>((p[0] * rfrac + p[width] * rratio) >> 16);
+  } else if (x_ + 1 < width) {
+    return static_cast<unsigned char>((p[0] * cfrac + p[1] * cratio) >> 16);
+  }
+  return p[0];
+}
+
+// The columns [lo, hi] of one image row, narrowed to those where a + b u >= threshold.
+void narrow(double a, double b, double threshold, double &lo, double &hi)
+{
+  if (b > 0.0) {
+    lo = std::max(lo, (threshold - a) / b);
+  } else if (b < 0.0) {
+    hi = std::min(hi, (threshold - a) / b);
+  } else if (a < threshold) {
+    hi = lo - 1.0;
+  }
+}
 } // namespace
 
 //! Gen3 wrist colour camera at 1280x720 with tag36h11 id 0 of 0.06 m black-border side.
@@ -38,7 +75,7 @@ vpSimulatedTagCamera::vpSimulatedTagCamera()
 vpSimulatedTagCamera::vpSimulatedTagCamera(const vpCameraParameters &cam, unsigned int width, unsigned int height,
                                            double tagSize, int tagId, unsigned int pixelsPerBit)
     : m_cam(cam), m_width(width), m_height(height), m_tagSize(tagSize), m_texture(tagId, pixelsPerBit, 1),
-      m_simulator(vpImageSimulator::GRAY_SCALED), m_background(128), m_blurSigma(0.0), m_noiseSigma(0.0), m_noise(),
+      m_texelCorners(4), m_simulator(vpImageSimulator::GRAY_SCALED), m_background(128), m_blurSigma(0.0), m_noiseSigma(0.0), m_noise(),
       m_supersampling(defaultSupersampling), m_Ihigh()
 {
   if (!(std::isfinite(tagSize) && tagSize > 0.0)) {
@@ -56,13 +93,12 @@ vpSimulatedTagCamera::vpSimulatedTagCamera(const vpCameraParameters &cam, unsign
   // Texel-centre corners: see the class documentation for why the square is shrunk by (N-1)/N.
   const double N = static_cast<double>(m_texture.getImage().getWidth());
   const double a = 0.5 * m_tagSize * m_texture.getExtentRatio() * (N - 1.0) / N;
-  std::vector<vpPoint> X(4);
-  X[0].setWorldCoordinates(-a, -a, 0.0);
-  X[1].setWorldCoordinates(a, -a, 0.0);
-  X[2].setWorldCoordinates(a, a, 0.0);
-  X[3].setWorldCoordinates(-a, a, 0.0);
+  m_texelCorners[0].setWorldCoordinates(-a, -a, 0.0);
+  m_texelCorners[1].setWorldCoordinates(a, -a, 0.0);
+  m_texelCorners[2].setWorldCoordinates(a, a, 0.0);
+  m_texelCorners[3].setWorldCoordinates(-a, a, 0.0);
   m_simulator.setInterpolationType(vpImageSimulator::BILINEAR_INTERPOLATION);
-  m_simulator.init(m_texture.getImage(), X);
+  m_simulator.init(m_texture.getImage(), m_texelCorners);
 }
 
 //! Kinova Gen3 colour camera, 1280x720 stream, ros_kortex_vision calibration (distortion coefficients all 0).
@@ -103,7 +139,7 @@ void vpSimulatedTagCamera::acquire(vpImage<unsigned char> &I, const vpHomogeneou
 {
   checkPose(cMo, "vpSimulatedTagCamera::acquire");
   I.resize(m_height, m_width);
-  I = m_background;
+  std::fill(I.bitmap, I.bitmap + I.getSize(), m_background);
 
   bool inFront = true;
   for (const vpPoint &P : getTagCorners()) {
@@ -112,11 +148,10 @@ void vpSimulatedTagCamera::acquire(vpImage<unsigned char> &I, const vpHomogeneou
     inFront = inFront && Pc.get_Z() > minDepth;
   }
   if (inFront) {
-    m_simulator.setCameraPosition(cMo);
     if (m_supersampling == 1) {
-      m_simulator.getImage(I, m_cam);
+      render(I, m_cam, cMo);
     } else {
-      renderSupersampled(I);
+      renderSupersampled(I, cMo);
     }
   }
 
@@ -137,9 +172,207 @@ void vpSimulatedTagCamera::acquire(vpImage<unsigned char> &I, const vpHomogeneou
   }
 }
 
+// Draws the texture over I as vpImageSimulator does; through vpImageSimulator itself when the texture's plane is
+// clipped by the camera's (a texture corner behind the camera), which mapTexture() leaves to it.
+void vpSimulatedTagCamera::render(vpImage<unsigned char> &I, const vpCameraParameters &cam,
+                                  const vpHomogeneousMatrix &cMo)
+{
+  if (!mapTexture(I, cam, cMo)) {
+    m_simulator.setCameraPosition(cMo);
+    m_simulator.getImage(I, cam);
+  }
+}
+
+// vpImageSimulator::getImage() (ViSP 3.5, bilinear, grey levels) over the pixels that the texture can cover.
+// vpImageSimulator tests every pixel of the texture's bounding box against the two triangles of its projection, then
+// intersects the pixel's ray with the plane and interpolates the texel; its cost grows with that box. Here the same
+// setup and the same per-pixel arithmetic give the same image (testSimulatedTagCamera compares them), but the pixels
+// farther than a margin outside the projected quadrilateral are skipped, and those farther than it inside skip the
+// triangle test, which they pass. The margin (1 px, more for a huge projection) dominates the 1e-5 tolerance of
+// vpTriangle::inTriangle() in barycentric coordinates. Returns false, drawing nothing, when a texture corner is
+// behind the camera.
+bool vpSimulatedTagCamera::mapTexture(vpImage<unsigned char> &I, const vpCameraParameters &cam,
+                                      const vpHomogeneousMatrix &cMo) const
+{
+  if (cam.get_projModel() != vpCameraParameters::perspectiveProjWithoutDistortion) {
+    return false;
+  }
+  // The texture's plane in its frame, as vpImageSimulator::init() computes it.
+  vpColVector X[4];
+  for (unsigned int k = 0; k < 4; ++k) {
+    X[k].resize(3);
+    X[k][0] = m_texelCorners[k].get_oX();
+    X[k][1] = m_texelCorners[k].get_oY();
+    X[k][2] = m_texelCorners[k].get_oZ();
+  }
+  vpColVector normal = vpColVector::crossProd(X[1] - X[0], X[3] - X[0]);
+  normal = normal / normal.frobeniusNorm();
+  const double norm_u = (X[1] - X[0]).frobeniusNorm(), norm_v = (X[3] - X[0]).frobeniusNorm();
+
+  // The camera's view of it, as vpImageSimulator::setCameraPosition().
+  vpRotationMatrix cRo;
+  cMo.extract(cRo);
+  const vpColVector normal_c = cRo * normal;
+  std::vector<vpPoint> pt = m_texelCorners;
+  for (vpPoint &P : pt) {
+    P.track(cMo);
+  }
+  vpColVector e1(3), e2(3);
+  e1[0] = pt[1].get_X() - pt[0].get_X();
+  e1[1] = pt[1].get_Y() - pt[0].get_Y();
+  e1[2] = pt[1].get_Z() - pt[0].get_Z();
+  e2[0] = pt[2].get_X() - pt[1].get_X();
+  e2[1] = pt[2].get_Y() - pt[1].get_Y();
+  e2[2] = pt[2].get_Z() - pt[1].get_Z();
+  const vpColVector face_normal = vpColVector::crossProd(e1, e2);
+  if (!(pt[0].get_X() * face_normal[0] + pt[0].get_Y() * face_normal[1] + pt[0].get_Z() * face_normal[2] > 0)) {
+    return true; // seen from behind
+  }
+  vpColVector cX[4];
+  for (unsigned int k = 0; k < 4; ++k) {
+    if (pt[k].get_Z() < 0) {
+      return false;
+    }
+    vpColVector XH(4);
+    XH[0] = X[k][0];
+    XH[1] = X[k][1];
+    XH[2] = X[k][2];
+    XH[3] = 1.;
+    const vpColVector cXH = cMo * XH;
+    cX[k].resize(3);
+    for (unsigned int c = 0; c < 3; ++c) {
+      cX[k][c] = cXH[c] / cXH[3];
+    }
+  }
+  const vpColVector base_u = cX[1] - cX[0], base_v = cX[3] - cX[0];
+  const double distance = vpColVector::dotProd(normal_c, cX[1]);
+  if (distance < 0) {
+    return true;
+  }
+  vpImagePoint ip[4];
+  for (unsigned int k = 0; k < 4; ++k) {
+    ip[k].set_j(pt[k].get_x());
+    ip[k].set_i(pt[k].get_y());
+  }
+  vpTriangle triangles[2] = {vpTriangle(ip[0], ip[1], ip[2]), vpTriangle(ip[0], ip[2], ip[3])};
+
+  // The region of interest of vpImageSimulator::getRoi(), through a vpRect as there.
+  const unsigned int width = I.getWidth(), height = I.getHeight();
+  double top = height + 1, bottom = -1, right = -1, left = width + 1;
+  double u[4], v[4];
+  for (unsigned int k = 0; k < 4; ++k) {
+    vpMeterPixelConversion::convertPoint(cam, pt[k].get_x(), pt[k].get_y(), u[k], v[k]);
+    top = std::min(top, v[k]);
+    bottom = std::max(bottom, v[k]);
+    left = std::min(left, u[k]);
+    right = std::max(right, u[k]);
+  }
+  top = top < 0 ? 0 : (top >= height ? height - 1 : top);
+  bottom = bottom < 0 ? 0 : (bottom >= height ? height - 1 : bottom);
+  left = left < 0 ? 0 : (left >= width ? width - 1 : left);
+  right = right < 0 ? 0 : (right >= width ? width - 1 : right);
+  vpRect roi;
+  roi.setTop(top);
+  roi.setBottom(bottom);
+  roi.setLeft(left);
+  roi.setRight(right);
+  const unsigned int i_begin = static_cast<unsigned int>(roi.getTop()), i_end = static_cast<unsigned int>(roi.getBottom());
+  const unsigned int j_begin = static_cast<unsigned int>(roi.getLeft()), j_end = static_cast<unsigned int>(roi.getRight());
+
+  // Signed distance in px of a pixel (u, v) to the quadrilateral's edge k, positive inside: a_k + b_k u + c_k v.
+  double a[4], b[4], c[4];
+  double turn = 0.0, diameter = 0.0;
+  for (unsigned int k = 0; k < 4; ++k) {
+    const unsigned int l = (k + 1) % 4;
+    turn += u[k] * v[l] - u[l] * v[k];
+    for (unsigned int m = 0; m < 4; ++m) {
+      diameter = std::max(diameter, std::hypot(u[m] - u[k], v[m] - v[k]));
+    }
+  }
+  bool classify = std::isfinite(turn) && std::isfinite(diameter) && turn != 0.0;
+  for (unsigned int k = 0; k < 4 && classify; ++k) {
+    const unsigned int l = (k + 1) % 4;
+    const double du = u[l] - u[k], dv = v[l] - v[k], length = std::hypot(du, dv);
+    classify = length > 0.0;
+    const double s = (turn > 0.0 ? 1.0 : -1.0) / length;
+    a[k] = s * (dv * u[k] - du * v[k]);
+    b[k] = -s * dv;
+    c[k] = s * du;
+  }
+  const double margin = 1.0 + 1e-4 * diameter;
+
+  // vpImageSimulator::getPixel() with the frame's constants in locals, which the pixel writes cannot alias: the ray
+  // through (x, y) meets the plane at depth z, at texture coordinates (s_u, s_v) in the unit square.
+  const vpImage<unsigned char> &texture = m_texture.getImage();
+  const double texture_rows = texture.getHeight() - 1, texture_cols = texture.getWidth() - 1;
+  const double norm_u2 = norm_u * norm_u, norm_v2 = norm_v * norm_v;
+  const double n0 = normal_c[0], n1 = normal_c[1], n2 = normal_c[2];
+  const double o0 = cX[0][0], o1 = cX[0][1], o2 = cX[0][2];
+  const double bu0 = base_u[0], bu1 = base_u[1], bu2 = base_u[2], bv0 = base_v[0], bv1 = base_v[1], bv2 = base_v[2];
+  const double u0 = cam.get_u0(), v0 = cam.get_v0(), inv_px = cam.get_px_inverse(), inv_py = cam.get_py_inverse();
+  auto texel = [&texture, texture_rows, texture_cols, norm_u2, norm_v2, n0, n1, n2, o0, o1, o2, bu0, bu1, bu2, bv0, bv1,
+                bv2, distance](double x, double y, unsigned char *pixel) {
+    const double z = distance / (n0 * x + n1 * y + n2);
+    const double d0 = x * z - o0, d1 = y * z - o1, d2 = z - o2;
+    double s_u = 0, s_v = 0;
+    s_u += d0 * bu0;
+    s_v += d0 * bv0;
+    s_u += d1 * bu1;
+    s_v += d1 * bv1;
+    s_u += d2 * bu2;
+    s_v += d2 * bv2;
+    s_u = s_u / norm_u2;
+    s_v = s_v / norm_v2;
+    if (s_u > 0 && s_v > 0 && s_u < 1. && s_v < 1.) {
+      *pixel = interpolate(texture, s_v * texture_rows, s_u * texture_cols);
+    }
+  };
+  for (unsigned int i = i_begin; i < i_end; ++i) {
+    // Columns not surely outside: [near_lo, near_hi]; surely inside: [in_lo, in_hi].
+    double near_lo = j_begin, near_hi = j_end - 1.0, in_lo = j_begin, in_hi = j_end - 1.0;
+    if (classify) {
+      for (unsigned int k = 0; k < 4; ++k) {
+        narrow(a[k] + c[k] * i, b[k], -margin, near_lo, near_hi);
+        narrow(a[k] + c[k] * i, b[k], margin, in_lo, in_hi);
+      }
+    } else {
+      in_hi = in_lo - 1.0;
+    }
+    if (near_hi < near_lo) {
+      continue;
+    }
+    const unsigned int j0 = static_cast<unsigned int>(std::ceil(near_lo)), j3 = static_cast<unsigned int>(near_hi) + 1;
+    unsigned int j1 = j0, j2 = j0;
+    if (in_lo <= in_hi) {
+      j1 = std::max(j0, static_cast<unsigned int>(std::ceil(in_lo)));
+      j2 = std::max(j1, std::min(j3, static_cast<unsigned int>(in_hi) + 1));
+    }
+    const double y = (i - v0) * inv_py;
+    unsigned char *row = I[i];
+    auto tested = [&](unsigned int j) {
+      const double x = (j - u0) * inv_px;
+      vpImagePoint xy;
+      xy.set_ij(y, x);
+      if (triangles[0].inTriangle(xy) || triangles[1].inTriangle(xy)) {
+        texel(x, y, row + j);
+      }
+    };
+    for (unsigned int j = j0; j < j1; ++j) {
+      tested(j);
+    }
+    for (unsigned int j = j1; j < j2; ++j) {
+      texel((j - u0) * inv_px, y, row + j);
+    }
+    for (unsigned int j = j2; j < j3; ++j) {
+      tested(j);
+    }
+  }
+  return true;
+}
+
 // Renders at m_supersampling times the resolution and averages each block: the grey level of an edge pixel then
 // follows the fraction of it the tag covers, as on a real sensor, instead of jumping at the pixel centre.
-void vpSimulatedTagCamera::renderSupersampled(vpImage<unsigned char> &I)
+void vpSimulatedTagCamera::renderSupersampled(vpImage<unsigned char> &I, const vpHomogeneousMatrix &cMo)
 {
   const unsigned int f = m_supersampling;
   const double fd = static_cast<double>(f);
@@ -147,8 +380,8 @@ void vpSimulatedTagCamera::renderSupersampled(vpImage<unsigned char> &I)
   const vpCameraParameters camHigh(fd * m_cam.get_px(), fd * m_cam.get_py(), fd * m_cam.get_u0() + 0.5 * (fd - 1.0),
                                    fd * m_cam.get_v0() + 0.5 * (fd - 1.0));
   m_Ihigh.resize(f * m_height, f * m_width);
-  m_Ihigh = m_background;
-  m_simulator.getImage(m_Ihigh, camHigh);
+  std::fill(m_Ihigh.bitmap, m_Ihigh.bitmap + m_Ihigh.getSize(), m_background);
+  render(m_Ihigh, camHigh, cMo);
   const unsigned int area = f * f;
   for (unsigned int i = 0; i < m_height; ++i) {
     for (unsigned int j = 0; j < m_width; ++j) {

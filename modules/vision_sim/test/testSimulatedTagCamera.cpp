@@ -12,6 +12,7 @@
 #include <visp3/core/vpException.h>
 #include <visp3/core/vpMath.h>
 #include <visp3/detection/vpDetectorAprilTag.h>
+#include <visp3/robot/vpImageSimulator.h>
 
 namespace
 {
@@ -61,6 +62,49 @@ TEST(vpSimulatedTagCamera, RenderedCornersMatchProjection)
   }
   // Without the (N-1)/N correction the 80-pixel texture renders 1.25 % too large: 3 px at the corners at 0.2 m.
   EXPECT_LE(worst, 0.5);
+}
+
+// The camera renders only the pixels the tag can cover; the image must be vpImageSimulator's, pixel for pixel, over
+// near, far, oblique, rolled and partly out-of-view poses.
+TEST(vpSimulatedTagCamera, RenderingIsVpImageSimulators)
+{
+  vpSimulatedTagCamera camera;
+  const vpImage<unsigned char> &texture = camera.getTexture().getImage();
+  const double N = static_cast<double>(texture.getWidth());
+  const double a = 0.5 * camera.getTagSize() * camera.getTexture().getExtentRatio() * (N - 1.0) / N;
+  std::vector<vpPoint> X(4);
+  X[0].setWorldCoordinates(-a, -a, 0.0);
+  X[1].setWorldCoordinates(a, -a, 0.0);
+  X[2].setWorldCoordinates(a, a, 0.0);
+  X[3].setWorldCoordinates(-a, a, 0.0);
+  vpImageSimulator reference(vpImageSimulator::GRAY_SCALED);
+  reference.setInterpolationType(vpImageSimulator::BILINEAR_INTERPOLATION);
+  reference.init(texture, X);
+
+  vpImage<unsigned char> I, Iref(camera.getHeight(), camera.getWidth());
+  unsigned int views = 0;
+  for (double z : {0.12, 0.2, 0.35, 0.8, 1.5}) {
+    for (double rx : {0.0, 25.0, 70.0}) {
+      for (double rz : {0.0, 30.0, 135.0}) {
+        for (double shift : {0.0, 0.6}) { // 0.6: the tag across the image's right and bottom edges
+          vpHomogeneousMatrix cMo = viewFromImageCentre(camera, z, rx, -0.6 * rx, rz);
+          cMo[0][3] += shift * 0.5 * z;
+          cMo[1][3] += shift * 0.45 * z;
+          camera.acquire(I, cMo);
+          Iref = 128;
+          reference.setCameraPosition(cMo);
+          reference.getImage(Iref, camera.getCameraParameters());
+          unsigned int differ = 0;
+          for (unsigned int k = 0; k < I.getSize(); ++k) {
+            differ += I.bitmap[k] != Iref.bitmap[k] ? 1 : 0;
+          }
+          EXPECT_EQ(differ, 0u) << "z " << z << " rx " << rx << " rz " << rz << " shift " << shift;
+          views += I.getMinValue() != I.getMaxValue() ? 1 : 0;
+        }
+      }
+    }
+  }
+  EXPECT_GE(views, 70u); // the tag is in the picture in 75 of the 90 views
 }
 
 TEST(vpSimulatedTagCamera, TagOutOfViewRendersBackgroundOnly)

@@ -105,13 +105,16 @@ public:
   const vpAprilTagTexture &getTexture() const { return m_texture; }
 
 private:
-  void renderSupersampled(vpImage<unsigned char> &I);
+  void render(vpImage<unsigned char> &I, const vpCameraParameters &cam, const vpHomogeneousMatrix &cMo);
+  bool mapTexture(vpImage<unsigned char> &I, const vpCameraParameters &cam, const vpHomogeneousMatrix &cMo) const;
+  void renderSupersampled(vpImage<unsigned char> &I, const vpHomogeneousMatrix &cMo);
 
   vpCameraParameters m_cam;
   unsigned int m_width;
   unsigned int m_height;
   double m_tagSize;
   vpAprilTagTexture m_texture;
+  std::vector<vpPoint> m_texelCorners; // tag frame, m: the 3D points of the texture's corner texel centres
   vpImageSimulator m_simulator;
   unsigned char m_background;
   double m_blurSigma;
