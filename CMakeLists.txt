@@ -11,6 +11,7 @@ option(BUILD_ARM_RENDERER "Build vpMujocoArmRenderer (headless, EGL) and the vid
        ON)
 option(BUILD_SHARED_LIBS "Build the modules as shared libraries, as ViSP does" ON)
 option(SOVS_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(SOVS_FUZZ "Build the libFuzzer targets of test/fuzz, with AddressSanitizer and UBSan (clang only)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -28,8 +29,22 @@ if(SOVS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(SOVS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SOVS_FUZZ needs clang's libFuzzer: configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage for libFuzzer in every target; the fuzzers themselves link -fsanitize=fuzzer (test/fuzz).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 include(GNUInstallDirs)
+# Installed programs and libraries find the sovs libraries next to them, from any prefix: $ORIGIN for the libraries,
+# $ORIGIN/<bin-to-lib> for the programs; the libraries' own dependencies (ViSP, MuJoCo) stay on the link path.
+file(RELATIVE_PATH SOVS_BIN_TO_LIB "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_LIBDIR}")
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${SOVS_BIN_TO_LIB};$ORIGIN")
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH TRUE)
 include(CMakePackageConfigHelpers)
 include(cmake/sovsModule.cmake)
 
@@ -38,7 +53,11 @@ if(BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
 if(BUILD_BENCHMARKS)
-  find_package(benchmark REQUIRED)
+  find_package(benchmark QUIET)
+  if(NOT benchmark_FOUND)
+    message(STATUS "sovs: Google Benchmark not found (Debian: libbenchmark-dev): the benchmarks are not built")
+    set(BUILD_BENCHMARKS OFF)
+  endif()
 endif()
 # The arm renderer draws with MuJoCo's OpenGL renderer in an EGL context: no window system needed.
 set(SOVS_HAVE_ARM_RENDERER OFF)
@@ -64,8 +83,20 @@ endif()
 if(BUILD_TESTS)
   add_subdirectory(test)
 endif()
+if(BUILD_TESTS OR SOVS_FUZZ)
+  add_subdirectory(test/fuzz)
+endif()
+# The documentation needs Doxygen, and the tutorials for its figures (tutorial 5 needs the arm renderer).
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND AND BUILD_TUTORIALS AND SOVS_HAVE_ARM_RENDERER)
+  add_subdirectory(doc)
+else()
+  message(STATUS "sovs: no doc target (needs Doxygen, the tutorials and the arm renderer)")
+endif()
 
 install(DIRECTORY data/ DESTINATION ${SOVS_INSTALL_DATA_DIR})
+# The licence and the notices that the BSD-licensed sources of the data ask a binary distribution to carry.
+install(FILES LICENSE NOTICE CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 set(SOVS_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/sovs)
 install(EXPORT sovsTargets NAMESPACE sovs:: DESTINATION ${SOVS_CMAKE_DIR})

@@ -9,8 +9,6 @@
 
 #include <gtest/gtest.h>
 
-#include <visp3/core/vpMath.h>
-#include <visp3/core/vpRzyxVector.h>
 #include <visp3/robot_mujoco/vpMujocoArmModel.h>
 #include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
 #include <visp3/sovs/vpComputedTorque.h>
@@ -19,10 +17,11 @@
 #include <visp3/sovs/vpPaperScene.h>
 #include <visp3/sovs/vpServoSecondOrder.h>
 
+#include "gen3PaperScene.h"
+
 namespace
 {
-const std::string arm_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
-const char *camera_site = "camera_color_optical";
+using namespace gen3_paper;
 const double kp = 11.56, kd = 6.8; // the paper's gains (1/s², 1/s), critically damped: kd² = 4 kp
 const double torque_rate = 1000.;  // Hz, the torque loop and the physics step
 const double duration = 6.;        // s
@@ -46,18 +45,13 @@ struct Outcome {
 // and computed torque every 1 ms step, physics at 1 ms.
 Outcome run(bool use_cMo, unsigned int torque_per_servo)
 {
-  const vpHomogeneousMatrix bMo = vpPaperScene::tableI_bMo();
-  const vpHomogeneousMatrix bMc0 = vpPaperScene::tableI_bMc0();
-  const vpHomogeneousMatrix bMcd = vpPaperScene::tableI_bMcd();
+  const vpHomogeneousMatrix bMo = gen3_paper::bMo(), bMcd = gen3_paper::bMcd();
 
   vpSimulatorMujocoArm plant(arm_file, camera_site);
   plant.setTimeStep(1. / torque_rate);
-  // Gen3 User Guide hard limits, 150 deg/s (joints 1-4) and 250 deg/s (joints 5-7): the URDF's nominal 80 / 70 deg/s
-  // would clip the Table I motion at the paper's gains (500-700 clamped steps, 14-25 % off the closed form), and the
-  // test would measure the clamp, not the law.
-  const vpColVector dq_max = plant.getModel().getNumeric("sovs_velocity_limit_hard");
+  const vpColVector dq_max = hardSpeedLimits();
   plant.setVelocityLimits(dq_max);
-  const vpColVector q0 = plant.setCameraPose(bMc0, plant.getModel().getKeyframe("home"));
+  const vpColVector q0 = plant.setCameraPose(bMc0(), ikGuess());
 
   vpMujocoArmModel model(arm_file, camera_site);
   vpComputedTorque ct(model);

@@ -120,6 +120,10 @@ RunResult finishRun(const RunSpec &spec, Recorder &recorder, const LimitMonitor 
   r.metrics = recorder.finish(ok && limit_note.empty() && !stopped, why);
   if (limits)
     limits->fill(r.metrics);
+  // An interrupted run leaves no time series: every CSV in the folder has its metrics row.
+  r.complete = !stopped;
+  if (r.complete)
+    recorder.commit();
   return r;
 }
 } // namespace study

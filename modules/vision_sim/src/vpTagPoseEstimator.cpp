@@ -13,30 +13,76 @@
 namespace
 {
 const double borderCells = vpAprilTagTexture::blackBorderCells;
+// apriltag thresholds the decimated image in 4x4 tiles and reads past its buffers when a side has no whole tile.
+const unsigned int thresholdTile = 4;
+
+// The checks of the constructor's arguments run before the detector is built (its tag family tables take about
+// 0.2 s), so that a bad argument fails at once.
+// From 0.1 mm to 100 m: a 1e-300 m tag underflows the pose's SVD (GSL aborts), and no camera resolves the first.
+double checkedTagSize(double tagSize)
+{
+  if (!(tagSize >= 1e-4 && tagSize <= 100.0)) {
+    throw vpException(vpException::badValue, "vpTagPoseEstimator: tag size %g m must be in [0.0001, 100] m", tagSize);
+  }
+  return tagSize;
 }
 
-/*!
-  \param tagSize [in] : black-border side in m, > 0.
-  \param tagId [in] : tag36h11 identifier to follow; other tags in the image are ignored.
-  \param cam [in] : intrinsic parameters, without distortion.
+int checkedTagId(int tagId)
+{
+  if (tagId < 0 || tagId >= vpAprilTagTexture::getNbIds()) {
+    throw vpException(vpException::badValue, "vpTagPoseEstimator: tag id %d is not a tag36h11 id (0 to %d)", tagId,
+                      vpAprilTagTexture::getNbIds() - 1);
+  }
+  return tagId;
+}
 
-  \exception vpException::badValue when the tag size is not positive and finite or the id is negative.
+// apriltag's pose asserts (aborts) on non-finite intrinsics, on focal lengths of 1e6 px or a principal point 5e5 px
+// away (its orthogonal iteration meets a singular matrix), and a negative focal length mirrors the pose. The bounds
+// are those of real cameras: a focal length of 1 px (a pixel 45 deg wide) to 1e5 px, pixels at most 4 times higher
+// than wide or the converse, a principal point within 1e5 px of the image origin.
+const vpCameraParameters &checkedCamera(const vpCameraParameters &cam)
+{
+  if (cam.get_projModel() != vpCameraParameters::perspectiveProjWithoutDistortion) {
+    throw vpException(vpException::badValue,
+                      "vpTagPoseEstimator: camera model %d has distortion; give the intrinsics without distortion",
+                      static_cast<int>(cam.get_projModel()));
+  }
+  const double px = cam.get_px(), py = cam.get_py(), u0 = cam.get_u0(), v0 = cam.get_v0();
+  if (!(px >= 1.0 && px <= 1e5 && py >= 1.0 && py <= 1e5)) {
+    throw vpException(vpException::badValue,
+                      "vpTagPoseEstimator: focal lengths px = %g, py = %g px must be in [1, 1e5]", px, py);
+  }
+  if (!(py <= 4.0 * px && px <= 4.0 * py)) {
+    throw vpException(vpException::badValue,
+                      "vpTagPoseEstimator: focal lengths px = %g, py = %g px differ by more than a factor of 4", px,
+                      py);
+  }
+  if (!(std::fabs(u0) <= 1e5 && std::fabs(v0) <= 1e5)) {
+    throw vpException(vpException::badValue,
+                      "vpTagPoseEstimator: principal point (%g, %g) px must be within 1e5 px of the image origin", u0,
+                      v0);
+  }
+  return cam;
+}
+} // namespace
+
+/*!
+  \param tagSize [in] : black-border side in m, 0.0001 to 100.
+  \param tagId [in] : tag36h11 identifier to follow, 0 to 586; other tags in the image are ignored.
+  \param cam [in] : intrinsic parameters without distortion: px and py in [1, 1e5] px and within a factor of 4 of
+  each other, u0 and v0 within 1e5 px of 0.
+
+  \exception vpException::badValue when the tag size, the id or the intrinsics are not as above.
 */
 vpTagPoseEstimator::vpTagPoseEstimator(double tagSize, int tagId, const vpCameraParameters &cam)
-    : m_tagSize(tagSize), m_tagId(tagId), m_cam(cam),
-      m_detector(vpDetectorAprilTag::TAG_36h11, vpDetectorAprilTag::HOMOGRAPHY_VIRTUAL_VS), m_halfPixelCorrection(true),
-      m_edgeRefinement(true), m_maxRotation(vpMath::rad(10.0)), m_maxTranslation(0.05), m_maxRejections(10),
-      m_status(TAG_LOST), m_hasPose(false), m_nbLostSinceAccepted(0), m_nbRejections(0), m_cMo(), m_cMo_measured(),
-      m_corners()
+    : m_tagSize(checkedTagSize(tagSize)), m_tagId(checkedTagId(tagId)), m_cam(checkedCamera(cam)),
+      m_detector(vpDetectorAprilTag::TAG_36h11, vpDetectorAprilTag::HOMOGRAPHY_VIRTUAL_VS), m_quadDecimate(2.0f),
+      m_halfPixelCorrection(true), m_edgeRefinement(true), m_maxRotation(vpMath::rad(10.0)), m_maxTranslation(0.05),
+      m_maxRejections(10), m_status(TAG_LOST), m_hasPose(false), m_nbLostSinceAccepted(0), m_nbRejections(0), m_cMo(),
+      m_cMo_measured(), m_corners()
 {
-  if (!(std::isfinite(tagSize) && tagSize > 0.0)) {
-    throw vpException(vpException::badValue, "vpTagPoseEstimator: tag size %g m must be > 0", tagSize);
-  }
-  if (tagId < 0) {
-    throw vpException(vpException::badValue, "vpTagPoseEstimator: tag id %d must be >= 0", tagId);
-  }
   m_detector.setZAlignedWithCameraAxis(true);
-  m_detector.setAprilTagQuadDecimate(2.0f);
+  m_detector.setAprilTagQuadDecimate(m_quadDecimate);
   m_detector.setAprilTagNbThreads(1);
 }
 
@@ -45,13 +91,16 @@ vpTagPoseEstimator::vpTagPoseEstimator(double tagSize, int tagId, const vpCamera
 
   \return the status of this frame, also given by getStatus().
 
-  \exception vpException::dimensionError when \e I is empty.
+  \exception vpException::dimensionError when a side of \e I is shorter than getMinImageSide().
 */
 vpTagPoseEstimator::vpTagStatus vpTagPoseEstimator::track(const vpImage<unsigned char> &I)
 {
-  if (I.getWidth() == 0 || I.getHeight() == 0) {
-    throw vpException(vpException::dimensionError, "vpTagPoseEstimator::track: image size %ux%u is empty", I.getWidth(),
-                      I.getHeight());
+  const unsigned int side = getMinImageSide();
+  if (I.getWidth() < side || I.getHeight() < side) {
+    throw vpException(vpException::dimensionError,
+                      "vpTagPoseEstimator::track: image size %ux%u, the detector needs at least %ux%u at quad "
+                      "decimation %g",
+                      I.getWidth(), I.getHeight(), side, side, static_cast<double>(m_quadDecimate));
   }
   if (!measure(I)) {
     // The camera may move while the tag is out of sight, so each lost frame widens the next jump test.
@@ -135,6 +184,10 @@ bool vpTagPoseEstimator::measure(const vpImage<unsigned char> &I)
         return false;
       }
     }
+  }
+  // A tag behind the camera is the pose solver failing (seen with extreme intrinsics), not a measurement.
+  if (!(cMo[2][3] > 0.0)) {
+    return false;
   }
   m_cMo_measured = cMo;
   return true;
@@ -268,6 +321,23 @@ void vpTagPoseEstimator::reset()
 }
 
 /*!
+  New intrinsics (a recalibrated or zoomed camera), checked as the constructor's; the last pose is forgotten
+  (reset()), since it was measured with the old ones.
+*/
+void vpTagPoseEstimator::setCameraParameters(const vpCameraParameters &cam)
+{
+  m_cam = checkedCamera(cam);
+  reset();
+}
+
+//! New black-border side in m, 0.0001 to 100; the last pose is forgotten (reset()).
+void vpTagPoseEstimator::setTagSize(double tagSize)
+{
+  m_tagSize = checkedTagSize(tagSize);
+  reset();
+}
+
+/*!
   \param maxRotationPerFrame [in] : largest accepted rotation between consecutive frames in rad, > 0.
   \param maxTranslationPerFrame [in] : largest accepted translation between consecutive frames in m, > 0.
 */
@@ -288,19 +358,42 @@ void vpTagPoseEstimator::setJumpThresholds(double maxRotationPerFrame, double ma
 //! Pose method of vpDetectorAprilTag, refined afterwards when the half-pixel correction is on.
 void vpTagPoseEstimator::setPoseEstimationMethod(vpDetectorAprilTag::vpPoseEstimationMethod method)
 {
-  m_detector.setAprilTagPoseEstimationMethod(method);
+  switch (method) {
+  case vpDetectorAprilTag::HOMOGRAPHY:
+  case vpDetectorAprilTag::HOMOGRAPHY_VIRTUAL_VS:
+  case vpDetectorAprilTag::DEMENTHON_VIRTUAL_VS:
+  case vpDetectorAprilTag::LAGRANGE_VIRTUAL_VS:
+  case vpDetectorAprilTag::BEST_RESIDUAL_VIRTUAL_VS:
+  case vpDetectorAprilTag::HOMOGRAPHY_ORTHOGONAL_ITERATION:
+    m_detector.setAprilTagPoseEstimationMethod(method);
+    return;
+  }
+  throw vpException(vpException::badValue,
+                    "vpTagPoseEstimator: pose estimation method %d is not one of vpDetectorAprilTag's",
+                    static_cast<int>(method));
 }
 
 /*!
-  Decimation of the image used for quad detection (decoding and corner refinement use the full image), >= 1.
+  Decimation of the image used for quad detection (decoding and corner refinement use the full image), 1 to 16:
+  beyond, a 1280x720 image is decimated below 80x45 px, where no tag36h11 quad is found.
 */
 void vpTagPoseEstimator::setQuadDecimate(float quadDecimate)
 {
-  if (!(std::isfinite(quadDecimate) && quadDecimate >= 1.0f)) {
-    throw vpException(vpException::badValue, "vpTagPoseEstimator: quad decimate %g must be >= 1",
+  if (!(std::isfinite(quadDecimate) && quadDecimate >= 1.0f && quadDecimate <= 16.0f)) {
+    throw vpException(vpException::badValue, "vpTagPoseEstimator: quad decimate %g must be in [1, 16]",
                       static_cast<double>(quadDecimate));
   }
+  m_quadDecimate = quadDecimate;
   m_detector.setAprilTagQuadDecimate(quadDecimate);
+}
+
+/*!
+  Smallest width and height track() accepts: one 4x4 threshold tile of apriltag after decimation,
+  4 ceil(quad decimate) px (8 px at the default decimation 2).
+*/
+unsigned int vpTagPoseEstimator::getMinImageSide() const
+{
+  return thresholdTile * static_cast<unsigned int>(std::ceil(m_quadDecimate));
 }
 
 //! Threads used by the detector, >= 1.

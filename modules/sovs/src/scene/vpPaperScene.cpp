@@ -5,6 +5,7 @@
 
 #include <visp3/core/vpMath.h>
 #include <visp3/core/vpRzyxVector.h>
+#include <visp3/core/vpThetaUVector.h>
 
 vpHomogeneousMatrix vpPaperScene::pose(double x, double y, double z, double tx_deg, double ty_deg, double tz_deg)
 {
@@ -73,4 +74,49 @@ vpHomogeneousMatrix vpPaperScene::trackingPose(const vpHomogeneousMatrix &bMcd0,
   const double sp = std::sin(p);
   return pose(p0[0] + lambda * sp, p0[1] + lambda * (std::cos(p) - 1.), p0[2] + lambda * sp, p0[3] + alpha_deg * sp,
               p0[4] + alpha_deg * sp, p0[5] + beta_deg * sp);
+}
+
+void vpPaperScene::trackingMotion(const vpHomogeneousMatrix &bMcd0, double t, vpColVector &v_star, vpColVector &a_star,
+                                  double tf, double lambda, double alpha_deg, double beta_deg)
+{
+  // The phase and its two derivatives (zero outside [0, tf], where the phase is constant).
+  const double tau = std::min(1., std::max(0., t / tf));
+  const bool moving = t > 0. && t < tf;
+  const double p = quinticPhase(t, tf);
+  const double p_d = moving ? 2. * M_PI * 30. * tau * tau * (1. - tau) * (1. - tau) / tf : 0.;
+  const double p_dd = moving ? 2. * M_PI * 60. * tau * (1. - tau) * (1. - 2. * tau) / (tf * tf) : 0.;
+  const double s = std::sin(p), c = std::cos(p);
+  // (30): the position and its derivatives in the base frame.
+  const vpColVector p_dot = vpColVector({lambda * c * p_d, -lambda * s * p_d, lambda * c * p_d});
+  const double u_dd = -s * p_d * p_d + c * p_dd; // d2/dt2 of sin p
+  const vpColVector p_ddot = vpColVector({lambda * u_dd, -lambda * (c * p_d * p_d + s * p_dd), lambda * u_dd});
+  // (31): the angles (x, y, z) and their derivatives.
+  double p0[6];
+  toPose(bMcd0, p0);
+  const double k[3] = {vpMath::rad(alpha_deg), vpMath::rad(alpha_deg), vpMath::rad(beta_deg)};
+  double th[3], th_d[3], th_dd[3];
+  for (int i = 0; i < 3; ++i) {
+    th[i] = vpMath::rad(p0[3 + i]) + k[i] * s;
+    th_d[i] = k[i] * c * p_d;
+    th_dd[i] = k[i] * u_dd;
+  }
+  const vpRotationMatrix Rx(vpThetaUVector(th[0], 0., 0.)), Ry(vpThetaUVector(0., th[1], 0.));
+  const vpRotationMatrix R = vpRotationMatrix(vpThetaUVector(0., 0., th[2])) * Ry * Rx;
+  const vpColVector x({1., 0., 0.}), y({0., 1., 0.}), z({0., 0., 1.});
+  // omega = E theta_dot, E = [x, Rx^T y, Rx^T Ry^T z]; d/dt Rx^T = -a_dot [x]x Rx^T, d/dt Ry^T = -b_dot [y]x Ry^T.
+  const vpColVector e_b = Rx.t() * y, e_c = Rx.t() * (Ry.t() * z);
+  const vpColVector e_b_dot = -th_d[0] * vpColVector::crossProd(x, e_b);
+  const vpColVector e_c_dot =
+      -th_d[0] * vpColVector::crossProd(x, e_c) - th_d[1] * (Rx.t() * vpColVector::crossProd(y, Ry.t() * z));
+  const vpColVector w = th_d[0] * x + th_d[1] * e_b + th_d[2] * e_c;
+  const vpColVector w_dot = th_dd[0] * x + th_dd[1] * e_b + th_dd[2] * e_c + th_d[1] * e_b_dot + th_d[2] * e_c_dot;
+  const vpColVector v = R.t() * p_dot, a_lin = R.t() * p_ddot;
+  v_star.resize(6, false);
+  a_star.resize(6, false);
+  for (unsigned int i = 0; i < 3; ++i) {
+    v_star[i] = v[i];
+    v_star[i + 3] = w[i];
+    a_star[i] = a_lin[i];
+    a_star[i + 3] = w_dot[i];
+  }
 }
