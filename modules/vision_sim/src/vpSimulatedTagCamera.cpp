@@ -20,19 +20,19 @@ const unsigned int maxImageSide = 8192; // px, guards against a width/height rea
 const double minDepth = 0.01; // m
 const unsigned int defaultSupersampling = 1;
 
-// vpImage<unsigned char>::getValue(i, j) of ViSP 3.5 (bilinear, in 16-bit fixed point), inline and without its range
-// checks, for 0 <= i <= rows - 1 and 0 <= j <= cols - 1.
-inline unsigned char interpolate(const vpImage<unsigned char> &I, double i, double j)
+// vpImage<unsigned char>::getValue(i, j) of ViSP 3.5 (bilinear, in 16-bit fixed point), inline, without its range
+// checks and from the fixed-point coordinates y = i 2^16, x = j 2^16, for 0 <= i <= rows - 1 and 0 <= j <= cols - 1.
+inline unsigned char interpolate(const vpImage<unsigned char> &I, int64_t y, int64_t x)
 {
   const int64_t precision = 1 << 16;
-  const int64_t y = static_cast<int64_t>(i * precision), x = static_cast<int64_t>(j * precision);
   const int64_t rratio = y & 0xFFFF, cratio = x & 0xFFFF;
   const int64_t rfrac = precision - rratio, cfrac = precision - cratio;
   const int64_t x_ = x >> 16, y_ = y >> 16;
   const int64_t width = I.getWidth(), height = I.getHeight();
   const unsigned char *p = I.bitmap + y_ * width + x_;
   if (y_ + 1 < height && x_ + 1 < width) {
-    return static_cast<unsigned char>(((p[0] * rfrac + p[width] * rratio) * cfrac + (p[1] * rfrac + p[width + 1] * rratio) * cratio) >> 32);
+    return static_cast<unsigned char>(
+        ((p[0] * rfrac + p[width] * rratio) * cfrac + (p[1] * rfrac + p[width + 1] * rratio) * cratio) >> 32);
   } else if (y_ + 1 < height) {
     return static_cast<unsigned char>((p[0] * rfrac + p[width] * rratio) >> 16);
   } else if (x_ + 1 < width) {
@@ -186,9 +186,9 @@ void vpSimulatedTagCamera::render(vpImage<unsigned char> &I, const vpCameraParam
 // vpImageSimulator::getImage() (ViSP 3.5, bilinear, grey levels) over the pixels that the texture can cover.
 // vpImageSimulator tests every pixel of the texture's bounding box against the two triangles of its projection, then
 // intersects the pixel's ray with the plane and interpolates the texel; its cost grows with that box. Here the same
-// setup and the same per-pixel arithmetic give the same image (testSimulatedTagCamera compares them), but the pixels
-// farther than a margin outside the projected quadrilateral are skipped, and those farther than it inside skip the
-// triangle test, which they pass. The margin (1 px, more for a huge projection) dominates the 1e-5 tolerance of
+// setup and the same texture mapping, with one division per pixel instead of three, give the same image
+// (testSimulatedTagCamera compares them), but the pixels farther than a margin outside the projected quadrilateral
+// are skipped, and those farther than it inside skip the triangle test, which they pass. The margin (1 px, more for a huge projection) dominates the 1e-5 tolerance of
 // vpTriangle::inTriangle() in barycentric coordinates. Returns false, drawing nothing, when a texture corner is
 // behind the camera.
 bool vpSimulatedTagCamera::mapTexture(vpImage<unsigned char> &I, const vpCameraParameters &cam,
@@ -301,30 +301,24 @@ bool vpSimulatedTagCamera::mapTexture(vpImage<unsigned char> &I, const vpCameraP
   }
   const double margin = 1.0 + 1e-4 * diameter;
 
-  // vpImageSimulator::getPixel() with the frame's constants in locals, which the pixel writes cannot alias: the ray
-  // through (x, y) meets the plane at depth z, at texture coordinates (s_u, s_v) in the unit square.
+  // vpImageSimulator::getPixel(), rearranged: the ray through (x, y) meets the plane at depth
+  // z = distance / (n . (x, y, 1)), and the texture coordinates there, in 16-bit fixed point as ViSP's bilinear
+  // getValue() takes them, are linear in (x z, y z, z): per pixel one division, against three in getPixel().
   const vpImage<unsigned char> &texture = m_texture.getImage();
-  const double texture_rows = texture.getHeight() - 1, texture_cols = texture.getWidth() - 1;
-  const double norm_u2 = norm_u * norm_u, norm_v2 = norm_v * norm_v;
+  const double fixed = 65536.0;
+  const double ku = fixed * (texture.getWidth() - 1) / (norm_u * norm_u);
+  const double kv = fixed * (texture.getHeight() - 1) / (norm_v * norm_v);
   const double n0 = normal_c[0], n1 = normal_c[1], n2 = normal_c[2];
-  const double o0 = cX[0][0], o1 = cX[0][1], o2 = cX[0][2];
-  const double bu0 = base_u[0], bu1 = base_u[1], bu2 = base_u[2], bv0 = base_v[0], bv1 = base_v[1], bv2 = base_v[2];
+  const double offset_u = ku * vpColVector::dotProd(cX[0], base_u), offset_v = kv * vpColVector::dotProd(cX[0], base_v);
+  const double u_max = fixed * (texture.getWidth() - 1), v_max = fixed * (texture.getHeight() - 1);
   const double u0 = cam.get_u0(), v0 = cam.get_v0(), inv_px = cam.get_px_inverse(), inv_py = cam.get_py_inverse();
-  auto texel = [&texture, texture_rows, texture_cols, norm_u2, norm_v2, n0, n1, n2, o0, o1, o2, bu0, bu1, bu2, bv0, bv1,
-                bv2, distance](double x, double y, unsigned char *pixel) {
-    const double z = distance / (n0 * x + n1 * y + n2);
-    const double d0 = x * z - o0, d1 = y * z - o1, d2 = z - o2;
-    double s_u = 0, s_v = 0;
-    s_u += d0 * bu0;
-    s_v += d0 * bv0;
-    s_u += d1 * bu1;
-    s_v += d1 * bv1;
-    s_u += d2 * bu2;
-    s_v += d2 * bv2;
-    s_u = s_u / norm_u2;
-    s_v = s_v / norm_v2;
-    if (s_u > 0 && s_v > 0 && s_u < 1. && s_v < 1.) {
-      *pixel = interpolate(texture, s_v * texture_rows, s_u * texture_cols);
+  const double au = ku * base_u[0], av = kv * base_v[0];
+  double row_den = 0.0, row_u = 0.0, row_v = 0.0; // the terms in y of the current row
+  auto texel = [&](double x, unsigned char *pixel) {
+    const double z = distance / (n0 * x + row_den);
+    const double tu = z * (au * x + row_u) - offset_u, tv = z * (av * x + row_v) - offset_v;
+    if (tu > 0.0 && tv > 0.0 && tu < u_max && tv < v_max) {
+      *pixel = interpolate(texture, static_cast<int64_t>(tv), static_cast<int64_t>(tu));
     }
   };
   for (unsigned int i = i_begin; i < i_end; ++i) {
@@ -348,20 +342,23 @@ bool vpSimulatedTagCamera::mapTexture(vpImage<unsigned char> &I, const vpCameraP
       j2 = std::max(j1, std::min(j3, static_cast<unsigned int>(in_hi) + 1));
     }
     const double y = (i - v0) * inv_py;
+    row_den = n1 * y + n2;
+    row_u = ku * (base_u[1] * y + base_u[2]);
+    row_v = kv * (base_v[1] * y + base_v[2]);
     unsigned char *row = I[i];
     auto tested = [&](unsigned int j) {
       const double x = (j - u0) * inv_px;
       vpImagePoint xy;
       xy.set_ij(y, x);
       if (triangles[0].inTriangle(xy) || triangles[1].inTriangle(xy)) {
-        texel(x, y, row + j);
+        texel(x, row + j);
       }
     };
     for (unsigned int j = j0; j < j1; ++j) {
       tested(j);
     }
     for (unsigned int j = j1; j < j2; ++j) {
-      texel((j - u0) * inv_px, y, row + j);
+      texel((j - u0) * inv_px, row + j);
     }
     for (unsigned int j = j2; j < j3; ++j) {
       tested(j);

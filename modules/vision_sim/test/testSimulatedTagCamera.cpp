@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <iostream>
 #include <limits>
@@ -64,8 +66,9 @@ TEST(vpSimulatedTagCamera, RenderedCornersMatchProjection)
   EXPECT_LE(worst, 0.5);
 }
 
-// The camera renders only the pixels the tag can cover; the image must be vpImageSimulator's, pixel for pixel, over
-// near, far, oblique, rolled and partly out-of-view poses.
+// The camera renders only the pixels the tag can cover, with one division per pixel where vpImageSimulator has three:
+// its image must be vpImageSimulator's over near, far, oblique, rolled and partly out-of-view poses, but for the
+// rounding of the texture coordinates, which can move a bilinear weight by one 2^-16 step and a grey level by one.
 TEST(vpSimulatedTagCamera, RenderingIsVpImageSimulators)
 {
   vpSimulatedTagCamera camera;
@@ -83,6 +86,8 @@ TEST(vpSimulatedTagCamera, RenderingIsVpImageSimulators)
 
   vpImage<unsigned char> I, Iref(camera.getHeight(), camera.getWidth());
   unsigned int views = 0;
+  unsigned long differ = 0, covered = 0;
+  int worst = 0;
   for (double z : {0.12, 0.2, 0.35, 0.8, 1.5}) {
     for (double rx : {0.0, 25.0, 70.0}) {
       for (double rz : {0.0, 30.0, 135.0}) {
@@ -94,17 +99,23 @@ TEST(vpSimulatedTagCamera, RenderingIsVpImageSimulators)
           Iref = 128;
           reference.setCameraPosition(cMo);
           reference.getImage(Iref, camera.getCameraParameters());
-          unsigned int differ = 0;
           for (unsigned int k = 0; k < I.getSize(); ++k) {
-            differ += I.bitmap[k] != Iref.bitmap[k] ? 1 : 0;
+            const int d = std::abs(static_cast<int>(I.bitmap[k]) - static_cast<int>(Iref.bitmap[k]));
+            worst = std::max(worst, d);
+            differ += d != 0 ? 1 : 0;
           }
-          EXPECT_EQ(differ, 0u) << "z " << z << " rx " << rx << " rz " << rz << " shift " << shift;
+          ASSERT_LE(worst, 1) << "z " << z << " rx " << rx << " rz " << rz << " shift " << shift;
+          for (unsigned int k = 0; k < Iref.getSize(); ++k) {
+            covered += Iref.bitmap[k] != 128 ? 1 : 0;
+          }
           views += I.getMinValue() != I.getMaxValue() ? 1 : 0;
         }
       }
     }
   }
   EXPECT_GE(views, 70u); // the tag is in the picture in 75 of the 90 views
+  std::cout << differ << " of " << covered << " pixels of the tag differ, by at most " << worst << std::endl;
+  EXPECT_LE(differ, covered / 10000); // measured: none of the 7.9 million
 }
 
 TEST(vpSimulatedTagCamera, TagOutOfViewRendersBackgroundOnly)
