@@ -12,6 +12,8 @@
 #include <visp3/core/vpException.h>
 #include <visp3/core/vpMath.h>
 
+#include "../robot/vpMujocoErrorHandler.h"
+
 namespace
 {
 // EGL displays are shared by every context of the process: the last renderer to go terminates the display.
@@ -195,7 +197,7 @@ vpMujocoArmRenderer::vpMujocoArmRenderer(const std::string &mjcf_file, unsigned 
                       width, height);
   Impl &r = *m_impl;
   char error[1000] = "";
-  r.m = mj_loadXML(mjcf_file.c_str(), nullptr, error, sizeof(error));
+  r.m = sovs_mujoco::loadXML(mjcf_file, error, sizeof(error));
   if (!r.m)
     throw vpException(vpException::ioError, "vpMujocoArmRenderer: cannot load MJCF file \"%s\": %s", mjcf_file.c_str(),
                       error);

@@ -37,6 +37,13 @@ void installHandlers()
   });
 }
 
+mjModel *loadXML(const std::string &file, char *error, int error_size)
+{
+  static std::mutex loading;
+  std::lock_guard<std::mutex> guard(loading);
+  return mj_loadXML(file.c_str(), nullptr, error, error_size);
+}
+
 std::string takeLastWarning()
 {
   std::string w;

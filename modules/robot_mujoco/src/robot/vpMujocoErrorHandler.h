@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include <mujoco/mujoco.h>
+
 namespace sovs_mujoco
 {
 /*
@@ -16,6 +18,11 @@ namespace sovs_mujoco
   warning handler and leaves a previous error handler alone.
 */
 void installHandlers();
+
+//! mj_loadXML(), one call at a time in the process: MuJoCo's documentation does not make its parser and compiler
+//! thread-safe (MuJoCo 2.x keeps the last loaded XML in a global), and sovs-experiments --jobs loads models from
+//! several threads.
+mjModel *loadXML(const std::string &file, char *error, int error_size);
 
 //! The text of the last MuJoCo warning issued on this thread ("" if none), and forgets it.
 std::string takeLastWarning();

@@ -45,7 +45,7 @@ vpSimulatorMujocoArm::vpSimulatorMujocoArm(const std::string &mjcf_file, const s
 {
   sovs_mujoco::installHandlers();
   char error[1024] = "";
-  m = mj_loadXML(mjcf_file.c_str(), nullptr, error, sizeof(error));
+  m = sovs_mujoco::loadXML(mjcf_file, error, sizeof(error));
   if (m == nullptr) {
     throw vpException(vpException::ioError, "vpSimulatorMujocoArm: cannot load MJCF file \"%s\": %s", mjcf_file.c_str(),
                       error);
