@@ -5,6 +5,7 @@ set -euo pipefail
 SOVS_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 SOVS_PACKAGES=(cmake g++ make pkg-config libvisp-dev libeigen3-dev libopencv-dev libmujoco-dev libqhull-dev
                googletest libgtest-dev libbenchmark-dev gnuplot-nox
+               parallel # the sharded-study test (GNU parallel)
                libegl-dev libgl1-mesa-dri ffmpeg) # videos: headless OpenGL (EGL, Mesa's llvmpipe), H.264 encoder
 
 sovs_install_packages() {

@@ -5,9 +5,10 @@ target_compile_definitions(sovs-experiments-options PRIVATE SOVS_DATA_DIR="${SOV
 target_compile_options(sovs-experiments-options PRIVATE -Wall -Wextra)
 
 add_executable(sovs-experiments main.cpp scenarios.cpp recorder.cpp torque_run.cpp output.cpp plots.cpp report.cpp
-                                vision_run.cpp arm.cpp)
+                                vision_run.cpp arm.cpp scheduler.cpp sweep.cpp merge.cpp)
+find_package(Threads REQUIRED)
 target_link_libraries(sovs-experiments PRIVATE sovs-experiments-options visp_sovs visp_robot_mujoco visp_vision_sim
-                                               visp_vs visp_io)
+                                               visp_vs visp_io Threads::Threads)
 target_compile_options(sovs-experiments PRIVATE -Wall -Wextra)
 target_compile_definitions(sovs-experiments PRIVATE SOVS_DATA_DIR="${SOVS_DATA_DIR}")
 install(TARGETS sovs-experiments RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -125,9 +126,42 @@ if(BUILD_TESTS)
     endif()
     add_test(NAME sovs-experiments-interrupted-${signal}
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_interrupt.sh $<TARGET_FILE:sovs-experiments>
-                     ${CMAKE_CURRENT_BINARY_DIR}/interrupted-${signal} ${signal} ${status})
+                     ${CMAKE_CURRENT_BINARY_DIR}/interrupted-${signal} ${signal} ${status} 1)
     set_tests_properties(sovs-experiments-interrupted-${signal} PROPERTIES LABELS app TIMEOUT 900)
+    # The same with two runs at a time: the completed ones kept in plan order, the one stopped midway named.
+    add_test(NAME sovs-experiments-interrupted-${signal}-jobs2
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_interrupt.sh $<TARGET_FILE:sovs-experiments>
+                     ${CMAKE_CURRENT_BINARY_DIR}/interrupted-${signal}-jobs2 ${signal} ${status} 2)
+    set_tests_properties(sovs-experiments-interrupted-${signal}-jobs2 PROPERTIES LABELS app TIMEOUT 900)
   endforeach()
+
+  # The same outputs whatever the number of jobs, and from three shards (GNU parallel) merged; a sweep's runs, column
+  # and table.
+  foreach(mode jobs shard sweep)
+    add_test(NAME sovs-experiments-scaling-${mode}
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_scaling.sh $<TARGET_FILE:sovs-experiments>
+                     ${CMAKE_CURRENT_BINARY_DIR}/scaling-${mode} ${mode})
+    set_tests_properties(sovs-experiments-scaling-${mode} PROPERTIES LABELS app TIMEOUT 900 PASS_REGULAR_EXPRESSION
+                         "byte-identical|sweep of so-kp" FAIL_REGULAR_EXPRESSION "FAIL")
+  endforeach()
+  # A sweep lists its runs value by value; a bad name or value is refused with the bound, like the option itself.
+  add_test(NAME sovs-experiments-sweep-list
+           COMMAND sovs-experiments --scenario fixed-L1 --controller SO,FO --noise 0 --sweep fo-kp=1,2.5 --list)
+  set_tests_properties(sovs-experiments-sweep-list PROPERTIES LABELS app PASS_REGULAR_EXPRESSION
+                       "^fixed-L1_SO_L1_Lv_noise0_seed1_fo-kp1\nfixed-L1_FO_L1_noise0_seed1_fo-kp1\nfixed-L1_SO_L1_Lv_noise0_seed1_fo-kp2.5\nfixed-L1_FO_L1_noise0_seed1_fo-kp2.5\n$")
+  # --shard 2/3 lists the runs i with i mod 3 = 1 of the selection.
+  add_test(NAME sovs-experiments-shard-list
+           COMMAND sovs-experiments --scenario fixed-L1,fixed-L2 --noise 0 --shard 2/3 --list)
+  set_tests_properties(sovs-experiments-shard-list PROPERTIES LABELS app PASS_REGULAR_EXPRESSION
+                       "^fixed-L1_FOFF_L1_noise0_seed1\nfixed-L2_FOFF_L2_noise0_seed1\n$")
+  sovs_experiments_refuses(sweep-name "--sweep: 'fo-form' is not a numeric option (expected one of servo-rate" --sweep fo-form=1)
+  sovs_experiments_refuses(sweep-value "--so-kp -1 is out of bounds: 0 < K <= 10000" --sweep so-kp=4,-1)
+  sovs_experiments_refuses(sweep-form "--sweep expects NAME=LIST" --sweep so-kp)
+  sovs_experiments_refuses(sweep-rates "--torque-rate 1000 Hz must be an integer multiple of --servo-rate 30 Hz"
+                           --sweep servo-rate=20,30)
+  sovs_experiments_refuses(jobs "--jobs 0 is out of bounds: integer 1 to 1024" --jobs 0)
+  sovs_experiments_refuses(shard "--shard K 4 is out of bounds: integer 1 to 3" --shard 4/3)
+  sovs_experiments_refuses(shard-form "--shard expects K/N" --shard 2)
 
   # A quick run of one scenario, twice with the same seed: metrics.csv has every row and column asked for, finite
   # values, and the same numbers both times.

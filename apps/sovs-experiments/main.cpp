@@ -5,15 +5,20 @@
 #include <csignal>
 #include <iomanip>
 #include <iostream>
+#include <memory>
+#include <sstream>
 #include <unistd.h>
 
 #include <visp3/core/vpException.h>
 #include <visp3/core/vpIoTools.h>
 
+#include "merge.h"
 #include "options.h"
 #include "output.h"
 #include "runs.h"
+#include "scheduler.h"
 #include "study.h"
+#include "sweep.h"
 #include "video.h"
 
 namespace
@@ -28,27 +33,56 @@ extern "C" void onSignal(int sig)
   stop_requested = true;
 }
 
+// The line of a finished run.
+std::string summary(const study::RunResult &res)
+{
+  std::ostringstream s;
+  s << res.spec.id() << "  t_conv " << (res.metrics.t_conv >= 0 ? std::to_string(res.metrics.t_conv) + " s" : "-")
+    << ", final " << res.metrics.err_t_final * 1000 << " mm / " << res.metrics.err_r_final << " deg"
+    << (res.metrics.ok ? "" : "  [not ok: " + res.metrics.note + "]");
+  return s.str();
+}
+
+std::string counter(size_t done, size_t total)
+{
+  std::ostringstream s;
+  s << "[" << std::setw(static_cast<int>(std::to_string(total).size())) << done << "/" << total << "]";
+  return s.str();
+}
+
+std::string timeLeft(const study::ScheduleProgress &p)
+{
+  return p.remaining < 0. ? std::string() : ", about " + study::formatDuration(p.remaining) + " left";
+}
 } // namespace
 
 int main(int argc, char **argv)
 {
   using namespace study;
   try {
-    const CommandLine cl = parseCommandLine(argc, argv, defaultModelFile(argv[0]));
+    const std::string default_model = defaultModelFile(argv[0]);
+    const CommandLine cl = parseCommandLine(argc, argv, default_model);
     if (cl.help) {
       std::cout << usage() << std::flush;
       checkWritten(std::cout, "the standard output");
       return EXIT_SUCCESS;
     }
     const Options &opt = cl.options;
+    if (!cl.merge_dirs.empty()) {
+      const size_t n = mergeShards(cl, default_model);
+      if (!opt.quiet)
+        std::cout << "merged " << n << " runs from " << cl.merge_dirs.size() << " shards into " << opt.out_dir
+                  << std::endl;
+      return EXIT_SUCCESS;
+    }
     if (cl.video)
       checkVideoSupport();
-    const std::vector<RunSpec> runs =
-        planRuns(cl.scenarios, cl.controllers, cl.features, cl.edots, cl.noises, cl.seeds, cl.duration);
-    if (runs.empty())
+    const Plan whole = makePlan(cl);
+    if (whole.runs.empty())
       throw vpException(vpException::badValue, "the selection leaves no run to make (see --help for valid pairs)");
+    const Plan plan = cl.shard_count ? shardOf(whole, cl.shard_index, cl.shard_count) : whole;
     if (cl.list) {
-      for (const RunSpec &r : runs)
+      for (const RunSpec &r : plan.runs)
         std::cout << r.id() << "\n";
       std::cout.flush();
       checkWritten(std::cout, "the standard output");
@@ -56,38 +90,55 @@ int main(int argc, char **argv)
     }
 
     vpIoTools::makeDirectory(opt.out_dir);
+    if (cl.shard_count)
+      writeShardManifest(cl, whole.runs.size());
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
     const bool tty = isatty(STDOUT_FILENO) && !opt.quiet;
+    const size_t total = plan.runs.size();
 
-    MetricsFile metrics(opt.out_dir + "/metrics.csv");
+    MetricsFile metrics(opt.out_dir + "/metrics.csv", cl.sweep.name);
+    std::unique_ptr<ShardMetricsFile> shard_metrics;
+    if (cl.shard_count)
+      shard_metrics.reset(new ShardMetricsFile(opt.out_dir));
     std::vector<RunResult> done;
-    for (size_t i = 0; i < runs.size() && !stop_requested; ++i) {
-      const RunSpec &r = runs[i];
-      if (!opt.quiet)
-        std::cout << "[" << std::setw(2) << i + 1 << "/" << runs.size() << "] " << r.id() << std::flush;
-      auto progress = [&](double f) {
-        if (tty)
-          std::cout << "\r[" << std::setw(2) << i + 1 << "/" << runs.size() << "] " << r.id() << "  " << std::setw(3)
-                    << static_cast<int>(100 * f) << " %" << std::flush;
-      };
-      const RunResult res = runOne(r, opt, stop_requested, progress);
-      if (!res.complete)
-        break;
+    size_t status_width = 0; // of the status line a tty shows, to be blanked before a run's line
+    size_t printed = 0;      // runs whose line is out
+    auto deliver = [&](size_t, const RunResult &res) {
       metrics.append(res);
+      if (shard_metrics)
+        shard_metrics->append(res);
       done.push_back(res);
       if (cl.video)
-        writeRunVideo(r, opt, stop_requested);
-      if (!opt.quiet) {
-        std::cout << (tty ? "\r" : "  ") << "[" << std::setw(2) << i + 1 << "/" << runs.size() << "] " << r.id()
-                  << "  t_conv " << (res.metrics.t_conv >= 0 ? std::to_string(res.metrics.t_conv) + " s" : "-")
-                  << ", final " << res.metrics.err_t_final * 1000 << " mm / " << res.metrics.err_r_final << " deg"
-                  << (res.metrics.ok ? "" : "  [not ok: " + res.metrics.note + "]") << std::endl;
+        writeRunVideo(res.spec, opt, stop_requested);
+    };
+    auto show = [&](const ScheduleProgress &p) {
+      if (opt.quiet)
+        return;
+      // The runs finished since the last call, each on its line, then (on a tty) what is running.
+      for (; printed < done.size(); ++printed)
+        std::cout << (tty ? "\r" + std::string(status_width, ' ') + "\r" : "") << counter(printed + 1, total) << " "
+                  << summary(done[printed]) << (tty ? "" : timeLeft(p)) << std::endl;
+      if (tty) {
+        std::string status = counter(p.done, total) + " running: " + p.running + timeLeft(p);
+        if (status.size() > 160)
+          status = status.substr(0, 157) + "...";
+        std::cout << "\r" << std::string(status_width, ' ') << "\r" << status << std::flush;
+        status_width = status.size();
       }
+    };
+    const std::vector<size_t> made = runPlan(plan, cl.jobs, stop_requested, deliver, show);
+    if (tty)
+      std::cout << "\r" << std::string(status_width, ' ') << "\r" << std::flush;
+    std::vector<RunSpec> missing;
+    for (size_t i = 0, k = 0; i < total; ++i) {
+      if (k < made.size() && made[k] == i)
+        ++k;
+      else
+        missing.push_back(plan.runs[i]);
     }
-    const std::vector<RunSpec> missing(runs.begin() + static_cast<long>(done.size()), runs.end());
     if (!missing.empty())
-      std::cout << "\ninterrupted: " << done.size() << " of " << runs.size() << " runs kept" << std::endl;
+      std::cout << "\ninterrupted: " << done.size() << " of " << total << " runs kept" << std::endl;
     writeReport(done, opt, missing);
     if (opt.plots)
       writeFigures(done, opt);

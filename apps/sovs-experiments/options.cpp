@@ -5,6 +5,7 @@
 #include <functional>
 #include <iomanip>
 #include <sstream>
+#include <thread>
 #include <utility>
 
 #include <visp3/core/vpException.h>
@@ -26,6 +27,7 @@ using sovs_apps::parseNumber;
 struct Option {
   std::string name, metavar, help;
   std::function<void(CommandLine &, const std::string &)> apply;
+  double Options::*field = nullptr; //!< the number the option sets, which --sweep can vary
 };
 
 struct Section {
@@ -72,7 +74,7 @@ std::vector<T> parseList(const std::string &option, const std::string &value, co
 Option number(const char *name, const char *metavar, const char *help, Bounds b, double Options::*field)
 {
   return {name, metavar, std::string(help) + "; " + b.text(metavar),
-          [=](CommandLine &c, const std::string &v) { c.options.*field = parseNumber(name, v, metavar, b); }};
+          [=](CommandLine &c, const std::string &v) { c.options.*field = parseNumber(name, v, metavar, b); }, field};
 }
 
 Option number(const char *name, const char *metavar, const char *help, Bounds b, double CommandLine::*field)
@@ -128,6 +130,59 @@ Option path(const char *name, const char *metavar, const char *help, std::string
 const Names<std::string> scenario_names = {{"fixed-L1", "fixed-L1"},     {"fixed-L2", "fixed-L2"},
                                            {"fixed-ibvs", "fixed-ibvs"}, {"tracking-L2", "tracking-L2"},
                                            {"real-L1", "real-L1"},       {"real-L2", "real-L2"}};
+
+const Option *find(const std::string &name);
+
+// --shard K/N, 1 <= K <= N <= 10000.
+void parseShard(CommandLine &c, const std::string &v)
+{
+  const size_t slash = v.find('/');
+  if (slash == std::string::npos)
+    throw vpException(vpException::badValue, "--shard expects K/N (the K-th of N shards), got '%s'", v.c_str());
+  const unsigned long n = parseInteger("--shard N", v.substr(slash + 1), 1, 10000);
+  c.shard_index = static_cast<unsigned int>(parseInteger("--shard K", v.substr(0, slash), 1, n));
+  c.shard_count = static_cast<unsigned int>(n);
+}
+
+// --sweep NAME=LIST: NAME a numeric option of the table, each value within that option's bounds; a value repeated
+// (the same number) makes one set of runs.
+void parseSweep(CommandLine &c, const std::string &v)
+{
+  const size_t eq = v.find('=');
+  if (eq == std::string::npos)
+    throw vpException(vpException::badValue, "--sweep expects NAME=LIST (e.g. so-kp=4,8,11.56,16), got '%s'",
+                      v.c_str());
+  const std::string name = v.substr(0, eq);
+  const Option *o = find("--" + name);
+  if (o == nullptr || o->field == nullptr) {
+    std::string names;
+    for (const std::string &candidate : sweepableOptions())
+      names += (names.empty() ? "" : ", ") + candidate;
+    throw vpException(vpException::badValue, "--sweep: '%s' is not a numeric option (expected one of %s)",
+                      name.c_str(), names.c_str());
+  }
+  Sweep sweep;
+  sweep.name = name;
+  std::vector<double> numbers;
+  std::stringstream ss(v.substr(eq + 1));
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (item.empty())
+      continue;
+    CommandLine scratch;
+    o->apply(scratch, item); // the option's own bounds and message
+    const double x = scratch.options.*(o->field);
+    if (std::find(numbers.begin(), numbers.end(), x) != numbers.end())
+      continue;
+    numbers.push_back(x);
+    std::ostringstream text;
+    text << std::setprecision(10) << x;
+    sweep.values.push_back(text.str());
+  }
+  if (sweep.values.empty())
+    throw vpException(vpException::badValue, "--sweep %s: no value in '%s'", name.c_str(), v.c_str());
+  c.sweep = sweep;
+}
 
 // Every option, in the order of --help. Adding one is a line here (and its field in Options or CommandLine).
 const std::vector<Section> &table()
@@ -241,6 +296,26 @@ const std::vector<Section> &table()
         flag("--quiet", "no progress display", &Options::quiet, true),
         flag("--list", "print the runs that would be made, and exit", &CommandLine::list),
         flag("--help", "this text", &CommandLine::help)}},
+      {"Scaling (the outputs do not depend on --jobs; see the README's Scaling section):",
+       {{"--jobs", "N",
+         "runs made at once, each on its own thread (default the number of cores); integer\n"
+         "1 <= N <= 1024",
+         [](CommandLine &c, const std::string &v) {
+           c.jobs = static_cast<unsigned int>(parseInteger("--jobs", v, 1, 1024));
+         }},
+        {"--shard", "K/N",
+         "make only the K-th of N shards of the selected runs, the runs i (from 0, in the\n"
+         "order of --list) with i mod N = K - 1, into --out; integers 1 <= K <= N <= 10000",
+         parseShard},
+        {"--merge", "DIR...",
+         "write metrics.csv, the time series, report.md and the figures into --out from the\n"
+         "folders of the N shards of one study (every shard once, each complete); makes no run",
+         [](CommandLine &c, const std::string &v) { c.merge_dirs.push_back(v); }},
+        {"--sweep", "NAME=LIST",
+         "repeat the selected runs for each value of the numeric option --NAME (e.g.\n"
+         "so-kp=4,8,11.56,16), each within that option's bounds; the value is appended to the\n"
+         "run ids and is the first column of metrics.csv",
+         parseSweep}}},
   };
   return sections;
 }
@@ -303,22 +378,55 @@ CommandLine parseCommandLine(int argc, const char *const argv[], const std::stri
   CommandLine c;
   c.options.model_file = default_model;
   c.options.fd_dt = -1.; // the servo period unless given
+  const unsigned int cores = std::thread::hardware_concurrency();
+  c.jobs = cores > 0 ? cores : 1;
+  const std::set<std::string> not_of_the_study = {"--out",   "--jobs",  "--shard", "--merge", "--quiet",
+                                                  "--no-plots", "--video", "--list",  "--help"};
   for (int i = 1; i < argc; ++i) {
     const std::string name = argv[i];
     const Option *o = find(name);
     if (o == nullptr)
       throw vpException(vpException::badValue, "unknown option '%s' (see --help)", name.c_str());
+    const bool recorded = !not_of_the_study.count(name);
+    if (recorded)
+      c.study_args.push_back(name);
     if (o->metavar.empty()) {
       o->apply(c, "");
       continue;
     }
     if (i + 1 >= argc)
       throw vpException(vpException::badValue, "option %s needs a value (see --help)", name.c_str());
-    o->apply(c, argv[++i]);
+    // DIR...: every argument up to the next option.
+    const bool many = o->metavar.size() > 3 && o->metavar.compare(o->metavar.size() - 3, 3, "...") == 0;
+    do {
+      if (recorded)
+        c.study_args.push_back(argv[i + 1]);
+      o->apply(c, argv[++i]);
+    } while (many && i + 1 < argc && std::string(argv[i + 1]).rfind("--", 0) != 0);
   }
-  if (!c.help)
+  if (!c.help) {
+    // Each value of a sweep with the options it goes with, checked together like the command line's own.
+    const CommandLine unchecked = c;
     checkTogether(c);
+    const Option *swept = c.sweep.name.empty() ? nullptr : find("--" + c.sweep.name);
+    for (const std::string &value : c.sweep.values) {
+      CommandLine variant = unchecked;
+      swept->apply(variant, value);
+      checkTogether(variant);
+      c.sweep.options.push_back(variant.options);
+    }
+  }
   return c;
+}
+
+std::vector<std::string> sweepableOptions()
+{
+  std::vector<std::string> names;
+  for (const Section &s : table())
+    for (const Option &o : s.options)
+      if (o.field != nullptr)
+        names.push_back(o.name.substr(2));
+  return names;
 }
 
 std::string usage()
@@ -338,7 +446,9 @@ std::string usage()
   }
   s << "\nWrites DIR/<run>.csv (time series), DIR/metrics.csv (one row per run), DIR/fig-*.png and DIR/report.md.\n"
        "Each time series is written as <run>.csv.part and renamed when its run is complete. An interrupted study\n"
-       "(Ctrl-C, SIGTERM) keeps the runs already made and writes the report for them, naming the missing runs.\n";
+       "(Ctrl-C, SIGTERM) keeps the runs already made and writes the report for them, naming the missing runs.\n"
+       "A shard also writes DIR/shard.txt, which --merge reads: the shard, the number of runs, the study's\n"
+       "arguments.\n";
   return s.str();
 }
 } // namespace study

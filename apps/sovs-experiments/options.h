@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "study.h"
+#include "sweep.h"
 
 namespace study
 {
@@ -24,6 +25,13 @@ struct CommandLine {
   bool list = false;     //!< print the runs and exit
   bool video = false;    //!< a video of each run after it is made
   bool help = false;     //!< print usage() and exit
+  unsigned int jobs = 1; //!< runs made at once (--jobs; by default the number of cores)
+  unsigned int shard_index = 0, shard_count = 0; //!< --shard K/N: the runs i with i mod N = K - 1 (0/0: all)
+  std::vector<std::string> merge_dirs;           //!< --merge DIR...: the shards' folders to merge into --out
+  Sweep sweep;                                   //!< --sweep NAME=LIST
+  //! The arguments that define the study, every one but --out, --jobs, --shard, --merge, --quiet, --no-plots,
+  //! --video, --list and --help: what a shard records so that --merge plans the same runs.
+  std::vector<std::string> study_args;
 };
 
 /*!
@@ -34,6 +42,9 @@ struct CommandLine {
   option and the value); vpException::ioError : a model file that does not exist.
 */
 CommandLine parseCommandLine(int argc, const char *const argv[], const std::string &default_model);
+
+//! The names (without "--") of the numeric options --sweep can vary.
+std::vector<std::string> sweepableOptions();
 
 //! The --help text, with each option's default and bounds.
 std::string usage();

@@ -99,9 +99,11 @@ RunResult runOne(const RunSpec &spec, const Options &options, const std::atomic<
   return runTorque(spec, options, stop, progress);
 }
 
-MetricsFile::MetricsFile(const std::string &path_) : path(path_), f(path_)
+MetricsFile::MetricsFile(const std::string &path_, const std::string &sweep_name) : path(path_), f(path_)
 {
   checkWritten(f, path);
+  if (!sweep_name.empty())
+    f << sweep_name << ',';
   f << "scenario,controller,feature,edot,noise,seed,t_conv,err_t_final,err_r_final,rms_err_t,rms_err_r,ss_err_t,path_"
        "ratio,"
        "img_path_ratio,tau_tv,tau_max,v_peak,min_margin_px,est_err_t,est_err_r,lost_frames,dq_peak_ratio,tau_peak_ratio,sigma_min_J,"
@@ -129,7 +131,12 @@ std::string metricsRow(const RunResult &r)
 
 void MetricsFile::append(const RunResult &r)
 {
-  f << metricsRow(r) << '\n';
+  appendRow((r.spec.sweep_name.empty() ? "" : r.spec.sweep_value + ",") + metricsRow(r));
+}
+
+void MetricsFile::appendRow(const std::string &row)
+{
+  f << row << '\n';
   f.flush();
   checkWritten(f, path);
 }

@@ -22,10 +22,13 @@ std::vector<RunSpec> planRuns(const std::set<std::string> &scenarios, const std:
 RunResult runOne(const RunSpec &spec, const Options &options, const std::atomic<bool> &stop, const Progress &progress);
 
 //! metrics.csv, written one row per finished run and flushed at once; a failed write throws vpException::ioError.
+//! In a sweep the swept option is the first column.
 class MetricsFile
 {
 public:
-  explicit MetricsFile(const std::string &path);
+  explicit MetricsFile(const std::string &path, const std::string &sweep_name = "");
+  //! A row as metricsRow() writes it, or as read back from a shard's metrics.csv.
+  void appendRow(const std::string &row);
   void append(const RunResult &r);
 
 private:

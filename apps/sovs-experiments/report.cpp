@@ -11,6 +11,7 @@
 #include <visp3/core/vpException.h>
 
 #include "output.h"
+#include "sweep.h"
 
 namespace study
 {
@@ -355,7 +356,9 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt, const s
        << (c.verdict == 1 ? "reproduced" : (c.verdict == 0 ? "**not reproduced**" : "not run")) << " | " << c.evidence
        << " |\n";
 
-  md << "\n## Metrics\n\n"
+  md << "\n";
+  writeSweepSection(md, runs);
+  md << "## Metrics\n\n"
      << "t_conv: first time after which the true position and rotation errors both stay below 2 % of their initial "
         "values (- if never, and for tracking, which starts on the trajectory). Errors are the true camera pose "
         "against the desired one; steady: RMS position error over the last 20 % of the run. path ratio: camera path "

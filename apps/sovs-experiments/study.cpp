@@ -71,6 +71,8 @@ std::string RunSpec::id() const
   if (edot != EDot::None)
     s << "_" << name(edot);
   s << "_noise" << (noise ? 1 : 0) << "_seed" << seed;
+  if (!sweep_name.empty())
+    s << "_" << sweep_name << sweep_value;
   return s.str();
 }
 } // namespace study

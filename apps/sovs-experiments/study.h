@@ -27,8 +27,9 @@ struct RunSpec {
   bool noise = false;
   unsigned int seed = 1;
   double duration = 10.; //!< in [s]
+  std::string sweep_name, sweep_value; //!< --sweep: the swept option (without "--") and its value; empty: none
 
-  //! File-name stem, e.g. "fixed-L2_SO_L2_Lv_noise1_seed1".
+  //! File-name stem, e.g. "fixed-L2_SO_L2_Lv_noise1_seed1", or "fixed-L2_SO_L2_Lv_noise1_seed1_so-kp8" in a sweep.
   std::string id() const;
 };
 

@@ -1,0 +1,101 @@
+#!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The outputs of a study do not depend on how it is made. Usage: check_scaling.sh <sovs-experiments> <work dir> MODE
+#   jobs:  --jobs 1 and --jobs 3 write byte-identical metrics.csv, run CSVs and report.md;
+#   shard: three shards run by GNU parallel, then --merge, give the unsharded metrics.csv, run CSVs and report.md
+#          byte for byte;
+#          --merge refuses overlapping, missing and incomplete shards;
+#   sweep: --sweep so-kp=4,16 makes each run for each value, with the value in the run id, as the first metrics
+#          column and in the report's sweep table, and the value acts.
+set -u
+exe=$1 dir=$2 mode=$3
+fail() {
+  echo "FAIL: $*"
+  exit 1
+}
+# Both sections (torque-level and vision), noise-free and noisy, two seeds: 13 runs of 1 s.
+study="--scenario fixed-L2,tracking-L2,real-L1 --controller FO,SO --edot Lv,fd --noise 0,1 --seeds 2 --duration 1"
+rm -rf "$dir"
+mkdir -p "$dir"
+
+same() { # same <dir a> <dir b> <files...>: byte-identical files
+  a=$1 b=$2
+  shift 2
+  for f in "$@"; do
+    [ -f "$b/$f" ] || fail "$b has no $f"
+    cmp -s "$a/$f" "$b/$f" || fail "$f differs between $a and $b"
+  done
+}
+series() { # the run CSVs of a folder
+  (cd "$1" && ls | grep '\.csv$' | grep -v '^metrics\.csv$')
+}
+
+reference() { # the study with one job, into $dir/one; n: its number of runs
+  "$exe" $study --no-plots --quiet --jobs 1 --out "$dir/one" || fail "the --jobs 1 study failed"
+  n=$(series "$dir/one" | wc -l)
+  [ "$n" -ge 10 ] || fail "expected at least 10 run CSVs, got $n"
+}
+
+case $mode in
+jobs)
+  reference
+  "$exe" $study --no-plots --quiet --jobs 3 --out "$dir/three" || fail "the --jobs 3 study failed"
+  same "$dir/one" "$dir/three" metrics.csv report.md $(series "$dir/one")
+  [ "$(series "$dir/three" | wc -l)" -eq "$n" ] || fail "--jobs 3 wrote another number of run CSVs"
+  echo "--jobs 1 and --jobs 3: metrics.csv, report.md and $n run CSVs byte-identical"
+  ;;
+shard)
+  command -v parallel >/dev/null || fail "GNU parallel is not installed (Debian package parallel)"
+  reference
+  parallel --halt now,fail=1 "$exe" $study --no-plots --quiet --jobs 1 --shard {}/3 --out "$dir/shard{}" ::: 1 2 3 ||
+    fail "a shard failed"
+  total=0
+  for k in 1 2 3; do
+    total=$((total + $(series "$dir/shard$k" | wc -l)))
+  done
+  [ "$total" -eq "$n" ] || fail "the shards made $total runs, the study $n"
+  "$exe" --merge "$dir/shard1" "$dir/shard2" "$dir/shard3" --no-plots --quiet --out "$dir/merged" || fail "--merge failed"
+  same "$dir/one" "$dir/merged" metrics.csv report.md $(series "$dir/one")
+  [ "$(series "$dir/merged" | wc -l)" -eq "$n" ] || fail "the merge holds another number of run CSVs"
+  grep -q "## Claims of the paper" "$dir/merged/report.md" || fail "the merge wrote no report"
+  grep -q "interrupted" "$dir/merged/report.md" && fail "the merged report says the study was interrupted"
+
+  refused() { # refused <expected message> <arguments...>
+    expected=$1
+    shift
+    out=$("$exe" --no-plots --quiet --out "$dir/refused" "$@" 2>&1) && fail "--merge $* was accepted"
+    echo "$out" | grep -qF -- "$expected" || fail "--merge $*: expected '$expected', got '$out'"
+  }
+  refused "overlapping shards: shard 2/3 ('$dir/shard2') and shard 2/3 ('$dir/shard2')" \
+    --merge "$dir/shard1" "$dir/shard2" "$dir/shard2" "$dir/shard3"
+  refused "missing shard 3/3 of the 3" --merge "$dir/shard1" "$dir/shard2"
+  refused "'$dir/one' has no shard.txt" --merge "$dir/one"
+  cp -r "$dir/shard2" "$dir/cut"
+  head -n 2 "$dir/shard2/metrics.csv" >"$dir/cut/metrics.csv"
+  refused "runs are missing (an interrupted shard?)" --merge "$dir/shard1" "$dir/cut" "$dir/shard3"
+  refused "--merge takes the study from the shards' shard.txt" --merge "$dir/shard1" --scenario fixed-L2
+  echo "3 shards by GNU parallel, merged: metrics.csv, report.md and $n run CSVs byte-identical to the unsharded study"
+  ;;
+sweep)
+  one="--scenario fixed-L1 --controller SO --noise 0 --duration 2 --no-plots --quiet"
+  "$exe" $one --sweep so-kp=4,16,4.0 --out "$dir/sweep" || fail "the sweep failed"
+  head -n 1 "$dir/sweep/metrics.csv" | grep -q '^so-kp,scenario,' || fail "metrics.csv has no so-kp first column"
+  [ "$(wc -l <"$dir/sweep/metrics.csv")" -eq 3 ] || fail "expected one row per distinct value (4, 16)"
+  row4=$(grep '^4,' "$dir/sweep/metrics.csv") || fail "no row for so-kp 4"
+  row16=$(grep '^16,' "$dir/sweep/metrics.csv") || fail "no row for so-kp 16"
+  echo "$row4" | grep -q ',fixed-L1_SO_L1_Lv_noise0_seed1_so-kp4\.csv$' || fail "the run id has no so-kp4: $row4"
+  [ -f "$dir/sweep/fixed-L1_SO_L1_Lv_noise0_seed1_so-kp16.csv" ] || fail "no time series for so-kp 16"
+  # The final error after 2 s: the stiffer gain is closer to the goal.
+  e4=$(echo "$row4" | cut -d, -f9) e16=$(echo "$row16" | cut -d, -f9)
+  awk "BEGIN { exit !($e16 < $e4) }" || fail "so-kp 16 did not end closer than so-kp 4 ($e16 m against $e4 m)"
+  grep -q "## Sweep of --so-kp" "$dir/sweep/report.md" || fail "report.md has no sweep table"
+  grep -q "^| 16 | SO | 1 |" "$dir/sweep/report.md" || fail "the sweep table has no row for 16"
+  # Without a sweep the columns are those of the study.
+  "$exe" $one --out "$dir/plain" || fail "the study without a sweep failed"
+  head -n 1 "$dir/plain/metrics.csv" | grep -q '^scenario,' || fail "metrics.csv without a sweep has another first column"
+  echo "sweep of so-kp over 4, 16: final position error $e4 m and $e16 m"
+  ;;
+*)
+  fail "unknown mode $mode"
+  ;;
+esac

@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// --sweep NAME=LIST: the selected runs repeated for each value of one numeric option.
+#ifndef sovs_sweep_h
+#define sovs_sweep_h
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "study.h"
+
+namespace study
+{
+struct CommandLine;
+struct Plan;
+
+//! One numeric option of the option table and its values; empty name: no sweep.
+struct Sweep {
+  std::string name;                //!< the option without its dashes, e.g. "so-kp"
+  std::vector<std::string> values; //!< each value as it appears in the run ids and the metrics column
+  std::vector<Options> options;    //!< options[k]: the command line's options with the k-th value, checked
+};
+
+//! The runs of the command line's selection, repeated for each value of its sweep (value by value), each with its
+//! options.
+Plan makePlan(const CommandLine &cl);
+
+//! The summary table of a sweep in report.md (nothing without one): per value and controller, how many runs
+//! converged, and the mean convergence time, final and RMS errors and torque variation.
+void writeSweepSection(std::ostream &md, const std::vector<RunResult> &runs);
+} // namespace study
+
+#endif
