@@ -192,7 +192,7 @@ void vpSimulatedTagCamera::render(vpImage<unsigned char> &I, const vpCameraParam
 // vpTriangle::inTriangle() in barycentric coordinates. Returns false, drawing nothing, when a texture corner is
 // behind the camera.
 bool vpSimulatedTagCamera::mapTexture(vpImage<unsigned char> &I, const vpCameraParameters &cam,
-                                      const vpHomogeneousMatrix &cMo) const
+                                      const vpHomogeneousMatrix &cMo)
 {
   if (cam.get_projModel() != vpCameraParameters::perspectiveProjWithoutDistortion) {
     return false;
@@ -357,8 +357,25 @@ bool vpSimulatedTagCamera::mapTexture(vpImage<unsigned char> &I, const vpCameraP
     for (unsigned int j = j0; j < j1; ++j) {
       tested(j);
     }
-    for (unsigned int j = j1; j < j2; ++j) {
-      texel((j - u0) * inv_px, row + j);
+    // The inner span in two passes: the texture coordinates of the whole span (a loop the compiler vectorises),
+    // then the texels.
+    const unsigned int span = j2 - j1;
+    if (m_spanU.size() < span) {
+      m_spanU.resize(span);
+      m_spanV.resize(span);
+    }
+    double *span_u = m_spanU.data(), *span_v = m_spanV.data();
+    for (unsigned int k = 0; k < span; ++k) {
+      const double x = (static_cast<double>(j1 + k) - u0) * inv_px;
+      const double z = distance / (n0 * x + row_den);
+      span_u[k] = z * (au * x + row_u) - offset_u;
+      span_v[k] = z * (av * x + row_v) - offset_v;
+    }
+    for (unsigned int k = 0; k < span; ++k) {
+      const double tu = span_u[k], tv = span_v[k];
+      if (tu > 0.0 && tv > 0.0 && tu < u_max && tv < v_max) {
+        row[j1 + k] = interpolate(texture, static_cast<int64_t>(tv), static_cast<int64_t>(tu));
+      }
     }
     for (unsigned int j = j2; j < j3; ++j) {
       tested(j);

@@ -106,7 +106,7 @@ public:
 
 private:
   void render(vpImage<unsigned char> &I, const vpCameraParameters &cam, const vpHomogeneousMatrix &cMo);
-  bool mapTexture(vpImage<unsigned char> &I, const vpCameraParameters &cam, const vpHomogeneousMatrix &cMo) const;
+  bool mapTexture(vpImage<unsigned char> &I, const vpCameraParameters &cam, const vpHomogeneousMatrix &cMo);
   void renderSupersampled(vpImage<unsigned char> &I, const vpHomogeneousMatrix &cMo);
 
   vpCameraParameters m_cam;
@@ -122,6 +122,7 @@ private:
   vpGaussRand m_noise;
   unsigned int m_supersampling;
   vpImage<unsigned char> m_Ihigh;
+  std::vector<double> m_spanU, m_spanV; // texture coordinates of a row's pixels inside the tag, 2^-16 texel
 };
 
 #endif
