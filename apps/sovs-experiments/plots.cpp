@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <future>
 #include <map>
 #include <sstream>
 
@@ -83,7 +84,7 @@ bool completePng(const std::string &path)
 
 // Runs gnuplot on DIR/<file>.gp, which draws DIR/<file>.png; its messages go to DIR/<file>.log, kept if it fails.
 // gnuplot exits with 0 when the PNG could not be written, so the PNG itself is checked.
-void draw(const Options &opt, const std::string &file)
+void drawNow(const Options &opt, const std::string &file)
 {
   const std::string base = opt.out_dir + "/" + file;
   const std::string cmd = "gnuplot '" + base + ".gp' 2> '" + base + ".log'";
@@ -93,13 +94,21 @@ void draw(const Options &opt, const std::string &file)
   vpIoTools::remove(base + ".log");
 }
 
+// The figures being drawn, each by its own gnuplot process, all at the same time (like the runs, on every core).
+typedef std::vector<std::future<void>> Drawings;
+
+void draw(const Options &opt, const std::string &file, Drawings &drawings)
+{
+  drawings.push_back(std::async(std::launch::async, [&opt, file]() { drawNow(opt, file); }));
+}
+
 struct Panel {
   std::string title, xlabel, ylabel, y2label;
   std::string y, y2; // column names; y2 dashed on the right axis
 };
 
 void writeFigure(const std::string &file, const std::string &title, const std::vector<const RunResult *> &group,
-                 const Options &opt)
+                 const Options &opt, Drawings &drawings)
 {
   if (group.empty())
     return;
@@ -195,12 +204,12 @@ void writeFigure(const std::string &file, const std::string &title, const std::v
   gp << "unset multiplot\n";
   gp.close();
   checkWritten(gp, script);
-  draw(opt, file);
+  draw(opt, file, drawings);
 }
 // Figs. 5-8: the section IV runs of one feature: 3D path, error and velocity command side by side, and the image
 // trajectories of the tag corners, one panel per controller, with the polygon seen at the start.
 void writeRealFigures(const std::string &path_file, const std::string &image_file, const std::string &title,
-                      const std::vector<const RunResult *> &runs, const Options &opt)
+                      const std::vector<const RunResult *> &runs, const Options &opt, Drawings &drawings)
 {
   if (runs.empty())
     return;
@@ -266,8 +275,8 @@ void writeRealFigures(const std::string &path_file, const std::string &image_fil
     gp.close();
     checkWritten(gp, script);
   }
-  draw(opt, path_file);
-  draw(opt, image_file);
+  draw(opt, path_file, drawings);
+  draw(opt, image_file, drawings);
 }
 } // namespace
 
@@ -286,23 +295,28 @@ void writeFigures(const std::vector<RunResult> &runs, const Options &opt)
   };
   if (runs.empty())
     return;
+  Drawings drawings;
   writeFigure("fig2-fixed-L1", "Fixed configuration, L_s^1: FO, FOFF and SO-PBVS (cf. Fig. 2)",
-              select([](const RunSpec &s) { return s.scenario == "fixed-L1"; }), opt);
+              select([](const RunSpec &s) { return s.scenario == "fixed-L1"; }), opt, drawings);
   writeFigure("fig2-fixed-L2", "Fixed configuration, L_s^2: FO, FOFF and SO-PBVS (cf. Fig. 2)",
-              select([](const RunSpec &s) { return s.scenario == "fixed-L2"; }), opt);
+              select([](const RunSpec &s) { return s.scenario == "fixed-L2"; }), opt, drawings);
   writeFigure("fig3-ibvs", "SO-PBVS (L_s^1, L_s^2) against SO-IBVS (G^1, G^2, G^3) (cf. Fig. 3)",
               select([](const RunSpec &s) {
                 return s.scenario == "fixed-ibvs" ||
                        ((s.scenario == "fixed-L1" || s.scenario == "fixed-L2") && s.controller == Controller::SO);
               }),
-              opt);
+              opt, drawings);
   writeFigure("fig4-tracking", "Tracking with L_s^2: FO, FOFF and SO with three e-dot estimates (cf. Fig. 4)",
-              select([](const RunSpec &s) { return s.scenario == "tracking-L2"; }), opt);
+              select([](const RunSpec &s) { return s.scenario == "tracking-L2"; }), opt, drawings);
   writeRealFigures("fig5-real-L1", "fig7-real-L1-image",
                    "Rendered tag, velocity-level PBVS on the Gen3, L_s^1 (cf. Figs. 5, 7)",
-                   select([](const RunSpec &s) { return s.scenario == "real-L1"; }), opt);
+                   select([](const RunSpec &s) { return s.scenario == "real-L1"; }), opt, drawings);
   writeRealFigures("fig6-real-L2", "fig8-real-L2-image",
                    "Rendered tag, velocity-level PBVS on the Gen3, L_s^2 (cf. Figs. 6, 8)",
-                   select([](const RunSpec &s) { return s.scenario == "real-L2"; }), opt);
+                   select([](const RunSpec &s) { return s.scenario == "real-L2"; }), opt, drawings);
+  for (std::future<void> &d : drawings)
+    d.wait();
+  for (std::future<void> &d : drawings)
+    d.get(); // the first failure, once every gnuplot has ended
 }
 } // namespace study
