@@ -120,7 +120,8 @@ int main(int argc, char **argv)
         std::cout << (tty ? "\r" + std::string(status_width, ' ') + "\r" : "") << counter(printed + 1, total) << " "
                   << summary(done[printed]) << (tty ? "" : timeLeft(p)) << std::endl;
       if (tty) {
-        std::string status = counter(p.done, total) + " running: " + p.running + timeLeft(p);
+        std::string status =
+            counter(p.done, total) + (p.running.empty() ? "" : " running: " + p.running) + timeLeft(p);
         if (status.size() > 160)
           status = status.substr(0, 157) + "...";
         std::cout << "\r" << std::string(status_width, ' ') << "\r" << status << std::flush;
