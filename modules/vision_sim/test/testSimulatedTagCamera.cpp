@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <iostream>
 #include <limits>
@@ -12,6 +14,7 @@
 #include <visp3/core/vpException.h>
 #include <visp3/core/vpMath.h>
 #include <visp3/detection/vpDetectorAprilTag.h>
+#include <visp3/robot/vpImageSimulator.h>
 
 namespace
 {
@@ -61,6 +64,58 @@ TEST(vpSimulatedTagCamera, RenderedCornersMatchProjection)
   }
   // Without the (N-1)/N correction the 80-pixel texture renders 1.25 % too large: 3 px at the corners at 0.2 m.
   EXPECT_LE(worst, 0.5);
+}
+
+// The camera renders only the pixels the tag can cover, with one division per pixel where vpImageSimulator has three:
+// its image must be vpImageSimulator's over near, far, oblique, rolled and partly out-of-view poses, but for the
+// rounding of the texture coordinates, which can move a bilinear weight by one 2^-16 step and a grey level by one.
+TEST(vpSimulatedTagCamera, RenderingIsVpImageSimulators)
+{
+  vpSimulatedTagCamera camera;
+  const vpImage<unsigned char> &texture = camera.getTexture().getImage();
+  const double N = static_cast<double>(texture.getWidth());
+  const double a = 0.5 * camera.getTagSize() * camera.getTexture().getExtentRatio() * (N - 1.0) / N;
+  std::vector<vpPoint> X(4);
+  X[0].setWorldCoordinates(-a, -a, 0.0);
+  X[1].setWorldCoordinates(a, -a, 0.0);
+  X[2].setWorldCoordinates(a, a, 0.0);
+  X[3].setWorldCoordinates(-a, a, 0.0);
+  vpImageSimulator reference(vpImageSimulator::GRAY_SCALED);
+  reference.setInterpolationType(vpImageSimulator::BILINEAR_INTERPOLATION);
+  reference.init(texture, X);
+
+  vpImage<unsigned char> I, Iref(camera.getHeight(), camera.getWidth());
+  unsigned int views = 0;
+  unsigned long differ = 0, covered = 0;
+  int worst = 0;
+  for (double z : {0.12, 0.2, 0.35, 0.8, 1.5}) {
+    for (double rx : {0.0, 25.0, 70.0}) {
+      for (double rz : {0.0, 30.0, 135.0}) {
+        for (double shift : {0.0, 0.6}) { // 0.6: the tag across the image's right and bottom edges
+          vpHomogeneousMatrix cMo = viewFromImageCentre(camera, z, rx, -0.6 * rx, rz);
+          cMo[0][3] += shift * 0.5 * z;
+          cMo[1][3] += shift * 0.45 * z;
+          camera.acquire(I, cMo);
+          Iref = 128;
+          reference.setCameraPosition(cMo);
+          reference.getImage(Iref, camera.getCameraParameters());
+          for (unsigned int k = 0; k < I.getSize(); ++k) {
+            const int d = std::abs(static_cast<int>(I.bitmap[k]) - static_cast<int>(Iref.bitmap[k]));
+            worst = std::max(worst, d);
+            differ += d != 0 ? 1 : 0;
+          }
+          ASSERT_LE(worst, 1) << "z " << z << " rx " << rx << " rz " << rz << " shift " << shift;
+          for (unsigned int k = 0; k < Iref.getSize(); ++k) {
+            covered += Iref.bitmap[k] != 128 ? 1 : 0;
+          }
+          views += I.getMinValue() != I.getMaxValue() ? 1 : 0;
+        }
+      }
+    }
+  }
+  EXPECT_GE(views, 70u); // the tag is in the picture in 75 of the 90 views
+  std::cout << differ << " of " << covered << " pixels of the tag differ, by at most " << worst << std::endl;
+  EXPECT_LE(differ, covered / 10000); // measured: none of the 7.9 million
 }
 
 TEST(vpSimulatedTagCamera, TagOutOfViewRendersBackgroundOnly)
