@@ -162,12 +162,12 @@ if(BUILD_TESTS)
   endforeach()
   # A sweep lists its runs value by value; a bad name or value is refused with the bound, like the option itself.
   add_test(NAME sovs-experiments-sweep-list
-           COMMAND sovs-experiments --scenario fixed-L1 --controller SO,FO --noise 0 --sweep fo-kp=1,2.5 --list)
+           COMMAND sovs-experiments --scenario fixed-L1 --controller SO,FO --edot Lv --noise 0 --sweep fo-kp=1,2.5 --list)
   set_tests_properties(sovs-experiments-sweep-list PROPERTIES LABELS app PASS_REGULAR_EXPRESSION
                        "^fixed-L1_SO_L1_Lv_noise0_seed1_fo-kp1\nfixed-L1_FO_L1_noise0_seed1_fo-kp1\nfixed-L1_SO_L1_Lv_noise0_seed1_fo-kp2.5\nfixed-L1_FO_L1_noise0_seed1_fo-kp2.5\n$")
   # --shard 2/3 lists the runs i with i mod 3 = 1 of the selection.
   add_test(NAME sovs-experiments-shard-list
-           COMMAND sovs-experiments --scenario fixed-L1,fixed-L2 --noise 0 --shard 2/3 --list)
+           COMMAND sovs-experiments --scenario fixed-L1,fixed-L2 --edot Lv --noise 0 --shard 2/3 --list)
   set_tests_properties(sovs-experiments-shard-list PROPERTIES LABELS app PASS_REGULAR_EXPRESSION
                        "^fixed-L1_FOFF_L1_noise0_seed1\nfixed-L2_FOFF_L2_noise0_seed1\n$")
   sovs_experiments_refuses(sweep-name "--sweep: 'fo-form' is not a numeric option (expected one of servo-rate" --sweep fo-form=1)

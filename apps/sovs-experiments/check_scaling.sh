@@ -77,7 +77,7 @@ shard)
   echo "3 shards by GNU parallel, merged: metrics.csv, report.md and $n run CSVs byte-identical to the unsharded study"
   ;;
 sweep)
-  one="--scenario fixed-L1 --controller SO --noise 0 --duration 2 --no-plots --quiet"
+  one="--scenario fixed-L1 --controller SO --edot Lv --noise 0 --duration 2 --no-plots --quiet"
   "$exe" $one --sweep so-kp=4,16,4.0 --out "$dir/sweep" || fail "the sweep failed"
   head -n 1 "$dir/sweep/metrics.csv" | grep -q '^so-kp,scenario,' || fail "metrics.csv has no so-kp first column"
   [ "$(wc -l <"$dir/sweep/metrics.csv")" -eq 3 ] || fail "expected one row per distinct value (4, 16)"
