@@ -1,4 +1,5 @@
 add_subdirectory(sovs)
+add_subdirectory(tag_pose)
 if(BUILD_ROBOT_MUJOCO)
   add_subdirectory(robot_mujoco)
 endif()

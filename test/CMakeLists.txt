@@ -2,7 +2,7 @@
 sovs_add_gtest(testCompareFirstOrderPBVS testCompareFirstOrderPBVS.cpp LIBS visp_sovs visp_robot LABELS integration)
 sovs_add_gtest(testNoAllocation testNoAllocation.cpp LIBS visp_sovs LABELS integration)
 if(BUILD_ROBOT_MUJOCO AND BUILD_VISION_SIM)
-  sovs_add_gtest(testVisionInTheLoop testVisionInTheLoop.cpp LIBS visp_sovs visp_vision_sim visp_robot_mujoco visp_robot
+  sovs_add_gtest(testVisionInTheLoop testVisionInTheLoop.cpp LIBS visp_sovs visp_tag_pose visp_vision_sim visp_robot_mujoco visp_robot
                  LABELS integration)
 endif()
 

@@ -22,8 +22,8 @@
 #include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
 #include <visp3/sovs/vpPBVSVelocityController.h>
 #include <visp3/sovs/vpPaperScene.h>
+#include <visp3/tag_pose/vpTagPoseEstimator.h>
 #include <visp3/vision_sim/vpSimulatedTagCamera.h>
-#include <visp3/vision_sim/vpTagPoseEstimator.h>
 
 namespace
 {

@@ -25,8 +25,8 @@
 #include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
 #include <visp3/sovs/vpPBVSVelocityController.h>
 #include <visp3/sovs/vpPaperScene.h>
+#include <visp3/tag_pose/vpTagPoseEstimator.h>
 #include <visp3/vision_sim/vpSimulatedTagCamera.h>
-#include <visp3/vision_sim/vpTagPoseEstimator.h>
 #include "../option_values.h"
 #ifdef VISP_HAVE_V4L2
 #include <visp3/sensor/vpV4l2Grabber.h>

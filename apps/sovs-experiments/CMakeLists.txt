@@ -6,7 +6,7 @@ target_compile_options(sovs-experiments-options PRIVATE -Wall -Wextra)
 
 add_executable(sovs-experiments main.cpp scenarios.cpp recorder.cpp torque_run.cpp output.cpp plots.cpp report.cpp
                                 vision_run.cpp arm.cpp)
-target_link_libraries(sovs-experiments PRIVATE sovs-experiments-options visp_sovs visp_robot_mujoco visp_vision_sim
+target_link_libraries(sovs-experiments PRIVATE sovs-experiments-options visp_sovs visp_robot_mujoco visp_tag_pose visp_vision_sim
                                                visp_vs visp_io)
 target_compile_options(sovs-experiments PRIVATE -Wall -Wextra)
 target_compile_definitions(sovs-experiments PRIVATE SOVS_DATA_DIR="${SOVS_DATA_DIR}")

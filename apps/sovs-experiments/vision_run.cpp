@@ -10,7 +10,7 @@
 #include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
 #include <visp3/sovs/vpPBVSVelocityController.h>
 #include <visp3/vision_sim/vpSimulatedTagCamera.h>
-#include <visp3/vision_sim/vpTagPoseEstimator.h>
+#include <visp3/tag_pose/vpTagPoseEstimator.h>
 
 #include "recorder.h"
 #include "runs.h"

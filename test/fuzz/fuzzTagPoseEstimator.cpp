@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include <visp3/vision_sim/vpTagPoseEstimator.h>
+#include <visp3/tag_pose/vpTagPoseEstimator.h>
 
 #include "fuzzInput.h"
 

@@ -1,7 +1,7 @@
 // One vision step of the simulated wrist camera at 1280x720: render, detect, estimate the pose.
 // Reports the per-step median and worst case in ms, as a 20 Hz control loop would see them.
+#include <visp3/tag_pose/vpTagPoseEstimator.h>
 #include <visp3/vision_sim/vpSimulatedTagCamera.h>
-#include <visp3/vision_sim/vpTagPoseEstimator.h>
 
 #include <benchmark/benchmark.h>
 

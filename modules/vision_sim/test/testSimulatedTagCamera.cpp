@@ -1,6 +1,6 @@
 // The rendered tag must land where the pinhole model projects it, and the camera must reject bad inputs.
 #include <visp3/vision_sim/vpSimulatedTagCamera.h>
-#include <visp3/vision_sim/vpTagPoseEstimator.h>
+#include <visp3/tag_pose/vpTagPoseEstimator.h>
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,7 @@
 // Pose measured from the rendered image against the true pose, over the working range of the wrist camera.
+#include <visp3/tag_pose/vpTagPoseEstimator.h>
+
 #include <visp3/vision_sim/vpSimulatedTagCamera.h>
-#include <visp3/vision_sim/vpTagPoseEstimator.h>
 
 #include <gtest/gtest.h>
 

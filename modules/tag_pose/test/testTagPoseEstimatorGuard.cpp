@@ -1,6 +1,7 @@
 // A lost tag or a jumping pose must never replace the last good pose handed to the controller.
+#include <visp3/tag_pose/vpTagPoseEstimator.h>
+
 #include <visp3/vision_sim/vpSimulatedTagCamera.h>
-#include <visp3/vision_sim/vpTagPoseEstimator.h>
 
 #include <gtest/gtest.h>
 
@@ -231,6 +232,8 @@ TEST(vpTagPoseEstimatorGuard, ImageSizeAndIntrinsicsCheckedBeforeDetection)
                 vpException::badValue, "(inf, 238)");
   expectMessage([&] { vpTagPoseEstimator(0.06, 0, vpCameraParameters(1297., 1298., 620., 238., 0.1, -0.1)); },
                 vpException::badValue, "distortion");
+  // Any id of the family, not only those vpAprilTagTexture can draw: a real camera sees printed tags.
+  EXPECT_NO_THROW(vpTagPoseEstimator(0.06, 586, cam));
   expectMessage([&] { vpTagPoseEstimator(0.06, 587, cam); }, vpException::badValue, "587");
   // Found by fuzzing: a focal length below one pixel put the tag behind the camera, a 1e-300 m tag made the pose's SVD
   // abort.

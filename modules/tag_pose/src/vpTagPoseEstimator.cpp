@@ -1,4 +1,4 @@
-#include <visp3/vision_sim/vpTagPoseEstimator.h>
+#include <visp3/tag_pose/vpTagPoseEstimator.h>
 
 #include <cmath>
 #include <map>
@@ -8,11 +8,12 @@
 #include <visp3/core/vpPixelMeterConversion.h>
 #include <visp3/core/vpThetaUVector.h>
 #include <visp3/vision/vpPose.h>
-#include <visp3/vision_sim/vpAprilTagTexture.h>
 
 namespace
 {
-const double borderCells = vpAprilTagTexture::blackBorderCells;
+// tag36h11: the black border and the 6x6 data cells inside it span 8 cells; the family holds 587 codes.
+const double borderCells = 8.0;
+const int nbTag36h11Ids = 587;
 // apriltag thresholds the decimated image in 4x4 tiles and reads past its buffers when a side has no whole tile.
 const unsigned int thresholdTile = 4;
 
@@ -29,9 +30,9 @@ double checkedTagSize(double tagSize)
 
 int checkedTagId(int tagId)
 {
-  if (tagId < 0 || tagId >= vpAprilTagTexture::getNbIds()) {
+  if (tagId < 0 || tagId >= nbTag36h11Ids) {
     throw vpException(vpException::badValue, "vpTagPoseEstimator: tag id %d is not a tag36h11 id (0 to %d)", tagId,
-                      vpAprilTagTexture::getNbIds() - 1);
+                      nbTag36h11Ids - 1);
   }
   return tagId;
 }

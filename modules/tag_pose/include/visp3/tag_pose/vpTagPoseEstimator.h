@@ -15,7 +15,7 @@
 
 /*!
   \class vpTagPoseEstimator
-  \ingroup group_vision_sim
+  \ingroup group_tag_pose
 
   \brief Measures \f$ {}^c\mathbf{M}_o \f$ of one tag36h11 tag per image and only lets plausible poses through.
 
@@ -40,40 +40,26 @@
   10, 0.5 s at 20 Hz; 0 never gives in) the next measurement is accepted anyway: a stable pose that the guard keeps
   refusing means the reference itself was wrong, and holding it forever would be worse.
 
-  <b>Pose method.</b> Measured by testTagPoseAccuracy over 0.2 to 0.8 m, tilts 0 to 40 deg, 0.06 m tag, Gen3
-  1280x720 (max / mean over the sweep):
+  <b>Pose method.</b> apriltag 3 reports corners with pixel centres at half-integer coordinates, ViSP (and its
+  camera calibration) at integers, so the detector's own pose is computed from corners off by (0.5, 0.5) px. The
+  estimator shifts them back, re-locates each black-border edge to sub-pixel precision (the grey level halfway
+  between border and margin along the normal, then a line fit) and refines the pose by virtual visual servoing
+  (vpPose::VIRTUAL_VS) from the detector's HOMOGRAPHY_VIRTUAL_VS estimate. Each step addresses the weak point of
+  planar tags, the fronto-parallel view: there a tilt is a second-order effect on the image (at 0.8 m a 0.5 deg tilt
+  of a 0.06 m tag moves its corners by 0.03 px, below apriltag's 0.1 to 0.3 px corner error), and the bare
+  homography or the orthogonal iteration can be several degrees off. testTagPoseAccuracy measures every method over
+  0.2 to 0.8 m and tilts of 0 to 40 deg and asserts the bounds of the default; setPoseEstimationMethod(),
+  setHalfPixelCorrection() and setEdgeRefinement() select the others.
 
-  | method                                 | t max [mm] | t mean [mm] | rot max [deg] | rot mean [deg] |
-  |----------------------------------------|-----------:|------------:|--------------:|---------------:|
-  | HOMOGRAPHY                             |    17.683 |       1.198 |         4.537 |          0.553 |
-  | HOMOGRAPHY_VIRTUAL_VS                  |     1.301 |       0.332 |         0.863 |          0.098 |
-  | HOMOGRAPHY_ORTHOGONAL_ITERATION        |     1.521 |       0.343 |         4.226 |          0.154 |
-  | BEST_RESIDUAL_VIRTUAL_VS               |     1.300 |       0.332 |         0.863 |          0.098 |
-  | HOMOGRAPHY_VIRTUAL_VS + half-pixel fix |      1.256 |       0.148 |         0.865 |          0.092 |
-  | the same + sub-pixel edges (default)   |      0.211 |       0.033 |         0.074 |          0.005 |
-
-  apriltag 3 reports corners with pixel centres at half-integer coordinates, ViSP (and its camera calibration) at
-  integers; the detector's pose is therefore computed from corners shifted by (0.5, 0.5) px, measured as a constant
-  +0.5 px offset on both axes. The "half-pixel fix" shifts them back and refines the pose by virtual visual servoing
-  (vpPose::VIRTUAL_VS) from the detector's estimate. Every method's worst rotation error comes from the
-  fronto-parallel views, where tilt is a second-order effect on the image: at 0.8 m a 0.5 deg tilt of the 0.06 m
-  tag moves its corners by 0.03 px, below apriltag's 0.1 to 0.3 px corner error. The orthogonal iteration and the
-  bare homography are worst there (4 to 4.5 deg); virtual visual servoing from the homography stays under 0.9 deg.
-  Re-locating each black-border edge to sub-pixel precision (grey level halfway between border and margin along the
-  normal, every pixel, then a line fit) brings the corners to 0.02 px of the true projection and the error to
-  0.074 deg, so the default is HOMOGRAPHY_VIRTUAL_VS, then the half-pixel fix, edge refinement and VVS.
-
-  <b>Detector settings.</b> Quad decimation 2 (quads are found on a half-resolution image; decoding and edges use
-  the full one) with 1 thread. Measured by benchmarkVisionStep at 0.35 m (render + detect + pose, CPU time per
-  step on the 2-core machine while other builds were running): decimate 1: 7.8 ms, decimate 2: 5.1 ms (2 threads) /
-  6.4 ms (1 thread), decimate 3: 5.0 ms; decimation 2 and 3 give the same accuracy as 1 over the sweep above.
-  2 threads save about 1 ms of CPU but, with the simulator and controller sharing the 2 cores, gave worst steps
-  of 18 to 40 ms against 7 to 18 ms with 1 thread, so 1 thread is the default.
+  <b>Detector settings.</b> Quads are searched on an image decimated by 2 (setQuadDecimate()); decoding and the edges
+  use the full image, so decimation 2 or 3 keeps the accuracy of 1 at a lower cost (benchmarkVisionStep times them).
+  The detector runs on one thread by default (setNbThreads()): in a control loop that shares the processor with a
+  simulator or a robot driver, a second thread saves little time per image and makes the worst steps longer.
 
   \code
   #include <iostream>
+  #include <visp3/tag_pose/vpTagPoseEstimator.h>
   #include <visp3/vision_sim/vpSimulatedTagCamera.h>
-  #include <visp3/vision_sim/vpTagPoseEstimator.h>
 
   int main()
   {
