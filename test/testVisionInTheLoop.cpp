@@ -15,8 +15,9 @@
 #include <tuple>
 #include <vector>
 
+#include <visp3/core/vpExponentialMap.h>
 #include <visp3/core/vpMath.h>
-#include <visp3/core/vpRzyxVector.h>
+#include <visp3/core/vpRxyzVector.h>
 #include <visp3/core/vpThetaUVector.h>
 #include <visp3/robot/vpSimulatorCamera.h>
 #include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
@@ -69,63 +70,37 @@ std::string name(Feature f)
   return f == Feature::L1 ? "L1" : "L2";
 }
 
-// A robot taking camera-frame velocity commands, held for one servo period.
-class VelocityRobot
+// The camera pose in the robot's reference frame, through the vpRobot interface: (x, y, z) and vpRxyzVector angles.
+vpHomogeneousMatrix get_fMc(vpRobot &robot)
 {
-public:
-  virtual ~VelocityRobot() = default;
-  virtual vpHomogeneousMatrix get_fMc() = 0;
-  virtual vpColVector getCameraVelocity() = 0;
-  virtual void applyDuringPeriod(const vpColVector &v) = 0;
-};
+  vpColVector p;
+  robot.getPosition(vpRobot::REFERENCE_FRAME, p);
+  return vpHomogeneousMatrix(vpTranslationVector(p[0], p[1], p[2]), vpRotationMatrix(vpRxyzVector(p[3], p[4], p[5])));
+}
 
-class FreeCamera : public VelocityRobot
+// The Gen3 behind its velocity controller at the Table II start, each setVelocity() advancing one servo period.
+std::unique_ptr<vpSimulatorMujocoArm> makeGen3()
 {
-public:
-  FreeCamera()
-  {
-    // One call integrates the twist over the whole period by the exponential map: exact for a held command.
-    robot.setSamplingTime(servoPeriod);
-    robot.setMaxTranslationVelocity(5.);
-    robot.setMaxRotationVelocity(vpMath::rad(360.));
-    robot.setPosition(bMc0);
-  }
-  vpHomogeneousMatrix get_fMc() override { return robot.getPosition(); }
-  // The free camera realises its command exactly.
-  vpColVector getCameraVelocity() override { return v_last; }
-  void applyDuringPeriod(const vpColVector &v) override
-  {
-    robot.setVelocity(vpRobot::CAMERA_FRAME, v);
-    v_last = v;
-  }
+  std::unique_ptr<vpSimulatorMujocoArm> arm(
+      new vpSimulatorMujocoArm(std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml", "camera_color_optical"));
+  arm->setTimeStep(physicsPeriod);
+  arm->setVelocityLimits(arm->getModel().getNumeric("sovs_velocity_limit_hard"));
+  arm->setCameraPose(bMc0, arm->getModel().getKeyframe("home"));
+  arm->setSamplingTime(servoPeriod);
+  return arm;
+}
 
-private:
-  vpSimulatorCamera robot;
-  vpColVector v_last = vpColVector(6, 0.);
-};
-
-class Gen3 : public VelocityRobot
+// ViSP's free-flying camera: one call integrates the twist over the whole period by the exponential map, exact for a
+// held command. Its default saturation (1 m/s, 90 deg/s) would act on the paper's start.
+std::unique_ptr<vpSimulatorCamera> makeFreeCamera()
 {
-public:
-  Gen3() : arm(std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml", "camera_color_optical")
-  {
-    arm.setTimeStep(physicsPeriod);
-    arm.setVelocityLimits(arm.getModel().getNumeric("sovs_velocity_limit_hard"));
-    arm.setCameraPose(bMc0, arm.getModel().getKeyframe("home"));
-    arm.setVelocity(vpRobot::CAMERA_FRAME, vpColVector(6, 0.));
-  }
-  vpHomogeneousMatrix get_fMc() override { return arm.get_fMc(); }
-  vpColVector getCameraVelocity() override { return arm.getCameraVelocity(); }
-  void applyDuringPeriod(const vpColVector &v) override
-  {
-    arm.setVelocity(vpRobot::CAMERA_FRAME, v);
-    arm.step(static_cast<unsigned int>(std::lround(servoPeriod / physicsPeriod)));
-  }
-  const vpSimulatorMujocoArm::vpLimitStatus &getLimitStatus() const { return arm.getLimitStatus(); }
-
-private:
-  vpSimulatorMujocoArm arm;
-};
+  std::unique_ptr<vpSimulatorCamera> camera(new vpSimulatorCamera);
+  camera->setSamplingTime(servoPeriod);
+  camera->setMaxTranslationVelocity(5.);
+  camera->setMaxRotationVelocity(vpMath::rad(360.));
+  camera->setPosition(bMc0);
+  return camera;
+}
 
 struct Sample {
   double t; // in [s]
@@ -167,7 +142,9 @@ double cornerMargin(const std::vector<vpImagePoint> &corners, unsigned int width
 }
 
 // Runs the loop for `duration` s; the tag is replaced by a blank image over [hide_start, hide_start + hide_length).
-RunResult runLoop(VelocityRobot &robot, Law law, Feature feature, double duration, double hide_start = -1.,
+// The robot is any vpRobot in camera-frame velocity control whose setVelocity() advances one servo period; the
+// measured camera twist is that between its poses at two successive images.
+RunResult runLoop(vpRobot &robot, Law law, Feature feature, double duration, double hide_start = -1.,
                   double hide_length = 0.)
 {
   vpSimulatedTagCamera camera(vpSimulatedTagCamera::getGen3ColorCamera720p(), vpSimulatedTagCamera::gen3Width,
@@ -183,10 +160,15 @@ RunResult runLoop(VelocityRobot &robot, Law law, Feature feature, double duratio
   vpImage<unsigned char> I;
   const unsigned int width = camera.getWidth(), height = camera.getHeight();
   const unsigned long nSteps = static_cast<unsigned long>(std::lround(duration / servoPeriod));
+  vpHomogeneousMatrix bMc_prev = get_fMc(robot);
+  vpColVector v_measured(6, 0.);
   const auto start = std::chrono::steady_clock::now();
   for (unsigned long k = 0; k < nSteps; ++k) {
     const double t = k * servoPeriod;
-    const vpHomogeneousMatrix bMc = robot.get_fMc();
+    const vpHomogeneousMatrix bMc = get_fMc(robot);
+    if (k > 0)
+      v_measured = vpExponentialMap::inverse(bMc_prev.inverse() * bMc, servoPeriod);
+    bMc_prev = bMc;
     const vpHomogeneousMatrix cMtag = bMc.inverse() * bMo * oMtag;
     if (t >= hide_start && t < hide_start + hide_length) {
       I.resize(height, width, 128);
@@ -199,20 +181,19 @@ RunResult runLoop(VelocityRobot &robot, Law law, Feature feature, double duratio
       }
     }
     const vpTagPoseEstimator::vpTagStatus status = estimator.track(I);
-    const vpColVector v_measured = robot.getCameraVelocity();
     const vpColVector v = status == vpTagPoseEstimator::TAG_DETECTED
                               ? servo.update(estimator.get_cMo() * oMtag.inverse(), v_measured, servoPeriod)
                               : servo.updateWithoutMeasurement(servoPeriod);
     const vpHomogeneousMatrix cdMc = bMcd.inverse() * bMc;
     r.log.push_back({t, status, v, cdMc.getTranslationVector().frobeniusNorm(),
                      vpThetaUVector(cdMc.getRotationMatrix()).getTheta()});
-    robot.applyDuringPeriod(v);
+    robot.setVelocity(vpRobot::CAMERA_FRAME, v);
   }
   r.wall_ms_per_step =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / nSteps;
 
   // The final pose, after the last command, closes the record of the error.
-  const vpHomogeneousMatrix cdMc = bMcd.inverse() * robot.get_fMc();
+  const vpHomogeneousMatrix cdMc = bMcd.inverse() * get_fMc(robot);
   const double et = cdMc.getTranslationVector().frobeniusNorm();
   const double er = vpThetaUVector(cdMc.getRotationMatrix()).getTheta();
   if (et < maxPositionError && er < maxRotationError) {
@@ -222,13 +203,6 @@ RunResult runLoop(VelocityRobot &robot, Law law, Feature feature, double duratio
       r.convergence_time = s->t;
   }
   return r;
-}
-
-std::unique_ptr<VelocityRobot> makeRobot(Robot robot)
-{
-  if (robot == Robot::Gen3)
-    return std::unique_ptr<VelocityRobot>(new Gen3);
-  return std::unique_ptr<VelocityRobot>(new FreeCamera);
 }
 
 // in [s]: FO's error decays as exp(-0.4 t); from 0.4 m, 2 mm needs 13 s. The critically damped SO needs about 3 s.
@@ -251,9 +225,15 @@ TEST_P(VisionInTheLoop, ConvergesFromTableIIStartWithTagInView)
   const Robot robot_type = std::get<0>(GetParam());
   const Law law = std::get<1>(GetParam());
   const Feature feature = std::get<2>(GetParam());
-  std::unique_ptr<VelocityRobot> robot = makeRobot(robot_type);
+  std::unique_ptr<vpSimulatorMujocoArm> arm;
+  std::unique_ptr<vpSimulatorCamera> free_camera;
+  if (robot_type == Robot::Gen3)
+    arm = makeGen3();
+  else
+    free_camera = makeFreeCamera();
+  vpRobot &robot = arm ? static_cast<vpRobot &>(*arm) : *free_camera;
   RunResult r;
-  ASSERT_NO_THROW(r = runLoop(*robot, law, feature, runDuration(law)));
+  ASSERT_NO_THROW(r = runLoop(robot, law, feature, runDuration(law)));
 
   int lost = 0;
   for (const Sample &s : r.log)
@@ -263,15 +243,15 @@ TEST_P(VisionInTheLoop, ConvergesFromTableIIStartWithTagInView)
             << " s, converged (2 mm, 0.5 deg) at " << r.convergence_time << " s, final "
             << 1e3 * r.log.back().position_error << " mm " << vpMath::deg(r.log.back().rotation_error) << " deg, "
             << lost << " frames without pose, " << r.wall_ms_per_step << " ms per step";
-  if (robot_type == Robot::Gen3)
-    std::cout << ", " << static_cast<Gen3 &>(*robot).getLimitStatus().velocity_clamp_steps
+  if (arm)
+    std::cout << ", " << arm->getLimitStatus().velocity_clamp_steps
               << " physics steps with the joint speed command scaled to the limits";
   std::cout << std::endl;
   EXPECT_EQ(lost, 0);
   EXPECT_GT(r.min_margin, minCornerMargin);
   EXPECT_GE(r.convergence_time, 0.) << "not within 2 mm and 0.5 deg after " << runDuration(law) << " s";
-  if (robot_type == Robot::Gen3) {
-    const vpSimulatorMujocoArm::vpLimitStatus &limits = static_cast<Gen3 &>(*robot).getLimitStatus();
+  if (arm) {
+    const vpSimulatorMujocoArm::vpLimitStatus &limits = arm->getLimitStatus();
     EXPECT_EQ(limits.joint_limit_steps, 0u);
     EXPECT_EQ(limits.torque_clamp_steps, 0u);
   }
@@ -310,9 +290,9 @@ TEST_P(VisionInTheLoopLostTag, BrakesSmoothlyThenResumesAndConverges)
   const double hide_start = 1., hide_length = 1.;
   // The loss adds about its own length to the convergence time.
   const double duration = runDuration(law) + 1.5;
-  std::unique_ptr<VelocityRobot> robot = makeRobot(Robot::Gen3);
+  std::unique_ptr<vpSimulatorMujocoArm> arm = makeGen3();
   RunResult r;
-  ASSERT_NO_THROW(r = runLoop(*robot, law, Feature::L1, duration, hide_start, hide_length));
+  ASSERT_NO_THROW(r = runLoop(*arm, law, Feature::L1, duration, hide_start, hide_length));
 
   // Every period is in the log, at its time, whatever the detector said.
   const size_t nSteps = static_cast<size_t>(std::lround(duration / servoPeriod));

@@ -14,8 +14,10 @@
 #include <string>
 #include <vector>
 
+#include <visp3/core/vpExponentialMap.h>
 #include <visp3/core/vpImagePoint.h>
 #include <visp3/core/vpIoTools.h>
+#include <visp3/core/vpRxyzVector.h>
 #include <visp3/core/vpThetaUVector.h>
 #include <visp3/core/vpTime.h>
 #include <visp3/core/vpXmlParserCamera.h>
@@ -52,6 +54,8 @@ struct Options {
   double kp = -1., kd = -1.; // negative: the paper's gains
   double duration = 10.;     // in [s]
   double rate = 20.;         // in [Hz]: the simulated camera's frame rate
+  double max_vt = 0.5;       // in [m/s]: camera speed saturation
+  double max_vr = 90.;       // in [deg/s]: camera rotation speed saturation
   vpHomogeneousMatrix cdMo = bMcd.inverse() * bMtag;
   bool no_display = false, check = false, help = false;
 };
@@ -61,6 +65,7 @@ const sovs_apps::Bounds tag_size_bounds = sovs_apps::closed(1e-4, 1.), duration_
 // At 20 Hz the sampled loop needs kp dt < 2 (FO) and kd dt < 2 (SO).
 const sovs_apps::Bounds gain_bounds = sovs_apps::aboveZero(40.);
 const int max_tag_id = 586; // tag36h11 has 587 ids
+const sovs_apps::Bounds vt_bounds = sovs_apps::aboveZero(10.), vr_bounds = sovs_apps::aboveZero(720.);
 
 void usage(const char *name)
 {
@@ -75,6 +80,8 @@ void usage(const char *name)
             << "                            " << gain_bounds.text("kp") << ", " << gain_bounds.text("kd")
             << " (the 20 Hz loop needs kp dt, kd dt < 2); FO takes no kd\n"
             << "  --cdMo x y z rx ry rz     desired tag pose in the camera, m and deg, R = Rz Ry Rx (Table II); z > 0\n"
+            << "  --max-velocity <m/s> <deg/s>   camera twist saturation (0.5 90; " << vt_bounds.text("vt") << ", "
+            << vr_bounds.text("vr") << ")\n"
             << "  --duration <s> (10; " << duration_bounds.text("T") << ")  --csv <file>  --no-display\n"
             << "  --check                   exit 1 unless the final error is below 2 mm and 0.5 deg\n";
 }
@@ -148,6 +155,9 @@ Options parseOptions(int argc, char **argv)
     } else if (a == "--kd") {
       o.kd = sovs_apps::parseNumber(a, value(), "kd", gain_bounds);
       kd_given = true;
+    } else if (a == "--max-velocity") {
+      o.max_vt = sovs_apps::parseNumber("--max-velocity vt", value(2), "vt", vt_bounds);
+      o.max_vr = sovs_apps::parseNumber("--max-velocity vr", value(), "vr", vr_bounds);
     } else if (a == "--duration") {
       o.duration = sovs_apps::parseNumber(a, value(), "T", duration_bounds);
     } else if (a == "--cdMo") {
@@ -172,65 +182,36 @@ Options parseOptions(int argc, char **argv)
   return o;
 }
 
-// What the loop needs from a robot: camera-frame velocity control. A real robot plugs in here: derive from this
-// class around a vpRobot (vpRobotFranka, vpRobotAfma6, ...) whose eMc is set, call
-// setRobotState(vpRobot::STATE_VELOCITY_CONTROL) in its constructor, forward setVelocity() to
-// robot.setVelocity(vpRobot::CAMERA_FRAME, v), return its measured camera twist (or the last command) from
-// getVelocity(), let advance() do nothing (the robot moves by itself, the grabber paces the loop) and stop it with
-// setRobotState(vpRobot::STATE_STOP) in the destructor.
-class CameraVelocityRobot
+// The camera pose in the robot's reference frame, as vpRobot::getPosition() gives it: (x, y, z) in m and
+// vpRxyzVector angles in rad, the convention of ViSP's robots and simulators.
+vpHomogeneousMatrix get_fMc(vpRobot &robot)
 {
-public:
-  virtual ~CameraVelocityRobot() = default;
-  virtual void setVelocity(const vpColVector &v) = 0; // camera twist (m/s, rad/s), held until the next call
-  virtual vpColVector getVelocity() = 0;              // measured camera twist
-  virtual void advance(double dt) = 0;                // a simulated robot moves for dt seconds
-  virtual vpHomogeneousMatrix get_fMc() = 0;          // to render the simulated image
-};
+  vpColVector p;
+  robot.getPosition(vpRobot::REFERENCE_FRAME, p);
+  return vpHomogeneousMatrix(vpTranslationVector(p[0], p[1], p[2]), vpRotationMatrix(vpRxyzVector(p[3], p[4], p[5])));
+}
 
-class FreeCameraRobot : public CameraVelocityRobot
+// The simulated robots at the Table II start; each setVelocity() call then advances one camera period. A real robot
+// is created here instead (vpRobotFranka, vpRobotAfma6, ... with its eMc set) and servo() drives it unchanged.
+std::unique_ptr<vpRobot> makeSimulatedRobot(const Options &o)
 {
-public:
-  FreeCameraRobot()
-  {
-    camera.setMaxTranslationVelocity(5.);
-    camera.setMaxRotationVelocity(vpMath::rad(360.));
-    camera.setPosition(bMc0);
+  if (o.robot == "gen3-sim") {
+    std::unique_ptr<vpSimulatorMujocoArm> arm(new vpSimulatorMujocoArm(o.model, "camera_color_optical"));
+    // The Gen3's hard joint speed limits, which the arm's velocity controller keeps by scaling a command beyond them
+    // along its own direction (the limits-aware mapping at velocity level); the steps it scaled are reported.
+    arm->setVelocityLimits(arm->getModel().getNumeric("sovs_velocity_limit_hard"));
+    arm->setCameraPose(bMc0, arm->getModel().getKeyframe("home"));
+    arm->setSamplingTime(1. / o.rate);
+    return std::unique_ptr<vpRobot>(arm.release());
   }
-  void setVelocity(const vpColVector &v) override { v_cmd = v; }
-  vpColVector getVelocity() override { return v_cmd; } // realised exactly
-  void advance(double dt) override
-  {
-    camera.setSamplingTime(dt);
-    static_cast<vpRobot &>(camera).setVelocity(vpRobot::CAMERA_FRAME, v_cmd);
-  }
-  vpHomogeneousMatrix get_fMc() override { return camera.getPosition(); }
-
-private:
-  vpSimulatorCamera camera;
-  vpColVector v_cmd = vpColVector(6, 0.);
-};
-
-class Gen3SimRobot : public CameraVelocityRobot
-{
-public:
-  explicit Gen3SimRobot(const std::string &model) : arm(model, "camera_color_optical")
-  {
-    arm.setVelocityLimits(arm.getModel().getNumeric("sovs_velocity_limit_hard"));
-    arm.setCameraPose(bMc0, arm.getModel().getKeyframe("home"));
-    setVelocity(vpColVector(6, 0.));
-  }
-  void setVelocity(const vpColVector &v) override { arm.setVelocity(vpRobot::CAMERA_FRAME, v); }
-  vpColVector getVelocity() override { return arm.getCameraVelocity(); }
-  void advance(double dt) override { arm.step(static_cast<unsigned int>(std::lround(dt / arm.getTimeStep()))); }
-  vpHomogeneousMatrix get_fMc() override { return arm.get_fMc(); }
-
-private:
-  vpSimulatorMujocoArm arm;
-};
+  std::unique_ptr<vpSimulatorCamera> camera(new vpSimulatorCamera);
+  camera->setPosition(bMc0);
+  camera->setSamplingTime(1. / o.rate);
+  return std::unique_ptr<vpRobot>(camera.release());
+}
 
 // Returns a function filling I with the next image, false at the end of a sequence.
-std::function<bool(vpImage<unsigned char> &)> openSource(const Options &o, CameraVelocityRobot &robot,
+std::function<bool(vpImage<unsigned char> &)> openSource(const Options &o, vpRobot &robot,
                                                          const vpCameraParameters &cam)
 {
   const std::string kind = o.source.substr(0, o.source.find(':'));
@@ -239,7 +220,7 @@ std::function<bool(vpImage<unsigned char> &)> openSource(const Options &o, Camer
     auto camera = std::make_shared<vpSimulatedTagCamera>(cam, vpSimulatedTagCamera::gen3Width,
                                                          vpSimulatedTagCamera::gen3Height, o.tag_size, o.tag_id);
     return [camera, &robot](vpImage<unsigned char> &I) {
-      camera->acquire(I, robot.get_fMc().inverse() * bMtag);
+      camera->acquire(I, get_fMc(robot).inverse() * bMtag);
       return true;
     };
   }
@@ -300,6 +281,103 @@ bool show(const vpImage<unsigned char> &I, const vpTagPoseEstimator &estimator, 
   vpDisplay::flush(I);
   return !vpDisplay::getClick(I, false);
 }
+// The loop of a real robot program, for any vpRobot in camera-frame velocity control: grab, detect, estimate cMo,
+// compute v, saturate it, send it, log. The measured camera twist is that between the robot's poses at two successive
+// images. A simulated robot advances one camera period per setVelocity() and runs on simulated time; a real one moves
+// by itself, on the clock, the grabber setting the pace. Returns true when the final error meets --check.
+bool servo(vpRobot &robot, const Options &o, const vpCameraParameters &cam, bool simulated)
+{
+  auto acquire = openSource(o, robot, cam);
+  const bool fo = o.law == "FO";
+  vpPBVSVelocityController servo(fo ? vpPBVSVelocityController::FIRST_ORDER : vpPBVSVelocityController::SECOND_ORDER,
+                                 o.feature == "L1" ? vpPBVSVelocityController::TRANSLATION_CDMC
+                                                   : vpPBVSVelocityController::TRANSLATION_CMO,
+                                 o.cdMo);
+  // The paper's gains; its printed kd = 0.5 lets the tag leave the image, so kd defaults to critical damping.
+  const double kp = o.kp >= 0. ? o.kp : (fo ? 0.4 : (o.feature == "L2" ? 5. : (o.law == "SO-fd" ? 6. : 4.5)));
+  servo.setGains(kp, o.kd >= 0. ? o.kd : 2. * std::sqrt(kp));
+  if (!fo)
+    servo.setErrorDerivative(o.law == "SO-fd" ? vpServoSecondOrder::ERROR_DERIVATIVE_FINITE_DIFFERENCE
+                                              : vpServoSecondOrder::ERROR_DERIVATIVE_LV,
+                             1. / o.rate);
+  vpTagPoseEstimator estimator(o.tag_size, o.tag_id, cam);
+  // The camera twist is saturated as ViSP's robots do (vpRobot::saturateVelocities(), which keeps its direction).
+  robot.setMaxTranslationVelocity(o.max_vt);
+  robot.setMaxRotationVelocity(vpMath::rad(o.max_vr));
+  vpColVector v_max(6);
+  for (unsigned int i = 0; i < 3; ++i) {
+    v_max[i] = robot.getMaxTranslationVelocity();
+    v_max[i + 3] = robot.getMaxRotationVelocity();
+  }
+  robot.setRobotState(vpRobot::STATE_VELOCITY_CONTROL);
+
+  vpImage<unsigned char> I;
+  std::unique_ptr<vpDisplay> display;
+  std::ofstream csv(o.csv);
+  // A log that cannot be written stops the loop (and the robot, below): a run is not made blind.
+  auto checkLog = [&]() {
+    if (!csv)
+      throw vpException(vpException::ioError, "cannot write %s", o.csv.c_str());
+  };
+  checkLog();
+  csv << "t,detected,e0,e1,e2,e3,e4,e5,v0,v1,v2,v3,v4,v5\n";
+  const double t0 = vpTime::measureTimeMs();
+  double t = 0., t_prev = 0.;
+  bool detected = false;
+  unsigned long saturated = 0;
+  vpHomogeneousMatrix fMc_prev = get_fMc(robot);
+  vpColVector v_measured(6, 0.);
+  for (unsigned long k = 0;; ++k) {
+    const double t_loop_ms = vpTime::measureTimeMs();
+    t = simulated ? k / o.rate : 1e-3 * (t_loop_ms - t0);
+    if (t >= o.duration || !acquire(I))
+      break;
+#ifdef VISP_HAVE_X11
+    if (!o.no_display && !display && std::getenv("DISPLAY"))
+      display.reset(new vpDisplayX(I, 0, 0, "servo-pbvs-apriltag"));
+#endif
+    const double dt = k == 0 ? 1. / o.rate : std::max(t - t_prev, 1e-3);
+    t_prev = t;
+    const vpHomogeneousMatrix fMc = get_fMc(robot);
+    if (k > 0)
+      v_measured = vpExponentialMap::inverse(fMc_prev.inverse() * fMc, dt);
+    fMc_prev = fMc;
+    detected = estimator.track(I) == vpTagPoseEstimator::TAG_DETECTED;
+    const vpColVector v_law = detected ? servo.update(estimator.get_cMo(), v_measured, dt)
+                                       : servo.updateWithoutMeasurement(dt); // brake smoothly while the tag is lost
+    const vpColVector v = vpRobot::saturateVelocities(v_law, v_max);
+    saturated += (v - v_law).frobeniusNorm() > 0.;
+
+    csv << t << "," << detected;
+    for (unsigned int i = 0; i < 12; ++i)
+      csv << "," << (i < 6 ? servo.getError()[i] : v[i - 6]);
+    csv << "\n";
+    checkLog();
+    if (display && !show(I, estimator, cam, o, detected))
+      break;
+    robot.setVelocity(vpRobot::CAMERA_FRAME, v);
+    if (simulated && display) // at the camera's rate, to be watched
+      vpTime::wait(t_loop_ms, 1e3 / o.rate);
+  }
+  robot.setRobotState(vpRobot::STATE_STOP);
+  csv.close();
+  checkLog();
+
+  // The error a real program knows: the last measured pose against the desired one.
+  const vpHomogeneousMatrix cdMc = o.cdMo * estimator.get_cMo().inverse();
+  const double et = cdMc.getTranslationVector().frobeniusNorm();
+  const double er = vpMath::deg(vpThetaUVector(cdMc.getRotationMatrix()).getTheta());
+  std::cout << o.law << " " << o.feature << " after " << t << " s: measured error " << 1e3 * et << " mm, " << er
+            << " deg" << (detected ? "" : " (tag not seen in the last image)");
+  if (simulated) {
+    const vpHomogeneousMatrix cdMc_true = o.cdMo * bMtag.inverse() * get_fMc(robot);
+    std::cout << "; true " << 1e3 * cdMc_true.getTranslationVector().frobeniusNorm() << " mm, "
+              << vpMath::deg(vpThetaUVector(cdMc_true.getRotationMatrix()).getTheta()) << " deg";
+  }
+  std::cout << "; " << saturated << " commands saturated to " << o.max_vt << " m/s, " << o.max_vr << " deg/s; log in "
+            << o.csv << std::endl;
+  return detected && et < 2e-3 && er < 0.5;
+}
 } // namespace
 
 int main(int argc, char **argv)
@@ -317,90 +395,13 @@ int main(int argc, char **argv)
             vpXmlParserCamera::SEQUENCE_OK)
       throw vpException(vpException::ioError, "no camera '%s' in %s", o.camera_name.c_str(), o.intrinsics.c_str());
 
-    std::unique_ptr<CameraVelocityRobot> robot;
-    if (o.robot == "gen3-sim")
-      robot.reset(new Gen3SimRobot(o.model));
-    else
-      robot.reset(new FreeCameraRobot);
-    auto acquire = openSource(o, *robot, cam);
-    const bool simulated = o.source == "sim";
-
-    const bool fo = o.law == "FO";
-    vpPBVSVelocityController servo(fo ? vpPBVSVelocityController::FIRST_ORDER : vpPBVSVelocityController::SECOND_ORDER,
-                                   o.feature == "L1" ? vpPBVSVelocityController::TRANSLATION_CDMC
-                                                     : vpPBVSVelocityController::TRANSLATION_CMO,
-                                   o.cdMo);
-    // The paper's gains; its printed kd = 0.5 lets the tag leave the image, so kd defaults to critical damping.
-    const double kp = o.kp >= 0. ? o.kp : (fo ? 0.4 : (o.feature == "L2" ? 5. : (o.law == "SO-fd" ? 6. : 4.5)));
-    servo.setGains(kp, o.kd >= 0. ? o.kd : 2. * std::sqrt(kp));
-    if (!fo)
-      servo.setErrorDerivative(o.law == "SO-fd" ? vpServoSecondOrder::ERROR_DERIVATIVE_FINITE_DIFFERENCE
-                                                : vpServoSecondOrder::ERROR_DERIVATIVE_LV,
-                               1. / o.rate);
-    vpTagPoseEstimator estimator(o.tag_size, o.tag_id, cam);
-
-    vpImage<unsigned char> I;
-    std::unique_ptr<vpDisplay> display;
-    std::ofstream csv(o.csv);
-    // A log that cannot be written stops the loop (the robot stops as it is destroyed): a run is not made blind.
-    auto checkLog = [&]() {
-      if (!csv)
-        throw vpException(vpException::ioError, "cannot write %s", o.csv.c_str());
-    };
-    checkLog();
-    csv << "t,detected,e0,e1,e2,e3,e4,e5,v0,v1,v2,v3,v4,v5\n";
-    const double t0 = vpTime::measureTimeMs();
-    double t = 0., t_prev = 0.;
-    bool detected = false;
-    for (unsigned long k = 0;; ++k) {
-      // A simulated robot runs on simulated time; a real one on the clock, the grabber setting the pace.
-      const double t_loop_ms = vpTime::measureTimeMs();
-      t = simulated ? k / o.rate : 1e-3 * (t_loop_ms - t0);
-      if (t >= o.duration || !acquire(I))
-        break;
-#ifdef VISP_HAVE_X11
-      if (!o.no_display && !display && std::getenv("DISPLAY"))
-        display.reset(new vpDisplayX(I, 0, 0, "servo-pbvs-apriltag"));
-#endif
-      const double dt = k == 0 ? 1. / o.rate : std::max(t - t_prev, 1e-3);
-      t_prev = t;
-      detected = estimator.track(I) == vpTagPoseEstimator::TAG_DETECTED;
-      const vpColVector v = detected ? servo.update(estimator.get_cMo(), robot->getVelocity(), dt)
-                                     : servo.updateWithoutMeasurement(dt); // brake smoothly while the tag is lost
-      robot->setVelocity(v);
-
-      csv << t << "," << detected;
-      for (unsigned int i = 0; i < 12; ++i)
-        csv << "," << (i < 6 ? servo.getError()[i] : v[i - 6]);
-      csv << "\n";
-      checkLog();
-      if (display && !show(I, estimator, cam, o, detected))
-        break;
-      if (simulated) {
-        robot->advance(1. / o.rate);
-        if (display) // at the camera's rate, to be watched
-          vpTime::wait(t_loop_ms, 1e3 / o.rate);
-      }
-    }
-    robot->setVelocity(vpColVector(6, 0.));
-    csv.close();
-    checkLog();
-
-    // The error a real program knows: the last measured pose against the desired one.
-    const vpHomogeneousMatrix cdMc = o.cdMo * estimator.get_cMo().inverse();
-    const double et = cdMc.getTranslationVector().frobeniusNorm();
-    const double er = vpMath::deg(vpThetaUVector(cdMc.getRotationMatrix()).getTheta());
-    std::cout << o.law << " " << o.feature << " after " << t << " s: measured error " << 1e3 * et << " mm, " << er
-              << " deg" << (detected ? "" : " (tag not seen in the last image)");
-    if (simulated) {
-      const vpHomogeneousMatrix cdMc_true = o.cdMo * bMtag.inverse() * robot->get_fMc();
-      std::cout << "; true " << 1e3 * cdMc_true.getTranslationVector().frobeniusNorm() << " mm, "
-                << vpMath::deg(vpThetaUVector(cdMc_true.getRotationMatrix()).getTheta()) << " deg";
-    }
-    std::cout << "; log in " << o.csv << std::endl;
-    if (o.check && !(detected && et < 2e-3 && er < 0.5))
-      return EXIT_FAILURE;
-    return EXIT_SUCCESS;
+    std::unique_ptr<vpRobot> robot = makeSimulatedRobot(o);
+    const bool converged = servo(*robot, o, cam, o.source == "sim");
+    if (const vpSimulatorMujocoArm *arm = dynamic_cast<const vpSimulatorMujocoArm *>(robot.get()))
+      std::cout << "Gen3 limits: " << arm->getLimitStatus().velocity_clamp_steps
+                << " physics steps with the joint speeds scaled to the hard limits, "
+                << arm->getLimitStatus().torque_clamp_steps << " with a torque at its limit" << std::endl;
+    return o.check && !converged ? EXIT_FAILURE : EXIT_SUCCESS;
   } catch (const vpException &e) {
     std::cerr << "servo-pbvs-apriltag: " << e.getStringMessage() << std::endl;
   } catch (const std::exception &e) {

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include <visp3/core/vpMath.h>
+#include <visp3/core/vpRxyzVector.h>
 #include <visp3/core/vpThetaUVector.h>
 #include <visp3/robot/vpSimulatorCamera.h>
 #include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
@@ -52,12 +53,12 @@ RunResult runVision(const RunSpec &spec, const Options &opt, const std::atomic<b
   const unsigned int physics_per_log =
       std::max(1u, static_cast<unsigned int>(std::lround(opt.physics_rate / std::min(opt.log_rate, opt.physics_rate))));
 
-  // The robot: the Gen3 behind its velocity controller, or a free-flying camera.
+  // The robot, a vpRobot whose setVelocity() advances one physics step: the Gen3 behind its velocity controller, or a
+  // free-flying camera.
   std::unique_ptr<vpSimulatorMujocoArm> arm;
   std::unique_ptr<vpSimulatorCamera> free_camera;
   if (opt.real_free_camera) {
     free_camera.reset(new vpSimulatorCamera);
-    free_camera->setSamplingTime(1. / opt.physics_rate);
     free_camera->setMaxRotationVelocity(vpMath::rad(360));
     free_camera->setMaxTranslationVelocity(5.);
     free_camera->setPosition(scene.bMc0);
@@ -66,12 +67,17 @@ RunResult runVision(const RunSpec &spec, const Options &opt, const std::atomic<b
     arm->setTimeStep(1. / opt.physics_rate);
     applyVelocityLimits(*arm, opt);
     placeArm(*arm, scene, opt);
-    arm->setVelocity(vpRobot::CAMERA_FRAME, vpColVector(6, 0.));
   }
-  auto pose = [&]() { return arm ? arm->get_fMc() : free_camera->getPosition(); };
-  // vpSimulatorCamera realises its command exactly, so the command is its measured velocity.
+  vpRobotSimulator &robot = arm ? static_cast<vpRobotSimulator &>(*arm) : *free_camera;
+  robot.setSamplingTime(1. / opt.physics_rate);
+  auto pose = [&]() {
+    vpColVector p;
+    robot.getPosition(vpRobot::REFERENCE_FRAME, p);
+    return vpHomogeneousMatrix(vpTranslationVector(p[0], p[1], p[2]), vpRotationMatrix(vpRxyzVector(p[3], p[4], p[5])));
+  };
+  // The arm measures its joint velocities; vpSimulatorCamera realises its command exactly.
   vpColVector v_command(6, 0.);
-  auto velocity = [&]() { return arm ? arm->getCameraVelocity() : v_command; };
+  auto velocity = [&]() { return arm ? arm->getVelocity(vpRobot::CAMERA_FRAME) : v_command; };
 
   const vpHomogeneousMatrix oMtag = renderedTagInMarker();
   vpSimulatedTagCamera camera(scene.cam, image_width, image_height, scene.marker_side);
@@ -149,8 +155,6 @@ RunResult runVision(const RunSpec &spec, const Options &opt, const std::atomic<b
     }
     state.a = servo.getAcceleration();
     v_command = state.v;
-    if (arm)
-      arm->setVelocity(vpRobot::CAMERA_FRAME, state.v);
 
     for (unsigned int j = 0; j < physics_per_servo; ++j) {
       const double tj = time + j / opt.physics_rate;
@@ -161,17 +165,15 @@ RunResult runVision(const RunSpec &spec, const Options &opt, const std::atomic<b
         rec.log(tj, bMcj, state, arm ? arm->getJointPositions() : empty, arm ? arm->getJointVelocities() : empty, tau);
       if (k == total)
         break;
-      if (arm) {
-        try {
-          arm->step();
-        } catch (const vpException &e) {
-          ok = false;
-          failure = "diverged at t = " + std::to_string(tj) + " s: " + e.getMessage() + ". ";
-          break;
-        }
+      try {
+        robot.setVelocity(vpRobot::CAMERA_FRAME, state.v);
+      } catch (const vpException &e) {
+        ok = false;
+        failure = "diverged at t = " + std::to_string(tj) + " s: " + e.getMessage() + ". ";
+        break;
+      }
+      if (arm)
         limits->sample(tj, arm->getModel().get_cJc(), arm->getCameraVelocity());
-      } else
-        free_camera->setVelocity(vpRobot::CAMERA_FRAME, state.v);
     }
     if (!ok)
       break;
