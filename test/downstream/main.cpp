@@ -1,5 +1,7 @@
-// Through the installed headers and libraries: a second-order PBVS step (prints the first acceleration command),
-// and the simulated Gen3 driven as a plain ViSP robot.
+// Through the installed headers and libraries: a second-order PBVS step (prints the first acceleration command), a
+// user's feature overriding error() gives the same error in vpServo and vpServoSecondOrder, and the simulated Gen3 is
+// driven as a plain ViSP robot.
+#include <cmath>
 #include <iostream>
 #include <string>
 #include <type_traits>
@@ -9,6 +11,57 @@
 #include <visp3/sovs/vpFeatureQuaternion.h>
 #include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
 #include <visp3/sovs/vpServoSecondOrder.h>
+#include <visp3/vs/vpServo.h>
+
+namespace
+{
+// A user's feature whose error() is not s - s*: the translation error weighted per component.
+class WeightedTranslation : public vpFeatureTranslationSecondOrder
+{
+public:
+  WeightedTranslation() : vpFeatureTranslationSecondOrder(vpFeatureTranslationSecondOrder::cdMc) {}
+  vpColVector error(const vpBasicFeature &s_star, unsigned int select = FEATURE_ALL) override
+  {
+    vpColVector e = vpBasicFeature::error(s_star, select);
+    for (unsigned int i = 0; i < e.size(); ++i)
+      e[i] *= 2. + i;
+    return e;
+  }
+};
+
+// Both tasks take e from the features' error(s*, select), as vpServo::computeError() does.
+bool sameErrorInBothTasks(const vpHomogeneousMatrix &cdMc)
+{
+  WeightedTranslation t, t_star;
+  vpFeatureQuaternion q(vpFeatureQuaternion::cdRc), q_star(vpFeatureQuaternion::cdRc);
+  t.buildFrom(cdMc);
+  t_star.buildFrom(vpHomogeneousMatrix());
+  q.buildFrom(cdMc);
+  q_star.buildFrom(vpHomogeneousMatrix());
+  const unsigned int select = vpFeatureTranslationSecondOrder::selectTx() | vpFeatureTranslationSecondOrder::selectTz();
+  vpServo fo;
+  fo.setServo(vpServo::EYEINHAND_CAMERA);
+  fo.setLambda(1.);
+  fo.addFeature(t, t_star, select);
+  fo.addFeature(q, q_star);
+  fo.computeControlLaw();
+  vpServoSecondOrder so;
+  so.addFeature(t, t_star, select);
+  so.addFeature(q, q_star);
+  so.setGains(11.56, 6.8);
+  so.computeControlLaw(vpColVector(6, 0.));
+  const vpColVector e_fo = fo.getError(), e_so = so.getError();
+  // Tz is the second selected component: the override weighs it by 3.
+  const double tz = cdMc.getTranslationVector()[2];
+  if (e_fo.size() != 5 || e_so.size() != 5 || (e_fo - e_so).frobeniusNorm() > 1e-15 ||
+      std::fabs(e_so[1] - 3. * tz) > 1e-15) {
+    std::cerr << "the overriding error() was not used alike: vpServo e = " << e_fo.t()
+              << ", vpServoSecondOrder e = " << e_so.t() << std::endl;
+    return false;
+  }
+  return true;
+}
+} // namespace
 
 int main()
 {
@@ -31,6 +84,9 @@ int main()
                 << std::endl;
       return 1;
     }
+
+  if (!sameErrorInBothTasks(cdMc))
+    return 1;
 
   // The installed model file, found from the package's data folder.
   static_assert(std::is_base_of<vpRobot, vpSimulatorMujocoArm>::value, "vpSimulatorMujocoArm must be a vpRobot");

@@ -1,7 +1,6 @@
 #include <cmath>
 
 #include <visp3/sovs/vpCameraVelocityIntegrator.h>
-#include <visp3/vs/vpServoException.h>
 
 namespace
 {
@@ -12,8 +11,7 @@ void checkTwist(const vpColVector &x, const char *name)
                       x.size());
   for (unsigned int i = 0; i < 6; ++i)
     if (!std::isfinite(x[i]))
-      throw vpServoException(vpServoException::servoError, "vpCameraVelocityIntegrator: %s[%u] is not finite (%g)",
-                             name, i, x[i]);
+      throw vpException(vpException::badValue, "vpCameraVelocityIntegrator: %s[%u] is not finite (%g)", name, i, x[i]);
 }
 
 // Rate of the body twist for the classical acceleration a: v_dot = a + [v x w; 0].
@@ -50,7 +48,7 @@ const vpColVector &vpCameraVelocityIntegrator::integrate(const vpColVector &a, d
 {
   checkTwist(a, "a");
   if (!std::isfinite(dt) || dt <= 0.)
-    throw vpServoException(vpServoException::servoError, "vpCameraVelocityIntegrator: dt = %g s must be > 0", dt);
+    throw vpException(vpException::badValue, "vpCameraVelocityIntegrator: dt = %g s must be > 0", dt);
   // Heun's method on v_dot = a + [v x w; 0] with a held over the period.
   double k1[6], k2[6], v1[6];
   twistRate(v.data, a, k1);

@@ -1,7 +1,6 @@
 #include <cmath>
 
 #include <visp3/sovs/vpServoFirstOrderAcceleration.h>
-#include <visp3/vs/vpServoException.h>
 
 vpServoFirstOrderAcceleration::vpServoFirstOrderAcceleration(vpServo &task_, double gamma_)
     : task(&task_), gamma(0.), dt(0.), mu_paper(0.), feedforward(false), hasPrevious(false), has_e0(false),
@@ -13,16 +12,16 @@ vpServoFirstOrderAcceleration::vpServoFirstOrderAcceleration(vpServo &task_, dou
 void vpServoFirstOrderAcceleration::setGamma(double gamma_)
 {
   if (!std::isfinite(gamma_) || gamma_ <= 0.)
-    throw vpServoException(vpServoException::servoError,
-                           "vpServoFirstOrderAcceleration: gamma = %g 1/s must be finite and > 0", gamma_);
+    throw vpException(vpException::badValue, "vpServoFirstOrderAcceleration: gamma = %g 1/s must be finite and > 0",
+                      gamma_);
   gamma = gamma_;
 }
 
 void vpServoFirstOrderAcceleration::setFeedForward(bool enable, double dt_)
 {
   if (enable && !(std::isfinite(dt_) && dt_ > 0.))
-    throw vpServoException(vpServoException::servoError,
-                           "vpServoFirstOrderAcceleration: the feed-forward time step dt = %g s must be > 0", dt_);
+    throw vpException(vpException::badValue,
+                      "vpServoFirstOrderAcceleration: the feed-forward time step dt = %g s must be > 0", dt_);
   feedforward = enable;
   dt = dt_;
   reset();
@@ -32,8 +31,8 @@ void vpServoFirstOrderAcceleration::setDesiredFeatureRate(const vpColVector &s_s
 {
   for (unsigned int i = 0; i < s_star_dot.size(); ++i)
     if (!std::isfinite(s_star_dot[i]))
-      throw vpServoException(vpServoException::servoError,
-                             "vpServoFirstOrderAcceleration: s*_dot[%u] is not finite (%g)", i, s_star_dot[i]);
+      throw vpException(vpException::badValue, "vpServoFirstOrderAcceleration: s*_dot[%u] is not finite (%g)", i,
+                        s_star_dot[i]);
   sd_dot = s_star_dot;
 }
 
@@ -66,8 +65,7 @@ void checkTwist(const vpColVector &v_c)
                       "vpServoFirstOrderAcceleration: the camera twist must have 6 values, got %u", v_c.size());
   for (unsigned int i = 0; i < 6; ++i)
     if (!std::isfinite(v_c[i]))
-      throw vpServoException(vpServoException::servoError, "vpServoFirstOrderAcceleration: v_c[%u] is not finite (%g)",
-                             i, v_c[i]);
+      throw vpException(vpException::badValue, "vpServoFirstOrderAcceleration: v_c[%u] is not finite (%g)", i, v_c[i]);
 }
 } // namespace
 
@@ -81,8 +79,8 @@ vpColVector vpServoFirstOrderAcceleration::computeControlLaw(const vpColVector &
 vpColVector vpServoFirstOrderAcceleration::computeControlLaw(const vpColVector &v_c, double t)
 {
   if (!std::isfinite(t) || t < 0.)
-    throw vpServoException(vpServoException::servoError,
-                           "vpServoFirstOrderAcceleration: the time t = %g s must be finite and >= 0", t);
+    throw vpException(vpException::badValue, "vpServoFirstOrderAcceleration: the time t = %g s must be finite and >= 0",
+                      t);
   checkTwist(v_c);
   if (decay_form == VISP_DECAY) {
     v = task->computeControlLaw(t);
@@ -96,8 +94,8 @@ vpColVector vpServoFirstOrderAcceleration::computeControlLaw(const vpColVector &
     }
     if (e0.size() != e.size())
       throw vpException(vpException::dimensionError,
-                        "vpServoFirstOrderAcceleration: the task dimension changed from %u to %u since e(0)",
-                        e0.size(), e.size());
+                        "vpServoFirstOrderAcceleration: the task dimension changed from %u to %u since e(0)", e0.size(),
+                        e.size());
     const double lambda = task->lambda.getLastValue();
     v = task->getTaskJacobianPseudoInverse() * (-lambda * (e - std::exp(-mu_paper * t) * e0));
   }

@@ -1,6 +1,7 @@
-// Bad inputs to the tasks and the integrator are refused with a coded exception whose message names the value. The
-// second-order task and the PBVS controller follow the codes of vpException: badValue for a bad value,
-// dimensionError for a size, notInitialized for a call before its setup, fatalError for a non-finite result.
+// Bad inputs to the tasks and the integrator are refused with a coded exception whose message names the value. Every
+// class uses the codes of vpException (DEVELOPERS.md): badValue for a bad value (a non-finite twist, a gain or a time
+// step out of range), dimensionError for a size, notInitialized for a call before its setup, fatalError for a
+// non-finite result.
 #include <limits>
 #include <memory>
 #include <string>
@@ -14,7 +15,6 @@
 #include <visp3/sovs/vpServoFirstOrderAcceleration.h>
 #include <visp3/sovs/vpPBVSVelocityController.h>
 #include <visp3/sovs/vpServoSecondOrder.h>
-#include <visp3/vs/vpServoException.h>
 
 #include "../sovsTestSupport.h"
 
@@ -23,7 +23,6 @@ using namespace sovs_test;
 namespace
 {
 const double NaN = std::numeric_limits<double>::quiet_NaN();
-const int servoError = vpServoException::servoError;
 const int dimensionError = vpException::dimensionError;
 const int badValue = vpException::badValue;
 const int notInitialized = vpException::notInitialized;
@@ -101,7 +100,7 @@ TEST(ServoExceptions, TwistThatIsNotSixLongOrNotFinite)
                                       {"a must have 6", "got 4"}));
   EXPECT_TRUE(throwsWith<vpException>([&] { vpCameraVelocityIntegrator bad(vpColVector(7, 0.)); }, dimensionError,
                                       {"v0", "got 7"}));
-  EXPECT_TRUE(throwsWith<vpServoException>([&] { integrator.integrate(v, 0.01); }, servoError, {"a[2]", "nan"}));
+  EXPECT_TRUE(throwsWith<vpException>([&] { integrator.integrate(v, 0.01); }, badValue, {"a[2]", "nan"}));
 
   // A ready ViSP task, so that the velocity law itself succeeds and the twist is what is refused.
   vpServo fo_task;
@@ -112,7 +111,7 @@ TEST(ServoExceptions, TwistThatIsNotSixLongOrNotFinite)
   vpServoFirstOrderAcceleration fo(fo_task);
   EXPECT_TRUE(
       throwsWith<vpException>([&] { fo.computeControlLaw(vpColVector(3, 0.), 0.); }, dimensionError, {"got 3"}));
-  EXPECT_TRUE(throwsWith<vpServoException>([&] { fo.computeControlLaw(v); }, servoError, {"v_c[2]", "nan"}));
+  EXPECT_TRUE(throwsWith<vpException>([&] { fo.computeControlLaw(v); }, badValue, {"v_c[2]", "nan"}));
 }
 
 TEST(ServoExceptions, NegativeOrNonFiniteGains)
@@ -127,10 +126,10 @@ TEST(ServoExceptions, NegativeOrNonFiniteGains)
   EXPECT_EQ(T.task.getKd(), paperKd);
 
   vpServo fo_task;
-  EXPECT_TRUE(throwsWith<vpServoException>([&] { vpServoFirstOrderAcceleration fo(fo_task, -8.); }, servoError,
-                                           {"gamma = -8"}));
+  EXPECT_TRUE(
+      throwsWith<vpException>([&] { vpServoFirstOrderAcceleration fo(fo_task, -8.); }, badValue, {"gamma = -8"}));
   vpServoFirstOrderAcceleration fo(fo_task);
-  EXPECT_TRUE(throwsWith<vpServoException>([&] { fo.setGamma(0.); }, servoError, {"gamma = 0"}));
+  EXPECT_TRUE(throwsWith<vpException>([&] { fo.setGamma(0.); }, badValue, {"gamma = 0"}));
   EXPECT_EQ(fo.getGamma(), 8.);
 }
 
@@ -149,18 +148,15 @@ TEST(ServoExceptions, TimeStepNotPositive)
   EXPECT_NO_THROW(T.task.setErrorDerivative(vpServoSecondOrder::ERROR_DERIVATIVE_LV_MINUS_SDOT));
 
   vpCameraVelocityIntegrator integrator;
+  EXPECT_TRUE(throwsWith<vpException>([&] { integrator.integrate(vpColVector(6, 0.), 0.); }, badValue, {"dt = 0 s"}));
   EXPECT_TRUE(
-      throwsWith<vpServoException>([&] { integrator.integrate(vpColVector(6, 0.), 0.); }, servoError, {"dt = 0 s"}));
-  EXPECT_TRUE(throwsWith<vpServoException>([&] { integrator.integrate(vpColVector(6, 0.), -1e-3); }, servoError,
-                                           {"dt = -0.001 s"}));
-  EXPECT_TRUE(
-      throwsWith<vpServoException>([&] { integrator.integrate(vpColVector(6, 0.), NaN); }, servoError, {"dt = nan"}));
+      throwsWith<vpException>([&] { integrator.integrate(vpColVector(6, 0.), -1e-3); }, badValue, {"dt = -0.001 s"}));
+  EXPECT_TRUE(throwsWith<vpException>([&] { integrator.integrate(vpColVector(6, 0.), NaN); }, badValue, {"dt = nan"}));
 
   vpServo fo_task;
   vpServoFirstOrderAcceleration fo(fo_task);
-  EXPECT_TRUE(throwsWith<vpServoException>([&] { fo.setFeedForward(true, 0.); }, servoError, {"dt = 0 s"}));
-  EXPECT_TRUE(
-      throwsWith<vpServoException>([&] { fo.computeControlLaw(vpColVector(6, 0.), -1.); }, servoError, {"t = -1 s"}));
+  EXPECT_TRUE(throwsWith<vpException>([&] { fo.setFeedForward(true, 0.); }, badValue, {"dt = 0 s"}));
+  EXPECT_TRUE(throwsWith<vpException>([&] { fo.computeControlLaw(vpColVector(6, 0.), -1.); }, badValue, {"t = -1 s"}));
 }
 
 TEST(ServoExceptions, DesiredRatesOfTheWrongSize)
