@@ -107,11 +107,17 @@ public:
   //! vpColVector front end of update().
   void update(const vpColVector &q, const vpColVector &dq);
 
+  //! Camera pose in the base frame at the last update().
   vpHomogeneousMatrix get_fMc() const override { return fMc; }
+  //! Camera Jacobian \f${^c}{\bf J}_c\f$ (6 x nq()) at the last update().
   const Matrix6X &get_cJc() const override { return cJc; }
+  //! Drift \f${\bf a}(\ddot\theta = 0)\f$ at the last update() (see vpArmModel).
   const Vector6 &get_c_a_drift() const override { return c_a_drift; }
+  //! Joint-space inertia matrix at the last update().
   const Eigen::MatrixXd &get_M() const override { return M; }
+  //! Bias forces \f${\bf C}\dot\theta + {\bf G}\f$ at the last update().
   const Eigen::VectorXd &get_h() const override { return h; }
+  //! Friction torques at the last update().
   const Eigen::VectorXd &get_friction() const override { return friction; }
 
   /*!
@@ -145,6 +151,7 @@ public:
   */
   vpColVector inverseKinematics(const vpHomogeneousMatrix &fMc_des, const vpColVector &q_guess,
                                 const IkParameters &params);
+  //! The same with the default IkParameters.
   vpColVector inverseKinematics(const vpHomogeneousMatrix &fMc_des, const vpColVector &q_guess)
   {
     return inverseKinematics(fMc_des, q_guess, IkParameters());
@@ -171,7 +178,9 @@ public:
   void setFriction(const Eigen::VectorXd &Fv, const Eigen::VectorXd &Fc);
   //! \f${\bf F}_v, {\bf F}_c\f$ = \e scale times the file's \c damping and \c frictionloss.
   void setFrictionScale(double scale);
+  //! Viscous friction coefficients \f${\bf F}_v\f$ (N·m·s/rad).
   const Eigen::VectorXd &getViscousFriction() const { return Fv; }
+  //! Coulomb friction torques \f${\bf F}_c\f$ (N·m).
   const Eigen::VectorXd &getCoulombFriction() const { return Fc; }
 
   //! Lower joint limits (rad or m); \f$-\infty\f$ for unlimited joints.
@@ -185,12 +194,12 @@ public:
   //! Name of joint \e i, as in the file.
   std::string getJointName(unsigned int i) const;
   /*!
-    Joint positions (rad or m) of the MJCF keyframe \e name (\c <keyframe><key name=... qpos=.../>).
+    Joint positions (rad or m) of the MJCF keyframe \e name (<tt>\<keyframe\>\<key name=... qpos=.../\></tt>).
     \exception vpException::badValue : No such keyframe.
   */
   vpColVector getKeyframe(const std::string &name) const;
   /*!
-    Values of the MJCF custom numeric \e name (\c <custom><numeric name=... data=.../>).
+    Values of the MJCF custom numeric \e name (<tt>\<custom\>\<numeric name=... data=.../\></tt>).
     \exception vpException::badValue : No such numeric.
   */
   vpColVector getNumeric(const std::string &name) const;

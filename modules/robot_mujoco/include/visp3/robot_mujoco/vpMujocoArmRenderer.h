@@ -82,7 +82,9 @@ public:
 
   //! Number of joint positions of the model (the size setJointPositions() expects).
   unsigned int nq() const;
+  //! Width of the pictures (px).
   unsigned int getWidth() const { return m_width; }
+  //! Height of the pictures (px).
   unsigned int getHeight() const { return m_height; }
 
   /*!
@@ -127,13 +129,18 @@ public:
   void addFrame(const vpHomogeneousMatrix &bMf, double axis_length);
   /*!
     Adds a line from \e b_p1 to \e b_p2 (base frame, m), unlit: it keeps its colour whatever the light.
+    \param b_p1 [in] : First end, in the base frame (m).
+    \param b_p2 [in] : Second end, in the base frame (m).
+    \param color [in] : Its colour.
     \param width [in] : Its width on the picture (pixels), > 0.
     \exception vpException::badValue : Non-finite point or bad width.
   */
   void addLine(const vpTranslationVector &b_p1, const vpTranslationVector &b_p2, const vpColor &color, double width);
   /*!
     Adds a thin square plate in the \f$(x, y)\f$ plane of \e bMo, centred on its origin.
+    \param bMo [in] : Pose of the plate in the base frame.
     \param side [in] : Side of the square (m), > 0.
+    \param color [in] : Its colour.
     \exception vpException::badValue : Non-finite pose or bad side.
   */
   void addSquare(const vpHomogeneousMatrix &bMo, double side, const vpColor &color);

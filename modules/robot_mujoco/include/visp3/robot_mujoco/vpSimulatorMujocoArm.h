@@ -94,11 +94,13 @@
 class VISP_EXPORT vpSimulatorMujocoArm : public vpRobotSimulator
 {
 public:
+  //! What the last command drives.
   enum vpControlMode {
     TORQUE_CONTROL,          //!< setTorque(): joint torques (N·m) held until the next command
     JOINT_VELOCITY_CONTROL,  //!< setVelocity(vpRobot::JOINT_STATE, dq): internal velocity loop
     CAMERA_VELOCITY_CONTROL, //!< setVelocity(vpRobot::CAMERA_FRAME, v): camera twist (m/s, rad/s) in the camera frame
   };
+  //! How the plant's joint friction is simulated (see the class description).
   enum vpFrictionMode {
     FRICTION_EXPLICIT, //!< \f${\bf F}_v\dot\theta + {\bf F}_c\,\mathrm{sign}(\dot\theta)\f$ applied each step
     FRICTION_MUJOCO    //!< MuJoCo joint damping and frictionloss constraint
@@ -135,10 +137,12 @@ public:
   vpSimulatorMujocoArm(const vpSimulatorMujocoArm &) = delete;
   vpSimulatorMujocoArm &operator=(const vpSimulatorMujocoArm &) = delete;
 
+  //! Number of joints.
   unsigned int nq() const { return n; }
 
   //! Physics time step (s), > 0; default 1e-3.
   void setTimeStep(double dt);
+  //! Physics time step (s).
   double getTimeStep() const { return m->opt.timestep; }
   //! Simulated time since construction or the last setState() (s).
   double getTime() const { return d->time; }
@@ -152,7 +156,9 @@ public:
   void setJointPositions(const vpColVector &q);
   //! Sets the velocities, keeping the positions.
   void setJointVelocities(const vpColVector &dq);
+  //! Joint positions (rad).
   vpColVector getJointPositions() const;
+  //! Joint velocities (rad/s).
   vpColVector getJointVelocities() const;
   //! Joint accelerations (rad/s²) that the last step() integrated.
   vpColVector getJointAccelerations() const;
@@ -178,15 +184,18 @@ public:
     (\e vel = camera twist \f$(\upsilon, \omega)\f$ in the camera frame, m/s and rad/s, size 6);
     vpRobot::END_EFFECTOR_FRAME (the end-effector twist in its own frame); vpRobot::REFERENCE_FRAME (the camera twist
     expressed in the base frame, about the camera origin).
+    \param vel [in] : The velocity in that frame, held until the next command.
     \exception vpException::badValue, vpException::dimensionError : Other frame, wrong size, non-finite value.
   */
   void setVelocity(const vpRobot::vpControlFrameType frame, const vpColVector &vel) override;
+  //! What the last command drives.
   vpControlMode getControlMode() const { return mode; }
   /*!
     Current velocity: joint velocities (vpRobot::JOINT_STATE) or the twist of the camera (vpRobot::CAMERA_FRAME,
     vpRobot::REFERENCE_FRAME) or of the end-effector (vpRobot::END_EFFECTOR_FRAME), in the frame of setVelocity().
   */
   void getVelocity(const vpRobot::vpControlFrameType frame, vpColVector &vel);
+  //! The velocity of getVelocity(frame, vel), returned.
   vpColVector getVelocity(const vpRobot::vpControlFrameType frame);
 
   /*! \name vpRobot interface */
@@ -230,17 +239,22 @@ public:
   void setTorqueLimits(const vpColVector &tau_max);
   //! Speed limits (rad/s), > 0, size nq(); default from the file.
   void setVelocityLimits(const vpColVector &dq_max);
+  //! Torque limits (N·m) of the plant.
   vpColVector getTorqueLimits() const;
+  //! Speed limits (rad/s) of the plant.
   vpColVector getVelocityLimits() const;
   //! Gain \f$k_v\f$ (1/s) of the internal velocity loop; must satisfy \f$k_v\,\Delta t < 1\f$.
   void setVelocityLoopGain(double kv);
   //! Damping of the pseudo-inverse of CAMERA_VELOCITY_CONTROL (default 1e-3).
   void setCameraVelocityDamping(double lambda);
+  //! How the friction is simulated; default FRICTION_EXPLICIT.
   void setFrictionMode(vpFrictionMode friction_mode);
   //! Plant friction \f${\bf F}_v\f$ (N·m·s/rad), \f${\bf F}_c\f$ (N·m); default the file's damping and frictionloss.
   void setFriction(const vpColVector &Fv, const vpColVector &Fc);
 
+  //! Counters and flags of the limits since construction or resetLimitStatus().
   const vpLimitStatus &getLimitStatus() const { return status; }
+  //! Zeroes the counters and peaks of getLimitStatus().
   void resetLimitStatus();
 
   /*!
@@ -253,8 +267,11 @@ public:
 
   //! The plant's exact model (same file, unperturbed), used by the internal velocity loop and the IK.
   vpMujocoArmModel &getModel() { return model; }
+  //! The plant's exact model, read-only.
   const vpMujocoArmModel &getModel() const { return model; }
+  //! MuJoCo's model of the plant, read-only.
   const mjModel *getMjModel() const { return m; }
+  //! MuJoCo's state of the plant, read-only.
   const mjData *getMjData() const { return d; }
 
 private:

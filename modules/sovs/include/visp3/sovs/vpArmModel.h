@@ -34,7 +34,9 @@
 class VISP_EXPORT vpArmModel
 {
 public:
+  //! A 6 x nq() matrix: a camera Jacobian.
   typedef Eigen::Matrix<double, 6, Eigen::Dynamic> Matrix6X;
+  //! A camera twist or acceleration (linear, angular).
   typedef Eigen::Matrix<double, 6, 1> Vector6;
   //! A read-only joint vector: binds to an Eigen::VectorXd or to an Eigen::Map of a vpColVector without a copy.
   typedef Eigen::Ref<const Eigen::VectorXd> ConstVectorRef;
@@ -46,11 +48,18 @@ public:
   //! Evaluates the model at joint positions \e q (rad) and velocities \e dq (rad/s), both of size nq().
   virtual void update(const ConstVectorRef &q, const ConstVectorRef &dq) = 0;
 
+  //! Camera pose in the base frame at the last update().
   virtual vpHomogeneousMatrix get_fMc() const = 0;
+  //! Camera Jacobian \f${^c}{\bf J}_c\f$ (6 x nq()) in the camera frame at the last update().
   virtual const Matrix6X &get_cJc() const = 0;
+  //! Drift \f${\bf a}(\ddot\theta = 0)\f$: the classical camera acceleration (m/s², rad/s²) at zero joint acceleration,
+  //! camera frame.
   virtual const Vector6 &get_c_a_drift() const = 0;
+  //! Joint-space inertia matrix \f${\bf M}(\theta)\f$ (nq() x nq()).
   virtual const Eigen::MatrixXd &get_M() const = 0;
+  //! Bias forces \f${\bf C}\dot\theta + {\bf G}\f$ (N·m).
   virtual const Eigen::VectorXd &get_h() const = 0;
+  //! Friction torques \f${\bf F}_v\dot\theta + {\bf F}_c\,\mathrm{sign}(\dot\theta)\f$ (N·m).
   virtual const Eigen::VectorXd &get_friction() const = 0;
 };
 

@@ -77,6 +77,8 @@ public:
   //! Tells the vpServoSecondOrder tasks that still use the feature that it is gone.
   virtual ~vpBasicFeatureSecondOrder();
 
+  //! Interaction matrix \f${\bf L}_s\f$ of the selected components, as vpBasicFeature::interaction() gives it to
+  //! vpServo.
   vpMatrix interaction(unsigned int select = FEATURE_ALL) override;
   //! \f$\dot{\bf L}_s\f$ for the camera twist \e v (m/s, rad/s), the desired frame at rest.
   vpMatrix interactionDerivative(const vpColVector &v, unsigned int select = FEATURE_ALL);

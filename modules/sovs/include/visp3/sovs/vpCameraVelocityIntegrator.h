@@ -49,6 +49,7 @@ public:
   void reset(const vpColVector &v0);
   //! Sets the commanded twist to zero.
   void reset();
+  //! Camera twist (m/s, rad/s) after the last integrate().
   const vpColVector &getVelocity() const { return v; }
 
 private:

@@ -60,6 +60,7 @@
 class VISP_EXPORT vpComputedTorque
 {
 public:
+  //! A read-only joint vector, bound without a copy (as vpArmModel::ConstVectorRef).
   typedef Eigen::Ref<const Eigen::VectorXd> ConstVectorRef;
 
   //! \param model [in] : The controller's model of the arm; kept by reference.
@@ -120,6 +121,7 @@ public:
   double getLastScale() const { return last_scale; }
   //! Number of compute() calls whose acceleration the limits-aware mapping scaled down.
   unsigned long getScaledSteps() const { return scaled_steps; }
+  //! The controller's model of the arm, given to the constructor.
   vpArmModel &getModel() { return model; }
 
 private:

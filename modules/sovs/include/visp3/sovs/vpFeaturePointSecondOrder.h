@@ -48,8 +48,10 @@ int main()
 class VISP_EXPORT vpFeaturePointSecondOrder : public vpBasicFeatureSecondOrder
 {
 public:
+  //! A point at the origin of the image plane, at depth 1 m.
   vpFeaturePointSecondOrder();
 
+  //! From the normalised image coordinates \e x, \e y and the depth \e Z (m, > 0).
   vpFeaturePointSecondOrder &buildFrom(double x, double y, double Z);
 
   void computeInteraction(const Twist &v, unsigned int select, InteractionBlock L,
@@ -57,23 +59,35 @@ public:
   //! True if \e other is a vpFeaturePointSecondOrder (or derived).
   bool hasSameTypeAs(const vpBasicFeatureSecondOrder &other) const override;
 
+  //! Draws the point as a cross in the image, with the intrinsics \e cam.
   void display(const vpCameraParameters &cam, const vpImage<unsigned char> &I, const vpColor &color = vpColor::green,
                unsigned int thickness = 1) const override;
+  //! Draws the point as a cross in the image, with the intrinsics \e cam.
   void display(const vpCameraParameters &cam, const vpImage<vpRGBa> &I, const vpColor &color = vpColor::green,
                unsigned int thickness = 1) const override;
+  //! A new point feature (as vpBasicFeature::duplicate()).
   vpFeaturePointSecondOrder *duplicate() const override;
+  //! Two components, the point at the origin at depth 1 m.
   void init() override;
+  //! Prints the selected components on std::cout.
   void print(unsigned int select = FEATURE_ALL) const override;
 
+  //! Normalised image coordinate x.
   double get_x() const { return s[0]; }
+  //! Normalised image coordinate y.
   double get_y() const { return s[1]; }
   //! Depth of the point in the camera frame (m).
   double get_Z() const { return Z; }
+  //! Sets the normalised image coordinate x.
   void set_x(double x);
+  //! Sets the normalised image coordinate y.
   void set_y(double y);
+  //! Sets the depth (m, > 0).
   void set_Z(double Z);
 
+  //! Selector of x for vpServo::addFeature() and interaction().
   static unsigned int selectX();
+  //! Selector of y.
   static unsigned int selectY();
 
 private:

@@ -80,12 +80,18 @@ public:
     cRcd  //!< \f${^{c}}{\bf R}_{c^*}\f$: its inverse.
   } vpFeatureQuaternionRotationRepresentationType;
 
+  //! Feature of \f${^{c^*}}{\bf R}_c\f$ (cdRc), at the identity until buildFrom().
   vpFeatureQuaternion();
+  //! Feature of the rotation type \e r, at the identity until buildFrom().
   explicit vpFeatureQuaternion(vpFeatureQuaternionRotationRepresentationType r);
 
+  //! From the rotation matrix of the feature's type (\f${^{c^*}}{\bf R}_c\f$ or \f${^{c}}{\bf R}_{c^*}\f$).
   vpFeatureQuaternion &buildFrom(const vpRotationMatrix &R);
+  //! From the rotation part of \e M (\f${^{c^*}}{\bf M}_c\f$ or \f${^{c}}{\bf M}_{c^*}\f$).
   vpFeatureQuaternion &buildFrom(const vpHomogeneousMatrix &M);
+  //! From a unit quaternion (badValue otherwise), turned to \f$q_0 \geq 0\f$.
   vpFeatureQuaternion &buildFrom(const vpQuaternionVector &q);
+  //! From a unit quaternion \f$(q_0, q_1, q_2, q_3)\f$ (badValue otherwise), turned to \f$q_0 \geq 0\f$.
   vpFeatureQuaternion &buildFrom(double q0, double q1, double q2, double q3);
 
   void computeInteraction(const Twist &v, unsigned int select, InteractionBlock L,
@@ -98,24 +104,37 @@ public:
   //! True if \e other is a vpFeatureQuaternion (or derived) of the same rotation type.
   bool hasSameTypeAs(const vpBasicFeatureSecondOrder &other) const override;
 
+  //! Draws nothing: a rotation has no image (as vpFeatureThetaU).
   void display(const vpCameraParameters &cam, const vpImage<unsigned char> &I, const vpColor &color = vpColor::green,
                unsigned int thickness = 1) const override;
+  //! Draws nothing: a rotation has no image (as vpFeatureThetaU).
   void display(const vpCameraParameters &cam, const vpImage<vpRGBa> &I, const vpColor &color = vpColor::green,
                unsigned int thickness = 1) const override;
+  //! A new feature of the same type and rotation type, at the identity (as vpBasicFeature::duplicate()).
   vpFeatureQuaternion *duplicate() const override;
+  //! Three components, at the identity.
   void init() override;
+  //! Prints the selected components on std::cout.
   void print(unsigned int select = FEATURE_ALL) const override;
 
   //! Scalar part \f$q_0 \geq 0\f$ of the represented quaternion.
   double get_q0() const { return q0; }
+  //! Vector part \f$q_1\f$, the first component of \e s.
   double get_q1() const { return s[0]; }
+  //! Vector part \f$q_2\f$.
   double get_q2() const { return s[1]; }
+  //! Vector part \f$q_3\f$.
   double get_q3() const { return s[2]; }
+  //! The rotation the feature represents.
   vpFeatureQuaternionRotationRepresentationType getFeatureQuaternionType() const { return rotation; }
+  //! Changes the rotation the feature represents; rebuild it afterwards.
   void setFeatureQuaternionType(vpFeatureQuaternionRotationRepresentationType r);
 
+  //! Selector of \f$q_1\f$ for vpServo::addFeature() and interaction().
   static unsigned int selectQ1();
+  //! Selector of \f$q_2\f$.
   static unsigned int selectQ2();
+  //! Selector of \f$q_3\f$.
   static unsigned int selectQ3();
 
 private:

@@ -91,11 +91,16 @@ public:
     cMo   //!< \f${^{c}}{\bf t}_o\f$, from \f${^{c}}{\bf M}_o\f$.
   } vpFeatureTranslationRepresentationType;
 
+  //! Feature of \f${^{c^*}}{\bf t}_c\f$ (cdMc), zero until buildFrom().
   vpFeatureTranslationSecondOrder();
+  //! Feature of the representation type \e r, zero until buildFrom().
   explicit vpFeatureTranslationSecondOrder(vpFeatureTranslationRepresentationType r);
 
+  //! From the pose of the feature's type (\f${^{c^*}}{\bf M}_c\f$, \f${^{c}}{\bf M}_{c^*}\f$ or \f${^{c}}{\bf M}_o\f$).
   vpFeatureTranslationSecondOrder &buildFrom(const vpHomogeneousMatrix &M);
+  //! From the translation and the rotation of that pose.
   vpFeatureTranslationSecondOrder &buildFrom(const vpTranslationVector &t, const vpRotationMatrix &R);
+  //! From the translation (m) and the rotation matrix of that pose.
   vpFeatureTranslationSecondOrder &buildFrom(double tx, double ty, double tz, const double R[3][3]);
 
   void computeInteraction(const Twist &v, unsigned int select, InteractionBlock L,
@@ -108,12 +113,17 @@ public:
   //! True if \e other is a vpFeatureTranslationSecondOrder (or derived) of the same representation type.
   bool hasSameTypeAs(const vpBasicFeatureSecondOrder &other) const override;
 
+  //! Draws nothing: a 3D translation has no image (as vpFeatureTranslation).
   void display(const vpCameraParameters &cam, const vpImage<unsigned char> &I, const vpColor &color = vpColor::green,
                unsigned int thickness = 1) const override;
+  //! Draws nothing: a 3D translation has no image (as vpFeatureTranslation).
   void display(const vpCameraParameters &cam, const vpImage<vpRGBa> &I, const vpColor &color = vpColor::green,
                unsigned int thickness = 1) const override;
+  //! A new feature of the same type and representation type, zero (as vpBasicFeature::duplicate()).
   vpFeatureTranslationSecondOrder *duplicate() const override;
+  //! Three components, zero.
   void init() override;
+  //! Prints the selected components on std::cout.
   void print(unsigned int select = FEATURE_ALL) const override;
 
   /*!
@@ -122,14 +132,22 @@ public:
     buildFrom() for them.
   */
   vpFeatureTranslationSecondOrder &set_t(double tx, double ty, double tz);
+  //! Translation along x (m).
   double get_Tx() const { return s[0]; }
+  //! Translation along y (m).
   double get_Ty() const { return s[1]; }
+  //! Translation along z (m).
   double get_Tz() const { return s[2]; }
+  //! The translation the feature represents.
   vpFeatureTranslationRepresentationType getFeatureTranslationType() const { return translation; }
+  //! Changes the translation the feature represents; rebuild it afterwards.
   void setFeatureTranslationType(vpFeatureTranslationRepresentationType r);
 
+  //! Selector of \f$t_x\f$ for vpServo::addFeature() and interaction().
   static unsigned int selectTx();
+  //! Selector of \f$t_y\f$.
   static unsigned int selectTy();
+  //! Selector of \f$t_z\f$.
   static unsigned int selectTz();
 
 private:

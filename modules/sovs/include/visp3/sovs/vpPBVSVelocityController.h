@@ -57,7 +57,9 @@ class VISP_EXPORT vpPBVSVelocityController
 {
 public:
   // The fixed underlying types make any int a valid value, so that the constructor can refuse an unknown one.
+  //! The law: FIRST_ORDER, ViSP's vpServo (25); SECOND_ORDER, vpServoSecondOrder (20) integrated.
   typedef enum : int { FIRST_ORDER, SECOND_ORDER } vpLawType;
+  //! The translation feature, with the quaternion of \f${^{c^*}}{\bf R}_c\f$.
   typedef enum : int {
     TRANSLATION_CDMC, //!< \f${^{c^*}}{\bf t}_c\f$: the paper's \f${\bf L}_s^1\f$
     TRANSLATION_CMO   //!< \f${^{c}}{\bf t}_o\f$: the paper's \f${\bf L}_s^2\f$
@@ -83,6 +85,7 @@ public:
   void setErrorDerivative(vpServoSecondOrder::vpErrorDerivativeType type, double dt = 0.);
   //! Time constant \f$\tau > 0\f$ (s) of the decay to rest while the measurement is missing (default 0.2 s).
   void setStopTimeConstant(double tau);
+  //! Desired pose \f${^{c^*}}{\bf M}_o\f$ of the marker in the camera frame.
   void setDesiredPose(const vpHomogeneousMatrix &cdMo);
   //! Filters the measured pose with vpPoseFilter (off by default); the filter restarts.
   void setPoseFilter(bool enable);
@@ -100,6 +103,7 @@ public:
   //! One control period without a measurement: the command decays towards zero.
   const vpColVector &updateWithoutMeasurement(double dt);
 
+  //! Camera velocity command (m/s, rad/s) of the last update.
   const vpColVector &getVelocity() const { return v; }
   //! Error of the last update with a measurement (6 values).
   const vpColVector &getError() const { return e; }
@@ -107,6 +111,7 @@ public:
   const vpColVector &getAcceleration() const { return a; }
   //! True while the last update had no measurement.
   bool isBraking() const { return braking; }
+  //! The law of the constructor.
   vpLawType getLawType() const { return law; }
 
 private:

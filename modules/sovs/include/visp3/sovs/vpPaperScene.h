@@ -71,21 +71,28 @@ public:
   //! Table II: desired (final) camera pose in the base frame.
   static vpHomogeneousMatrix tableII_bMcd();
 
-  //! Image size of the cameras of both sections, in [px].
+  //! Image width of the cameras of both sections, in [px].
   static const unsigned int image_width = 1280;
+  //! Image height of the cameras of both sections, in [px].
   static const unsigned int image_height = 720;
 
   //! The quintic phase \f$p(t)\f$ of (30)-(31), from 0 to \f$2\pi\f$ over [0, \e tf] ([s]), constant outside.
   static double quinticPhase(double t, double tf = 5.);
   /*!
     The desired camera pose of (30)-(31) at time \e t ([s]), starting from \e bMcd0.
-    \param lambda [in] : Radius of the circle, in [m]. \param alpha_deg, beta_deg [in] : Swing of the angles, [deg].
+    \param bMcd0 [in] : Desired camera pose in the base frame at \f$t = 0\f$.
+    \param t [in] : Time, in [s].
+    \param tf [in] : Duration of the motion, in [s]; the pose is constant after it.
+    \param lambda [in] : Radius of the circle, in [m].
+    \param alpha_deg [in] : Swing of the first angle, in [deg].
+    \param beta_deg [in] : Swing of the second angle, in [deg].
   */
   static vpHomogeneousMatrix trackingPose(const vpHomogeneousMatrix &bMcd0, double t, double tf = 5.,
                                           double lambda = 0.1, double alpha_deg = 5., double beta_deg = 20.);
   /*!
     The motion of the desired camera frame \f$c^*\f$ of trackingPose() at time \e t, for
     vpServoSecondOrder::setDesiredCameraMotion().
+    \param bMcd0, t, tf, lambda, alpha_deg, beta_deg [in] : As for trackingPose().
     \param v_star [out] : Twist of \f$c^*\f$ in \f$c^*\f$ (m/s, rad/s).
     \param a_star [out] : Its classical acceleration in \f$c^*\f$ (m/s², rad/s²): the acceleration of the origin
     of \f$c^*\f$ and its angular acceleration, \f${\bf a}^* = \dot{\bf v}^* - [v^* \times \omega^*;\ 0]\f$.

@@ -113,6 +113,7 @@ public:
     CONSTANT_VELOCITY_OBJECT //!< The object moves; the filter estimates the drift its motion adds to the pose.
   } vpObjectMotionModel;
 
+  //! A filter for an object that moves as \e model says, waiting for its first measurement.
   explicit vpPoseFilter(vpObjectMotionModel model = STATIC_OBJECT);
 
   /*!
@@ -161,6 +162,7 @@ public:
   double getTranslationGain() const { return gain_t; }
   //! Orientation gain \f$k_r\f$ of the last correct().
   double getRotationGain() const { return gain_r; }
+  //! How the object is assumed to move.
   vpObjectMotionModel getObjectMotionModel() const { return model; }
 
 private:

@@ -59,6 +59,7 @@ public:
   */
   explicit vpServoFirstOrderAcceleration(vpServo &task, double gamma = 8.0);
 
+  //! Gain \f$\gamma > 0\f$ (1/s) of (27); badValue otherwise.
   void setGamma(double gamma);
   /*!
     \param enable [in] : true for FOFF (28), false for FO (27).
@@ -72,6 +73,7 @@ public:
     \param mu [in] : Rate \f$\mu \geq 0\f$ (1/s) of PAPER_DECAY; VISP_DECAY uses the task's (vpServo::setMu()).
   */
   void setDecayForm(vpDecayForm form, double mu = 0.);
+  //! The form of (26) in use.
   vpDecayForm getDecayForm() const { return decay_form; }
   //! Forgets the previous velocity (the next feed-forward term is zero) and, for PAPER_DECAY, \f${\bf e}(0)\f$.
   void reset();
@@ -86,7 +88,9 @@ public:
   const vpColVector &getVelocity() const { return v; }
   //! Feed-forward term \f${\bf a}_{ff}\f$ at the last call (zero for FO).
   const vpColVector &getFeedForward() const { return a_ff; }
+  //! Gain \f$\gamma\f$ (1/s).
   double getGamma() const { return gamma; }
+  //! True for FOFF (28).
   bool hasFeedForward() const { return feedforward; }
 
 private:

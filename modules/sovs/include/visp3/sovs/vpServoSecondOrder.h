@@ -183,6 +183,8 @@ public:
   //! Adds a feature whose desired value is zero.
   void addFeature(vpBasicFeatureSecondOrder &s, unsigned int select = vpBasicFeature::FEATURE_ALL);
 
+  //! Which \f${\bf L}_s\f$ the law inverts: vpServo::CURRENT, DESIRED or MEAN (default CURRENT); others are refused
+  //! (badValue).
   void setInteractionMatrixType(const vpServo::vpServoIteractionMatrixType &type);
   /*!
     \param kp [in] : Proportional gain \f$k_p \geq 0\f$ (1/s²). The paper uses 11.56.
@@ -228,14 +230,19 @@ public:
   //! Same as computeControlLaw(const vpColVector &), writing into \e a (resized to 6 if needed) without allocating.
   void computeControlLaw(const vpColVector &v, vpColVector &a);
 
+  //! Dimension of the task: the number of selected feature components.
   unsigned int getDimension() const { return dim; }
+  //! Error \f${\bf e} = {\bf s} - {\bf s}^*\f$ of the last call, through each feature's error(s*, select).
   vpColVector getError() const;
+  //! Estimate of \f$\dot{\bf e}\f$ used at the last call.
   vpColVector getErrorDerivative() const;
   //! ERROR_DERIVATIVE_OBSERVER's estimate \f$\hat d\f$ of the last call (task dimension, zero otherwise).
   vpColVector getObserverDisturbance() const;
   //! The desired-motion part \f$-{\bf d}^*\f$ of \f$\ddot{\bf s}^*\f$ fed forward at the last call.
   vpColVector getDesiredMotionFeedForward() const;
+  //! True once setDesiredCameraMotion() was called.
   bool hasDesiredCameraMotion() const { return motionSet; }
+  //! Bandwidth \f$\omega_o\f$ (rad/s) of ERROR_DERIVATIVE_OBSERVER.
   double getObserverBandwidth() const { return omega_o; }
   //! Current \f${\bf L}_s\f$ of the last call.
   vpMatrix getInteractionMatrix() const;
@@ -243,13 +250,20 @@ public:
   vpMatrix getInteractionMatrixEstimate() const;
   //! \f$\dot{\widehat{\bf L}}_s\f$ of the last call.
   vpMatrix getInteractionMatrixDerivative() const;
+  //! \f$\widehat{\bf L}_s^+\f$ of the last call.
   vpMatrix getPseudoInverse() const;
+  //! Rank of \f$\widehat{\bf L}_s\f$ at the last call.
   unsigned int getRank() const { return rank; }
+  //! Proportional gain \f$k_p\f$ (1/s²).
   double getKp() const { return kp; }
+  //! Derivative gain \f$k_d\f$ (1/s).
   double getKd() const { return kd; }
+  //! Estimator of \f$\dot{\bf e}\f$ in use.
   vpErrorDerivativeType getErrorDerivativeType() const { return edotType; }
+  //! Which \f${\bf L}_s\f$ the law inverts.
   vpServo::vpServoIteractionMatrixType getInteractionMatrixType() const { return lType; }
 
+  //! Prints the task: dimension, gains, interaction matrix type, estimator of \f$\dot{\bf e}\f$ and desired motion.
   void print(std::ostream &os = std::cout) const;
 
 private:

@@ -95,9 +95,13 @@ public:
   const vpHomogeneousMatrix &getMeasured_cMo() const { return m_cMo_measured; }
   //! Black-border corners of the last frame where the tag was seen, ViSP pixel convention, detector order.
   const std::vector<vpImagePoint> &getCorners() const { return m_corners; }
+  //! Outcome of the last track().
   vpTagStatus getStatus() const { return m_status; }
+  //! True once a pose was accepted since construction or reset().
   bool hasPose() const { return m_hasPose; }
+  //! Jumps rejected in a row since the last accepted pose.
   unsigned int getNbConsecutiveRejections() const { return m_nbRejections; }
+  //! The detector, for settings this class does not wrap.
   vpDetectorAprilTag &getDetector() { return m_detector; }
 
   //! Recompute the pose from corners in ViSP's pixel convention (default on); getCorners() always uses it.
@@ -107,6 +111,7 @@ public:
   void setCameraParameters(const vpCameraParameters &cam);
   void setTagSize(double tagSize);
   void setJumpThresholds(double maxRotationPerFrame, double maxTranslationPerFrame);
+  //! After \e n rejections in a row the next measurement is accepted (default 10; 0: never).
   void setMaxConsecutiveRejections(unsigned int n) { m_maxRejections = n; }
   void setPoseEstimationMethod(vpDetectorAprilTag::vpPoseEstimationMethod method);
   void setQuadDecimate(float quadDecimate);

@@ -60,8 +60,11 @@ public:
   unsigned int getNbCells() const { return blackBorderCells + 2 * m_marginCells; }
   //! Texture side divided by the black-border side: scales a physical tag size to the texture's extent.
   double getExtentRatio() const { return static_cast<double>(getNbCells()) / blackBorderCells; }
+  //! White cells around the black border.
   unsigned int getMarginCells() const { return m_marginCells; }
+  //! Side of one cell, in px.
   unsigned int getPixelsPerBit() const { return m_pixelsPerBit; }
+  //! tag36h11 identifier drawn.
   int getTagId() const { return m_tagId; }
 
 private:
