@@ -20,7 +20,14 @@ if(BUILD_TESTS)
   add_test(NAME servo-pbvs-apriltag-camera
            COMMAND servo-pbvs-apriltag --robot camera-sim --law SO-fd --feature L2 --duration 5 --no-display --check
                    --csv ${CMAKE_CURRENT_BINARY_DIR}/servo-pbvs-apriltag-camera.csv)
-  set_tests_properties(servo-pbvs-apriltag-gen3 servo-pbvs-apriltag-camera PROPERTIES LABELS apps)
+  # A saturation far below the law's speeds acts on every command, and the program says so.
+  add_test(NAME servo-pbvs-apriltag-saturation
+           COMMAND servo-pbvs-apriltag --robot camera-sim --law FO --max-velocity 0.05 30 --duration 1 --no-display
+                   --csv ${CMAKE_CURRENT_BINARY_DIR}/servo-pbvs-apriltag-saturation.csv)
+  set_tests_properties(servo-pbvs-apriltag-saturation PROPERTIES PASS_REGULAR_EXPRESSION
+                       "; 20 commands saturated to 0.05 m/s, 30 deg/s")
+  set_tests_properties(servo-pbvs-apriltag-gen3 servo-pbvs-apriltag-camera servo-pbvs-apriltag-saturation
+                       PROPERTIES LABELS apps)
 endif()
 
 if(BUILD_TESTS)

@@ -205,6 +205,9 @@ std::unique_ptr<vpRobot> makeSimulatedRobot(const Options &o)
     return std::unique_ptr<vpRobot>(arm.release());
   }
   std::unique_ptr<vpSimulatorCamera> camera(new vpSimulatorCamera);
+  // Its own saturation (1 m/s, 90 deg/s by default) lifted: servo() saturates the command to --max-velocity.
+  camera->setMaxTranslationVelocity(5.);
+  camera->setMaxRotationVelocity(vpMath::rad(360.));
   camera->setPosition(bMc0);
   camera->setSamplingTime(1. / o.rate);
   return std::unique_ptr<vpRobot>(camera.release());
@@ -301,13 +304,12 @@ bool servo(vpRobot &robot, const Options &o, const vpCameraParameters &cam, bool
                                               : vpServoSecondOrder::ERROR_DERIVATIVE_LV,
                              1. / o.rate);
   vpTagPoseEstimator estimator(o.tag_size, o.tag_id, cam);
-  // The camera twist is saturated as ViSP's robots do (vpRobot::saturateVelocities(), which keeps its direction).
-  robot.setMaxTranslationVelocity(o.max_vt);
-  robot.setMaxRotationVelocity(vpMath::rad(o.max_vr));
+  // The camera twist is saturated as ViSP's robots do (vpRobot::saturateVelocities(), which keeps its direction),
+  // before it is sent and logged; a real robot keeps its own saturation besides.
   vpColVector v_max(6);
   for (unsigned int i = 0; i < 3; ++i) {
-    v_max[i] = robot.getMaxTranslationVelocity();
-    v_max[i + 3] = robot.getMaxRotationVelocity();
+    v_max[i] = o.max_vt;
+    v_max[i + 3] = vpMath::rad(o.max_vr);
   }
   robot.setRobotState(vpRobot::STATE_VELOCITY_CONTROL);
 
