@@ -1,6 +1,6 @@
 // Through the installed headers and libraries: a second-order PBVS step (prints the first acceleration command), a
-// user's feature overriding error() gives the same error in vpServo and vpServoSecondOrder, and the simulated Gen3 is
-// driven as a plain ViSP robot.
+// user's feature overriding error() gives the same error in vpServo and vpServoSecondOrder, the tag pose estimator
+// refuses a bad id, and the simulated Gen3 is driven as a plain ViSP robot.
 #include <cmath>
 #include <iostream>
 #include <string>
@@ -11,6 +11,7 @@
 #include <visp3/sovs/vpFeatureQuaternion.h>
 #include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
 #include <visp3/sovs/vpServoSecondOrder.h>
+#include <visp3/tag_pose/vpTagPoseEstimator.h>
 #include <visp3/vs/vpServo.h>
 
 namespace
@@ -87,6 +88,18 @@ int main()
 
   if (!sameErrorInBothTasks(cdMc))
     return 1;
+
+  // The tag pose estimator of its own module: a tag36h11 id beyond 586 is a bad value.
+  try {
+    vpTagPoseEstimator estimator(0.06, 587, vpCameraParameters(600., 600., 320., 240.));
+    std::cerr << "vpTagPoseEstimator took the tag id 587" << std::endl;
+    return 1;
+  } catch (const vpException &e) {
+    if (e.getCode() != vpException::badValue) {
+      std::cerr << "vpTagPoseEstimator refused the tag id 587 with code " << e.getCode() << std::endl;
+      return 1;
+    }
+  }
 
   // The installed model file, found from the package's data folder.
   static_assert(std::is_base_of<vpRobot, vpSimulatorMujocoArm>::value, "vpSimulatorMujocoArm must be a vpRobot");
