@@ -1,5 +1,5 @@
 add_executable(servo-pbvs-apriltag main.cpp)
-target_link_libraries(servo-pbvs-apriltag PRIVATE visp_sovs visp_robot_mujoco visp_vision_sim visp_gui visp_io)
+target_link_libraries(servo-pbvs-apriltag PRIVATE visp_sovs visp_robot_mujoco visp_tag_pose visp_vision_sim visp_gui visp_io)
 if(TARGET visp_sensor)
   target_link_libraries(servo-pbvs-apriltag PRIVATE visp_sensor)
 endif()
@@ -20,7 +20,14 @@ if(BUILD_TESTS)
   add_test(NAME servo-pbvs-apriltag-camera
            COMMAND servo-pbvs-apriltag --robot camera-sim --law SO-fd --feature L2 --duration 5 --no-display --check
                    --csv ${CMAKE_CURRENT_BINARY_DIR}/servo-pbvs-apriltag-camera.csv)
-  set_tests_properties(servo-pbvs-apriltag-gen3 servo-pbvs-apriltag-camera PROPERTIES LABELS apps)
+  # A saturation far below the law's speeds acts on every command, and the program says so.
+  add_test(NAME servo-pbvs-apriltag-saturation
+           COMMAND servo-pbvs-apriltag --robot camera-sim --law FO --max-velocity 0.05 30 --duration 1 --no-display
+                   --csv ${CMAKE_CURRENT_BINARY_DIR}/servo-pbvs-apriltag-saturation.csv)
+  set_tests_properties(servo-pbvs-apriltag-saturation PROPERTIES PASS_REGULAR_EXPRESSION
+                       "; 20 commands saturated to 0.05 m/s, 30 deg/s")
+  set_tests_properties(servo-pbvs-apriltag-gen3 servo-pbvs-apriltag-camera servo-pbvs-apriltag-saturation
+                       PROPERTIES LABELS apps)
 endif()
 
 if(BUILD_TESTS)
@@ -32,6 +39,7 @@ if(BUILD_TESTS)
   servo_refuses(law "--law: unknown value 'PID'" --law PID)
   servo_refuses(feature "--feature: unknown value 'L3'" --feature L3)
   servo_refuses(duration "--duration -1 is out of bounds: 0 < T <= 3600" --duration -1)
+  servo_refuses(max-velocity "--max-velocity vr 0 is out of bounds: 0 < vr <= 720" --max-velocity 0.5 0)
   servo_refuses(tag-size "--tag-size 0 is out of bounds: 0.0001 <= size <= 1" --tag-size 0)
   servo_refuses(tag-id "--tag-id 600 is out of bounds: integer 0 to 586" --tag-id 600)
   servo_refuses(kp "--kp -3 is out of bounds: 0 < kp <= 40" --kp -3)
