@@ -32,31 +32,32 @@
   \f$ v_0 = 238.280325 \f$ px. Note the principal point, 122 px above the image centre.
 
   <b>Tag size.</b> The size is the side of the black border in metres (what pose estimation needs); the white margin
-  lies outside it. The default, 0.06 m, is a compromise measured on the paper's Table II camera poses with the tag at
-  (0.39, 0.10, -0.01) m, Rz(180 deg), in the base (camera pose in the base taken as given, RPY read as extrinsic
-  XYZ, which reproduces the table's \f$ {}^{c}t_o \f$ within 5 mm):
-  - final pose, \f$ {}^{c^*}t_o = (-0.083, 0.018, 0.35) \f$ m: the black border stays in the 1280x720 view up to
-    0.164 m, with a 1-cell margin up to 0.131 m;
-  - initial pose, \f$ {}^{c}t_o = (0.092, 0.101, 0.317) \f$ m: the tag centre projects to \f$ v \approx 657 \f$ px,
-    63 px above the bottom edge, so no tag larger than 0.028 m fits entirely; the Table II start is not a
-    fully visible start at 1280x720 whatever the size (at 640x480 it is, up to 0.033 m).
-  A small tag costs accuracy at range: over the sweep of vpTagPoseEstimator (0.2 to 0.8 m, tilts to 40 deg) the worst
-  rotation error is 9.7 deg for 0.028 m, 3.8 deg for 0.04 m, 0.074 deg for 0.06 m; a 0.08 m tag, at 0.2 m and
-  40 deg of tilt, leaves the 720 px high image. 0.06 m is the size that meets 3 mm / 0.5 deg up to 0.8 m and stays
-  in view from 0.2 m, and keeps the desired view well inside the image. Pass
-  another size to the constructor when a scenario needs it.
+  lies outside it. The default, 0.06 m, suits the paper's Table II (tag at (0.39, 0.10, -0.01) m, Rz(180 deg), in the
+  base):
+  - at the final pose, \f$ {}^{c^*}t_o = (-0.083, 0.018, 0.35) \f$ m, the black border stays in the 1280x720 view
+    for sizes up to 0.164 m, with a margin of one cell up to 0.131 m;
+  - at the initial pose, \f$ {}^{c}t_o = (0.092, 0.101, 0.317) \f$ m, the tag centre projects 63 px above the
+    bottom edge of the image, so no tag larger than 0.028 m is entirely in view there, whatever the size chosen
+    above it (at 640x480 tags up to 0.033 m are);
+  - a smaller tag loses accuracy at range: from 0.2 to 0.8 m and with tilts up to 40 deg, the worst rotation error
+    of vpTagPoseEstimator is 9.7 deg for 0.028 m, 3.8 deg for 0.04 m and 0.074 deg for 0.06 m, while a 0.08 m tag
+    leaves the 720 px high image at 0.2 m and 40 deg of tilt.
+  0.06 m meets 3 mm / 0.5 deg up to 0.8 m and stays in view from 0.2 m. Pass another size to the constructor when a
+  scenario needs it.
 
-  <b>Rendering.</b> vpImageSimulator with bilinear texture interpolation. It maps the 3D corners it is given to the
-  centres of the texture's corner pixels, so an \f$ N \f$-pixel texture spread over the physical square would show
-  its \f$ N \f$ pixels on \f$ N-1 \f$ pixel pitches. The corners passed to it are therefore those of the centres
-  of the corner texels, the physical square shrunk by \f$ (N-1)/N \f$ about its centre; the rendered black border
-  then lands on the projection of getTagCorners(): detected corners are within 0.02 px of it, against 3.5 px at
-  0.2 m without the correction (testSimulatedTagCamera). Bilinear interpolation spreads each texture edge over one
-  texel, which plays the part of the lens blur and carries the sub-pixel edge position; with the default 8 pixels
-  per bit that ramp is 1.5 to 6 px wide over 0.2 to 0.8 m. Coarser (4) or finer (16) textures made the frontal
-  rotation error 6 times larger. setSupersampling() averages f x f sub-pixels instead (area sampling); it did not
-  improve the pose and costs f^2 render time, so it is off by default. Optional Gaussian blur and seeded Gaussian
-  grey-level noise approximate a real sensor.
+  <b>Rendering.</b> The image is vpImageSimulator's, bilinear texture interpolation included, drawn over the pixels
+  the tag can cover only, so that a tag close to the camera costs in proportion to its projected area and not to
+  its bounding box (vpImageSimulator itself is used when a texture corner is behind the camera). vpImageSimulator
+  maps the 3D corners it is given to the centres of the texture's corner pixels, so an \f$ N \f$-pixel texture
+  spread over the physical square would show its \f$ N \f$ pixels on \f$ N-1 \f$ pixel pitches. The corners used
+  are therefore those of the centres of the corner texels, the physical square shrunk by \f$ (N-1)/N \f$ about its
+  centre; the rendered black border then lands on the projection of getTagCorners(), and the detected corners are
+  within 0.02 px of it (3.5 px at 0.2 m without the correction). Bilinear interpolation spreads each texture edge
+  over one texel, which plays the part of the lens blur and carries the sub-pixel edge position; with the default 8
+  pixels per bit that ramp is 1.5 to 6 px wide over 0.2 to 0.8 m, and coarser (4) or finer (16) textures give a
+  frontal rotation error 6 times larger. setSupersampling() averages f x f sub-pixels instead (area sampling); it
+  does not improve the pose and costs f^2 render time, so it is off by default. Optional Gaussian blur and seeded
+  Gaussian grey-level noise approximate a real sensor.
 
   \code
   #include <visp3/vision_sim/vpSimulatedTagCamera.h>
@@ -76,32 +77,53 @@ public:
   static constexpr unsigned int gen3Width = 1280; //!< Gen3 colour stream width used by default, in px.
   static constexpr unsigned int gen3Height = 720; //!< Gen3 colour stream height used by default, in px.
 
+  //! Gen3 wrist colour camera at 1280x720, tag36h11 id 0 of 0.06 m black-border side, 8 texture pixels per bit.
   vpSimulatedTagCamera();
+  /*!
+    A camera of intrinsics \e cam and image size \e width x \e height px seeing the tag36h11 tag \e tagId of
+    black-border side \e tagSize in m, its texture drawn with \e pixelsPerBit texture pixels per bit.
+    Throws vpException::badValue for a size, id or intrinsic out of range.
+  */
   vpSimulatedTagCamera(const vpCameraParameters &cam, unsigned int width, unsigned int height, double tagSize,
                        int tagId = 0, unsigned int pixelsPerBit = 8);
 
+  //! Kinova Gen3 colour camera, 1280x720 stream (ros_kortex_vision calibration, no distortion).
   static vpCameraParameters getGen3ColorCamera720p();
+  //! Throws vpException::badValue, naming \e who, when \e cMo is not finite or not a rigid transformation.
   static void checkPose(const vpHomogeneousMatrix &cMo, const char *who);
 
+  //! Renders into \e I (resized to the camera's image) what the camera sees of the tag at pose \e cMo.
   void acquire(vpImage<unsigned char> &I, const vpHomogeneousMatrix &cMo);
 
+  //! The four corners of the black border in the tag frame, in m: (-s/2, -s/2), (s/2, -s/2), (s/2, s/2), (-s/2, s/2).
   std::vector<vpPoint> getTagCorners() const;
+  //! The projections in px of getTagCorners() at pose \e cMo.
   std::vector<vpImagePoint> projectTagCorners(const vpHomogeneousMatrix &cMo) const;
+  //! True when the tag's face is seen at pose \e cMo with its four corners at least \e borderPixels inside the image.
   bool isTagInView(const vpHomogeneousMatrix &cMo, double borderPixels = 0.0) const;
 
+  //! Grey level of the pixels the tag does not cover (default 128).
   void setBackgroundLevel(unsigned char level) { m_background = level; }
+  //! Gaussian blur of standard deviation \e sigma in px after rendering (0: none, the default).
   void setBlur(double sigma);
+  //! Gaussian grey-level noise of standard deviation \e sigma, from the random stream of \e seed (0: none).
   void setNoise(double sigma, long seed);
+  //! Renders at \e factor times the resolution and averages each block (1: off, the default).
   void setSupersampling(unsigned int factor);
+  //! The supersampling factor (1: off).
   unsigned int getSupersampling() const { return m_supersampling; }
 
   //! Intrinsic parameters of the rendering camera.
   const vpCameraParameters &getCameraParameters() const { return m_cam; }
+  //! Image width in px.
   unsigned int getWidth() const { return m_width; }
+  //! Image height in px.
   unsigned int getHeight() const { return m_height; }
   //! Black-border side in m.
   double getTagSize() const { return m_tagSize; }
+  //! The tag36h11 id drawn.
   int getTagId() const { return m_texture.getTagId(); }
+  //! The texture drawn on the tag.
   const vpAprilTagTexture &getTexture() const { return m_texture; }
 
 private:
