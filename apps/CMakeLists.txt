@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # sovs_add_refusal_test(<name> <target> <expected message> [NO_FILE <path>] <arguments>...): the program refuses the
 # arguments with exit status 1 and an error message that contains the expected text, and creates no <path>.
 set(SOVS_CHECK_REFUSED ${CMAKE_CURRENT_SOURCE_DIR}/check_refused.cmake)

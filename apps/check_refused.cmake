@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Runs EXE with ARGS (a list) and checks that it refuses them: exit status 1, not a crash, and an error message
 # that contains EXPECT (typically the option and its bad value). With NO_FILE, that path must not exist afterwards:
 # the program refused before creating anything.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Helpers for building the sovs modules inside a ViSP source tree, as contrib modules (VISP_CONTRIB_MODULES_PATH set
 # to the sovs "modules" folder). ViSP's own macros (vp_add_module(), vp_add_tests(), ...) define the module; these add
 # what sovs needs on top: GoogleTest and the data folder for the tests.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # sovs_add_module(<name> EXPORT_NAME <n> SOURCES ... DEPENDS ... [EXCLUDE <regex>])
 # Builds library visp_<name> from modules/<name>/src, with public headers in modules/<name>/include, exported
 # as sovs::<EXPORT_NAME> (sovs::<name> when not given). Headers whose path matches EXCLUDE are not installed.

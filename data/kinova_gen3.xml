@@ -1,3 +1,4 @@
+<!-- SPDX-License-Identifier: GPL-3.0-or-later -->
 <!--
   Kinova Gen3 7-DoF, spherical wrist, vision module, no gripper, for the sovs simulations.
   Written for this project from the published figures collected in data/kinova_gen3.md (kinematics and

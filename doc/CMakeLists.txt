@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The documentation (target "doc"): Doxygen over the public headers, the main page and one page per tutorial, with
 # the figures the tutorials make. Any Doxygen warning fails the target.
 set(SOVS_SOURCE_DIR ${PROJECT_SOURCE_DIR})

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Fails when Doxygen wrote any warning.
 file(READ ${LOG} warnings)
 if(NOT warnings STREQUAL "")

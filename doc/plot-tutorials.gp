@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The figures of the tutorial pages, from the CSV files the tutorials write (run in the folder that holds them).
 set datafile separator ','
 set terminal pngcairo size 720,400 font ',10'

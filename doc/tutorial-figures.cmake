@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Runs each tutorial in OUT and draws the figures of the tutorial pages from the CSV files they write.
 file(MAKE_DIRECTORY ${OUT})
 foreach(t ${TUTORIALS})

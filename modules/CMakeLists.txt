@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 add_subdirectory(sovs)
 add_subdirectory(tag_pose)
 if(BUILD_ROBOT_MUJOCO)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Shared by the quick-start scripts: install what is missing, then configure and build.
 # Usage (sourced): sovs_prepare <build-dir> [extra cmake arguments...]
 set -euo pipefail

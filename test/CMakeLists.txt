@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Cross-module tests: comparisons with ViSP's first-order PBVS, allocation checks, the installed package.
 sovs_add_gtest(testCompareFirstOrderPBVS testCompareFirstOrderPBVS.cpp LIBS visp_sovs visp_robot LABELS integration)
 if(BUILD_ROBOT_MUJOCO)
@@ -30,3 +31,7 @@ if(BUILD_ROBOT_MUJOCO)
   endif()
   set_tests_properties(testGen3Soak PROPERTIES TIMEOUT 1200)
 endif()
+
+# Every source file of the tree carries the licence's SPDX line.
+add_test(NAME testSpdxLines COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_spdx.cmake)
+set_tests_properties(testSpdxLines PROPERTIES LABELS integration)

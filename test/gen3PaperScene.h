@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Shared by the torque-level Gen3 tests (testGen3SecondOrderPD, testGen3Soak): the paper's Table I scene and the
 // plant settings of the study, read from vpPaperScene and the model file.
 #ifndef gen3PaperScene_h

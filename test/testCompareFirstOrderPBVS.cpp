@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The ctest comparison against ViSP's first-order PBVS. From the Table I relative pose, on ViSP's vpSimulatorCamera:
 //   1. ViSP's vpServo with vpFeatureTranslation (cdMc) + vpFeatureThetaU (cdRc),
 //   2. ViSP's vpServo with our vpFeatureTranslationSecondOrder (cdMc) + vpFeatureQuaternion (cdRc),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // SO-PBVS (20) through the joint mapping (23) and computed torque (24) on the simulated Gen3, from the Table I
 // start: with the ideal model (controller model = plant file) and no noise, the task error must follow the closed-form
 // solution of the PD dynamics (19), as it does on a free-flying camera, up to the discretisation. With every rate at

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A long run of SO-PBVS on the simulated Gen3 under computed torque, every rate at 1 kHz, with the paper's pose noise
 // (0.5 cm, 0.5 deg) and a desired pose that jumps every 10 s among reachable poses near the Table I goal: no
 // exception, every command and state finite, the quaternion feature of unit norm to 1e-12, every jump converged

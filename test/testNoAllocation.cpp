@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The hot paths must not touch the heap: vpServoSecondOrder (feature updates from a pose, then the non-allocating
 // control law, with every e-dot estimator and the desired camera motion), vpPoseFilter and, with MuJoCo, the 1 kHz
 // torque step (model update, (23)-(24), a plant step). Count every heap allocation while they run.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The paper's section IV with the camera in the loop: at 20 Hz the tag is rendered from the true camera pose,
 // detected, its pose estimated, and vpPBVSVelocityController turns it into a camera velocity for the robot (ViSP's
 // free-flying vpSimulatorCamera, or the simulated Gen3 behind its own velocity controller). Checked: convergence from

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The numbered tutorials, from the free-flying camera to the torque-controlled arm. Each runs headless under ctest
 # and exits with failure when its servo does not converge.
 file(GLOB SOVS_TUTORIALS CONFIGURE_DEPENDS tutorial-*.cpp)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 //! \example tutorial-01-so-pbvs-camera.cpp
 //! Second-order PBVS on ViSP's free-flying camera: the quaternion features, the acceleration law (20), and its
 //! integration into the velocity commands that vpSimulatorCamera (like any velocity-controlled robot) accepts.

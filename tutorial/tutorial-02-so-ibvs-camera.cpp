@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 //! \example tutorial-02-so-ibvs-camera.cpp
 //! Second-order IBVS on four image points with ViSP's free-flying camera, for each of the three interaction matrix
 //! choices of the paper: current (G1), desired (G2) and mean (G3).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 //! \example tutorial-03-so-pbvs-gen3-torque.cpp
 //! Second-order PBVS at torque level on the simulated Kinova Gen3: the camera acceleration of (20) becomes joint
 //! accelerations (23) and joint torques by computed torque (24), which MuJoCo applies to the arm.

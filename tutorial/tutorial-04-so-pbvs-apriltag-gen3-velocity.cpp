@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 //! \example tutorial-04-so-pbvs-apriltag-gen3-velocity.cpp
 //! Vision in the loop at velocity level, as on the real Gen3 (the paper's section IV): a tag36h11 marker is
 //! rendered from the camera pose, ViSP detects it and estimates its pose, and the second-order PBVS acceleration is

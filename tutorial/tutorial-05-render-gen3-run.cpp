@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 //! \example tutorial-05-render-gen3-run.cpp
 //! Pictures of a run, without a display: the second-order PBVS of tutorial 03 on the simulated Gen3, rendered by
 //! MuJoCo offscreen (EGL) 25 times per second of simulated time, with the desired camera pose drawn as a frame.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Position-based visual servoing on an AprilTag for a robot that takes camera-frame velocity commands, with the
 // first- or second-order law of vpPBVSVelocityController (the paper's section IV). The loop is that of ViSP's
 // servoFrankaPBVS and servoAfma6AprilTagPBVS examples: grab, detect, estimate cMo, compute v, send it, log.

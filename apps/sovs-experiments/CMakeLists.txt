@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The option parser on its own, so that test/fuzz can drive it.
 add_library(sovs-experiments-options STATIC options.cpp study.cpp)
 target_link_libraries(sovs-experiments-options PUBLIC visp_core)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Gen3 of the study: its speed limits, its initial posture, its null-space objective, and what each run reports
 // of the limits it reached.
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*
   Cost of one 1280x720 video frame of a run, composed from its CSV: the arm rendered by vpMujocoArmRenderer with its
   decorations, the camera's view (the rendered tag for section IV) and the strip of plots. The runs are made once by

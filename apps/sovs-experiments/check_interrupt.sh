@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Stops sovs-experiments with a signal once its first run has its metrics row, then checks what it leaves: the exit
 # status 128 + signal, no half-written time series (*.part), a metrics row for every time series, and a report that
 # says the study was interrupted and names every run it did not make.

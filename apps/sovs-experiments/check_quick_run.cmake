@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Runs sovs-experiments on two scenarios twice with the same seed and checks metrics.csv; every output file of the
 # two runs (metrics.csv, each run's CSV, report.md) must be byte-identical.
 file(REMOVE_RECURSE ${WORK_DIR})

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Makes FULL, a file of the output folder DIR, a link to /dev/full (a full disk), then checks as check_refused.cmake
 # that the program fails with a message naming that file.
 file(REMOVE_RECURSE ${DIR})

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 //! \example sovs-experiments
 //! The paper's simulation study in one command: every scenario, controller, feature, e-dot estimator and noise
 //! condition of section III (and the vision-in-the-loop runs of section IV), with metrics, figures and a report.

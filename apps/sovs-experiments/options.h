@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The command line of sovs-experiments: every option, its bounds and its help line in one table (options.cpp).
 #ifndef sovs_options_h
 #define sovs_options_h

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Planning of the runs, metrics.csv, the gnuplot figures and report.md.
 #ifndef sovs_output_h
 #define sovs_output_h

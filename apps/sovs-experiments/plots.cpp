@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Figures in the manner of the paper's Figs. 2-4: for each comparison, noise-free and noisy side by side; in each,
 // torque norm, image-plane trajectories and 3D camera path (first column), error, camera velocity and acceleration
 // (second column). Drawn by gnuplot from the per-run CSV files.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Records one run: the time series written to its CSV file, and the metrics of metrics.csv.
 #ifndef sovs_recorder_h
 #define sovs_recorder_h

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // report.md: the metrics table and each qualitative claim of the paper's sections III and IV, marked reproduced or
 // not from the measured figures. A claim whose runs are missing from the selection is marked "not run".
 #include <algorithm>

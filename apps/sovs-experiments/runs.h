@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // One run of the study: the torque-level simulation of section III and the vision-in-the-loop runs of section IV.
 #ifndef sovs_runs_h
 #define sovs_runs_h

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The scenes of the paper's sections III and IV: where the object is, where the camera starts, where it must go.
 #ifndef sovs_scenarios_h
 #define sovs_scenarios_h

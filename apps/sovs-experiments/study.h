@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Shared types of the sovs-experiments application: what a run is, the options, and what a run measures.
 #ifndef sovs_study_h
 #define sovs_study_h

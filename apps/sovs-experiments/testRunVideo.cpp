@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*
   Videos of the study's runs, made headless: sovs-experiments --video on a short section III run, checked with
   ffprobe and on the decoded frames; a section IV video shows the rendered tag; bad input gives a coded exception or

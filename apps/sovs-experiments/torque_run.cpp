@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Section III on a physics engine: the controller's pose measurement and visual law at the servo rate, the joint
 // mapping (23) and computed torque (24) at the torque rate, MuJoCo at the physics rate.
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A video frame is 1280x720: on the left (640x540) the Gen3 rendered by vpMujocoArmRenderer from the logged joint
 // positions, with the desired and current camera frames and the camera's path; on the right the run's name, the
 // time and the camera's view (640x360, the 1280x720 camera at half size); below (1280x180) the position error, the

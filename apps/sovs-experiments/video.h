@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Videos of the runs, made from a run's CSV time series: the arm rendered by MuJoCo, the camera's view and a strip
 // with the error and the torque norm. Nothing here runs unless a video is asked for.
 #ifndef sovs_video_h

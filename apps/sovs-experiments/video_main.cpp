@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 //! \example sovs-video
 //! The video of a run of sovs-experiments already on disk, made from its CSV time series: the arm, the camera's view
 //! and the error strip, as sovs-experiments --video makes them after each run.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The video entry points of a build without the arm renderer: they say what is missing.
 #include "video.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Section IV with the camera in the loop: at each servo period the marker is rendered from the true camera pose,
 // detected and its pose estimated by ViSP; PBVS turns that pose into a camera velocity command for the robot's own
 // velocity controller (the Gen3 in MuJoCo, or ViSP's vpSimulatorCamera).

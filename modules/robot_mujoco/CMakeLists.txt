@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The MuJoCo-backed arm: the controller's model of a serial arm and the simulated plant.
 # Standalone or inside a ViSP source tree as a contrib module (see modules/sovs/CMakeLists.txt).
 if(COMMAND vp_add_module)

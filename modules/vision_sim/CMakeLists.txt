@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The rendered AprilTag camera: the images a wrist camera would deliver of a tag36h11 marker.
 # Standalone or inside a ViSP source tree as a contrib module (see modules/sovs/CMakeLists.txt).
 if(COMMAND vp_add_module)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # A user's project: finds the installed sovs package and links its imported target.
 cmake_minimum_required(VERSION 3.16)
 project(sovs_downstream LANGUAGES CXX)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Installs the build tree at SOVS_BINARY_DIR into a scratch prefix, then configures, builds and runs the downstream
 # project in DOWNSTREAM_SOURCE_DIR against it.
 set(prefix ${WORK_DIR}/prefix)

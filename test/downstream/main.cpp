@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Through the installed headers and libraries: a second-order PBVS step (prints the first acceleration command), a
 // user's feature overriding error() gives the same error in vpServo and vpServoSecondOrder, the tag pose estimator
 // refuses a bad id, and the simulated Gen3 is driven as a plain ViSP robot.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Fuzz targets: the second-order control law, the tag pose estimator and the option parser of sovs-experiments.
 # With SOVS_FUZZ (clang) each is a libFuzzer binary, which scripts/run-fuzz runs; otherwise each replays its seed
 # corpus (corpus/<target>) and its regression inputs (regressions/<target>, what fuzzing found) as a ctest case.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz target: the option parser of sovs-experiments on an arbitrary command line (the input's NUL-separated
 // strings are the arguments after the program name). A vpException is an accepted outcome. A crash, a sanitizer
 // report, another exception, or a command line accepted with a value the runs cannot use (a non-finite number, a

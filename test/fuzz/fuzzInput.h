@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The byte layout shared by the fuzz targets and makeSeedCorpus: values are read from the front of the input in
 // their in-memory representation, so that a mutated double can become any double (NaN, infinities, denormals).
 #ifndef sovs_fuzzInput_h

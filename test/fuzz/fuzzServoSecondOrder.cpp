@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz target: second-order features and a vpServoSecondOrder task built from arbitrary bytes, then a few steps of
 // the control law. A vpException is an accepted outcome. A defect is: a crash, a sanitizer report, another
 // exception; a non-finite output (of the task, or of a feature's interaction matrix and its derivative) returned

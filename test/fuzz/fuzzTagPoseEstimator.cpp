@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz target: vpTagPoseEstimator on a small image and intrinsics from arbitrary bytes, tracked twice (the second
 // call runs the jump test against the first pose). A vpException is an accepted outcome. A crash, a sanitizer
 // report, another exception, or an accepted pose that is not a finite rigid transform with the tag in front of

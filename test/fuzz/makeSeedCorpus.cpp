@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Writes, in the layouts the fuzz targets read, their seed corpus into <corpus dir>/<target>/ (ordinary inputs the
 // fuzzer starts from and mutates: the paper's tasks, rendered tags, study command lines) and the hand-made
 // regression inputs into <regressions dir>/<target>/ (each case of issue 9 and each kind of defect fuzzing found).

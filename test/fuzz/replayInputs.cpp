@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Runs a fuzz target on files, and on every file of folders, as libFuzzer does with inputs given on its command
 // line: without clang, the committed seed corpus and regression inputs become ctest cases.
 // Usage: <target> <file or folder>...

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*
   Cost of one picture of the Gen3 by vpMujocoArmRenderer at the size of the arm's half of a video frame (640x540):
   the arm alone, then with what a video draws over it (floor, desired and current camera frames, a camera path of

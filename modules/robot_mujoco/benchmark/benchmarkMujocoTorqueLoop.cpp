@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*
   Cost of one 1 kHz torque-control step on the Gen3 (model update, SO-PBVS law (20), joint mapping (23), computed
   torque (24)) beside one step of the MuJoCo plant, and speed of the closed loop. Each benchmark reports the mean

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // One visual servoing control step: feature update from a pose, then the control law. ViSP's first-order PBVS
 // (vpFeatureTranslation + vpFeatureThetaU through vpServo::computeControlLaw()) runs beside the second-order laws, in
 // the same binary, on the same poses. Each benchmark also reports the worst step seen. The L_s^2 step is timed with

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Helpers shared by the sovs tests: seeded random poses and twists, the paper's pose convention, exact rigid motions
 // and a free-flying camera that realises a commanded classical acceleration.
 #ifndef sovsTestSupport_h

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Pose measured from the rendered image against the true pose, over the working range of the wrist camera.
 #include <visp3/tag_pose/vpTagPoseEstimator.h>
 

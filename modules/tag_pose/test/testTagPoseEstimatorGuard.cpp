@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A lost tag or a jumping pose must never replace the last good pose handed to the controller.
 #include <visp3/tag_pose/vpTagPoseEstimator.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The closed loop of the paper's section IV on the simulated Gen3, as one program would run it: per 20 Hz frame,
 // render the tag, detect it, estimate its pose, run vpPBVSVelocityController and step the arm's velocity loop 50
 // times at 1 kHz. Reports the real-time factor (simulated seconds per wall second; above 1 the simulation keeps up

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // One vision step of the simulated wrist camera at 1280x720: render, detect, estimate the pose.
 // Reports the per-step median and worst case in ms, as a 20 Hz control loop would see them.
 #include <visp3/tag_pose/vpTagPoseEstimator.h>

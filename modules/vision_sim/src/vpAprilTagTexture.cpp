@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include <visp3/vision_sim/vpAprilTagTexture.h>
 
 #include <visp3/core/vpException.h>

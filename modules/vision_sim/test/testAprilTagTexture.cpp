@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The generated texture must decode, with ViSP's bundled apriltag 3, to the identifier it was built from.
 #include <visp3/vision_sim/vpAprilTagTexture.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The rendered tag must land where the pinhole model projects it, and the camera must reject bad inputs.
 #include <visp3/vision_sim/vpSimulatedTagCamera.h>
 #include <visp3/tag_pose/vpTagPoseEstimator.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include <visp3/robot_mujoco/vpMujocoArmRenderer.h>
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*!
   \file vpMujocoArmModel.cpp
   \brief vpArmModel of a serial arm read from an MJCF file.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MuJoCo's error and warning callbacks, turned into ViSP exceptions (internal header of robot_mujoco).
 #ifndef vpMujocoErrorHandler_h
 #define vpMujocoErrorHandler_h

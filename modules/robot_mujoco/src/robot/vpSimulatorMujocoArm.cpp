@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*!
   \file vpSimulatorMujocoArm.cpp
   \brief Simulated torque- or velocity-controlled arm stepped by MuJoCo.

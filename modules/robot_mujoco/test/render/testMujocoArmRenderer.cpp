@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*
   vpMujocoArmRenderer, headless: the picture shows the arm where it is, moves when the arm moves, is the same for the
   same state, project() lands on what it projects, fitViewpoint() keeps the motion in view, and bad input throws.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Shared by the robot_mujoco tests: the Gen3 model file and its home posture.
 #ifndef gen3TestSupport_h
 #define gen3TestSupport_h

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*
   vpMujocoArmModel against finite differences of its own forward kinematics, and against MuJoCo's inverse dynamics.
 */

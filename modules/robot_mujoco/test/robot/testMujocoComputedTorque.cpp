@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*
   vpComputedTorque on the Gen3 with the ideal model (controller model == plant): the torque it computes, applied
   to the plant's forward dynamics, must give back the commanded camera acceleration.

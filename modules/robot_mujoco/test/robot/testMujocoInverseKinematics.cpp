@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*
   Inverse kinematics of the Gen3 camera to the poses of the paper's Table I (simulation) and Table II (real robot).
 */

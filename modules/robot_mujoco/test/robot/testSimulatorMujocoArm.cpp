@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*
   vpSimulatorMujocoArm: limits enforced and reported, velocity modes, bad inputs.
 */

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Validation shared by the feature classes (internal header).
 #ifndef vpFeatureCheck_h
 #define vpFeatureCheck_h

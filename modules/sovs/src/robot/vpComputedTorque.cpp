@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*!
   \file vpComputedTorque.cpp
   \brief Joint-space resolution (23) of a camera acceleration and computed torque (24).

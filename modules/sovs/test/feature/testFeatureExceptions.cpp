@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Bad inputs to the features are refused with a coded vpException whose message names the method and the offending
 // value; results that overflow are refused rather than returned.
 #include <limits>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // L v and L_dot of every feature type against central finite differences along the exact rigid motion of the camera
 // (pose moved by the exponential of a constant body twist), at seeded random poses and twists; then the same with the
 // desired frame c* moving too: L v + L_cd v*, L_dot and L_cd_dot with both frames moving.

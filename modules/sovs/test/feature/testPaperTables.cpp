@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tables I and II of the paper: the features computed from the printed poses reproduce the printed values to the
 // printed digits. Poses are (x, y, z, thx, thy, thz) in the base frame with R = Rz Ry Rx.
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The second-order model (16): along an analytic camera motion with varying twist and known classical acceleration,
 // the numerical s_ddot equals L (a + [v x w; 0]) + L_dot v for every feature type, and with the desired frame moving
 // as well, the terms of its twist and acceleration complete it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // vpCameraVelocityIntegrator: the acceleration-to-velocity step of the paper's real-robot mode (section IV).
 #include <cstdio>
 

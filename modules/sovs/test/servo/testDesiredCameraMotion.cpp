@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A desired camera frame that moves along a known trajectory (setDesiredCameraMotion): the task's e_dot and its
 // feed-forward of the desired motion against finite differences of the error, for L_s^1 and L_s^2; then tracking on
 // the free-flying camera at 1 kHz, where ERROR_DERIVATIVE_FROM_MOTION stays on the trajectory and L v does not.

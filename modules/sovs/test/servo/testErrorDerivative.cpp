@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The three estimators of e_dot of vpServoSecondOrder (section III-B): their values on a known motion, and the
 // tracking of a moving desired feature, where L v - s*_dot and the finite difference track and L v lags.
 #include <cstdio>

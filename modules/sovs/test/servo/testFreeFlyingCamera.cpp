@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The free-flying camera of the test support, on which the servo tests rest, realises the classical acceleration it
 // is given with negligible integration error.
 #include <cstdio>

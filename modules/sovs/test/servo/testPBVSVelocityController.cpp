@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // vpPBVSVelocityController with its pose filter, on a camera that realises the velocity commands, at 20 Hz with the
 // paper's pose noise: the filtered law holds the goal closer and commands a smoother velocity, for both laws, and a
 // lost measurement resets the filter without a jump.

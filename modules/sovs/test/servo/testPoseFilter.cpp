@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // vpPoseFilter on a free-flying camera measured at 20 Hz with the paper's pose noise (0.5 cm, 0.5 deg): an exact
 // prediction, the filtered error against the measurement's, a proper rotation at every step, the recovery from a lost
 // measurement, a moving object with the constant-velocity model, and the refused inputs.

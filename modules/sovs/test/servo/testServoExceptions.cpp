@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Bad inputs to the tasks and the integrator are refused with a coded exception whose message names the value. Every
 // class uses the codes of vpException (DEVELOPERS.md): badValue for a bad value (a non-finite twist, a gain or a time
 // step out of range), dimensionError for a size, notInitialized for a call before its setup, fatalError for a

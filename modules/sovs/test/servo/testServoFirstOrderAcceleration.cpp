@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The first-order baselines FO (27) and FOFF (28) of vpServoFirstOrderAcceleration, driving ViSP's vpServo velocity
 // law (26) through a free-flying camera.
 #include <cstdio>

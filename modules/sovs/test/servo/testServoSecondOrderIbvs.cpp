@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // SO-IBVS (section III-A-2) on four coplanar points with the three interaction matrix choices G1 (CURRENT),
 // G2 (DESIRED) and G3 (MEAN), on a free-flying camera.
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // SO-PBVS (20) on a free-flying camera: the error follows the PD dynamics (19) for both interaction matrices of the
 // paper, large rotations converge, and the rotation of exactly pi stays finite.
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tracking the paper's desired trajectory (30)-(31) with a free-flying camera and the study's rates: the law at 20 Hz,
 // the acceleration held between two laws, the error sampled at 1 kHz over 10 s, noise-free and with the paper's pose
 // noise (5 seeds). The SO e-dot estimators of the paper against the two of the issue "Tracking beyond the paper":

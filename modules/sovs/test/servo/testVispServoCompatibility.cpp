@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ViSP's own first-order vpServo accepts the sovs features unchanged: same interaction matrix and error, and
 // first-order PBVS converges on vpSimulatorCamera. Both tasks take the error from the features' error().
 #include <cstdio>

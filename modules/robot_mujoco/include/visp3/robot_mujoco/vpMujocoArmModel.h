@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*!
   \file vpMujocoArmModel.h
   \brief vpArmModel of a serial arm read from an MJCF file, evaluated with MuJoCo.

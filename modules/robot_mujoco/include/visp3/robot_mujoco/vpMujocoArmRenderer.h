@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*!
   \file vpMujocoArmRenderer.h
   \brief Headless picture of an arm read from an MJCF file, rendered by MuJoCo through EGL.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*!
   \file vpSimulatorMujocoArm.h
   \brief Simulated torque- or velocity-controlled serial arm with a camera, stepped by MuJoCo.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*!
   \file vpArmModel.h
   \brief The small model interface that the joint-space mapping and the computed torque of sovs need of a serial arm.

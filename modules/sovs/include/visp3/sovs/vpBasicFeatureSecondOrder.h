@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*!
   \file vpBasicFeatureSecondOrder.h
   \brief Base class of the visual features that also give the time derivative of their interaction matrix.

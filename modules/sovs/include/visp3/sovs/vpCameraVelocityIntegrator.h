@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*!
   \file vpCameraVelocityIntegrator.h
   \brief Integrates a camera acceleration into the next velocity command, for velocity-controlled robots.

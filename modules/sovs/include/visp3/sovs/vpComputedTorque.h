@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*!
   \file vpComputedTorque.h
   \brief From a camera acceleration to joint accelerations (21)-(23) and joint torques by computed torque (24).

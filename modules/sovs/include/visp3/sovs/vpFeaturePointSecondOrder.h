@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*!
   \file vpFeaturePointSecondOrder.h
   \brief Normalized image point with its interaction matrix and its time derivative (SO-IBVS).

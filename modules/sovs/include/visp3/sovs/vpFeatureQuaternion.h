@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*!
   \file vpFeatureQuaternion.h
   \brief Orientation feature: the vector part of a unit quaternion, with its interaction matrix and its derivative.

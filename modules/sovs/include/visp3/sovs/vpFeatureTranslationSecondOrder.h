@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*!
   \file vpFeatureTranslationSecondOrder.h
   \brief 3D translation feature with its interaction matrix and its time derivative.

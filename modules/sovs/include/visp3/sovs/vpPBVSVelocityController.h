@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*!
   \file vpPBVSVelocityController.h
   \brief PBVS for a velocity-controlled robot, first or second order, from a measured pose that may be missing.

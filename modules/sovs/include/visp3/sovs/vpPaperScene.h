@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*!
   \file vpPaperScene.h
   \brief The scenes of Ribeiro et al.'s study: the poses of Tables I and II, the cameras, the tracking circle.

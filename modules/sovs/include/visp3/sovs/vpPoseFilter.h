@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*!
   \file vpPoseFilter.h
   \brief Filter of a measured camera-to-object pose that predicts with the camera's own motion.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*!
   \file vpServoFirstOrderAcceleration.h
   \brief The paper's first-order baselines FO (27) and FOFF (28): ViSP's velocity law turned into an acceleration.

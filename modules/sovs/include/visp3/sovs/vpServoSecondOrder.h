@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*!
   \file vpServoSecondOrder.h
   \brief Second-order (acceleration-level) visual servoing task, modelled on vpServo.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*!
   \file vpTagPoseEstimator.h
   \brief AprilTag detection and pose with a guard against lost tags and pose flips.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*!
   \file vpAprilTagTexture.h
   \brief Texture of a tag36h11 AprilTag generated from its family code.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /*!
   \file vpSimulatedTagCamera.h
   \brief Camera that renders a tag36h11 AprilTag seen from a given pose.

@@ -1,0 +1,25 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Fails, naming them, when source files of the tree lack the SPDX licence line. Usage: cmake -DROOT=<source dir> -P
+set(missing "")
+file(GLOB_RECURSE files RELATIVE ${ROOT}
+     ${ROOT}/modules/* ${ROOT}/apps/* ${ROOT}/tutorial/* ${ROOT}/test/* ${ROOT}/cmake/* ${ROOT}/scripts/* ${ROOT}/doc/*
+     ${ROOT}/data/*.xml ${ROOT}/CMakeLists.txt)
+foreach(f ${files})
+  get_filename_component(name ${f} NAME)
+  get_filename_component(dir ${f} DIRECTORY)
+  if(f MATCHES "^test/fuzz/(corpus|regressions)/" OR f MATCHES "^test/downstream-check/")
+    continue()
+  endif()
+  if(name MATCHES "\\.(cpp|h|cmake|sh|gp|dox|in|xml)$" OR name STREQUAL "CMakeLists.txt" OR dir STREQUAL "scripts")
+    file(READ ${ROOT}/${f} head LIMIT 400)
+    if(NOT head MATCHES "SPDX-License-Identifier: GPL-3.0-or-later")
+      list(APPEND missing ${f})
+    endif()
+  endif()
+endforeach()
+list(LENGTH files n)
+if(missing)
+  string(REPLACE ";" "\n  " missing "${missing}")
+  message(FATAL_ERROR "source files without the SPDX line 'SPDX-License-Identifier: GPL-3.0-or-later':\n  ${missing}")
+endif()
+message(STATUS "every source file carries the SPDX licence line")
