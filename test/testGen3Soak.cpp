@@ -20,6 +20,7 @@
 #include <visp3/core/vpTime.h>
 #include <visp3/robot_mujoco/vpMujocoArmModel.h>
 #include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
+#include <visp3/sovs/vpPaperScene.h>
 #include <visp3/sovs/vpComputedTorque.h>
 #include <visp3/sovs/vpFeatureQuaternion.h>
 #include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
@@ -57,20 +58,6 @@ std::vector<vpHomogeneousMatrix> desiredPoses()
     poses.push_back(vpHomogeneousMatrix(d[0], d[1], d[2], 0., 0., 0.) * bMcd() *
                     vpPaperScene::pose(0., 0., 0., d[3], d[4], d[5]));
   return poses;
-}
-
-// The measured pose of torque_run.cpp: Gaussian noise on the position (base frame) and on the orientation (a rotation
-// vector, camera frame).
-vpHomogeneousMatrix noisy(const vpHomogeneousMatrix &bMc, std::mt19937 &rng)
-{
-  std::normal_distribution<double> n(0., 1.);
-  vpColVector dr(6, 0.);
-  for (unsigned int i = 3; i < 6; ++i)
-    dr[i] = sigma_r * n(rng);
-  vpHomogeneousMatrix M = bMc * vpExponentialMap::direct(dr, 1.);
-  for (unsigned int i = 0; i < 3; ++i)
-    M[i][3] += sigma_t * n(rng);
-  return M;
 }
 
 bool finite(const Eigen::VectorXd &x)
@@ -124,7 +111,7 @@ TEST(Gen3Soak, SecondOrderPbvsWithNoiseAndJumpsStaysHealthy)
       const vpArmModel::Vector6 v_j = model.get_cJc() * dq_j;
       for (unsigned int i = 0; i < 6; ++i)
         v[i] = v_j[i];
-      const vpHomogeneousMatrix cdMc = bMcd.inverse() * noisy(bMc, rng);
+      const vpHomogeneousMatrix cdMc = bMcd.inverse() * vpPaperScene::noisyPose(bMc, sigma_t, sigma_r, rng);
       t.buildFrom(cdMc);
       q.buildFrom(cdMc);
       task.computeControlLaw(v, a);

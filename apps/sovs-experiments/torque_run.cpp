@@ -41,20 +41,6 @@ unsigned int stepsPer(double slow_rate, const char *slow, double fast_rate, cons
   return static_cast<unsigned int>(n);
 }
 
-// The measured camera pose: the true one with Gaussian noise on the position (sigma_t per axis, base frame) and on
-// the orientation (a rotation vector with sigma_r per axis, camera frame).
-vpHomogeneousMatrix noisyPose(const vpHomogeneousMatrix &bMc, double sigma_t, double sigma_r, std::mt19937 &rng)
-{
-  std::normal_distribution<double> n(0., 1.);
-  vpColVector dr(6, 0.);
-  for (unsigned int i = 3; i < 6; ++i)
-    dr[i] = sigma_r * n(rng);
-  vpHomogeneousMatrix M = bMc * vpExponentialMap::direct(dr, 1.);
-  for (unsigned int i = 0; i < 3; ++i)
-    M[i][3] += sigma_t * n(rng);
-  return M;
-}
-
 // The paper computes the adjoint of (21)-(23) from the same noisy pose as the features. This model wraps the
 // controller's: its camera Jacobian and drift are those of the true kinematics seen through the measured camera
 // frame, T = A(bMc_meas) A(bMc)^-1 with A the adjoint of (21). Dynamics pass through unchanged.
@@ -264,7 +250,7 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
 
     // Measurement: the pose, noisy or not, which the joint mapping also sees when the mapping is noisy.
     if (servo_step) {
-      bMc_meas = (spec.noise && pbvs) ? noisyPose(bMc, opt.sigma_t, vpMath::rad(opt.sigma_r_deg), rng) : bMc;
+      bMc_meas = (spec.noise && pbvs) ? vpPaperScene::noisyPose(bMc, opt.sigma_t, vpMath::rad(opt.sigma_r_deg), rng) : bMc;
       if (filtered)
         bMc_meas = scene.bMo * filter.correct(bMc_meas.inverse() * scene.bMo).inverse();
       if (opt.noisy_mapping)

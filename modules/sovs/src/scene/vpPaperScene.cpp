@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <visp3/core/vpException.h>
+#include <visp3/core/vpExponentialMap.h>
 #include <visp3/core/vpMath.h>
 #include <visp3/core/vpRzyxVector.h>
 #include <visp3/core/vpThetaUVector.h>
@@ -120,4 +122,22 @@ void vpPaperScene::trackingMotion(const vpHomogeneousMatrix &bMcd0, double t, vp
     a_star[i] = a_lin[i];
     a_star[i + 3] = w_dot[i];
   }
+}
+
+vpHomogeneousMatrix vpPaperScene::noisyPose(const vpHomogeneousMatrix &bMc, double sigma_t, double sigma_r,
+                                            std::mt19937 &rng)
+{
+  if (!std::isfinite(sigma_t) || sigma_t < 0.)
+    throw vpException(vpException::badValue, "vpPaperScene::noisyPose: sigma_t = %g m must be finite and >= 0", sigma_t);
+  if (!std::isfinite(sigma_r) || sigma_r < 0.)
+    throw vpException(vpException::badValue, "vpPaperScene::noisyPose: sigma_r = %g rad must be finite and >= 0",
+                      sigma_r);
+  std::normal_distribution<double> n(0., 1.);
+  vpColVector dr(6, 0.);
+  for (unsigned int i = 3; i < 6; ++i)
+    dr[i] = sigma_r * n(rng);
+  vpHomogeneousMatrix M = bMc * vpExponentialMap::direct(dr, 1.);
+  for (unsigned int i = 0; i < 3; ++i)
+    M[i][3] += sigma_t * n(rng);
+  return M;
 }

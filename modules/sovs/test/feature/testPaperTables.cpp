@@ -188,3 +188,32 @@ TEST(PaperScene, TrackingMotionIsTheDerivativeOfThePose)
     EXPECT_EQ(a.frobeniusNorm(), 0.) << "t = " << t;
   }
 }
+
+// The pose noise of section III: its standard deviations per axis, in the frames it is defined in, and its refusals.
+TEST(PaperScene, NoisyPoseHasThePaperStatistics)
+{
+  const vpHomogeneousMatrix bMc = vpPaperScene::tableI_bMc0();
+  const double sigma_t = 0.005, sigma_r = vpMath::rad(0.5);
+  std::mt19937 rng(7);
+  const unsigned int n = 20000;
+  double st[3] = {0., 0., 0.}, sr[3] = {0., 0., 0.};
+  for (unsigned int k = 0; k < n; ++k) {
+    const vpHomogeneousMatrix M = vpPaperScene::noisyPose(bMc, sigma_t, sigma_r, rng);
+    ASSERT_TRUE(M.isAnHomogeneousMatrix(1e-12));
+    const vpColVector d = vpExponentialMap::inverse(bMc.inverse() * M, 1.); // rotation part: in the camera frame
+    for (unsigned int i = 0; i < 3; ++i) {
+      st[i] += vpMath::sqr(M[i][3] - bMc[i][3]); // position: in the base frame
+      sr[i] += vpMath::sqr(d[3 + i]);
+    }
+  }
+  for (unsigned int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(std::sqrt(st[i] / n), sigma_t, 0.03 * sigma_t) << "axis " << i;
+    EXPECT_NEAR(std::sqrt(sr[i] / n), sigma_r, 0.03 * sigma_r) << "axis " << i;
+  }
+  std::mt19937 rng0(7);
+  EXPECT_EQ((vpPaperScene::noisyPose(bMc, 0., 0., rng0).inverse() * bMc).getTranslationVector().frobeniusNorm(), 0.);
+  EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { vpPaperScene::noisyPose(bMc, -0.001, sigma_r, rng); },
+                                                 vpException::badValue, {"noisyPose", "sigma_t = -0.001"}));
+  EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { vpPaperScene::noisyPose(bMc, sigma_t, std::nan(""), rng); },
+                                                 vpException::badValue, {"noisyPose", "sigma_r = nan"}));
+}

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <visp3/sovs/vpPaperScene.h>
 #include <visp3/sovs/vpPoseFilter.h>
 
 #include "../sovsTestSupport.h"
@@ -19,20 +20,6 @@ namespace
 const TableIScene scene;
 const double T = 0.05; // measurement period (s)
 const double sigma_t = 0.005, sigma_r = vpMath::rad(0.5);
-
-// The noise model of the paper's section III (and of sovs-experiments): Gaussian noise on the camera position in the
-// base frame and a rotation vector in the camera frame, sigma per axis.
-vpHomogeneousMatrix noisy(const vpHomogeneousMatrix &bMc, std::mt19937 &rng)
-{
-  std::normal_distribution<double> n(0., 1.);
-  Vector6 dr = Vector6::Zero();
-  for (int i = 3; i < 6; ++i)
-    dr[i] = sigma_r * n(rng);
-  vpHomogeneousMatrix M = bMc * expTwist(dr, 1.);
-  for (unsigned int i = 0; i < 3; ++i)
-    M[i][3] += sigma_t * n(rng);
-  return M;
-}
 
 // A smooth commanded acceleration, held over each period.
 Vector6 commanded(double t)
@@ -82,7 +69,7 @@ FilterRun run(vpPoseFilter &filter, unsigned int seed, double from, double to, d
   for (unsigned int k = 0; k <= 200; ++k) {
     const double t = k * T;
     const vpHomogeneousMatrix cMo_true = camera.wMc.inverse() * bMo;
-    const vpHomogeneousMatrix cMo_meas = noisy(camera.wMc, rng).inverse() * bMo;
+    const vpHomogeneousMatrix cMo_meas = vpPaperScene::noisyPose(camera.wMc, sigma_t, sigma_r, rng).inverse() * bMo;
     if (t >= lost_from && t < lost_to) {
       filter.reset();
     } else {

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <visp3/sovs/vpPaperScene.h>
 #include <visp3/sovs/vpFeatureQuaternion.h>
 #include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
 #include <visp3/sovs/vpPoseFilter.h>
@@ -49,18 +50,6 @@ void desiredObjectTranslation(double t, Eigen::Vector3d &s_dot, Eigen::Vector3d 
   const Eigen::Vector3d m2 = at(t - 2 * h), m1 = at(t - h), s = at(t), p1 = at(t + h), p2 = at(t + 2 * h);
   s_dot = (m2 - 8. * m1 + 8. * p1 - p2) / (12. * h);
   s_ddot = (-m2 + 16. * m1 - 30. * s + 16. * p1 - p2) / (12. * h * h);
-}
-
-vpHomogeneousMatrix noisy(const vpHomogeneousMatrix &bMc, std::mt19937 &rng)
-{
-  std::normal_distribution<double> n(0., 1.);
-  Vector6 dr = Vector6::Zero();
-  for (int i = 3; i < 6; ++i)
-    dr[i] = sigma_r * n(rng);
-  vpHomogeneousMatrix M = bMc * expTwist(dr, 1.);
-  for (unsigned int i = 0; i < 3; ++i)
-    M[i][3] += sigma_t * n(rng);
-  return M;
 }
 
 enum class Edot { FD, LV, LV_SD, OBSERVER, MOTION };
@@ -105,7 +94,7 @@ Figures runOnce(bool use_cMo, const Variant &var, bool noise, unsigned int seed)
   const unsigned int periods = static_cast<unsigned int>(duration / T + 0.5), substeps = 50;
   for (unsigned int k = 0; k < periods; ++k) {
     const double time = k * T;
-    const vpHomogeneousMatrix bMc_meas = noise ? noisy(camera.wMc, rng) : camera.wMc;
+    const vpHomogeneousMatrix bMc_meas = noise ? vpPaperScene::noisyPose(camera.wMc, sigma_t, sigma_r, rng) : camera.wMc;
     vpHomogeneousMatrix cMo = bMc_meas.inverse() * scene.bMo;
     if (var.filter)
       cMo = filter.correct(cMo);

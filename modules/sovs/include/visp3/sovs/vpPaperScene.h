@@ -6,6 +6,8 @@
 #ifndef vpPaperScene_h
 #define vpPaperScene_h
 
+#include <random>
+
 #include <visp3/core/vpCameraParameters.h>
 #include <visp3/core/vpColVector.h>
 #include <visp3/core/vpConfig.h>
@@ -104,6 +106,15 @@ public:
   */
   static void trackingMotion(const vpHomogeneousMatrix &bMcd0, double t, vpColVector &v_star, vpColVector &a_star,
                              double tf = 5., double lambda = 0.1, double alpha_deg = 5., double beta_deg = 20.);
+  /*!
+    The pose noise of section III: \e bMc with Gaussian noise of standard deviation \e sigma_t ([m]) on each axis of
+    the position, in the base frame, and \e sigma_r ([rad]) on each component of a rotation vector, in the camera
+    frame: \f${}^b\widetilde{\bf M}_c = {}^b{\bf M}_c\,\exp([\delta\theta]_\times)\f$, then \f$\delta t\f$ added to the
+    position. The three rotation draws come first, then the three translation draws, from \e rng.
+    Throws vpException::badValue for a negative or non-finite sigma.
+  */
+  static vpHomogeneousMatrix noisyPose(const vpHomogeneousMatrix &bMc, double sigma_t, double sigma_r,
+                                       std::mt19937 &rng);
 };
 
 #endif
