@@ -35,3 +35,17 @@ endif()
 # Every source file of the tree carries the licence's SPDX line.
 add_test(NAME testSpdxLines COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_spdx.cmake)
 set_tests_properties(testSpdxLines PROPERTIES LABELS integration)
+
+if(TARGET sovs-experiments)
+  # scripts/slurm-study refuses bad arguments and a missing sbatch (no Slurm needed).
+  add_test(NAME slurm-study-refusals
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/check_slurm_study_refusals.sh $<TARGET_FILE:sovs-experiments>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm-study-refusals)
+  set_tests_properties(slurm-study-refusals PROPERTIES LABELS app)
+  # scripts/slurm-study on a real single-node Slurm that the test starts (root, Debian's slurm-wlm and munge), else
+  # skipped; alone, for its 5 minutes' budget on 2 cores.
+  add_test(NAME slurm-study
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/check_slurm_study.sh $<TARGET_FILE:sovs-experiments>
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(slurm-study PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 330 RUN_SERIAL TRUE)
+endif()
