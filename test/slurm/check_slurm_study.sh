@@ -29,13 +29,13 @@ deadline=$((SECONDS + ${SOVS_SLURM_TEST_SECONDS:-280}))
 work=$(mktemp -d /tmp/sovs-slurm-test.XXXXXX)
 # Every process started here, the daemons' and the jobs', carries this in its environment; the final check looks for it.
 mark="SOVS_SLURM_TEST=$work"
-pids=()
+pids=() controller=""
 
 # The daemons in reverse order of their start, each by its process id, then a look for any process left.
 cleanup() {
   local status=$?
   set +e
-  if [ -n "${SLURM_CONF:-}" ] && [ -f "$SLURM_CONF" ] && [ ${#pids[@]} -gt 1 ]; then
+  if [ -n "$controller" ]; then
     scancel --quiet --user=root 2>/dev/null
     local until=$((SECONDS + 20))
     while [ -n "$(squeue -h -o %i 2>/dev/null)" ] && ((SECONDS < until)); do sleep 0.5; done
@@ -115,7 +115,7 @@ node=$(hostname -s)
 mkdir -p "$work/state" "$work/spool"
 cat >"$work/slurm.conf" <<EOF
 ClusterName=sovs-test
-SlurmctldHost=$node
+SlurmctldHost=$node(127.0.0.1)
 SlurmctldPort=$port
 SlurmdPort=$((port + 1))
 SlurmUser=root
@@ -135,12 +135,12 @@ AccountingStorageType=accounting_storage/none
 MpiDefault=none
 ReturnToService=2
 KillWait=10
-NodeName=$node CPUs=$(nproc) State=UNKNOWN
+NodeName=$node NodeAddr=127.0.0.1 CPUs=$(nproc) State=UNKNOWN
 PartitionName=test Nodes=$node Default=YES MaxTime=INFINITE State=UP
 EOF
 export SLURM_CONF="$work/slurm.conf"
 env "$mark" slurmctld -D -i -f "$SLURM_CONF" >"$work/slurmctld.out" 2>&1 &
-pids+=($!)
+pids+=($!) controller=$!
 env "$mark" slurmd -D -f "$SLURM_CONF" >"$work/slurmd.out" 2>&1 &
 pids+=($!)
 node_idle() { [ "$(sinfo -h -n "$node" -o %T 2>/dev/null)" = idle ]; }
@@ -216,7 +216,7 @@ wait_for 30 "array task ${array}_1 to end" ended "${array}_1"
 [ "$(field "${array}_1" JobState)" = CANCELLED ] || fail "task ${array}_1 ended $(field "${array}_1" JobState)"
 [ ! -e "$shards/1" ] || fail "the cancelled task left a shard in $shards/1"
 scontrol requeue "${array}_1" || fail "scontrol requeue ${array}_1 failed"
-# Slurm holds a requeued job back for two minutes (Reason=BeginTime); an operator may start it at once.
+# Slurm holds a requeued job back for about two minutes (Reason=BeginTime); an operator may start it at once.
 scontrol update JobId="${array}_1" StartTime=now || fail "scontrol update ${array}_1 StartTime=now failed"
 merged "$work/run2/study"
 [ "$(field "${array}_1" Restarts)" -ge 1 ] || fail "task ${array}_1 was not restarted"
@@ -229,7 +229,8 @@ study="--scenario fixed-L1 --noise 0 --duration 1" submit "$work/run3"
 scancel "${array}_4"
 wait_for $((deadline - SECONDS)) "merge job $merge" ended "$merge"
 [ "$(field "$merge" JobState)" = FAILED ] || fail "merge job $merge ended $(field "$merge" JobState), not FAILED"
-expected="slurm-study: shard 4/4 is missing: array task ${array}_4 did not complete (see $work/run3/study/slurm/shard-4.log)"
+log="$work/run3/study/slurm/shard-4.log"
+expected="slurm-study: shard 4/4 is missing: array task ${array}_4 did not complete (see $log)"
 grep -qxF "$expected" "$work/run3/study/slurm/merge.log" ||
   fail "the merge's log does not say '$expected': $(cat "$work/run3/study/slurm/merge.log")"
 [ ! -e "$work/run3/study/metrics.csv" ] || fail "the failed merge wrote metrics.csv"
