@@ -2,8 +2,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The outputs of a study do not depend on how it is made. Usage: check_scaling.sh <sovs-experiments> <work dir> MODE
 #   jobs:  --jobs 1 and --jobs 3 write byte-identical metrics.csv, run CSVs and report.md;
-#   shard: three shards run by GNU parallel, then --merge, give the unsharded metrics.csv, run CSVs and report.md
-#          byte for byte;
+#   shard: three shards run by GNU parallel, then --merge, by the README's recipe, give the unsharded metrics.csv,
+#          run CSVs and report.md byte for byte;
 #          --merge refuses overlapping, missing and incomplete shards;
 #   sweep: --sweep so-kp=4,16 makes each run for each value, with the value in the run id, as the first metrics
 #          column and in the report's sweep table, and the value acts.
@@ -47,18 +47,26 @@ jobs)
 shard)
   command -v parallel >/dev/null || fail "GNU parallel is not installed (Debian package parallel)"
   reference
-  parallel --halt now,fail=1 "$exe" $study --no-plots --quiet --jobs 1 --shard {}/3 --out "$dir/shard{}" ::: 1 2 3 ||
-    fail "a shard failed"
+  # The README's GNU parallel recipe, here on this machine alone (nodes ':'), the study without figures.
+  nodes=: shards=3 study="$study --no-plots"
+  (
+    cd "$dir" && PATH="$(dirname "$exe"):$PATH" || exit 1
+    # recipe gnu-parallel: begin (README.md, Scaling, word for word)
+    parallel -j1 --sshlogin "$nodes" --return results/shard{} --cleanup \
+      sovs-experiments $study --quiet --shard {}/"$shards" --out results/shard{} ::: $(seq "$shards")
+    sovs-experiments --merge results/shard* --out results/all
+    # recipe gnu-parallel: end
+  ) || fail "the README's GNU parallel recipe failed"
+  res=$dir/results
   total=0
   for k in 1 2 3; do
-    total=$((total + $(series "$dir/shard$k" | wc -l)))
+    total=$((total + $(series "$res/shard$k" | wc -l)))
   done
   [ "$total" -eq "$n" ] || fail "the shards made $total runs, the study $n"
-  "$exe" --merge "$dir/shard1" "$dir/shard2" "$dir/shard3" --no-plots --quiet --out "$dir/merged" || fail "--merge failed"
-  same "$dir/one" "$dir/merged" metrics.csv report.md $(series "$dir/one")
-  [ "$(series "$dir/merged" | wc -l)" -eq "$n" ] || fail "the merge holds another number of run CSVs"
-  grep -q "## Claims of the paper" "$dir/merged/report.md" || fail "the merge wrote no report"
-  grep -q "interrupted" "$dir/merged/report.md" && fail "the merged report says the study was interrupted"
+  same "$dir/one" "$res/all" metrics.csv report.md $(series "$dir/one")
+  [ "$(series "$res/all" | wc -l)" -eq "$n" ] || fail "the merge holds another number of run CSVs"
+  grep -q "## Claims of the paper" "$res/all/report.md" || fail "the merge wrote no report"
+  grep -q "interrupted" "$res/all/report.md" && fail "the merged report says the study was interrupted"
 
   refused() { # refused <expected message> <arguments...>
     expected=$1
@@ -66,14 +74,14 @@ shard)
     out=$("$exe" --no-plots --quiet --out "$dir/refused" "$@" 2>&1) && fail "--merge $* was accepted"
     echo "$out" | grep -qF -- "$expected" || fail "--merge $*: expected '$expected', got '$out'"
   }
-  refused "overlapping shards: shard 2/3 ('$dir/shard2') and shard 2/3 ('$dir/shard2')" \
-    --merge "$dir/shard1" "$dir/shard2" "$dir/shard2" "$dir/shard3"
-  refused "missing shard 3/3 of the 3" --merge "$dir/shard1" "$dir/shard2"
+  refused "overlapping shards: shard 2/3 ('$res/shard2') and shard 2/3 ('$res/shard2')" \
+    --merge "$res/shard1" "$res/shard2" "$res/shard2" "$res/shard3"
+  refused "missing shard 3/3 of the 3" --merge "$res/shard1" "$res/shard2"
   refused "'$dir/one' has no shard.txt" --merge "$dir/one"
-  cp -r "$dir/shard2" "$dir/cut"
-  head -n 2 "$dir/shard2/metrics.csv" >"$dir/cut/metrics.csv"
-  refused "runs are missing (an interrupted shard?)" --merge "$dir/shard1" "$dir/cut" "$dir/shard3"
-  refused "--merge takes the study from the shards' shard.txt" --merge "$dir/shard1" --scenario fixed-L2
+  cp -r "$res/shard2" "$res/cut"
+  head -n 2 "$res/shard2/metrics.csv" >"$res/cut/metrics.csv"
+  refused "runs are missing (an interrupted shard?)" --merge "$res/shard1" "$res/cut" "$res/shard3"
+  refused "--merge takes the study from the shards' shard.txt" --merge "$res/shard1" --scenario fixed-L2
   echo "3 shards by GNU parallel, merged: metrics.csv, report.md and $n run CSVs byte-identical to the unsharded study"
   ;;
 sweep)
