@@ -65,6 +65,38 @@ inline void checkFiniteResult(const Eigen::MatrixBase<Derived> &M, const char *w
                           name, static_cast<int>(i), static_cast<int>(j), M(i, j), values);
 }
 
+// The quaternion (w, x, y, z) of a rotation, not yet normalised. Shepperd's method: divide by the largest of the four
+// candidates for accuracy at any angle, the half turn included.
+inline void quaternionOfRotation(const double R[3][3], double &w, double &x, double &y, double &z)
+{
+  const double tr = R[0][0] + R[1][1] + R[2][2];
+  if (tr >= R[0][0] && tr >= R[1][1] && tr >= R[2][2]) {
+    const double r = std::sqrt(1. + tr);
+    w = 0.5 * r;
+    x = (R[2][1] - R[1][2]) / (2. * r);
+    y = (R[0][2] - R[2][0]) / (2. * r);
+    z = (R[1][0] - R[0][1]) / (2. * r);
+  } else if (R[0][0] >= R[1][1] && R[0][0] >= R[2][2]) {
+    const double r = std::sqrt(1. + R[0][0] - R[1][1] - R[2][2]);
+    x = 0.5 * r;
+    w = (R[2][1] - R[1][2]) / (2. * r);
+    y = (R[0][1] + R[1][0]) / (2. * r);
+    z = (R[0][2] + R[2][0]) / (2. * r);
+  } else if (R[1][1] >= R[2][2]) {
+    const double r = std::sqrt(1. - R[0][0] + R[1][1] - R[2][2]);
+    y = 0.5 * r;
+    w = (R[0][2] - R[2][0]) / (2. * r);
+    x = (R[0][1] + R[1][0]) / (2. * r);
+    z = (R[1][2] + R[2][1]) / (2. * r);
+  } else {
+    const double r = std::sqrt(1. - R[0][0] - R[1][1] + R[2][2]);
+    z = 0.5 * r;
+    w = (R[1][0] - R[0][1]) / (2. * r);
+    x = (R[0][2] + R[2][0]) / (2. * r);
+    y = (R[1][2] + R[2][1]) / (2. * r);
+  }
+}
+
 inline Eigen::Matrix3d skew(const Eigen::Vector3d &w)
 {
   Eigen::Matrix3d S;

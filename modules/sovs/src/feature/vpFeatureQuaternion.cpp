@@ -68,34 +68,8 @@ void vpFeatureQuaternion::setFromRotation(const double R[3][3])
 {
   sovs_detail::checkRotation(R, "vpFeatureQuaternion::buildFrom");
 
-  // Shepperd's method: divide by the largest of the four candidates for accuracy at any angle.
-  const double tr = R[0][0] + R[1][1] + R[2][2];
   double w, x, y, z;
-  if (tr >= R[0][0] && tr >= R[1][1] && tr >= R[2][2]) {
-    const double r = std::sqrt(1. + tr);
-    w = 0.5 * r;
-    x = (R[2][1] - R[1][2]) / (2. * r);
-    y = (R[0][2] - R[2][0]) / (2. * r);
-    z = (R[1][0] - R[0][1]) / (2. * r);
-  } else if (R[0][0] >= R[1][1] && R[0][0] >= R[2][2]) {
-    const double r = std::sqrt(1. + R[0][0] - R[1][1] - R[2][2]);
-    x = 0.5 * r;
-    w = (R[2][1] - R[1][2]) / (2. * r);
-    y = (R[0][1] + R[1][0]) / (2. * r);
-    z = (R[0][2] + R[2][0]) / (2. * r);
-  } else if (R[1][1] >= R[2][2]) {
-    const double r = std::sqrt(1. - R[0][0] + R[1][1] - R[2][2]);
-    y = 0.5 * r;
-    w = (R[0][2] - R[2][0]) / (2. * r);
-    x = (R[0][1] + R[1][0]) / (2. * r);
-    z = (R[1][2] + R[2][1]) / (2. * r);
-  } else {
-    const double r = std::sqrt(1. - R[0][0] - R[1][1] + R[2][2]);
-    z = 0.5 * r;
-    w = (R[1][0] - R[0][1]) / (2. * r);
-    x = (R[0][2] + R[2][0]) / (2. * r);
-    y = (R[1][2] + R[2][1]) / (2. * r);
-  }
+  sovs_detail::quaternionOfRotation(R, w, x, y, z);
   const double n = std::sqrt(w * w + x * x + y * y + z * z);
   setQuaternion(w / n, x / n, y / n, z / n);
 }

@@ -7,6 +7,7 @@
 
 #include <visp3/sovs/vpFeaturePointSecondOrder.h>
 #include <visp3/sovs/vpFeatureQuaternion.h>
+#include <visp3/sovs/vpFeatureThetaUSecondOrder.h>
 #include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
 
 #include "../sovsTestSupport.h"
@@ -168,4 +169,54 @@ TEST(FeatureExceptions, ResultsThatOverflow)
   t.set_t(1e308, -1e308, 1e308);
   EXPECT_TRUE(throwsWith<vpException>([&] { t.interactionDerivative(w); }, fatal,
                                       {"vpFeatureTranslationSecondOrder::computeInteraction", "L_dot", "1e+308"}));
+}
+
+// Every refused input leaves the rotation vector feature as it was: its value, its type and its built state.
+TEST(FeatureExceptions, ThetaUBadInputsLeaveTheFeatureUnchanged)
+{
+  vpFeatureThetaUSecondOrder tu(vpFeatureThetaUSecondOrder::cRcd);
+  EXPECT_TRUE(throwsWith<vpException>([&] { tu.interaction(); }, vpException::notInitialized,
+                                      {"vpFeatureThetaUSecondOrder::computeInteraction", "buildFrom"}));
+  tu.buildFrom(vpHomogeneousMatrix(0.1, 0.2, 0.3, 0.4, -0.5, 0.6));
+  const vpColVector before = tu.get_s();
+  auto unchanged = [&] {
+    return tu.isInitialized() && tu.getFeatureThetaUType() == vpFeatureThetaUSecondOrder::cRcd &&
+           (tu.get_s() - before).frobeniusNorm() == 0.;
+  };
+
+  vpHomogeneousMatrix M;
+  M[2][1] = NaN;
+  EXPECT_TRUE(throwsWith<vpException>([&] { tu.buildFrom(M); }, badValue,
+                                      {"vpFeatureThetaUSecondOrder::buildFrom", "(2, 1)", "nan"}));
+  EXPECT_TRUE(unchanged());
+  vpHomogeneousMatrix scaled;
+  scaled[1][1] = 1.1;
+  EXPECT_TRUE(throwsWith<vpException>([&] { tu.buildFrom(scaled); }, badValue, {"not a rotation", "0.21"}));
+  EXPECT_TRUE(unchanged());
+  EXPECT_TRUE(throwsWith<vpException>([&] { tu.buildFrom(vpThetaUVector(0., Inf, 0.)); }, badValue,
+                                      {"vpFeatureThetaUSecondOrder::buildFrom", "rotation vector", "inf"}));
+  EXPECT_TRUE(unchanged());
+  EXPECT_TRUE(throwsWith<vpException>([&] { tu.buildFrom(vpQuaternionVector(0., 0., 1., 1.)); }, badValue,
+                                      {"vpFeatureThetaUSecondOrder::buildFrom", "norm 1.414213"}));
+  EXPECT_TRUE(throwsWith<vpException>([&] { tu.buildFrom(vpQuaternionVector(NaN, 0., 0., 1.)); }, badValue,
+                                      {"not finite", "nan"}));
+  EXPECT_TRUE(unchanged());
+
+  EXPECT_TRUE(throwsWith<vpException>([&] { tu.interactionDerivative(vpColVector(5, 0.)); },
+                                      vpException::dimensionError,
+                                      {"vpBasicFeatureSecondOrder::interactionDerivative", "6", "got 5"}));
+  vpColVector v(6, 0.);
+  v[3] = NaN;
+  EXPECT_TRUE(throwsWith<vpException>([&] { tu.interactionDerivative(v); }, badValue, {"v[3]", "nan"}));
+  EXPECT_TRUE(throwsWith<vpException>([&] { tu.interactionDesiredFrameDerivative(vpColVector(6, 0.), v); }, badValue,
+                                      {"v_cd[3]", "nan"}));
+  EXPECT_TRUE(unchanged());
+
+  const auto bad = static_cast<vpFeatureThetaUSecondOrder::vpFeatureThetaUSecondOrderRotationRepresentationType>(7);
+  EXPECT_TRUE(throwsWith<vpException>([&] { tu.setFeatureThetaUType(bad); }, badValue,
+                                      {"vpFeatureThetaUSecondOrder::setFeatureThetaUType", "rotation type 7"}));
+  EXPECT_TRUE(unchanged());
+  EXPECT_TRUE(throwsWith<vpException>([&] { vpFeatureThetaUSecondOrder f(bad); }, badValue,
+                                      {"vpFeatureThetaUSecondOrder::vpFeatureThetaUSecondOrder", "rotation type 7"}));
+  EXPECT_NO_THROW(tu.interaction());
 }

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // L v and L_dot of every feature type against central finite differences along the exact rigid motion of the camera
 // (pose moved by the exponential of a constant body twist), at seeded random poses and twists; then the same with the
-// desired frame c* moving too: L v + L_cd v*, L_dot and L_cd_dot with both frames moving.
+// desired frame c* moving too: L v + L_cd v*, L_dot and L_cd_dot with both frames moving. The rotation vector is
+// sampled up to 179.9 deg, where its interaction matrix is still regular.
 #include <cstdio>
 #include <functional>
 #include <memory>
@@ -11,6 +12,7 @@
 
 #include <visp3/sovs/vpFeaturePointSecondOrder.h>
 #include <visp3/sovs/vpFeatureQuaternion.h>
+#include <visp3/sovs/vpFeatureThetaUSecondOrder.h>
 #include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
 
 #include "../sovsTestSupport.h"
@@ -168,6 +170,58 @@ TEST(FeatureFiniteDifference, ImagePoint)
 
 namespace
 {
+template <typename Feature, typename Type> Factory build(Type type, std::function<vpHomogeneousMatrix(double)> pose)
+{
+  return [type, pose](double t) {
+    std::unique_ptr<Feature> f(new Feature(type));
+    f->buildFrom(pose(t));
+    return std::unique_ptr<vpBasicFeatureSecondOrder>(std::move(f));
+  };
+}
+
+// Relative poses along the two motions wMc(t) = wMc exp(v t) and wMc*(t) = wMc* exp(v* t), perturbed on SE(3).
+std::function<vpHomogeneousMatrix(double)> cdMcAlong(const vpHomogeneousMatrix &cdMc, const Vector6 &v,
+                                                     const Vector6 &v_cd)
+{
+  return [=](double t) { return expTwist(v_cd, t).inverse() * cdMc * expTwist(v, t); };
+}
+std::function<vpHomogeneousMatrix(double)> cMcdAlong(const vpHomogeneousMatrix &cMcd, const Vector6 &v,
+                                                     const Vector6 &v_cd)
+{
+  return [=](double t) { return expTwist(v, t).inverse() * cMcd * expTwist(v_cd, t); };
+}
+
+// theta u is continuous up to pi: within +-h the angle moves by at most 2e-5 rad, far from the flip at pi from
+// 179.9 deg (1.7e-3 rad away). A quarter of the samples lie in [179, 179.9] deg, a quarter below 0.2 rad (both sides
+// of the series threshold at 0.1 rad), the rest anywhere in [0, 179.9] deg.
+const double thetaUMaxAngle = vpMath::rad(179.9);
+vpHomogeneousMatrix thetaUPose(Random &rng)
+{
+  const double pick = rng.uniform(0., 1.);
+  const double angle = pick < 0.25 ? rng.uniform(vpMath::rad(179.), thetaUMaxAngle)
+                                   : (pick < 0.5 ? rng.uniform(0., 0.2) : rng.uniform(0., thetaUMaxAngle));
+  return makePose(rotationAbout(rng.unitVector(), angle), rng.vector(1.));
+}
+} // namespace
+
+TEST(FeatureFiniteDifference, ThetaUCdRc)
+{
+  checkType("theta-u cdRc", 3, 7, [](Random &rng, const Vector6 &v) {
+    return build<vpFeatureThetaUSecondOrder>(vpFeatureThetaUSecondOrder::cdRc,
+                                             cdMcAlong(thetaUPose(rng), v, Vector6::Zero()));
+  });
+}
+
+TEST(FeatureFiniteDifference, ThetaUCRcd)
+{
+  checkType("theta-u cRcd", 3, 8, [](Random &rng, const Vector6 &v) {
+    return build<vpFeatureThetaUSecondOrder>(vpFeatureThetaUSecondOrder::cRcd,
+                                             cMcdAlong(thetaUPose(rng), v, Vector6::Zero()));
+  });
+}
+
+namespace
+{
 struct TwoFrameDeviation {
   double s_dot = 0.;    // max |L v + L_cd v* - FD of s|
   double L_dot = 0.;    // max |L_dot(v, v*) - FD of L|
@@ -227,26 +281,6 @@ void checkTwoFrames(const char *name, unsigned int dim, unsigned int seed, bool 
               worst.s_dot, worst.L_dot, worst.L_cd_dot);
 }
 
-template <typename Feature, typename Type> Factory build(Type type, std::function<vpHomogeneousMatrix(double)> pose)
-{
-  return [type, pose](double t) {
-    std::unique_ptr<Feature> f(new Feature(type));
-    f->buildFrom(pose(t));
-    return std::unique_ptr<vpBasicFeatureSecondOrder>(std::move(f));
-  };
-}
-
-// Relative poses along the two motions wMc(t) = wMc exp(v t) and wMc*(t) = wMc* exp(v* t), perturbed on SE(3).
-std::function<vpHomogeneousMatrix(double)> cdMcAlong(const vpHomogeneousMatrix &cdMc, const Vector6 &v,
-                                                     const Vector6 &v_cd)
-{
-  return [=](double t) { return expTwist(v_cd, t).inverse() * cdMc * expTwist(v, t); };
-}
-std::function<vpHomogeneousMatrix(double)> cMcdAlong(const vpHomogeneousMatrix &cMcd, const Vector6 &v,
-                                                     const Vector6 &v_cd)
-{
-  return [=](double t) { return expTwist(v, t).inverse() * cMcd * expTwist(v_cd, t); };
-}
 } // namespace
 
 TEST(FeatureFiniteDifference, DesiredFrameMovingQuaternionCdRc)
@@ -260,6 +294,20 @@ TEST(FeatureFiniteDifference, DesiredFrameMovingQuaternionCRcd)
 {
   checkTwoFrames("quaternion cRcd", 3, 12, true, [](Random &rng, const Vector6 &v, const Vector6 &v_cd) {
     return build<vpFeatureQuaternion>(vpFeatureQuaternion::cRcd, cMcdAlong(rng.pose(1., maxAngle), v, v_cd));
+  });
+}
+
+TEST(FeatureFiniteDifference, DesiredFrameMovingThetaUCdRc)
+{
+  checkTwoFrames("theta-u cdRc", 3, 17, true, [](Random &rng, const Vector6 &v, const Vector6 &v_cd) {
+    return build<vpFeatureThetaUSecondOrder>(vpFeatureThetaUSecondOrder::cdRc, cdMcAlong(thetaUPose(rng), v, v_cd));
+  });
+}
+
+TEST(FeatureFiniteDifference, DesiredFrameMovingThetaUCRcd)
+{
+  checkTwoFrames("theta-u cRcd", 3, 18, true, [](Random &rng, const Vector6 &v, const Vector6 &v_cd) {
+    return build<vpFeatureThetaUSecondOrder>(vpFeatureThetaUSecondOrder::cRcd, cMcdAlong(thetaUPose(rng), v, v_cd));
   });
 }
 
@@ -315,6 +363,8 @@ TEST(FeatureFiniteDifference, ZeroTwistGivesZeroDerivative)
   vpFeatureQuaternion q(vpFeatureQuaternion::cdRc);
   vpFeatureTranslationSecondOrder t(vpFeatureTranslationSecondOrder::cMo);
   vpFeaturePointSecondOrder p;
+  vpFeatureThetaUSecondOrder tu(vpFeatureThetaUSecondOrder::cRcd);
+  tu.buildFrom(M);
   q.buildFrom(M);
   t.buildFrom(M);
   p.buildFrom(0.1, -0.2, 0.8);
@@ -322,4 +372,5 @@ TEST(FeatureFiniteDifference, ZeroTwistGivesZeroDerivative)
   EXPECT_EQ(q.interactionDerivative(zero).frobeniusNorm(), 0.);
   EXPECT_EQ(t.interactionDerivative(zero).frobeniusNorm(), 0.);
   EXPECT_EQ(p.interactionDerivative(zero).frobeniusNorm(), 0.);
+  EXPECT_EQ(tu.interactionDerivative(zero).frobeniusNorm(), 0.);
 }
