@@ -6,7 +6,7 @@ target_compile_definitions(sovs-experiments-options PRIVATE SOVS_DATA_DIR="${SOV
 target_compile_options(sovs-experiments-options PRIVATE -Wall -Wextra)
 
 add_executable(sovs-experiments main.cpp scenarios.cpp recorder.cpp torque_run.cpp output.cpp plots.cpp report.cpp
-                                vision_run.cpp arm.cpp scheduler.cpp sweep.cpp merge.cpp)
+                                rotation_report.cpp vision_run.cpp arm.cpp scheduler.cpp sweep.cpp merge.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(sovs-experiments PRIVATE sovs-experiments-options visp_sovs visp_robot_mujoco visp_tag_pose
                                                visp_vision_sim visp_vs visp_io Threads::Threads)
@@ -179,6 +179,32 @@ if(BUILD_TESTS)
   sovs_experiments_refuses(jobs "--jobs 0 is out of bounds: integer 1 to 1024" --jobs 0)
   sovs_experiments_refuses(shard "--shard K 4 is out of bounds: integer 1 to 3" --shard 4/3)
   sovs_experiments_refuses(shard-form "--shard expects K/N" --shard 2)
+
+  # The rotation feature: large-rotation plans L1 against T1, FO and SO with L v, by default; the Table I/II
+  # scenarios plan theta u only when --feature lists it, and section IV not at all.
+  add_test(NAME sovs-experiments-large-rotation-list
+           COMMAND sovs-experiments --scenario large-rotation --noise 0 --list)
+  set_tests_properties(sovs-experiments-large-rotation-list PROPERTIES LABELS app PASS_REGULAR_EXPRESSION
+                       "^large-rotation-90_FO_L1_noise0_seed1\nlarge-rotation-90_SO_L1_Lv_noise0_seed1\nlarge-rotation-90_FO_T1_noise0_seed1\nlarge-rotation-90_SO_T1_Lv_noise0_seed1\nlarge-rotation-150_FO_L1_noise0_seed1\n.*large-rotation-179_SO_T1_Lv_noise0_seed1\n$")
+  add_test(NAME sovs-experiments-theta-u-list
+           COMMAND sovs-experiments --scenario fixed-L1,fixed-L2,real-L1,large-rotation --feature T1,T2 --controller FOFF,SO
+                   --edot Lv --noise 0 --list)
+  set_tests_properties(sovs-experiments-theta-u-list PROPERTIES LABELS app PASS_REGULAR_EXPRESSION
+                       "^fixed-L1_FOFF_T1_noise0_seed1\nfixed-L1_SO_T1_Lv_noise0_seed1\nfixed-L2_FOFF_T2_noise0_seed1\nfixed-L2_SO_T2_Lv_noise0_seed1\nlarge-rotation-90_FOFF_T1_noise0_seed1\nlarge-rotation-90_SO_T1_Lv_noise0_seed1\nlarge-rotation-90_FOFF_T2_noise0_seed1\nlarge-rotation-90_SO_T2_Lv_noise0_seed1\nlarge-rotation-150_FOFF_T1")
+  add_test(NAME sovs-experiments-quaternion-by-default
+           COMMAND sovs-experiments --scenario fixed-L1 --controller SO --edot Lv --noise 0 --list)
+  set_tests_properties(sovs-experiments-quaternion-by-default PROPERTIES LABELS app PASS_REGULAR_EXPRESSION
+                       "^fixed-L1_SO_L1_Lv_noise0_seed1\n$")
+  sovs_experiments_refuses(feature "--feature: unknown value 'T3' (expected L1, L2, G1, G2, G3, T1, T2)" --feature T3)
+  sovs_experiments_refuses(scenario "--scenario: unknown value 'large-rotation-90'" --scenario large-rotation-90)
+  sovs_experiments_refuses(theta-u-section-iv "the selection leaves no run" --scenario real-L1,real-L2 --feature T1,T2)
+  sovs_experiments_refuses(theta-u-ibvs "the selection leaves no run" --scenario fixed-ibvs --feature T1)
+  # The starts of large-rotation are reached, and the peak angular acceleration is the closed form at rest.
+  add_test(NAME sovs-experiments-large-rotation
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_large_rotation.sh $<TARGET_FILE:sovs-experiments>
+                   ${CMAKE_CURRENT_BINARY_DIR}/large-rotation)
+  set_tests_properties(sovs-experiments-large-rotation PROPERTIES LABELS app TIMEOUT 300 PASS_REGULAR_EXPRESSION
+                       "every start reached" FAIL_REGULAR_EXPRESSION "FAIL")
 
   # A quick run of one scenario, twice with the same seed: metrics.csv has every row and column asked for, finite
   # values, and the same numbers both times.

@@ -35,9 +35,9 @@ struct Shard {
 // The numbers of Metrics in the order of shard-metrics.txt.
 std::vector<double *> numbers(Metrics &m)
 {
-  return {&m.t_conv,    &m.err_t_final,    &m.err_r_final,   &m.rms_err_t,     &m.rms_err_r,     &m.ss_err_t,
-          &m.path_ratio, &m.img_path_ratio, &m.tau_tv,        &m.tau_max,       &m.v_peak,        &m.min_margin_px,
-          &m.est_err_t,  &m.est_err_r,      &m.dq_peak_ratio, &m.tau_peak_ratio, &m.sigma_min_J};
+  return {&m.t_conv,     &m.err_t_final,    &m.err_r_final,   &m.rms_err_t,      &m.rms_err_r,   &m.ss_err_t,
+          &m.path_ratio, &m.img_path_ratio, &m.tau_tv,        &m.tau_max,        &m.v_peak,      &m.min_margin_px,
+          &m.est_err_t,  &m.est_err_r,      &m.dq_peak_ratio, &m.tau_peak_ratio, &m.sigma_min_J, &m.a_w_peak};
 }
 
 double field(const std::string &text, bool optional)
@@ -96,11 +96,12 @@ Shard readShard(const std::string &dir)
   for (std::string line; std::getline(exact, line);) {
     std::istringstream in(line);
     std::vector<std::string> f;
-    for (std::string item; f.size() < 21 && std::getline(in, item, '\t');)
-      f.push_back(item);
     Metrics m;
+    const size_t columns = numbers(m).size() + 4;
+    for (std::string item; f.size() < columns && std::getline(in, item, '\t');)
+      f.push_back(item);
     std::getline(in, m.note);
-    if (f.size() != 21)
+    if (f.size() != columns)
       throw vpException(vpException::badValue, "--merge: '%s/%s' has a bad line: '%s'", dir.c_str(), exact_name,
                         line.c_str());
     size_t k = 1;
@@ -124,7 +125,7 @@ std::string describe(const Shard &s)
 // A metrics.csv row back into the metrics (at the precision metrics.csv keeps) and the time series' file name.
 void parseRow(const std::string &row, bool sweep, RunResult &r)
 {
-  const size_t fixed_fields = (sweep ? 1 : 0) + 26; // up to and with ok; then the quoted note, then the csv
+  const size_t fixed_fields = (sweep ? 1 : 0) + 27; // up to and with ok; then the quoted note, then the csv
   std::vector<std::string> f;
   size_t pos = 0;
   for (size_t k = 0; k < fixed_fields; ++k) {
@@ -146,7 +147,7 @@ void parseRow(const std::string &row, bool sweep, RunResult &r)
     *x = field(f[k++], false);
   m.path_ratio = field(f[k++], true);
   m.img_path_ratio = field(f[k++], true);
-  for (double *x : {&m.tau_tv, &m.tau_max, &m.v_peak, &m.min_margin_px})
+  for (double *x : {&m.tau_tv, &m.tau_max, &m.v_peak, &m.a_w_peak, &m.min_margin_px})
     *x = field(f[k++], false);
   m.est_err_t = field(f[k++], true);
   m.est_err_r = field(f[k++], true);

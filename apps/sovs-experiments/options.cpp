@@ -101,6 +101,17 @@ Option list(const char *name, const char *help, const Names<T> &names, std::vect
           [=](CommandLine &c, const std::string &v) { c.*field = parseList(name, v, names); }};
 }
 
+// The option o that also records that it was given.
+Option given(Option o, bool CommandLine::*flag)
+{
+  const std::function<void(CommandLine &, const std::string &)> apply = o.apply;
+  o.apply = [=](CommandLine &c, const std::string &v) {
+    apply(c, v);
+    c.*flag = true;
+  };
+  return o;
+}
+
 // A value among names, kept as given.
 Option choice(const char *name, const char *metavar, const char *help, const std::vector<std::string> &names,
               std::string Options::*field)
@@ -131,7 +142,7 @@ Option path(const char *name, const char *metavar, const char *help, std::string
 const Names<std::string> scenario_names = {{"fixed-L1", "fixed-L1"},     {"fixed-L2", "fixed-L2"},
                                            {"fixed-ibvs", "fixed-ibvs"}, {"tracking-L2", "tracking-L2"},
                                            {"tracking-L1", "tracking-L1"}, {"real-L1", "real-L1"},
-                                           {"real-L2", "real-L2"}};
+                                           {"real-L2", "real-L2"},         {"large-rotation", "large-rotation"}};
 
 const Option *find(const std::string &name);
 
@@ -196,19 +207,27 @@ const std::vector<Section> &table()
            const std::vector<std::string> s = parseList("--scenario", v, scenario_names);
            c.scenarios = std::set<std::string>(s.begin(), s.end());
          }},
-        list("--controller", "",
-             Names<Controller>{{"FO", Controller::FO}, {"FOFF", Controller::FOFF}, {"SO", Controller::SO}},
-             &CommandLine::controllers),
-        list("--feature", " (the scenario fixes L1/L2; fixed-ibvs uses G1, G2, G3)",
-             Names<Feature>{{"L1", Feature::L1},
-                            {"L2", Feature::L2},
-                            {"G1", Feature::G1},
-                            {"G2", Feature::G2},
-                            {"G3", Feature::G3}},
-             &CommandLine::features),
+        given(list("--controller", " (large-rotation: FO and SO unless given)",
+                   Names<Controller>{{"FO", Controller::FO}, {"FOFF", Controller::FOFF}, {"SO", Controller::SO}},
+                   &CommandLine::controllers),
+              &CommandLine::controllers_given),
+        given(list("--feature",
+                   " (the scenario fixes L1/L2; T1/T2, theta u instead of the\n"
+                   "quaternion, beside them in section III when listed; fixed-ibvs uses G1, G2, G3; large-rotation L1\n"
+                   "and T1 unless given)",
+                   Names<Feature>{{"L1", Feature::L1},
+                                  {"L2", Feature::L2},
+                                  {"G1", Feature::G1},
+                                  {"G2", Feature::G2},
+                                  {"G3", Feature::G3},
+                                  {"T1", Feature::T1},
+                                  {"T2", Feature::T2}},
+                   &CommandLine::features),
+              &CommandLine::features_given),
         list("--edot",
              " (SO only), each where it applies: Lv all but tracking-L1,\n"
-             "Lv-sd tracking-L2, fd tracking-L2 and real-*, motion tracking-*, observer all but fixed-ibvs",
+             "Lv-sd tracking-L2, fd tracking-L2 and real-*, motion tracking-*, observer all but fixed-ibvs and\n"
+             "large-rotation",
              Names<EDot>{{"Lv", EDot::Lv},
                          {"Lv-sd", EDot::LvSd},
                          {"fd", EDot::Fd},

@@ -15,10 +15,13 @@ namespace study
 //! What the command line selects (the runs) and sets (the options shared by all runs).
 struct CommandLine {
   Options options;
-  std::set<std::string> scenarios = {"fixed-L1",    "fixed-L2",    "fixed-ibvs", "tracking-L2",
-                                     "tracking-L1", "real-L1",     "real-L2"};
+  std::set<std::string> scenarios = {"fixed-L1",    "fixed-L2", "fixed-ibvs", "tracking-L2",
+                                     "tracking-L1", "real-L1",  "real-L2",    "large-rotation"};
   std::vector<Controller> controllers = {Controller::FO, Controller::FOFF, Controller::SO};
-  std::vector<Feature> features = {Feature::L1, Feature::L2, Feature::G1, Feature::G2, Feature::G3};
+  std::vector<Feature> features = {Feature::L1, Feature::L2, Feature::G1, Feature::G2,
+                                   Feature::G3, Feature::T1, Feature::T2};
+  bool features_given = false;    //!< --feature was given (see planRuns())
+  bool controllers_given = false; //!< --controller was given
   std::vector<EDot> edots = {EDot::Lv, EDot::LvSd, EDot::Fd, EDot::Motion, EDot::Observer};
   std::vector<bool> noises = {false, true};
   //! Noisy runs are repeated over 5 seeds so that a claim does not rest on one draw of the noise.

@@ -40,13 +40,17 @@ std::string optional(double x, int precision = 6)
 
 std::vector<RunSpec> planRuns(const std::set<std::string> &scenarios, const std::vector<Controller> &controllers,
                               const std::vector<Feature> &features, const std::vector<EDot> &edots,
-                              const std::vector<bool> &noises, const std::vector<unsigned int> &seeds, double duration)
+                              const std::vector<bool> &noises, const std::vector<unsigned int> &seeds, double duration,
+                              bool features_given, bool controllers_given)
 {
   std::vector<RunSpec> runs;
-  const std::vector<std::string> order = {"fixed-L1",    "fixed-L2", "fixed-ibvs", "tracking-L2",
-                                          "tracking-L1", "real-L1",  "real-L2"};
+  std::vector<std::string> order = {"fixed-L1",    "fixed-L2", "fixed-ibvs", "tracking-L2",
+                                    "tracking-L1", "real-L1",  "real-L2"};
+  for (const char *angle : largeRotationAngles)
+    order.push_back(std::string("large-rotation-") + angle);
   for (const std::string &sc : order) {
-    if (!scenarios.count(sc))
+    const bool large = sc.rfind("large-rotation-", 0) == 0;
+    if (!scenarios.count(large ? std::string("large-rotation") : sc))
       continue;
     const bool real = sc.rfind("real-", 0) == 0;
     const bool tracking = sc.rfind("tracking-", 0) == 0;
@@ -56,14 +60,27 @@ std::vector<RunSpec> planRuns(const std::set<std::string> &scenarios, const std:
       for (Feature f : {Feature::G1, Feature::G2, Feature::G3})
         if (has(features, f) && has(controllers, Controller::SO))
           pairs.push_back({Controller::SO, f});
+    } else if (large) {
+      // The rotation feature compared: by default L1 against T1, FO and SO, with L v; what --feature and
+      // --controller list otherwise.
+      for (Feature f : {Feature::L1, Feature::T1, Feature::L2, Feature::T2})
+        if (has(features, f) && (features_given || f == Feature::L1 || f == Feature::T1))
+          for (Controller c : controllers)
+            if (controllers_given || c != Controller::FOFF)
+              pairs.push_back({c, f});
     } else {
-      const Feature f = (sc == "fixed-L1" || sc == "real-L1" || sc == "tracking-L1") ? Feature::L1 : Feature::L2;
-      if (!has(features, f))
-        continue;
+      const bool l1 = sc == "fixed-L1" || sc == "real-L1" || sc == "tracking-L1";
+      // The paper's quaternion feature; theta u beside it (section III only) when --feature lists it.
+      std::vector<Feature> fs;
+      if (has(features, l1 ? Feature::L1 : Feature::L2))
+        fs.push_back(l1 ? Feature::L1 : Feature::L2);
+      if (features_given && !real && has(features, l1 ? Feature::T1 : Feature::T2))
+        fs.push_back(l1 ? Feature::T1 : Feature::T2);
       // tracking-L1 is beyond the paper, which could not track with L_s^1: SO with the two new estimators only.
-      for (Controller c : controllers)
-        if (!(real && c == Controller::FOFF) && !(sc == "tracking-L1" && c != Controller::SO))
-          pairs.push_back({c, f});
+      for (Feature f : fs)
+        for (Controller c : controllers)
+          if (!(real && c == Controller::FOFF) && !(sc == "tracking-L1" && c != Controller::SO))
+            pairs.push_back({c, f});
     }
     // The estimators of e-dot that each scenario compares: L v alone at a fixed reference (section III-A), all
     // three for tracking (III-B), the finite difference and L v on the real robot (IV). Beyond the paper: the
@@ -80,7 +97,7 @@ std::vector<RunSpec> planRuns(const std::set<std::string> &scenarios, const std:
       case EDot::Motion:
         return tracking;
       case EDot::Observer:
-        return !ibvs;
+        return !ibvs && !large;
       default:
         return false;
       }
@@ -128,7 +145,8 @@ MetricsFile::MetricsFile(const std::string &path_, const std::string &sweep_name
     f << sweep_name << ',';
   f << "scenario,controller,feature,edot,noise,seed,t_conv,err_t_final,err_r_final,rms_err_t,rms_err_r,ss_err_t,path_"
        "ratio,"
-       "img_path_ratio,tau_tv,tau_max,v_peak,min_margin_px,est_err_t,est_err_r,lost_frames,dq_peak_ratio,tau_peak_ratio,sigma_min_J,"
+       "img_path_ratio,tau_tv,tau_max,v_peak,a_w_peak,min_margin_px,est_err_t,est_err_r,lost_frames,dq_peak_ratio,"
+       "tau_peak_ratio,sigma_min_J,"
        "scaled_steps,ok,note,csv\n";
   f.flush();
   checkWritten(f, path);
@@ -142,12 +160,10 @@ std::string metricsRow(const RunResult &r)
     << ',' << (r.spec.noise ? 1 : 0) << ',' << r.spec.seed << ',' << optional(m.t_conv) << ',' << number(m.err_t_final)
     << ',' << number(m.err_r_final) << ',' << number(m.rms_err_t) << ',' << number(m.rms_err_r) << ','
     << number(m.ss_err_t) << ',' << optional(m.path_ratio) << ',' << optional(m.img_path_ratio) << ','
-    << number(m.tau_tv) << ',' << number(m.tau_max) << ',' << number(m.v_peak, 4) << ','
-    << number(m.min_margin_px, 4) << ',' << optional(m.est_err_t)
-    << ',' << optional(m.est_err_r) << ',' << m.lost_frames << ',' << number(m.dq_peak_ratio, 4) << ','
-    << number(m.tau_peak_ratio, 4) << ',' << number(m.sigma_min_J, 4) << ',' << m.scaled_steps << ',' << (m.ok ? 1 : 0)
-    << ",\"" << m.note << "\","
-    << r.csv;
+    << number(m.tau_tv) << ',' << number(m.tau_max) << ',' << number(m.v_peak, 4) << ',' << number(m.a_w_peak, 6) << ','
+    << number(m.min_margin_px, 4) << ',' << optional(m.est_err_t) << ',' << optional(m.est_err_r) << ','
+    << m.lost_frames << ',' << number(m.dq_peak_ratio, 4) << ',' << number(m.tau_peak_ratio, 4) << ','
+    << number(m.sigma_min_J, 4) << ',' << m.scaled_steps << ',' << (m.ok ? 1 : 0) << ",\"" << m.note << "\"," << r.csv;
   return s.str();
 }
 

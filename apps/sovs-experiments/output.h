@@ -14,10 +14,19 @@
 
 namespace study
 {
-//! The runs of the study for a selection; a scenario fixes which features, controllers and estimators apply.
+//! The initial rotation errors (deg) of the scenario large-rotation, one scenario large-rotation-A each.
+const char *const largeRotationAngles[] = {"90", "150", "170", "179"};
+
+/*!
+  The runs of the study for a selection; a scenario fixes which features, controllers and estimators apply. The
+  Table I/II scenarios plan the paper's quaternion features, and theta u beside them (not for section IV) only when
+  \e features_given (--feature was on the command line); large-rotation (the scenarios large-rotation-A) plans L1 and
+  T1, FO and SO, unless --feature or --controller say otherwise, and L v as its only estimator.
+*/
 std::vector<RunSpec> planRuns(const std::set<std::string> &scenarios, const std::vector<Controller> &controllers,
                               const std::vector<Feature> &features, const std::vector<EDot> &edots,
-                              const std::vector<bool> &noises, const std::vector<unsigned int> &seeds, double duration);
+                              const std::vector<bool> &noises, const std::vector<unsigned int> &seeds, double duration,
+                              bool features_given = false, bool controllers_given = false);
 
 //! Runs one spec with the simulation its scenario needs.
 RunResult runOne(const RunSpec &spec, const Options &options, const std::atomic<bool> &stop, const Progress &progress);
@@ -42,6 +51,9 @@ std::string metricsRow(const RunResult &r);
 
 //! The gnuplot figures; a script that cannot be written or a figure gnuplot fails to draw throws vpException::ioError.
 void writeFigures(const std::vector<RunResult> &runs, const Options &options);
+//! The section "The rotation feature" of report.md (nothing if no large-rotation run was made): per angle,
+//! controller, feature and noise condition, the checks at 170 and 179 deg and the verdict, all from the runs.
+void writeRotationFeature(std::ostream &md, const std::vector<RunResult> &runs, const Options &options);
 //! report.md for the runs made; \e missing, the planned runs an interruption left out, are named at its top.
 void writeReport(const std::vector<RunResult> &runs, const Options &options, const std::vector<RunSpec> &missing);
 } // namespace study

@@ -12,6 +12,7 @@
 #include <visp3/core/vpException.h>
 
 #include "output.h"
+#include "scenarios.h"
 #include "sweep.h"
 
 namespace study
@@ -480,6 +481,7 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt, const s
   writeBeyond(md, L, opt);
 
   md << "\n";
+  writeRotationFeature(md, runs, opt);
   writeSweepSection(md, runs);
   md << "## Metrics\n\n"
      << "t_conv: first time after which the true position and rotation errors both stay below 2 % of their initial "
@@ -512,11 +514,12 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt, const s
   md << "\n## Runs that reached a limit or stopped\n\n";
   double pbvs_speed = 0.;
   for (const RunResult &r : runs)
-    if (r.spec.feature == Feature::L1 || r.spec.feature == Feature::L2)
+    if ((r.spec.feature == Feature::L1 || r.spec.feature == Feature::L2) &&
+        r.spec.scenario.rfind(large_rotation_prefix, 0) != 0)
       pbvs_speed = std::max(pbvs_speed, r.metrics.v_peak);
   md << "For each, what the plant reported: which limit, on how many 1 ms steps, when first, on which joint, and "
         "the smallest singular value of the camera Jacobian and the camera speed at that moment; then the run's "
-        "peak camera speed. For comparison, the fastest PBVS run moves the camera at "
+        "peak camera speed. For comparison, the fastest PBVS run of the paper's scenes moves the camera at "
      << fmt(pbvs_speed) << " m/s at most.\n\n";
   int not_ok = 0;
   for (const RunResult &r : runs)

@@ -2,6 +2,10 @@
 #include "scenarios.h"
 
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
+
+#include <visp3/core/vpMath.h>
 
 #include <visp3/core/vpException.h>
 #include <visp3/vision_sim/vpSimulatedTagCamera.h>
@@ -62,6 +66,16 @@ std::array<vpColVector, 4> Scene::corners() const
   return P;
 }
 
+vpHomogeneousMatrix largeRotationStart(double angle_deg)
+{
+  const vpHomogeneousMatrix bMcd = vpPaperScene::tableI_bMcd();
+  vpHomogeneousMatrix cdMc(0., 0., 0., 0., 0., vpMath::rad(angle_deg));
+  const vpTranslationVector cdtc = (bMcd.inverse() * vpPaperScene::tableI_bMc0()).getTranslationVector();
+  for (unsigned int i = 0; i < 3; ++i)
+    cdMc[i][3] = cdtc[i];
+  return bMcd * cdMc;
+}
+
 Scene makeScene(const std::string &scenario)
 {
   Scene s;
@@ -84,10 +98,23 @@ Scene makeScene(const std::string &scenario)
     s.bMcd0 = vpPaperScene::tableII_bMcd();
     s.marker_side = real_tag_size;
     s.cam = vpSimulatedTagCamera::getGen3ColorCamera720p();
+  } else if (scenario.rfind(large_rotation_prefix, 0) == 0) {
+    const std::string angle_text = scenario.substr(std::strlen(large_rotation_prefix));
+    char *end = nullptr;
+    const double angle = std::strtod(angle_text.c_str(), &end);
+    if (angle_text.empty() || *end != '\0' || !(angle > 0. && angle < 180.))
+      throw vpException(vpException::badValue,
+                        "scenario '%s': the initial rotation must be a number of degrees in (0, 180), got '%s'",
+                        scenario.c_str(), angle_text.c_str());
+    s.bMo = vpPaperScene::tableI_bMo();
+    s.bMcd0 = vpPaperScene::tableI_bMcd();
+    s.bMc0 = largeRotationStart(angle);
+    s.marker_side = 0.2;
+    s.cam = vpPaperScene::simulationCamera();
   } else {
     throw vpException(vpException::badValue,
                       "unknown scenario '%s' (expected fixed-L1, fixed-L2, fixed-ibvs, tracking-L2, tracking-L1, "
-                      "real-L1 or real-L2)",
+                      "real-L1, real-L2 or large-rotation-A with A in (0, 180) deg)",
                       scenario.c_str());
   }
   return s;

@@ -36,7 +36,19 @@ struct Scene {
   std::array<vpColVector, 4> corners() const;
 };
 
-//! The scene of a scenario name (fixed-L1, fixed-L2, fixed-ibvs, tracking-L2, tracking-L1, real-L1, real-L2).
+//! The scenarios of the rotation feature study are named large-rotation-A, A the initial rotation in degrees.
+const char *const large_rotation_prefix = "large-rotation-";
+
+/*!
+  The start of large-rotation-A: Table I's start position with the desired orientation turned by \e angle_deg about
+  the desired camera's optical axis, \f${^{c^*}}{\bf R}_c = {\bf R}_z(A)\f$. The rotation error is then exactly A,
+  about an axis that the camera keeps pointing along, so that it faces the marker at every angle; the translation
+  error is Table I's (c* t_c of Table I's start).
+*/
+vpHomogeneousMatrix largeRotationStart(double angle_deg);
+
+//! The scene of a scenario name (fixed-L1, fixed-L2, fixed-ibvs, tracking-L2, tracking-L1, real-L1, real-L2,
+//! large-rotation-A with A in (0, 180) deg).
 Scene makeScene(const std::string &scenario);
 
 const unsigned int image_width = vpPaperScene::image_width, image_height = vpPaperScene::image_height;

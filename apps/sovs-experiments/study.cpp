@@ -36,9 +36,23 @@ const char *name(Feature f)
     return "G1";
   case Feature::G2:
     return "G2";
+  case Feature::T1:
+    return "T1";
+  case Feature::T2:
+    return "T2";
   default:
     return "G3";
   }
+}
+
+bool isPbvs(Feature f)
+{
+  return f == Feature::L1 || f == Feature::L2 || isThetaU(f);
+}
+
+bool isThetaU(Feature f)
+{
+  return f == Feature::T1 || f == Feature::T2;
 }
 
 const char *name(EDot e)

@@ -12,7 +12,13 @@
 namespace study
 {
 enum class Controller { FO, FOFF, SO };
-enum class Feature { L1, L2, G1, G2, G3 };
+//! L1 = (c*t_c, q), L2 = (c t_o, q) with the quaternion q of c*Rc (the paper's); T1, T2 the same translations with
+//! theta u of c*Rc (vpFeatureThetaUSecondOrder); G1 to G3 the image points.
+enum class Feature { L1, L2, G1, G2, G3, T1, T2 };
+//! True for the pose-based features (L1, L2, T1, T2).
+bool isPbvs(Feature f);
+//! True for the features whose rotation is theta u (T1, T2).
+bool isThetaU(Feature f);
 //! The estimators of e-dot: the paper's three, and beyond the paper the desired frame's motion given
 //! (vpServoSecondOrder::ERROR_DERIVATIVE_FROM_MOTION) or told nothing, behind a pose filter (ERROR_DERIVATIVE_OBSERVER).
 enum class EDot { None, Lv, LvSd, Fd, Motion, Observer };
@@ -23,7 +29,8 @@ const char *name(EDot e);
 
 //! One simulation run of the study.
 struct RunSpec {
-  std::string scenario; //!< fixed-L1, fixed-L2, fixed-ibvs, tracking-L2, tracking-L1, real-L1, real-L2
+  std::string scenario; //!< fixed-L1, fixed-L2, fixed-ibvs, tracking-L2, tracking-L1, real-L1, real-L2, large-rotation-A
+                        //!< (A in deg)
   Controller controller = Controller::SO;
   Feature feature = Feature::L1;
   EDot edot = EDot::None; //!< None for first order
@@ -85,6 +92,7 @@ struct Metrics {
   double tau_tv = 0.;          //!< in [N·m/s]: sum of |tau_k - tau_(k-1)| over joints and samples, per second
   double tau_max = 0.;         //!< in [N·m]
   double v_peak = 0.;          //!< in [m/s]: largest speed of the camera origin
+  double a_w_peak = 0.;        //!< in [rad/s²]: largest norm of the angular part of the commanded camera acceleration
   double min_margin_px = 0.;   //!< smallest distance of a marker corner to the image border (negative: outside)
   double est_err_t = -1.;      //!< in [m]: RMS error of the detected pose (section IV; < 0 otherwise)
   double est_err_r = -1.;      //!< in [deg]

@@ -14,8 +14,8 @@ namespace study
 {
 Plan makePlan(const CommandLine &cl)
 {
-  const std::vector<RunSpec> runs =
-      planRuns(cl.scenarios, cl.controllers, cl.features, cl.edots, cl.noises, cl.seeds, cl.duration);
+  const std::vector<RunSpec> runs = planRuns(cl.scenarios, cl.controllers, cl.features, cl.edots, cl.noises, cl.seeds,
+                                             cl.duration, cl.features_given, cl.controllers_given);
   Plan plan;
   if (cl.sweep.name.empty()) {
     plan.runs = runs;

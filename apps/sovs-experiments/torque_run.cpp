@@ -15,6 +15,7 @@
 #include <visp3/sovs/vpComputedTorque.h>
 #include <visp3/sovs/vpFeaturePointSecondOrder.h>
 #include <visp3/sovs/vpFeatureQuaternion.h>
+#include <visp3/sovs/vpFeatureThetaUSecondOrder.h>
 #include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
 #include <visp3/sovs/vpPoseFilter.h>
 #include <visp3/sovs/vpServoFirstOrderAcceleration.h>
@@ -101,7 +102,7 @@ vpColVector toVisp(const Eigen::VectorXd &x)
 RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<bool> &stop, const Progress &progress)
 {
   const Scene scene = makeScene(spec.scenario);
-  const bool pbvs = spec.feature == Feature::L1 || spec.feature == Feature::L2;
+  const bool pbvs = isPbvs(spec.feature), theta_u = isThetaU(spec.feature);
   if (!pbvs && spec.controller != Controller::SO)
     throw vpException(vpException::badValue, "run %s: image-point features are run with the SO controller only",
                       spec.id().c_str());
@@ -139,12 +140,17 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
   }
   LimitMonitor limits(plant);
 
-  // Features. The translation is c*t_c (L1) or c t_o (L2); the orientation the quaternion of c*Rc.
-  vpFeatureTranslationSecondOrder t(spec.feature == Feature::L2 ? vpFeatureTranslationSecondOrder::cMo
-                                                                : vpFeatureTranslationSecondOrder::cdMc);
+  // Features. The translation is c*t_c (L1, T1) or c t_o (L2, T2); the orientation the quaternion (L1, L2) or theta u
+  // (T1, T2) of c*Rc.
+  const bool cMo = spec.feature == Feature::L2 || spec.feature == Feature::T2;
+  vpFeatureTranslationSecondOrder t(cMo ? vpFeatureTranslationSecondOrder::cMo : vpFeatureTranslationSecondOrder::cdMc);
   vpFeatureTranslationSecondOrder t_star(t.getFeatureTranslationType());
   vpFeatureQuaternion q(vpFeatureQuaternion::cdRc), q_star(vpFeatureQuaternion::cdRc);
   q_star.buildFrom(1., 0., 0., 0.);
+  vpFeatureThetaUSecondOrder tu(vpFeatureThetaUSecondOrder::cdRc), tu_star(vpFeatureThetaUSecondOrder::cdRc);
+  tu_star.buildFrom(vpThetaUVector(0., 0., 0.));
+  vpBasicFeatureSecondOrder &r = theta_u ? static_cast<vpBasicFeatureSecondOrder &>(tu) : q;
+  vpBasicFeatureSecondOrder &r_star = theta_u ? static_cast<vpBasicFeatureSecondOrder &>(tu_star) : q_star;
   vpFeaturePointSecondOrder p[4], p_star[4];
   const std::array<vpColVector, 4> corners = scene.corners();
   const vpCameraParameters cam = scene.cam;
@@ -154,14 +160,17 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
     const vpHomogeneousMatrix bMcd = scene.bMcd(time);
     if (pbvs) {
       const vpHomogeneousMatrix cdMc = bMcd.inverse() * bMc_meas;
-      if (spec.feature == Feature::L2) {
+      if (cMo) {
         t.buildFrom(bMc_meas.inverse() * scene.bMo);
         t_star.buildFrom(bMcd.inverse() * scene.bMo);
       } else {
         t.buildFrom(cdMc);
         t_star.buildFrom(vpHomogeneousMatrix());
       }
-      q.buildFrom(cdMc);
+      if (theta_u)
+        tu.buildFrom(cdMc);
+      else
+        q.buildFrom(cdMc);
     } else {
       std::normal_distribution<double> noise(0., 1.);
       const vpHomogeneousMatrix cMo = bMc_true.inverse() * scene.bMo, cdMo = bMcd.inverse() * scene.bMo;
@@ -193,7 +202,7 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
   std::unique_ptr<vpServoFirstOrderAcceleration> fo;
   if (pbvs) {
     so.addFeature(t, t_star);
-    so.addFeature(q, q_star);
+    so.addFeature(r, r_star);
   } else {
     for (int i = 0; i < 4; ++i)
       so.addFeature(p[i], p_star[i]);
@@ -216,7 +225,7 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
     fo_task.setLambda(opt.fo_kp);
     fo_task.setMu(opt.fo_mu);
     fo_task.addFeature(t, t_star);
-    fo_task.addFeature(q, q_star);
+    fo_task.addFeature(r, r_star);
     fo.reset(new vpServoFirstOrderAcceleration(fo_task, opt.fo_gamma));
     fo->setDecayForm(opt.fo_form == "visp" ? vpServoFirstOrderAcceleration::VISP_DECAY
                                            : vpServoFirstOrderAcceleration::PAPER_DECAY,
@@ -235,6 +244,7 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
   std::ostringstream note;
   const unsigned long total = static_cast<unsigned long>(std::lround(spec.duration * opt.torque_rate));
   double e0_t = -1.;
+  double a_w_peak = 0.; // in [rad/s²]: of the commanded acceleration, FO's included
 
   vpHomogeneousMatrix bMc_meas;
 
@@ -275,7 +285,7 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
         vpColVector sd(3), sd_dot(3), sd_ddot(3);
         scene.desiredObjectTranslation(time, sd, sd_dot, sd_ddot);
         vpColVector s_star_dot(dim, 0.), s_star_ddot(dim, 0.);
-        if (spec.feature == Feature::L2)
+        if (cMo)
           for (unsigned int i = 0; i < 3; ++i) {
             s_star_dot[i] = sd_dot[i];
             s_star_ddot[i] = sd_ddot[i];
@@ -311,7 +321,7 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
           for (unsigned int i = 0; i < 3; ++i) {
             servo.s[i] = t[i];
             servo.s_star[i] = t_star[i];
-            servo.s[3 + i] = q[i];
+            servo.s[3 + i] = r[i];
           }
         } else {
           for (unsigned int i = 0; i < 4; ++i) {
@@ -323,6 +333,7 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
         }
         for (unsigned int i = 0; i < 6; ++i)
           a_e[i] = servo.a[i];
+        a_w_peak = std::max(a_w_peak, a_e.tail<3>().norm());
       } catch (const vpException &e) {
         // A feature that can no longer be measured (a point behind the camera, say) ends this run, not the study.
         ok = false;
@@ -370,8 +381,9 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
       progress(static_cast<double>(k) / static_cast<double>(total));
   }
 
-  RunResult r = finishRun(spec, rec, &limits, stop, ok, note.str());
-  r.metrics.scaled_steps = ct.getScaledSteps();
-  return r;
+  RunResult result = finishRun(spec, rec, &limits, stop, ok, note.str());
+  result.metrics.scaled_steps = ct.getScaledSteps();
+  result.metrics.a_w_peak = a_w_peak;
+  return result;
 }
 } // namespace study

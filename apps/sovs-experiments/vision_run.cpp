@@ -86,6 +86,9 @@ RunResult runVision(const RunSpec &spec, const Options &opt, const std::atomic<b
   vpTagPoseEstimator estimator(scene.marker_side, 0, scene.cam);
   vpImage<unsigned char> I;
 
+  if (spec.feature != Feature::L1 && spec.feature != Feature::L2)
+    throw vpException(vpException::badValue, "run %s: section IV runs the quaternion features L1 and L2 only",
+                      spec.id().c_str());
   const vpHomogeneousMatrix cdMo = scene.bMcd0.inverse() * scene.bMo;
   vpPBVSVelocityController servo(spec.controller == Controller::SO ? vpPBVSVelocityController::SECOND_ORDER
                                                                    : vpPBVSVelocityController::FIRST_ORDER,
@@ -115,6 +118,7 @@ RunResult runVision(const RunSpec &spec, const Options &opt, const std::atomic<b
   bool ok = true;
   std::string failure;
   Recorder rec(scene, opt.out_dir + "/" + spec.id() + ".csv", 6, n_joints);
+  double a_w_peak = 0.; // in [rad/s²]
   ServoState state;
   state.s = vpColVector(6, 0.);
   state.s_star = vpColVector(6, 0.);
@@ -164,6 +168,8 @@ RunResult runVision(const RunSpec &spec, const Options &opt, const std::atomic<b
       state.v = servo.updateWithoutMeasurement(dt);
     }
     state.a = servo.getAcceleration();
+    a_w_peak =
+        std::max(a_w_peak, std::sqrt(state.a[3] * state.a[3] + state.a[4] * state.a[4] + state.a[5] * state.a[5]));
     v_command = state.v;
 
     for (unsigned int j = 0; j < physics_per_servo; ++j) {
@@ -196,6 +202,7 @@ RunResult runVision(const RunSpec &spec, const Options &opt, const std::atomic<b
     r.metrics.est_err_r = std::sqrt(sum_r2 / detected);
   }
   r.metrics.lost_frames = lost;
+  r.metrics.a_w_peak = a_w_peak;
   return r;
 }
 } // namespace study
