@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // A desired camera frame that moves along a known trajectory (setDesiredCameraMotion): the task's e_dot and its
-// feed-forward of the desired motion against finite differences of the error, for L_s^1 and L_s^2; then tracking on
-// the free-flying camera at 1 kHz, where ERROR_DERIVATIVE_FROM_MOTION stays on the trajectory and L v does not.
+// feed-forward of the desired motion against finite differences of the error, for L_s^1 and L_s^2, each with the
+// quaternion and with theta u; then tracking on the free-flying camera at 1 kHz, where ERROR_DERIVATIVE_FROM_MOTION
+// stays on the trajectory and L v does not.
 #include <cstdio>
 
 #include <gtest/gtest.h>
 
 #include <visp3/sovs/vpFeatureQuaternion.h>
+#include <visp3/sovs/vpFeatureThetaUSecondOrder.h>
 #include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
 #include <visp3/sovs/vpServoSecondOrder.h>
 
@@ -18,15 +20,19 @@ namespace
 {
 const TableIScene scene;
 
-// s = (c* t_c, q of c*Rc) with s* = 0 (L_s^1), or s = (c t_o, q) with s* = (c* t_o, 0) (L_s^2).
+// s = (c* t_c, q of c*Rc) with s* = 0 (L_s^1), or s = (c t_o, q) with s* = (c* t_o, 0) (L_s^2); with theta_u the
+// rotation is theta u of c*Rc instead of q.
 struct Task {
-  explicit Task(bool use_cMo)
+  explicit Task(bool use_cMo, bool theta_u = false)
       : cMo(use_cMo), t(use_cMo ? vpFeatureTranslationSecondOrder::cMo : vpFeatureTranslationSecondOrder::cdMc),
-        t_star(t.getFeatureTranslationType()), q(vpFeatureQuaternion::cdRc)
+        t_star(t.getFeatureTranslationType()), q(vpFeatureQuaternion::cdRc), tu(vpFeatureThetaUSecondOrder::cdRc)
   {
     t_star.buildFrom(vpHomogeneousMatrix());
     task.addFeature(t, t_star);
-    task.addFeature(q);
+    if (theta_u)
+      task.addFeature(tu);
+    else
+      task.addFeature(q);
     task.setGains(paperKp, paperKd);
   }
   void update(const vpHomogeneousMatrix &wMc, const vpHomogeneousMatrix &wMcd)
@@ -39,16 +45,18 @@ struct Task {
       t.buildFrom(cdMc);
     }
     q.buildFrom(cdMc);
+    tu.buildFrom(cdMc);
   }
   bool cMo;
   vpFeatureTranslationSecondOrder t, t_star;
   vpFeatureQuaternion q;
+  vpFeatureThetaUSecondOrder tu;
   vpServoSecondOrder task;
 };
 
-const char *name(bool use_cMo)
+std::string name(bool use_cMo, bool theta_u = false)
 {
-  return use_cMo ? "L_s^2" : "L_s^1";
+  return std::string(use_cMo ? "L_s^2" : "L_s^1") + (theta_u ? " theta-u" : "");
 }
 
 // A desired trajectory with translation and rotation, moving from t = 0 (twist and acceleration in closed form).
@@ -76,13 +84,14 @@ AnalyticMotion desiredTrajectory()
 TEST(DesiredCameraMotion, ErrorRateAndFeedForwardMatchTheError)
 {
   const double h = 5e-3;
-  for (bool use_cMo : {false, true}) {
-    Random rng(use_cMo ? 32 : 31);
+  for (int variant = 0; variant < 4; ++variant) {
+    const bool use_cMo = variant % 2 == 1, theta_u = variant >= 2;
+    Random rng(31 + variant);
     double worst_rate = 0., worst_acc = 0., largest_ff = 0.;
     for (unsigned int k = 0; k < 20; ++k) {
       const AnalyticMotion camera = AnalyticMotion::random(rng, scene.bMc0 * rng.pose(0.1, 0.3));
       const AnalyticMotion desired = AnalyticMotion::random(rng, scene.bMcd * rng.pose(0.1, 0.3));
-      Task T(use_cMo);
+      Task T(use_cMo, theta_u);
       T.task.setErrorDerivative(vpServoSecondOrder::ERROR_DERIVATIVE_FROM_MOTION);
       Eigen::VectorXd e[5];
       for (int i = 0; i < 5; ++i) {
@@ -106,16 +115,16 @@ TEST(DesiredCameraMotion, ErrorRateAndFeedForwardMatchTheError)
 
       const double dev_rate = (toEigenX(T.task.getErrorDerivative()) - e_dot_fd).cwiseAbs().maxCoeff();
       const double dev_acc = (e_ddot - e_ddot_fd).cwiseAbs().maxCoeff();
-      EXPECT_LT(dev_rate, 1e-8) << name(use_cMo) << " sample " << k;
-      EXPECT_LT(dev_acc, 1e-8) << name(use_cMo) << " sample " << k;
+      EXPECT_LT(dev_rate, 1e-8) << name(use_cMo, theta_u) << " sample " << k;
+      EXPECT_LT(dev_acc, 1e-8) << name(use_cMo, theta_u) << " sample " << k;
       worst_rate = std::max(worst_rate, dev_rate);
       worst_acc = std::max(worst_acc, dev_acc);
       largest_ff = std::max(largest_ff, ff.cwiseAbs().maxCoeff());
     }
     // The feed-forward is large enough that a wrong sign or a missing term would show.
-    EXPECT_GT(largest_ff, 1e-2) << name(use_cMo);
+    EXPECT_GT(largest_ff, 1e-2) << name(use_cMo, theta_u);
     std::printf("%s, c* moving: max |e_dot - FD| = %.2e, max |e_ddot - FD| = %.2e (max |feed-forward| = %.2f)\n",
-                name(use_cMo), worst_rate, worst_acc, largest_ff);
+                name(use_cMo, theta_u).c_str(), worst_rate, worst_acc, largest_ff);
   }
 }
 
@@ -128,11 +137,12 @@ struct TrackingError {
 
 // 5 s at 1 kHz on the free-flying camera, which starts on the trajectory with its twist. With tell_motion the task
 // gets the desired frame's twist and acceleration at each step.
-TrackingError track(bool use_cMo, vpServoSecondOrder::vpErrorDerivativeType type, bool tell_motion)
+TrackingError track(bool use_cMo, vpServoSecondOrder::vpErrorDerivativeType type, bool tell_motion,
+                    bool theta_u = false)
 {
   const double dt = 1e-3;
   const AnalyticMotion desired = desiredTrajectory();
-  Task T(use_cMo);
+  Task T(use_cMo, theta_u);
   T.task.setErrorDerivative(type, dt);
   FreeFlyingCamera camera(desired.wMc(0.), desired.twist(0.));
   TrackingError worst;
@@ -158,16 +168,17 @@ TrackingError track(bool use_cMo, vpServoSecondOrder::vpErrorDerivativeType type
 // the tracking.
 TEST(DesiredCameraMotion, FreeFlyingCameraTracksAtOneKilohertz)
 {
-  for (bool use_cMo : {false, true}) {
-    const TrackingError motion = track(use_cMo, vpServoSecondOrder::ERROR_DERIVATIVE_FROM_MOTION, true);
-    const TrackingError lv = track(use_cMo, vpServoSecondOrder::ERROR_DERIVATIVE_LV, true);
-    const TrackingError paper = track(use_cMo, vpServoSecondOrder::ERROR_DERIVATIVE_LV, false);
+  for (int variant = 0; variant < 4; ++variant) {
+    const bool use_cMo = variant % 2 == 1, theta_u = variant >= 2;
+    const TrackingError motion = track(use_cMo, vpServoSecondOrder::ERROR_DERIVATIVE_FROM_MOTION, true, theta_u);
+    const TrackingError lv = track(use_cMo, vpServoSecondOrder::ERROR_DERIVATIVE_LV, true, theta_u);
+    const TrackingError paper = track(use_cMo, vpServoSecondOrder::ERROR_DERIVATIVE_LV, false, theta_u);
     std::printf("%s, 5 s at 1 kHz, max error: FROM_MOTION %.2e m / %.2e deg; LV with the feed-forward %.2e m / %.2e "
                 "deg; LV told nothing %.2e m / %.2e deg\n",
-                name(use_cMo), motion.t, motion.r, lv.t, lv.r, paper.t, paper.r);
-    EXPECT_LT(motion.t, 1e-4) << name(use_cMo);
-    EXPECT_LT(motion.r, 0.01) << name(use_cMo);
-    EXPECT_TRUE(lv.t > 1e-4 || lv.r > 0.01) << name(use_cMo);
-    EXPECT_TRUE(paper.t > 1e-4 || paper.r > 0.01) << name(use_cMo);
+                name(use_cMo, theta_u).c_str(), motion.t, motion.r, lv.t, lv.r, paper.t, paper.r);
+    EXPECT_LT(motion.t, 1e-4) << name(use_cMo, theta_u);
+    EXPECT_LT(motion.r, 0.01) << name(use_cMo, theta_u);
+    EXPECT_TRUE(lv.t > 1e-4 || lv.r > 0.01) << name(use_cMo, theta_u);
+    EXPECT_TRUE(paper.t > 1e-4 || paper.r > 0.01) << name(use_cMo, theta_u);
   }
 }
