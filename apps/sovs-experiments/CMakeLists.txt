@@ -5,10 +5,15 @@ target_link_libraries(sovs-experiments-options PUBLIC visp_core)
 target_compile_definitions(sovs-experiments-options PRIVATE SOVS_DATA_DIR="${SOVS_DATA_DIR}")
 target_compile_options(sovs-experiments-options PRIVATE -Wall -Wextra)
 
-add_executable(sovs-experiments main.cpp scenarios.cpp recorder.cpp torque_run.cpp output.cpp plots.cpp report.cpp
-                                vision_run.cpp arm.cpp scheduler.cpp sweep.cpp merge.cpp)
+# The plan, metrics.csv, report.md, the figures and the shards' manifest and merge, which make no run, so that
+# test/fuzz can drive the merge.
+add_library(sovs-experiments-merge STATIC sweep.cpp output.cpp report.cpp plots.cpp manifest.cpp merge.cpp)
+target_link_libraries(sovs-experiments-merge PUBLIC sovs-experiments-options)
+target_compile_options(sovs-experiments-merge PRIVATE -Wall -Wextra)
+
+add_executable(sovs-experiments main.cpp scenarios.cpp recorder.cpp torque_run.cpp vision_run.cpp arm.cpp scheduler.cpp)
 find_package(Threads REQUIRED)
-target_link_libraries(sovs-experiments PRIVATE sovs-experiments-options visp_sovs visp_robot_mujoco visp_tag_pose
+target_link_libraries(sovs-experiments PRIVATE sovs-experiments-merge visp_sovs visp_robot_mujoco visp_tag_pose
                                                visp_vision_sim visp_vs visp_io Threads::Threads)
 target_compile_options(sovs-experiments PRIVATE -Wall -Wextra)
 target_compile_definitions(sovs-experiments PRIVATE SOVS_DATA_DIR="${SOVS_DATA_DIR}")
@@ -179,6 +184,29 @@ if(BUILD_TESTS)
   sovs_experiments_refuses(jobs "--jobs 0 is out of bounds: integer 1 to 1024" --jobs 0)
   sovs_experiments_refuses(shard "--shard K 4 is out of bounds: integer 1 to 3" --shard 4/3)
   sovs_experiments_refuses(shard-form "--shard expects K/N" --shard 2)
+  # A second value of a single-valued option would replace the first; a swept option given on its own too would
+  # put in the report a value no run used.
+  sovs_experiments_refuses(sweep-twice "option --sweep is given twice" --sweep so-kp=4 --sweep so-kp=8 --list)
+  sovs_experiments_refuses(shard-twice "option --shard is given twice" --shard 2/2 --shard 1/2 --list)
+  sovs_experiments_refuses(option-twice "option --so-kd is given twice" --so-kd 4 --so-kd 5)
+  sovs_experiments_refuses(sweep-and-option
+                           "--so-kp and --sweep so-kp=...: the sweep sets --so-kp for each run" --sweep so-kp=4,8
+                           --so-kp 5)
+  sovs_experiments_refuses(seed-and-seeds "--seed and --seeds both choose the seeds" --seeds 3 --seed 2)
+  sovs_experiments_refuses(merge-and-shard "--shard does not go with --merge" --merge ${refused_out} --shard 1/2)
+  sovs_experiments_refuses(merge-and-list "--list does not go with --merge" --merge ${refused_out} --list)
+  sovs_experiments_refuses(merge-no-shard "'${CMAKE_CURRENT_SOURCE_DIR}' has no shard.txt" --merge
+                           ${CMAKE_CURRENT_SOURCE_DIR})
+  # Two values of a sweep that differ make two run ids that differ, however close the values.
+  add_test(NAME sovs-experiments-sweep-close-values
+           COMMAND sovs-experiments --scenario fixed-L1 --controller SO --edot Lv --noise 0 --sweep so-kp=4,4.00000000001,4.0
+                   --list)
+  set_tests_properties(sovs-experiments-sweep-close-values PROPERTIES LABELS app PASS_REGULAR_EXPRESSION
+                       "^fixed-L1_SO_L1_Lv_noise0_seed1_so-kp4\nfixed-L1_SO_L1_Lv_noise0_seed1_so-kp4.00000000001\n$")
+
+  # The shards' manifest and --merge on shards made without a simulation, and each way they can be damaged or mixed.
+  sovs_add_gtest(testShardMerge testShardMerge.cpp LIBS sovs-experiments-merge LABELS app)
+  target_compile_definitions(testShardMerge PRIVATE SOVS_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/shard-merge")
 
   # A quick run of one scenario, twice with the same seed: metrics.csv has every row and column asked for, finite
   # values, and the same numbers both times.

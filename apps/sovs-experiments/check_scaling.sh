@@ -4,7 +4,8 @@
 #   jobs:  --jobs 1 and --jobs 3 write byte-identical metrics.csv, run CSVs and report.md;
 #   shard: three shards run by GNU parallel, then --merge, give the unsharded metrics.csv, run CSVs and report.md
 #          byte for byte;
-#          --merge refuses overlapping, missing and incomplete shards;
+#          --merge refuses shards given twice, missing or changed, a time series that is not the shard's file
+#          (random bytes, a link), and a folder a plain study reused; folders named with quotes and spaces merge;
 #   sweep: --sweep so-kp=4,16 makes each run for each value, with the value in the run id, as the first metrics
 #          column and in the report's sweep table, and the value acts.
 set -u
@@ -63,17 +64,48 @@ shard)
   refused() { # refused <expected message> <arguments...>
     expected=$1
     shift
-    out=$("$exe" --no-plots --quiet --out "$dir/refused" "$@" 2>&1) && fail "--merge $* was accepted"
+    out=$("$exe" --no-plots --quiet --out "$dir/refused" "$@" 2>&1)
+    rc=$?
+    [ "$rc" -eq 1 ] || fail "--merge $*: exit status $rc, expected 1 ($out)"
     echo "$out" | grep -qF -- "$expected" || fail "--merge $*: expected '$expected', got '$out'"
+    [ -e "$dir/refused" ] && fail "--merge $* was refused but wrote into --out"
   }
-  refused "overlapping shards: shard 2/3 ('$dir/shard2') and shard 2/3 ('$dir/shard2')" \
+  refused "'$dir/shard2' and '$dir/shard2' are the same folder, given twice" \
     --merge "$dir/shard1" "$dir/shard2" "$dir/shard2" "$dir/shard3"
+  refused "'$dir/shard2' and '$dir/./shard2/' are the same folder, given twice" \
+    --merge "$dir/shard1" "$dir/shard2" "$dir/./shard2/" "$dir/shard3"
   refused "missing shard 3/3 of the 3" --merge "$dir/shard1" "$dir/shard2"
   refused "'$dir/one' has no shard.txt" --merge "$dir/one"
   cp -r "$dir/shard2" "$dir/cut"
   head -n 2 "$dir/shard2/metrics.csv" >"$dir/cut/metrics.csv"
-  refused "runs are missing (an interrupted shard?)" --merge "$dir/shard1" "$dir/cut" "$dir/shard3"
+  refused "'$dir/cut/metrics.csv' does not match its size and hash in '$dir/cut/shard.txt'" \
+    --merge "$dir/shard1" "$dir/cut" "$dir/shard3"
   refused "--merge takes the study from the shards' shard.txt" --merge "$dir/shard1" --scenario fixed-L2
+  refused "--shard does not go with --merge" --merge "$dir/shard1" "$dir/shard2" "$dir/shard3" --shard 1/3
+  # A time series of random bytes, a link to /dev/full, a dangling link: refused naming the file.
+  first=$(series "$dir/shard1" | head -n 1)
+  cp -r "$dir/shard1" "$dir/bad"
+  head -c 4096 /dev/urandom >"$dir/bad/$first"
+  refused "'$dir/bad/$first'" --merge "$dir/bad" "$dir/shard2" "$dir/shard3"
+  ln -sf /dev/full "$dir/bad/$first"
+  refused "'$dir/bad/$first' is a symbolic link" --merge "$dir/bad" "$dir/shard2" "$dir/shard3"
+  ln -sf "$dir/nowhere.csv" "$dir/bad/$first"
+  refused "'$dir/bad/$first' is a symbolic link" --merge "$dir/bad" "$dir/shard2" "$dir/shard3"
+  # A plain study into a shard's folder removes what the shard wrote there: no stale manifest or time series.
+  cp -r "$dir/shard1" "$dir/reused"
+  echo "kept" >"$dir/reused/notes.txt"
+  "$exe" --scenario fixed-L2 --controller SO --edot Lv --noise 0 --duration 0.2 --no-plots --quiet \
+    --out "$dir/reused" || fail "the study into a shard's folder failed"
+  [ -e "$dir/reused/shard.txt" ] && fail "a plain study kept the shard.txt of an earlier shard"
+  [ "$(series "$dir/reused")" = "fixed-L2_SO_L2_Lv_noise0_seed1.csv" ] ||
+    fail "a plain study kept the time series of an earlier one: $(series "$dir/reused")"
+  [ "$(cat "$dir/reused/notes.txt")" = "kept" ] || fail "a plain study removed a file it does not write"
+  refused "'$dir/reused' has no shard.txt" --merge "$dir/reused" "$dir/shard2" "$dir/shard3"
+  # Folders whose names hold a quote and spaces.
+  cp -r "$dir/shard1" "$dir/it's shard 1"
+  "$exe" --merge "$dir/it's shard 1" "$dir/shard2" "$dir/shard3" --no-plots --quiet --out "$dir/merged 'q'" ||
+    fail "--merge from a folder named with a quote failed"
+  same "$dir/one" "$dir/merged 'q'" metrics.csv report.md $(series "$dir/one")
   echo "3 shards by GNU parallel, merged: metrics.csv, report.md and $n run CSVs byte-identical to the unsharded study"
   ;;
 sweep)

@@ -70,6 +70,9 @@ int main(int argc, char **argv)
     }
     const Options &opt = cl.options;
     if (!cl.merge_dirs.empty()) {
+      if (cl.shard_count || cl.list || cl.video)
+        throw vpException(vpException::badValue, "%s does not go with --merge, which makes no run",
+                          cl.shard_count ? "--shard" : (cl.list ? "--list" : "--video"));
       const size_t n = mergeShards(cl, default_model);
       if (!opt.quiet)
         std::cout << "merged " << n << " runs from " << cl.merge_dirs.size() << " shards into " << opt.out_dir
@@ -91,24 +94,18 @@ int main(int argc, char **argv)
     }
 
     vpIoTools::makeDirectory(opt.out_dir);
-    if (cl.shard_count)
-      writeShardManifest(cl, whole.runs.size());
+    clearStudyOutputs(opt.out_dir);
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
     const bool tty = isatty(STDOUT_FILENO) && !opt.quiet;
     const size_t total = plan.runs.size();
 
     MetricsFile metrics(opt.out_dir + "/metrics.csv", cl.sweep.name);
-    std::unique_ptr<ShardMetricsFile> shard_metrics;
-    if (cl.shard_count)
-      shard_metrics.reset(new ShardMetricsFile(opt.out_dir));
     std::vector<RunResult> done;
     size_t status_width = 0; // of the status line a tty shows, to be blanked before a run's line
     size_t printed = 0;      // runs whose line is out
     auto deliver = [&](size_t, const RunResult &res) {
       metrics.append(res);
-      if (shard_metrics)
-        shard_metrics->append(res);
       done.push_back(res);
       if (cl.video)
         writeRunVideo(res.spec, opt, stop_requested);
@@ -139,6 +136,8 @@ int main(int argc, char **argv)
       else
         missing.push_back(plan.runs[i]);
     }
+    if (cl.shard_count)
+      writeShardManifest(cl, default_model, whole.runs.size(), done);
     if (!missing.empty())
       std::cout << "\ninterrupted: " << done.size() << " of " << total << " runs kept" << std::endl;
     writeReport(done, opt, missing);

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "merge.h"
 
-#include <cstdlib>
+#include <cfloat>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -11,6 +13,7 @@
 #include <visp3/core/vpException.h>
 #include <visp3/core/vpIoTools.h>
 
+#include "manifest.h"
 #include "output.h"
 #include "sweep.h"
 
@@ -18,176 +21,205 @@ namespace study
 {
 namespace
 {
-const char *manifest_name = "shard.txt";
-const char *exact_name = "shard-metrics.txt";
-const char *manifest_title = "sovs-experiments shard ";
-
 struct Shard {
-  std::string dir;
-  unsigned int index = 0, count = 0;
-  size_t total = 0;
-  std::vector<std::string> args;
-  std::string header;             // the first line of its metrics.csv
-  std::vector<std::string> rows;  // the others
-  std::map<std::string, Metrics> exact; // by time-series file name, from shard-metrics.txt
+  std::string dir, canonical;
+  ShardManifest m;
+  std::string header;            // the first line of its metrics.csv
+  std::vector<std::string> rows; // the others
 };
-
-// The numbers of Metrics in the order of shard-metrics.txt.
-std::vector<double *> numbers(Metrics &m)
-{
-  return {&m.t_conv,    &m.err_t_final,    &m.err_r_final,   &m.rms_err_t,     &m.rms_err_r,     &m.ss_err_t,
-          &m.path_ratio, &m.img_path_ratio, &m.tau_tv,        &m.tau_max,       &m.v_peak,        &m.min_margin_px,
-          &m.est_err_t,  &m.est_err_r,      &m.dq_peak_ratio, &m.tau_peak_ratio, &m.sigma_min_J};
-}
-
-double field(const std::string &text, bool optional)
-{
-  if (text.empty() && optional)
-    return -1.;
-  char *end = nullptr;
-  const double x = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0')
-    throw vpException(vpException::badValue, "--merge: '%s' in a metrics row is not a number", text.c_str());
-  return x;
-}
-
-std::ifstream openForReading(const std::string &path)
-{
-  std::ifstream f(path);
-  if (!f)
-    throw vpException(vpException::ioError, "--merge: cannot read '%s'", path.c_str());
-  return f;
-}
-
-Shard readShard(const std::string &dir)
-{
-  Shard s;
-  s.dir = dir;
-  const std::string path = dir + "/" + manifest_name;
-  if (!vpIoTools::checkFilename(path))
-    throw vpException(vpException::badValue, "--merge: '%s' has no %s: it is not the folder of a --shard run",
-                      dir.c_str(), manifest_name);
-  std::ifstream f = openForReading(path);
-  std::string title, runs;
-  std::getline(f, title);
-  std::getline(f, runs);
-  const std::string count_prefix = "runs ";
-  unsigned int k = 0, n = 0;
-  char slash = 0;
-  std::istringstream shard_text(title.substr(title.rfind(' ') + 1));
-  if (title.rfind(manifest_title, 0) != 0 || !(shard_text >> k >> slash >> n) || slash != '/' || k < 1 || k > n ||
-      runs.rfind(count_prefix, 0) != 0)
-    throw vpException(vpException::badValue, "--merge: '%s' is not a shard manifest (it starts '%s')", path.c_str(),
-                      title.c_str());
-  s.index = k;
-  s.count = n;
-  s.total = std::strtoul(runs.c_str() + count_prefix.size(), nullptr, 10);
-  for (std::string line; std::getline(f, line);)
-    s.args.push_back(line);
-
-  std::ifstream metrics = openForReading(dir + "/metrics.csv");
-  std::getline(metrics, s.header);
-  for (std::string line; std::getline(metrics, line);)
-    if (!line.empty())
-      s.rows.push_back(line);
-
-  // csv, the numbers, lost_frames, scaled_steps, ok, note; tab-separated.
-  std::ifstream exact = openForReading(dir + "/" + exact_name);
-  for (std::string line; std::getline(exact, line);) {
-    std::istringstream in(line);
-    std::vector<std::string> f;
-    for (std::string item; f.size() < 21 && std::getline(in, item, '\t');)
-      f.push_back(item);
-    Metrics m;
-    std::getline(in, m.note);
-    if (f.size() != 21)
-      throw vpException(vpException::badValue, "--merge: '%s/%s' has a bad line: '%s'", dir.c_str(), exact_name,
-                        line.c_str());
-    size_t k = 1;
-    for (double *x : numbers(m))
-      *x = field(f[k++], false); // strtod: also nan and inf, which a diverged run may hold
-    m.lost_frames = static_cast<int>(field(f[k++], false));
-    m.scaled_steps = static_cast<unsigned long>(field(f[k++], false));
-    m.ok = f[k] == "1";
-    s.exact[f[0]] = m;
-  }
-  return s;
-}
 
 std::string describe(const Shard &s)
 {
   std::ostringstream t;
-  t << "shard " << s.index << "/" << s.count << " ('" << s.dir << "')";
+  t << "shard " << s.m.index << "/" << s.m.count << " ('" << s.dir << "')";
   return t.str();
 }
 
-// A metrics.csv row back into the metrics (at the precision metrics.csv keeps) and the time series' file name.
-void parseRow(const std::string &row, bool sweep, RunResult &r)
+std::string manifestPath(const Shard &s)
 {
-  const size_t fixed_fields = (sweep ? 1 : 0) + 26; // up to and with ok; then the quoted note, then the csv
-  std::vector<std::string> f;
-  size_t pos = 0;
-  for (size_t k = 0; k < fixed_fields; ++k) {
-    const size_t comma = row.find(',', pos);
-    if (comma == std::string::npos)
-      throw vpException(vpException::badValue, "--merge: the metrics row '%s' has too few fields", row.c_str());
-    f.push_back(row.substr(pos, comma - pos));
-    pos = comma + 1;
-  }
-  const size_t note_end = row.rfind("\",");
-  if (row.compare(pos, 1, "\"") != 0 || note_end == std::string::npos || note_end < pos)
-    throw vpException(vpException::badValue, "--merge: the metrics row '%s' has no quoted note", row.c_str());
-  r.csv = row.substr(note_end + 2);
-  Metrics &m = r.metrics;
-  m.note = row.substr(pos + 1, note_end - pos - 1);
-  size_t k = (sweep ? 1 : 0) + 6; // after scenario, controller, feature, edot, noise, seed
-  m.t_conv = field(f[k++], true);
-  for (double *x : {&m.err_t_final, &m.err_r_final, &m.rms_err_t, &m.rms_err_r, &m.ss_err_t})
-    *x = field(f[k++], false);
-  m.path_ratio = field(f[k++], true);
-  m.img_path_ratio = field(f[k++], true);
-  for (double *x : {&m.tau_tv, &m.tau_max, &m.v_peak, &m.min_margin_px})
-    *x = field(f[k++], false);
-  m.est_err_t = field(f[k++], true);
-  m.est_err_r = field(f[k++], true);
-  m.lost_frames = static_cast<int>(field(f[k++], false));
-  for (double *x : {&m.dq_peak_ratio, &m.tau_peak_ratio, &m.sigma_min_J})
-    *x = field(f[k++], false);
-  m.scaled_steps = static_cast<unsigned long>(field(f[k++], false));
-  m.ok = f[k] == "1";
+  return s.dir + "/" + manifest_name;
 }
 
-// A hard link where the file system allows it, else a copy.
-void placeSeries(const std::string &from, const std::string &to)
+Shard readShard(const std::string &dir)
 {
+  namespace fs = std::filesystem;
+  Shard s;
+  s.dir = dir;
   std::error_code ec;
-  std::filesystem::remove(to, ec);
-  std::filesystem::create_hard_link(from, to, ec);
-  if (!ec)
-    return;
-  std::filesystem::copy_file(from, to, std::filesystem::copy_options::overwrite_existing, ec);
-  if (ec)
-    throw vpException(vpException::ioError, "--merge: cannot copy '%s' to '%s' (%s)", from.c_str(), to.c_str(),
-                      ec.message().c_str());
+  s.canonical = fs::weakly_canonical(fs::absolute(dir, ec), ec).string();
+  const std::string path = manifestPath(s);
+  if (!fs::exists(fs::symlink_status(path, ec)))
+    throw vpException(vpException::badValue, "--merge: '%s' has no %s: it is not the folder of a --shard run",
+                      dir.c_str(), manifest_name);
+  s.m = parseManifest(readRegularFile(path, max_manifest_bytes), path);
+
+  const std::string csv = dir + "/metrics.csv";
+  const std::string text = readRegularFile(csv, s.m.metrics_csv.size);
+  FileDigest d;
+  d.size = text.size();
+  d.hash = fnv1a64(text.data(), text.size());
+  if (!(d == s.m.metrics_csv))
+    throw vpException(
+        vpException::badValue,
+        "--merge: '%s' does not match its size and hash in '%s' (it was changed after the shard was made)", csv.c_str(),
+        path.c_str());
+  if (text.empty() || text.back() != '\n')
+    throw vpException(vpException::badValue, "--merge: '%s' does not end with a line break", csv.c_str());
+  for (size_t pos = 0; pos < text.size();) {
+    const size_t end = text.find('\n', pos);
+    if (pos == 0)
+      s.header = text.substr(0, end);
+    else
+      s.rows.push_back(text.substr(pos, end - pos));
+    pos = end + 1;
+  }
+  return s;
+}
+
+// The first place where two lists differ, for the message.
+template <typename T, typename F> std::string firstDifference(const std::vector<T> &a, const std::vector<T> &b, F text)
+{
+  for (size_t k = 0; k < a.size() || k < b.size(); ++k) {
+    const std::string x = k < a.size() ? text(a[k]) : "nothing", y = k < b.size() ? text(b[k]) : "nothing";
+    if (x != y)
+      return "'" + x + "' against '" + y + "'";
+  }
+  return "";
+}
+
+std::string settingText(const std::pair<std::string, std::string> &s)
+{
+  return s.first + " " + s.second;
+}
+
+void checkSameStudy(const Shard &a, const Shard &b)
+{
+  std::string what;
+  if (a.m.count != b.m.count)
+    what = "one of " + std::to_string(a.m.count) + " shards against one of " + std::to_string(b.m.count);
+  else if (a.m.total != b.m.total)
+    what = std::to_string(a.m.total) + " runs against " + std::to_string(b.m.total);
+  else if (a.m.args != b.m.args)
+    what = "arguments " + firstDifference(a.m.args, b.m.args, [](const std::string &x) { return x; });
+  else if (a.m.settings != b.m.settings)
+    what = "settings " + firstDifference(a.m.settings, b.m.settings, settingText);
+  if (!what.empty())
+    throw vpException(vpException::badValue, "--merge: %s and %s are shards of different studies: %s",
+                      describe(a).c_str(), describe(b).c_str(), what.c_str());
+}
+
+// The study the shards record: their arguments parsed again, which must give their settings and hold only the
+// study's options.
+CommandLine recordedStudy(const Shard &s, const std::string &default_model)
+{
+  std::vector<const char *> argv = {"sovs-experiments"};
+  for (const std::string &a : s.m.args)
+    argv.push_back(a.c_str());
+  CommandLine study;
+  try {
+    study = parseCommandLine(static_cast<int>(argv.size()), argv.data(), default_model);
+  } catch (const vpException &e) {
+    throw vpException(vpException::badValue, "--merge: the arguments recorded in '%s' are refused: %s",
+                      manifestPath(s).c_str(), e.getMessage());
+  }
+  if (study.study_args != s.m.args || study.help)
+    throw vpException(vpException::badValue,
+                      "--merge: '%s' records arguments that do not define a study (%s): only the study's options "
+                      "are recorded",
+                      manifestPath(s).c_str(),
+                      firstDifference(s.m.args, study.study_args, [](const std::string &x) { return x; }).c_str());
+  const auto settings = studySettings(study, default_model);
+  if (settings != s.m.settings)
+    throw vpException(vpException::badValue,
+                      "--merge: the settings of '%s' are not those its arguments give: %s (recorded against parsed)",
+                      manifestPath(s).c_str(), firstDifference(s.m.settings, settings, settingText).c_str());
+  return study;
+}
+
+// A metric of a run read back from a manifest must be one the run could have measured.
+class MetricsCheck
+{
+public:
+  MetricsCheck(const Metrics &m_, const std::string &where_) : m(m_), where(where_) {}
+
+  // min <= x <= max; or x = -1, "not defined", with \e sentinel; non-finite only in a run that is not ok.
+  void number(const char *field, double x, double min, double max, bool sentinel = false) const
+  {
+    if (sentinel && x == -1.)
+      return;
+    if (!std::isfinite(x)) {
+      if (!m.ok)
+        return;
+      fail(field, x, "a run that is ok has finite metrics");
+    }
+    if (x < min || x > max) {
+      std::ostringstream s;
+      s << (sentinel ? "-1 or " : "") << min << " to " << max;
+      fail(field, x, s.str());
+    }
+  }
+  void count(const char *field, double n, double max) const { number(field, n, 0., max); }
+
+private:
+  [[noreturn]] void fail(const char *field, double x, const std::string &expected) const
+  {
+    std::ostringstream s;
+    s << std::setprecision(17) << x;
+    throw vpException(vpException::badValue, "--merge: %s: %s %s is impossible (expected %s)", where.c_str(), field,
+                      s.str().c_str(), expected.c_str());
+  }
+  const Metrics &m;
+  std::string where;
+};
+
+void checkMetrics(const Metrics &m, const RunSpec &spec, const Options &o, const std::string &where)
+{
+  const MetricsCheck c(m, where);
+  const double big = DBL_MAX;
+  c.number("t_conv", m.t_conv, 0., spec.duration * (1. + 1e-9) + 1e-9, true);
+  for (const auto &f :
+       {std::make_pair("err_t_final", m.err_t_final), std::make_pair("rms_err_t", m.rms_err_t),
+        std::make_pair("ss_err_t", m.ss_err_t), std::make_pair("tau_tv", m.tau_tv),
+        std::make_pair("tau_max", m.tau_max), std::make_pair("v_peak", m.v_peak),
+        std::make_pair("dq_peak_ratio", m.dq_peak_ratio), std::make_pair("tau_peak_ratio", m.tau_peak_ratio)})
+    c.number(f.first, f.second, 0., big);
+  c.number("err_r_final", m.err_r_final, 0., 180. + 1e-9);
+  c.number("rms_err_r", m.rms_err_r, 0., 180. + 1e-9);
+  c.number("path_ratio", m.path_ratio, 0., big, true);
+  c.number("img_path_ratio", m.img_path_ratio, 0., big, true);
+  c.number("min_margin_px", m.min_margin_px, -big, big);
+  c.number("est_err_t", m.est_err_t, 0., big, true);
+  c.number("est_err_r", m.est_err_r, 0., 180. + 1e-9, true);
+  c.number("sigma_min_J", m.sigma_min_J, 0., big, true);
+  c.count("lost_frames", m.lost_frames, std::round(spec.duration * o.servo_rate) + 1.);
+  c.count("scaled_steps", static_cast<double>(m.scaled_steps), std::round(spec.duration * o.torque_rate) + 1.);
+}
+
+// Copies a verified time series: the bytes are hashed as they are copied, and the copy kept only if they are those
+// of the manifest.
+void copySeries(const std::string &from, const std::string &to, const FileDigest &expected, const std::string &manifest)
+{
+  const std::string part = to + ".part";
+  std::ofstream f(part, std::ios::binary | std::ios::trunc);
+  checkWritten(f, part);
+  FileDigest d;
+  try {
+    d = digestFile(from, expected.size, true, &f, part);
+    f.close();
+    checkWritten(f, part);
+  } catch (...) {
+    std::remove(part.c_str());
+    throw;
+  }
+  if (!(d == expected)) {
+    std::remove(part.c_str());
+    throw vpException(vpException::badValue, "--merge: '%s' changed while merged: it no longer matches '%s'",
+                      from.c_str(), manifest.c_str());
+  }
+  if (std::rename(part.c_str(), to.c_str()) != 0)
+    throw vpException(vpException::ioError, "--merge: cannot rename '%s' to '%s'", part.c_str(), to.c_str());
 }
 } // namespace
-
-ShardMetricsFile::ShardMetricsFile(const std::string &dir) : path(dir + "/" + exact_name), f(path)
-{
-  f << std::setprecision(17);
-  checkWritten(f, path);
-}
-
-void ShardMetricsFile::append(const RunResult &r)
-{
-  Metrics m = r.metrics;
-  f << r.csv;
-  for (double *x : numbers(m))
-    f << '\t' << *x;
-  f << '\t' << m.lost_frames << '\t' << m.scaled_steps << '\t' << (m.ok ? 1 : 0) << '\t' << m.note << '\n';
-  f.flush();
-  checkWritten(f, path);
-}
 
 Plan shardOf(const Plan &plan, unsigned int index, unsigned int count)
 {
@@ -200,127 +232,172 @@ Plan shardOf(const Plan &plan, unsigned int index, unsigned int count)
   return part;
 }
 
-void writeShardManifest(const CommandLine &cl, size_t total)
+void writeShardManifest(const CommandLine &cl, const std::string &default_model, size_t total,
+                        const std::vector<RunResult> &done)
 {
-  const std::string path = cl.options.out_dir + "/" + manifest_name;
-  std::ofstream f(path);
-  f << manifest_title << cl.shard_index << "/" << cl.shard_count << "\nruns " << total << "\n";
-  for (const std::string &a : cl.study_args) {
-    if (a.find('\n') != std::string::npos)
-      throw vpException(vpException::badValue, "--shard: the argument '%s' holds a line break, which %s cannot record",
-                        a.c_str(), manifest_name);
-    f << a << "\n";
+  const std::string &dir = cl.options.out_dir;
+  ShardManifest m;
+  m.index = cl.shard_index;
+  m.count = cl.shard_count;
+  m.total = total;
+  m.args = cl.study_args;
+  m.settings = studySettings(cl, default_model);
+  m.metrics_csv = digestFile(dir + "/metrics.csv", UINT64_MAX, false);
+  for (const RunResult &r : done) {
+    ShardRun run;
+    run.file = r.csv;
+    run.digest = digestFile(dir + "/" + r.csv, UINT64_MAX, false);
+    run.metrics = r.metrics;
+    m.runs.push_back(run);
   }
+  const std::string text = manifestText(m);
+  const std::string path = dir + "/" + manifest_name, part = path + ".part";
+  std::ofstream f(part, std::ios::binary | std::ios::trunc);
+  f << text;
   f.close();
-  checkWritten(f, path);
+  checkWritten(f, part);
+  if (std::rename(part.c_str(), path.c_str()) != 0)
+    throw vpException(vpException::ioError, "--shard: cannot rename '%s' to '%s'", part.c_str(), path.c_str());
 }
 
 size_t mergeShards(const CommandLine &cl, const std::string &default_model)
 {
   if (!cl.study_args.empty())
     throw vpException(vpException::badValue,
-                      "--merge takes the study from the shards' %s: leave out '%s' (only --out, --no-plots and "
-                      "--quiet go with --merge)",
+                      "--merge takes the study from the shards' %s: leave out '%s' (only --out, --no-plots, "
+                      "--quiet and --jobs go with --merge)",
                       manifest_name, cl.study_args.front().c_str());
+  if (cl.merge_dirs.empty())
+    throw vpException(vpException::badValue, "--merge expects the folders of the shards");
   std::vector<Shard> shards;
-  for (const std::string &dir : cl.merge_dirs)
-    shards.push_back(readShard(dir));
+  for (const std::string &dir : cl.merge_dirs) {
+    Shard s = readShard(dir);
+    for (const Shard &t : shards)
+      if (t.canonical == s.canonical)
+        throw vpException(vpException::badValue, "--merge: '%s' and '%s' are the same folder, given twice",
+                          t.dir.c_str(), s.dir.c_str());
+    shards.push_back(std::move(s));
+  }
 
   // One study, each of its shards once.
   const Shard &first = shards.front();
   std::map<unsigned int, const Shard *> by_index;
   for (const Shard &s : shards) {
-    if (s.count != first.count || s.total != first.total || s.args != first.args || s.header != first.header)
-      throw vpException(vpException::badValue, "--merge: %s and %s are shards of different studies",
-                        describe(first).c_str(), describe(s).c_str());
-    const auto seen = by_index.find(s.index);
+    checkSameStudy(first, s);
+    const auto seen = by_index.find(s.m.index);
     if (seen != by_index.end())
-      throw vpException(vpException::badValue, "--merge: overlapping shards: %s and %s", describe(*seen->second).c_str(),
-                        describe(s).c_str());
-    by_index[s.index] = &s;
+      throw vpException(vpException::badValue, "--merge: overlapping shards: %s and %s",
+                        describe(*seen->second).c_str(), describe(s).c_str());
+    by_index[s.m.index] = &s;
   }
   std::string absent;
-  for (unsigned int k = 1; k <= first.count; ++k)
+  for (unsigned int k = 1; k <= first.m.count; ++k)
     if (!by_index.count(k))
-      absent += (absent.empty() ? "" : ", ") + std::to_string(k) + "/" + std::to_string(first.count);
+      absent += (absent.empty() ? "" : ", ") + std::to_string(k) + "/" + std::to_string(first.m.count);
   if (!absent.empty())
-    throw vpException(vpException::badValue, "--merge: missing shard %s of the %u", absent.c_str(), first.count);
+    throw vpException(vpException::badValue, "--merge: missing shard %s of the %u", absent.c_str(), first.m.count);
+  const std::string out_canonical =
+      std::filesystem::weakly_canonical(std::filesystem::absolute(cl.options.out_dir)).string();
   for (const Shard &s : shards)
-    if (vpIoTools::getAbsolutePathname(s.dir) == vpIoTools::getAbsolutePathname(cl.options.out_dir))
+    if (s.canonical == out_canonical)
       throw vpException(vpException::badValue, "--merge: --out '%s' is the folder of %s: merge into another",
                         cl.options.out_dir.c_str(), describe(s).c_str());
 
-  // The study again, from the recorded arguments.
-  std::vector<const char *> argv = {"sovs-experiments"};
-  for (const std::string &a : first.args)
-    argv.push_back(a.c_str());
-  CommandLine study = parseCommandLine(static_cast<int>(argv.size()), argv.data(), default_model);
-  const Plan plan = makePlan(study);
-  if (plan.runs.size() != first.total)
+  // The study again, from the recorded arguments; its size is checked before it is planned in full.
+  const CommandLine study = recordedStudy(first, default_model);
+  const size_t base = planRuns(study.scenarios, study.controllers, study.features, study.edots, study.noises,
+                               study.seeds, study.duration)
+                          .size();
+  const size_t values = study.sweep.name.empty() ? 1 : study.sweep.values.size();
+  if (base * values != first.m.total)
     throw vpException(vpException::badValue,
                       "--merge: the shards' arguments now plan %zu runs, the shards were made for %zu (another version "
                       "of sovs-experiments?)",
-                      plan.runs.size(), first.total);
+                      base * values, first.m.total);
+  const Plan plan = makePlan(study);
   std::map<std::string, size_t> index_of;
   for (size_t i = 0; i < plan.runs.size(); ++i)
     index_of[plan.runs[i].id() + ".csv"] = i;
 
-  // Every run of the plan once, from the shard it belongs to.
-  const bool sweep = !study.sweep.name.empty();
+  // Every run of the plan once, from the shard it belongs to, its row that of its recorded metrics.
+  const std::string header = metricsHeader(study.sweep.name);
   std::vector<const Shard *> source(plan.runs.size(), nullptr);
+  std::vector<const ShardRun *> recorded(plan.runs.size(), nullptr);
   std::vector<RunResult> results(plan.runs.size());
   std::vector<std::string> rows(plan.runs.size());
-  for (const Shard &s : shards)
-    for (const std::string &row : s.rows) {
-      RunResult r;
-      parseRow(row, sweep, r);
-      const auto found = index_of.find(r.csv);
+  for (const Shard &s : shards) {
+    const std::string csv = s.dir + "/metrics.csv";
+    if (s.header != header)
+      throw vpException(vpException::badValue, "--merge: '%s' starts '%s', expected the header '%s'", csv.c_str(),
+                        s.header.substr(0, 200).c_str(), header.c_str());
+    if (s.rows.size() != s.m.runs.size())
+      throw vpException(vpException::badValue, "--merge: '%s' has %zu rows, '%s' records %zu runs", csv.c_str(),
+                        s.rows.size(), manifestPath(s).c_str(), s.m.runs.size());
+    for (size_t k = 0; k < s.m.runs.size(); ++k) {
+      const ShardRun &run = s.m.runs[k];
+      const auto found = index_of.find(run.file);
       if (found == index_of.end())
-        throw vpException(vpException::badValue, "--merge: %s has a run the study does not plan: %s",
-                          describe(s).c_str(), r.csv.c_str());
+        throw vpException(vpException::badValue, "--merge: '%s' records a run the study does not plan: %s",
+                          manifestPath(s).c_str(), run.file.c_str());
       const size_t i = found->second;
       if (source[i] != nullptr)
-        throw vpException(vpException::badValue, "--merge: overlapping runs: %s is in %s and in %s", r.csv.c_str(),
+        throw vpException(vpException::badValue, "--merge: overlapping runs: %s is in %s and in %s", run.file.c_str(),
                           describe(*source[i]).c_str(), describe(s).c_str());
-      if (i % s.count != s.index - 1)
+      if (i % s.m.count != s.m.index - 1)
         throw vpException(vpException::badValue, "--merge: %s holds %s, which belongs to shard %zu/%u",
-                          describe(s).c_str(), r.csv.c_str(), i % s.count + 1, s.count);
-      source[i] = &s;
+                          describe(s).c_str(), run.file.c_str(), i % s.m.count + 1, s.m.count);
+      RunResult &r = results[i];
       r.spec = plan.runs[i];
-      const auto exact = s.exact.find(r.csv);
-      if (exact == s.exact.end())
-        throw vpException(vpException::badValue, "--merge: %s has no line for %s in %s", describe(s).c_str(),
-                          r.csv.c_str(), exact_name);
-      r.metrics = exact->second;
-      results[i] = r;
+      r.metrics = run.metrics;
+      r.csv = run.file;
+      checkMetrics(r.metrics, r.spec, plan.options[i], "'" + manifestPath(s) + "', run " + run.file);
+      const std::string row = (r.spec.sweep_name.empty() ? "" : r.spec.sweep_value + ",") + metricsRow(r);
+      if (s.rows[k] != row)
+        throw vpException(vpException::badValue,
+                          "--merge: row %zu of '%s' ('%s') is not the row of the metrics recorded in '%s' ('%s')",
+                          k + 1, csv.c_str(), s.rows[k].substr(0, 300).c_str(), manifestPath(s).c_str(), row.c_str());
+      source[i] = &s;
+      recorded[i] = &run;
       rows[i] = row;
     }
+  }
   std::string missing;
   size_t n_missing = 0;
   for (size_t i = 0; i < plan.runs.size(); ++i)
     if (source[i] == nullptr && ++n_missing <= 10)
       missing += (missing.empty() ? "" : ", ") + plan.runs[i].id() + " (shard " +
-                 std::to_string(i % first.count + 1) + "/" + std::to_string(first.count) + ")";
+                 std::to_string(i % first.m.count + 1) + "/" + std::to_string(first.m.count) + ")";
   if (n_missing > 0)
     throw vpException(vpException::badValue, "--merge: %zu of the %zu runs are missing (an interrupted shard?): %s%s",
                       n_missing, plan.runs.size(), missing.c_str(), n_missing > 10 ? ", ..." : "");
+  for (size_t i = 0; i < plan.runs.size(); ++i) {
+    const std::string series = source[i]->dir + "/" + recorded[i]->file;
+    if (!(digestFile(series, recorded[i]->digest.size, true) == recorded[i]->digest))
+      throw vpException(vpException::badValue,
+                        "--merge: '%s' does not match its size and hash in '%s' (it was changed after the shard was "
+                        "made)",
+                        series.c_str(), manifestPath(*source[i]).c_str());
+  }
 
+  // Everything checked: the outputs, the files of an earlier study in --out removed first.
   Options opt = study.options;
   opt.out_dir = cl.options.out_dir;
   opt.plots = cl.options.plots;
   opt.quiet = cl.options.quiet;
   vpIoTools::makeDirectory(opt.out_dir);
+  clearStudyOutputs(opt.out_dir);
   const std::string path = opt.out_dir + "/metrics.csv";
   {
     std::ofstream f(path);
-    f << first.header << "\n";
+    f << header << "\n";
     for (const std::string &row : rows)
       f << row << "\n";
     f.close();
     checkWritten(f, path);
   }
   for (size_t i = 0; i < plan.runs.size(); ++i)
-    placeSeries(source[i]->dir + "/" + results[i].csv, opt.out_dir + "/" + results[i].csv);
+    copySeries(source[i]->dir + "/" + recorded[i]->file, opt.out_dir + "/" + recorded[i]->file, recorded[i]->digest,
+               manifestPath(*source[i]));
   writeReport(results, opt, {});
   if (opt.plots)
     writeFigures(results, opt);

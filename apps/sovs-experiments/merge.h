@@ -3,8 +3,8 @@
 #ifndef sovs_merge_h
 #define sovs_merge_h
 
-#include <fstream>
 #include <string>
+#include <vector>
 
 #include "options.h"
 #include "scheduler.h"
@@ -16,36 +16,31 @@ namespace study
 Plan shardOf(const Plan &plan, unsigned int index, unsigned int count);
 
 /*!
-  Writes DIR/shard.txt for a shard of \e cl's study whose whole plan has \e total runs: "sovs-experiments shard
-  K/N", "runs T", then the study's arguments (CommandLine::study_args), one per line.
-  \exception vpException::badValue : an argument holds a line break; vpException::ioError : a failed write.
+  Writes DIR/shard.txt (manifest.h) for the shard of \e cl's study whose whole plan has \e total runs, once its runs
+  \e done are written: the study's arguments and settings, and the size, hash and metrics (at full precision, which
+  metrics.csv rounds) of each run, so that --merge can verify every file and write the unsharded report.md byte for
+  byte. It is written as shard.txt.part and renamed.
+  \exception vpException::badValue : an argument holds a tab, a line break or another control character;
+  vpException::ioError : a file that cannot be read back or a failed write.
 */
-void writeShardManifest(const CommandLine &cl, size_t total);
+void writeShardManifest(const CommandLine &cl, const std::string &default_model, size_t total,
+                        const std::vector<RunResult> &done);
 
 /*!
-  DIR/shard-metrics.txt, the metrics of a shard's runs at full precision (metrics.csv rounds them), one line per run
-  in the order of metrics.csv, so that the merged report.md is the unsharded study's byte for byte.
-*/
-class ShardMetricsFile
-{
-public:
-  explicit ShardMetricsFile(const std::string &dir);
-  //! \exception vpException::ioError : a failed write.
-  void append(const RunResult &r);
-
-private:
-  std::string path;
-  std::ofstream f;
-};
-
-/*!
-  --merge: reads the shard.txt and metrics.csv of every folder of \e cl.merge_dirs, plans the study again from the
-  recorded arguments, and writes into --out metrics.csv (the shards' rows in plan order, as the unsharded study
-  writes them), the runs' time series (hard links, or copies across file systems), report.md (from the metrics of
-  shard-metrics.txt) and the figures.
-  \exception vpException::badValue : a folder that is not a shard, shards of different studies, a shard given
-  twice or missing, a run in two shards or in none (the message names them); vpException::ioError : a file that
-  cannot be read or written.
+  --merge: verifies the folders of \e cl.merge_dirs, then writes into --out metrics.csv (the shards' rows in plan
+  order, as the unsharded study writes them), a copy of each run's time series, report.md and the figures. Nothing
+  is written into --out unless every check passes:
+  - each folder holds a shard.txt that parseManifest() reads, and no folder is given twice;
+  - the shards are those of one study (the same N, number of runs, arguments and settings), each once, none missing;
+  - the recorded arguments parse to the recorded settings, plan the recorded number of runs, and hold nothing but
+    the study's options;
+  - metrics.csv and each time series are regular files (not links) whose size and hash are those of shard.txt, the
+    time series printable text starting "time,";
+  - each row of metrics.csv is the row of the run's recorded metrics, in the shard's share of the plan, and each
+    metric is possible (no negative error or count, no more lost frames or scaled steps than the run had
+    samples, a convergence time within the run, a non-finite value only in a run that is not ok).
+  \exception vpException::badValue : a check that fails (the message names the file and the value);
+  vpException::ioError : a file that cannot be read or written.
   \return The number of runs merged.
 */
 size_t mergeShards(const CommandLine &cl, const std::string &default_model);

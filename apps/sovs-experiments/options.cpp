@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <iomanip>
 #include <sstream>
@@ -146,6 +147,18 @@ void parseShard(CommandLine &c, const std::string &v)
   c.shard_count = static_cast<unsigned int>(n);
 }
 
+// A swept value as the run ids and the metrics column show it: 10 significant digits, or as many more as it takes
+// to read back the very number (two values never share an id, and the id names the value the runs use).
+std::string sweepText(double x)
+{
+  for (int digits = 10;; ++digits) {
+    std::ostringstream text;
+    text << std::setprecision(digits) << x;
+    if (digits >= 17 || std::strtod(text.str().c_str(), nullptr) == x)
+      return text.str();
+  }
+}
+
 // --sweep NAME=LIST: NAME a numeric option of the table, each value within that option's bounds; a value repeated
 // (the same number) makes one set of runs.
 void parseSweep(CommandLine &c, const std::string &v)
@@ -177,9 +190,7 @@ void parseSweep(CommandLine &c, const std::string &v)
     if (std::find(numbers.begin(), numbers.end(), x) != numbers.end())
       continue;
     numbers.push_back(x);
-    std::ostringstream text;
-    text << std::setprecision(10) << x;
-    sweep.values.push_back(text.str());
+    sweep.values.push_back(sweepText(x));
   }
   if (sweep.values.empty())
     throw vpException(vpException::badValue, "--sweep %s: no value in '%s'", name.c_str(), v.c_str());
@@ -395,11 +406,15 @@ CommandLine parseCommandLine(int argc, const char *const argv[], const std::stri
   c.jobs = cores > 0 ? cores : 1;
   const std::set<std::string> not_of_the_study = {"--out",   "--jobs",  "--shard", "--merge", "--quiet",
                                                   "--no-plots", "--video", "--list",  "--help"};
+  std::set<std::string> given;
   for (int i = 1; i < argc; ++i) {
     const std::string name = argv[i];
     const Option *o = find(name);
     if (o == nullptr)
       throw vpException(vpException::badValue, "unknown option '%s' (see --help)", name.c_str());
+    // A second value would replace the first without a word; --merge adds folders.
+    if (!given.insert(name).second && name != "--merge")
+      throw vpException(vpException::badValue, "option %s is given twice: give it once", name.c_str());
     const bool recorded = !not_of_the_study.count(name);
     if (recorded)
       c.study_args.push_back(name);
@@ -417,6 +432,12 @@ CommandLine parseCommandLine(int argc, const char *const argv[], const std::stri
       o->apply(c, argv[++i]);
     } while (many && i + 1 < argc && std::string(argv[i + 1]).rfind("--", 0) != 0);
   }
+  if (given.count("--seed") && given.count("--seeds"))
+    throw vpException(vpException::badValue, "--seed and --seeds both choose the seeds: give one of them");
+  if (!c.sweep.name.empty() && given.count("--" + c.sweep.name))
+    throw vpException(vpException::badValue,
+                      "--%s and --sweep %s=...: the sweep sets --%s for each run; give its values in the sweep only",
+                      c.sweep.name.c_str(), c.sweep.name.c_str(), c.sweep.name.c_str());
   if (!c.help) {
     // Each value of a sweep with the options it goes with, checked together like the command line's own.
     const CommandLine unchecked = c;
@@ -460,8 +481,14 @@ std::string usage()
   s << "\nWrites DIR/<run>.csv (time series), DIR/metrics.csv (one row per run), DIR/fig-*.png and DIR/report.md.\n"
        "Each time series is written as <run>.csv.part and renamed when its run is complete. An interrupted study\n"
        "(Ctrl-C, SIGTERM) keeps the runs already made and writes the report for them, naming the missing runs.\n"
-       "A shard also writes DIR/shard.txt, which --merge reads: the shard, the number of runs, the study's\n"
-       "arguments.\n";
+       "Before it writes, a study (or --merge) removes from DIR the files an earlier study left there under the\n"
+       "names it writes: metrics.csv, report.md, shard.txt, shard-metrics.txt, fig<N>-<name>.png/.gp/.log and the\n"
+       "files named after a run id (<run>.csv, .csv.part, .mp4, .mp4.ffmpeg.log); nothing else in DIR is touched.\n"
+       "A shard also writes DIR/shard.txt, which --merge reads: the shard, the study's arguments and settings, and\n"
+       "the size and hash of every file the shard wrote with each run's metrics. --merge refuses, naming the file,\n"
+       "a shard whose files do not match it, a link or a file that is not regular, shards of different studies,\n"
+       "a shard given twice or missing, and a metric no run can have. Each option is given once; a swept option\n"
+       "is not also given on its own.\n";
   return s.str();
 }
 } // namespace study

@@ -6,10 +6,14 @@
 #include <cstdlib>
 #include <functional>
 #include <iomanip>
+#include <filesystem>
 #include <map>
+#include <regex>
 #include <sstream>
 
 #include <visp3/core/vpException.h>
+
+#include "options.h"
 
 namespace study
 {
@@ -114,22 +118,18 @@ std::vector<RunSpec> planRuns(const std::set<std::string> &scenarios, const std:
   return runs;
 }
 
-RunResult runOne(const RunSpec &spec, const Options &options, const std::atomic<bool> &stop, const Progress &progress)
+std::string metricsHeader(const std::string &sweep_name)
 {
-  if (spec.scenario.rfind("real-", 0) == 0)
-    return runVision(spec, options, stop, progress);
-  return runTorque(spec, options, stop, progress);
+  return (sweep_name.empty() ? "" : sweep_name + ",") +
+         "scenario,controller,feature,edot,noise,seed,t_conv,err_t_final,err_r_final,rms_err_t,rms_err_r,ss_err_t,"
+         "path_ratio,img_path_ratio,tau_tv,tau_max,v_peak,min_margin_px,est_err_t,est_err_r,lost_frames,dq_peak_ratio,"
+         "tau_peak_ratio,sigma_min_J,scaled_steps,ok,note,csv";
 }
 
 MetricsFile::MetricsFile(const std::string &path_, const std::string &sweep_name) : path(path_), f(path_)
 {
   checkWritten(f, path);
-  if (!sweep_name.empty())
-    f << sweep_name << ',';
-  f << "scenario,controller,feature,edot,noise,seed,t_conv,err_t_final,err_r_final,rms_err_t,rms_err_r,ss_err_t,path_"
-       "ratio,"
-       "img_path_ratio,tau_tv,tau_max,v_peak,min_margin_px,est_err_t,est_err_r,lost_frames,dq_peak_ratio,tau_peak_ratio,sigma_min_J,"
-       "scaled_steps,ok,note,csv\n";
+  f << metricsHeader(sweep_name) << '\n';
   f.flush();
   checkWritten(f, path);
 }
@@ -161,5 +161,38 @@ void MetricsFile::appendRow(const std::string &row)
   f << row << '\n';
   f.flush();
   checkWritten(f, path);
+}
+
+bool isStudyOutput(const std::string &file)
+{
+  std::string names;
+  for (const std::string &n : sweepableOptions())
+    names += (names.empty() ? "" : "|") + n;
+  // A run id (RunSpec::id()) with the suffixes of its time series, its unfinished time series and its video.
+  static const std::regex owned("metrics\\.csv|report\\.md|shard\\.txt|shard\\.txt\\.part|shard-metrics\\.txt|"
+                                "fig[0-9]+-[A-Za-z0-9-]+\\.(png|gp|log)|"
+                                "(fixed-L1|fixed-L2|fixed-ibvs|tracking-L2|tracking-L1|real-L1|real-L2)_(FO|FOFF|SO)_"
+                                "(L1|L2|G1|G2|G3)(_(Lv|Lv-sd|fd|motion|observer))?_noise[01]_seed[0-9]+(_(" +
+                                names + ")[-+.0-9e]+)?\\.(csv|csv\\.part|mp4|mp4\\.ffmpeg\\.log)");
+  return std::regex_match(file, owned);
+}
+
+size_t clearStudyOutputs(const std::string &dir)
+{
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    return 0;
+  std::vector<fs::path> owned;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+    if (it->is_regular_file(ec) && !it->is_symlink(ec) && isStudyOutput(it->path().filename().string()))
+      owned.push_back(it->path());
+  if (ec)
+    throw vpException(vpException::ioError, "cannot list the folder '%s' (%s)", dir.c_str(), ec.message().c_str());
+  for (const fs::path &p : owned)
+    if (!fs::remove(p, ec) && ec)
+      throw vpException(vpException::ioError, "cannot remove '%s', left by an earlier study (%s)", p.c_str(),
+                        ec.message().c_str());
+  return owned.size();
 }
 } // namespace study

@@ -3,13 +3,11 @@
 #ifndef sovs_output_h
 #define sovs_output_h
 
-#include <atomic>
 #include <fstream>
 #include <set>
 #include <string>
 #include <vector>
 
-#include "runs.h"
 #include "study.h"
 
 namespace study
@@ -19,8 +17,20 @@ std::vector<RunSpec> planRuns(const std::set<std::string> &scenarios, const std:
                               const std::vector<Feature> &features, const std::vector<EDot> &edots,
                               const std::vector<bool> &noises, const std::vector<unsigned int> &seeds, double duration);
 
-//! Runs one spec with the simulation its scenario needs.
-RunResult runOne(const RunSpec &spec, const Options &options, const std::atomic<bool> &stop, const Progress &progress);
+//! The first line of metrics.csv, without its newline; in a sweep the swept option is the first column.
+std::string metricsHeader(const std::string &sweep_name);
+
+//! True for a file name a study writes (see clearStudyOutputs()).
+bool isStudyOutput(const std::string &file);
+
+/*!
+  Removes from \e dir the regular files a study writes there, so that an earlier study's outputs do not remain beside
+  the new ones: metrics.csv, report.md, shard.txt (and shard-metrics.txt), the figures fig<N>-<name>.png, .gp and
+  .log, and each file named after a run id (RunSpec::id()) ending .csv, .csv.part, .mp4 or .mp4.ffmpeg.log. Any
+  other file, a symbolic link and a sub-folder stay. Returns the number of files removed.
+  \exception vpException::ioError : a folder that cannot be listed, a file that cannot be removed.
+*/
+size_t clearStudyOutputs(const std::string &dir);
 
 //! metrics.csv, written one row per finished run and flushed at once; a failed write throws vpException::ioError.
 //! In a sweep the swept option is the first column.

@@ -74,6 +74,9 @@ class Recorder;
 RunResult finishRun(const RunSpec &spec, Recorder &recorder, const LimitMonitor *limits, bool stopped, bool ok,
                     const std::string &note);
 
+//! Runs one spec with the simulation its scenario needs: runVision() for section IV, runTorque() otherwise.
+RunResult runOne(const RunSpec &spec, const Options &options, const std::atomic<bool> &stop, const Progress &progress);
+
 //! The Gen3 in MuJoCo under computed torque, the controller of \e spec at the servo rate (section III).
 RunResult runTorque(const RunSpec &spec, const Options &options, const std::atomic<bool> &stop,
                     const Progress &progress);

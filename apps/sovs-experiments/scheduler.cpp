@@ -12,9 +12,17 @@
 #include <thread>
 
 #include "output.h"
+#include "runs.h"
 
 namespace study
 {
+RunResult runOne(const RunSpec &spec, const Options &options, const std::atomic<bool> &stop, const Progress &progress)
+{
+  if (spec.scenario.rfind("real-", 0) == 0)
+    return runVision(spec, options, stop, progress);
+  return runTorque(spec, options, stop, progress);
+}
+
 namespace
 {
 // How often the calling thread looks at the stop flag while it waits for a result, in [s].

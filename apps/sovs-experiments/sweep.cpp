@@ -6,6 +6,8 @@
 #include <sstream>
 #include <utility>
 
+#include <visp3/core/vpException.h>
+
 #include "options.h"
 #include "output.h"
 #include "scheduler.h"
@@ -22,6 +24,11 @@ Plan makePlan(const CommandLine &cl)
     plan.options.assign(runs.size(), cl.options);
     return plan;
   }
+  if (cl.sweep.options.size() != cl.sweep.values.size())
+    throw vpException(vpException::notInitialized,
+                      "makePlan: the sweep of --%s has %zu values but %zu checked option sets (a command line "
+                      "parsed with --help?)",
+                      cl.sweep.name.c_str(), cl.sweep.values.size(), cl.sweep.options.size());
   for (size_t k = 0; k < cl.sweep.values.size(); ++k)
     for (RunSpec r : runs) {
       r.sweep_name = cl.sweep.name;

@@ -1,0 +1,460 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "manifest.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fcntl.h>
+#include <iomanip>
+#include <sstream>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <visp3/core/vpException.h>
+
+#include "../option_values.h"
+#include "options.h"
+
+namespace study
+{
+const char *const manifest_name = "shard.txt";
+
+namespace
+{
+const char *const title = "sovs-experiments shard manifest";
+const char *const version = "1";
+const size_t max_records = 1000000; // arguments and settings, each kind
+
+std::string full(double x)
+{
+  std::ostringstream s;
+  s << std::setprecision(17) << x;
+  return s.str();
+}
+
+// The numbers of a run record, in order, after its file, size and hash; then lost_frames, scaled_steps, ok, note.
+std::vector<double *> numbers(Metrics &m)
+{
+  return {&m.t_conv,     &m.err_t_final,    &m.err_r_final,   &m.rms_err_t,      &m.rms_err_r,  &m.ss_err_t,
+          &m.path_ratio, &m.img_path_ratio, &m.tau_tv,        &m.tau_max,        &m.v_peak,     &m.min_margin_px,
+          &m.est_err_t,  &m.est_err_r,      &m.dq_peak_ratio, &m.tau_peak_ratio, &m.sigma_min_J};
+}
+const size_t run_fields = 4 + 17 + 4;
+
+void checkText(const std::string &what, const std::string &text)
+{
+  for (char ch : text)
+    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f)
+      throw vpException(vpException::badValue,
+                        "%s '%s' holds a tab, a line break or another control character, "
+                        "which %s cannot record",
+                        what.c_str(), text.c_str(), manifest_name);
+}
+
+std::vector<std::string> split(const std::string &line)
+{
+  std::vector<std::string> f;
+  size_t pos = 0;
+  for (;;) {
+    const size_t tab = line.find('\t', pos);
+    f.push_back(line.substr(pos, tab == std::string::npos ? std::string::npos : tab - pos));
+    if (tab == std::string::npos)
+      return f;
+    pos = tab + 1;
+  }
+}
+
+std::string join(const std::vector<std::string> &items)
+{
+  std::string s;
+  for (const std::string &i : items)
+    s += (s.empty() ? "" : ",") + i;
+  return s;
+}
+
+// Reads the records of one manifest in order, each refusal naming the file, the line and what was wrong.
+class Reader
+{
+public:
+  Reader(const std::string &text, const std::string &path_) : path(path_)
+  {
+    if (!text.empty() && text.back() != '\n')
+      fail("does not end with a line break (a truncated file?)");
+    for (size_t pos = 0; pos < text.size();) {
+      const size_t end = text.find('\n', pos);
+      lines.push_back(text.substr(pos, end - pos));
+      offsets.push_back(pos);
+      pos = end + 1;
+    }
+    offsets.push_back(text.size());
+  }
+
+  [[noreturn]] void fail(const std::string &what) const
+  {
+    throw vpException(vpException::badValue, "--merge: '%s' %s", path.c_str(), what.c_str());
+  }
+  // At the record taken last.
+  [[noreturn]] void failAt(const std::string &what) const
+  {
+    std::ostringstream s;
+    s << "line " << reported + 1 << ": " << what;
+    fail(s.str());
+  }
+  // At the record not taken yet.
+  [[noreturn]] void failHere(const std::string &what)
+  {
+    reported = line;
+    failAt(what);
+  }
+
+  bool atEnd() const { return line >= lines.size(); }
+  // The key of the current record ("" at the end).
+  std::string key() const { return atEnd() ? std::string() : lines[line].substr(0, lines[line].find('\t')); }
+  size_t offset() const { return offsets[line]; }
+
+  // The fields of the current record, which must be \e k with \e n fields (the key included); moves on.
+  std::vector<std::string> take(const std::string &k, size_t n)
+  {
+    if (atEnd())
+      failHere("expected a '" + k + "' record, the file ends");
+    reported = line;
+    const std::string &text = lines[line];
+    for (char ch : text)
+      if ((static_cast<unsigned char>(ch) < 0x20 && ch != '\t') || ch == 0x7f)
+        failAt("holds a control character");
+    std::vector<std::string> f = split(text);
+    if (f[0] != k)
+      failAt("expected a '" + k + "' record, got '" + text.substr(0, 80) + "'");
+    if (f.size() != n) {
+      std::ostringstream s;
+      s << "the '" << k << "' record has " << f.size() << " fields, expected " << n;
+      failAt(s.str());
+    }
+    ++line;
+    return f;
+  }
+
+  unsigned long integer(const std::string &what, const std::string &text, unsigned long min, unsigned long max) const
+  {
+    try {
+      return sovs_apps::parseInteger(what, text, min, max);
+    } catch (const vpException &e) {
+      failAt(e.getMessage());
+    }
+  }
+
+  uint64_t hash(const std::string &what, const std::string &text) const
+  {
+    if (text.size() != 16 || text.find_first_not_of("0123456789abcdef") != std::string::npos) {
+      failAt(what + " '" + text + "' is not 16 hexadecimal digits");
+    }
+    return std::strtoull(text.c_str(), nullptr, 16);
+  }
+
+  double number(const std::string &what, const std::string &text) const
+  {
+    char *end = nullptr;
+    errno = 0;
+    const double x = std::strtod(text.c_str(), &end);
+    // nan and inf are what a diverged run may hold (the merge checks where); hexadecimal is never written.
+    if (text.empty() || *end != '\0' || text.find_first_of("xX") != std::string::npos ||
+        (errno == ERANGE && std::isfinite(x) && x != 0.)) {
+      failAt(what + " '" + text + "' is not a number");
+    }
+    return x;
+  }
+
+  FileDigest digest(const std::string &file, const std::string &size, const std::string &h) const
+  {
+    FileDigest d;
+    d.size = integer("the size of " + file, size, 0, 1ull << 50);
+    d.hash = hash("the hash of " + file, h);
+    return d;
+  }
+
+  std::string fileName(const std::string &name) const
+  {
+    if (name.empty() || name.find('/') != std::string::npos || name[0] == '.' || name.size() > 255) {
+      failAt("'" + name + "' is not the name of a file in the shard's folder");
+    }
+    return name;
+  }
+
+  std::string path;
+  std::vector<std::string> lines;
+  std::vector<size_t> offsets;
+  size_t line = 0, reported = 0;
+};
+
+// A file opened for reading that must be regular: O_NOFOLLOW refuses a link as the last component.
+class RegularFile
+{
+public:
+  RegularFile(const std::string &path_, uint64_t max_bytes) : path(path_)
+  {
+    fd = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC | O_NONBLOCK);
+    if (fd < 0) {
+      if (errno == ELOOP)
+        throw vpException(vpException::badValue, "--merge: '%s' is a symbolic link, not a file the shard wrote",
+                          path.c_str());
+      throw vpException(vpException::ioError, "--merge: cannot read '%s' (%s)", path.c_str(), std::strerror(errno));
+    }
+    struct stat st;
+    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+      ::close(fd);
+      throw vpException(vpException::badValue, "--merge: '%s' is not a regular file", path.c_str());
+    }
+    size = static_cast<uint64_t>(st.st_size);
+    if (size > max_bytes) {
+      ::close(fd);
+      throw vpException(vpException::badValue, "--merge: '%s' holds %llu bytes, more than the %llu it may",
+                        path.c_str(), static_cast<unsigned long long>(size),
+                        static_cast<unsigned long long>(max_bytes));
+    }
+  }
+  ~RegularFile() { ::close(fd); }
+  RegularFile(const RegularFile &) = delete;
+  RegularFile &operator=(const RegularFile &) = delete;
+
+  // Up to n bytes; 0 at the end of the file.
+  size_t read(char *buffer, size_t n)
+  {
+    for (;;) {
+      const ssize_t got = ::read(fd, buffer, n);
+      if (got >= 0)
+        return static_cast<size_t>(got);
+      if (errno != EINTR)
+        throw vpException(vpException::ioError, "--merge: cannot read '%s' (%s)", path.c_str(), std::strerror(errno));
+    }
+  }
+
+  std::string path;
+  int fd = -1;
+  uint64_t size = 0;
+};
+} // namespace
+
+uint64_t fnv1a64(const char *bytes, size_t n, uint64_t h)
+{
+  for (size_t i = 0; i < n; ++i) {
+    h ^= static_cast<unsigned char>(bytes[i]);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+std::string hexHash(uint64_t h)
+{
+  std::ostringstream s;
+  s << std::hex << std::setw(16) << std::setfill('0') << h;
+  return s.str();
+}
+
+std::vector<std::pair<std::string, std::string>> studySettings(const CommandLine &cl, const std::string &default_model)
+{
+  const Options &o = cl.options;
+  std::vector<std::string> scenarios(cl.scenarios.begin(), cl.scenarios.end()), controllers, features, edots, noises,
+      seeds;
+  for (Controller c : cl.controllers)
+    controllers.push_back(name(c));
+  for (Feature f : cl.features)
+    features.push_back(name(f));
+  for (EDot e : cl.edots)
+    edots.push_back(name(e));
+  for (bool n : cl.noises)
+    noises.push_back(n ? "1" : "0");
+  for (unsigned int s : cl.seeds)
+    seeds.push_back(std::to_string(s));
+  auto model = [&](const std::string &file) { return file == default_model ? std::string("(default)") : file; };
+  return {{"scenarios", join(scenarios)},
+          {"controllers", join(controllers)},
+          {"features", join(features)},
+          {"edots", join(edots)},
+          {"noises", join(noises)},
+          {"seeds", join(seeds)},
+          {"duration", full(cl.duration)},
+          {"model", model(o.model_file)},
+          {"controller-model", model(o.controller_model_file)},
+          {"mass-scale", full(o.mass_scale)},
+          {"friction-scale", full(o.friction_scale)},
+          {"servo-rate", full(o.servo_rate)},
+          {"torque-rate", full(o.torque_rate)},
+          {"physics-rate", full(o.physics_rate)},
+          {"log-rate", full(o.log_rate)},
+          {"fd-dt", full(o.fd_dt)},
+          {"sigma-t", full(o.sigma_t)},
+          {"sigma-r", full(o.sigma_r_deg)},
+          {"sigma-px", full(o.sigma_px)},
+          {"noisy-mapping", o.noisy_mapping ? "1" : "0"},
+          {"pose-filter", o.pose_filter ? "1" : "0"},
+          {"so-kp", full(o.so_kp)},
+          {"so-kd", full(o.so_kd)},
+          {"fo-kp", full(o.fo_kp)},
+          {"fo-mu", full(o.fo_mu)},
+          {"fo-gamma", full(o.fo_gamma)},
+          {"fo-form", o.fo_form},
+          {"real-fo-kp", full(o.real_fo_kp)},
+          {"real-so-kp", full(o.real_so_kp)},
+          {"real-so-kd", full(o.real_so_kd)},
+          {"occlusion", full(o.occlusion_start)},
+          {"occlusion-duration", full(o.occlusion_duration)},
+          {"free-camera", o.real_free_camera ? "1" : "0"},
+          {"velocity-limits", o.velocity_limits},
+          {"limits-aware", o.limits_aware ? "1" : "0"},
+          {"ik-candidates", std::to_string(o.ik_candidates)},
+          {"null-damping", full(o.null_damping)},
+          {"null-manipulability", full(o.null_manipulability)},
+          {"null-centring", full(o.null_centring)},
+          {"sweep", cl.sweep.name.empty() ? "-" : cl.sweep.name + "=" + join(cl.sweep.values)}};
+}
+
+std::string manifestText(const ShardManifest &m)
+{
+  std::ostringstream s;
+  s << title << "\nversion\t" << version << "\nshard\t" << m.index << "/" << m.count << "\nruns\t" << m.total << "\n";
+  for (const std::string &a : m.args) {
+    checkText("--shard: the argument", a);
+    s << "arg\t" << a << "\n";
+  }
+  for (const auto &setting : m.settings) {
+    checkText("--shard: the setting " + setting.first, setting.second);
+    s << "setting\t" << setting.first << "\t" << setting.second << "\n";
+  }
+  s << "file\tmetrics.csv\t" << m.metrics_csv.size << "\t" << hexHash(m.metrics_csv.hash) << "\n";
+  for (const ShardRun &r : m.runs) {
+    Metrics x = r.metrics;
+    checkText("--shard: the note of " + r.file, x.note);
+    s << "run\t" << r.file << "\t" << r.digest.size << "\t" << hexHash(r.digest.hash);
+    for (double *v : numbers(x))
+      s << "\t" << full(*v);
+    s << "\t" << x.lost_frames << "\t" << x.scaled_steps << "\t" << (x.ok ? 1 : 0) << "\t" << x.note << "\n";
+  }
+  const std::string body = s.str();
+  return body + "checksum\t" + hexHash(fnv1a64(body.data(), body.size())) + "\n";
+}
+
+ShardManifest parseManifest(const std::string &text, const std::string &path)
+{
+  Reader in(text, path);
+  ShardManifest m;
+  if (in.atEnd() || in.lines[0] != title)
+    in.fail(std::string("is not a shard manifest: it does not start with '") + title + "'");
+  ++in.line;
+  const std::vector<std::string> v = in.take("version", 2);
+  if (v[1] != version)
+    in.fail("has version '" + v[1] + "', this sovs-experiments reads version " + version);
+  const std::string shard = in.take("shard", 2)[1];
+  const size_t slash = shard.find('/');
+  if (slash == std::string::npos) {
+    --in.line;
+    in.failAt("the shard '" + shard + "' is not K/N");
+  }
+  m.count = static_cast<unsigned int>(in.integer("the shard count N", shard.substr(slash + 1), 1, 10000));
+  m.index = static_cast<unsigned int>(in.integer("the shard index K", shard.substr(0, slash), 1, m.count));
+  m.total = in.integer("the number of runs", in.take("runs", 2)[1], 1, max_study_runs);
+  while (in.key() == "arg") {
+    if (m.args.size() >= max_records)
+      in.failHere("too many arguments");
+    m.args.push_back(in.take("arg", 2)[1]);
+  }
+  do {
+    if (m.settings.size() >= max_records)
+      in.failHere("too many settings");
+    const std::vector<std::string> f = in.take("setting", 3);
+    m.settings.push_back({f[1], f[2]});
+  } while (in.key() == "setting");
+  const std::vector<std::string> csv = in.take("file", 4);
+  if (csv[1] != "metrics.csv") {
+    --in.line;
+    in.failAt("the file record names '" + csv[1] + "', expected metrics.csv");
+  }
+  m.metrics_csv = in.digest(csv[1], csv[2], csv[3]);
+  while (in.key() == "run") {
+    if (m.runs.size() >= m.total)
+      in.failHere("more run records than the study's runs");
+    const std::vector<std::string> f = in.take("run", run_fields);
+    ShardRun r;
+    r.file = in.fileName(f[1]);
+    r.digest = in.digest(r.file, f[2], f[3]);
+    static const char *const field_names[] = {
+        "t_conv",     "err_t_final",    "err_r_final",   "rms_err_t",      "rms_err_r",  "ss_err_t",
+        "path_ratio", "img_path_ratio", "tau_tv",        "tau_max",        "v_peak",     "min_margin_px",
+        "est_err_t",  "est_err_r",      "dq_peak_ratio", "tau_peak_ratio", "sigma_min_J"};
+    size_t k = 4;
+    for (double *x : numbers(r.metrics)) {
+      *x = in.number(std::string(field_names[k - 4]) + " of " + r.file, f[k]);
+      ++k;
+    }
+    r.metrics.lost_frames = static_cast<int>(in.integer("lost_frames of " + r.file, f[k++], 0, 1000000000));
+    r.metrics.scaled_steps = in.integer("scaled_steps of " + r.file, f[k++], 0, 1ull << 50);
+    if (f[k] != "0" && f[k] != "1") {
+      --in.line;
+      in.failAt("ok of " + r.file + " '" + f[k] + "' is neither 0 nor 1");
+    }
+    r.metrics.ok = f[k++] == "1";
+    r.metrics.note = f[k];
+    m.runs.push_back(r);
+  }
+  const size_t checked = in.offset();
+  const uint64_t sum = in.hash("the checksum", in.take("checksum", 2)[1]);
+  if (!in.atEnd())
+    in.failHere("unexpected record '" + in.key().substr(0, 80) + "' after the checksum");
+  if (sum != fnv1a64(text.data(), checked))
+    in.fail("does not match its checksum (the file was edited or damaged)");
+  return m;
+}
+
+std::string readRegularFile(const std::string &path, uint64_t max_bytes)
+{
+  RegularFile f(path, max_bytes);
+  std::string bytes;
+  bytes.reserve(static_cast<size_t>(f.size));
+  char buffer[65536];
+  for (size_t n; (n = f.read(buffer, sizeof(buffer))) > 0;) {
+    if (bytes.size() + n > max_bytes)
+      throw vpException(vpException::badValue, "--merge: '%s' grew beyond %llu bytes while read", path.c_str(),
+                        static_cast<unsigned long long>(max_bytes));
+    bytes.append(buffer, n);
+  }
+  return bytes;
+}
+
+FileDigest digestFile(const std::string &path, uint64_t max_bytes, bool series, std::ostream *copy,
+                      const std::string &copy_path)
+{
+  RegularFile f(path, max_bytes);
+  FileDigest d;
+  char buffer[65536];
+  char last = '\n';
+  for (size_t n; (n = f.read(buffer, sizeof(buffer))) > 0;) {
+    if (series) {
+      const size_t head = d.size < 5 ? std::min<size_t>(n, 5 - d.size) : 0;
+      if (std::memcmp(buffer, &"time,"[d.size], head) != 0)
+        throw vpException(vpException::badValue, "--merge: '%s' is not a time series (it does not start 'time,')",
+                          path.c_str());
+      for (size_t i = 0; i < n; ++i) {
+        const unsigned char ch = static_cast<unsigned char>(buffer[i]);
+        if ((ch < 0x20 && ch != '\n') || ch > 0x7e)
+          throw vpException(vpException::badValue,
+                            "--merge: '%s' is not a time series (byte %llu is not printable text)", path.c_str(),
+                            static_cast<unsigned long long>(d.size + i));
+      }
+    }
+    d.hash = fnv1a64(buffer, n, d.hash);
+    d.size += n;
+    last = buffer[n - 1];
+    if (d.size > max_bytes)
+      throw vpException(vpException::badValue, "--merge: '%s' grew beyond %llu bytes while read", path.c_str(),
+                        static_cast<unsigned long long>(max_bytes));
+    if (copy != nullptr) {
+      copy->write(buffer, static_cast<std::streamsize>(n));
+      checkWritten(*copy, copy_path);
+    }
+  }
+  if (series && (d.size < 5 || last != '\n'))
+    throw vpException(vpException::badValue, "--merge: '%s' is not a time series (%s)", path.c_str(),
+                      d.size < 5 ? "it is shorter than its header" : "its last line is cut");
+  return d;
+}
+} // namespace study
