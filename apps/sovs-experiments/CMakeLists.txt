@@ -197,6 +197,11 @@ if(BUILD_TESTS)
   sovs_experiments_refuses(merge-and-list "--list does not go with --merge" --merge ${refused_out} --list)
   sovs_experiments_refuses(merge-no-shard "'${CMAKE_CURRENT_SOURCE_DIR}' has no shard.txt" --merge
                            ${CMAKE_CURRENT_SOURCE_DIR})
+  set(values 1)
+  foreach(k RANGE 2 1001)
+    string(APPEND values ",${k}")
+  endforeach()
+  sovs_experiments_refuses(sweep-values "--sweep so-kp: more than 1000 values" --sweep so-kp=${values} --list)
   # Two values of a sweep that differ make two run ids that differ, however close the values.
   add_test(NAME sovs-experiments-sweep-close-values
            COMMAND sovs-experiments --scenario fixed-L1 --controller SO --edot Lv --noise 0 --sweep so-kp=4,4.00000000001,4.0

@@ -122,6 +122,8 @@ sweep)
   awk "BEGIN { exit !($e16 < $e4) }" || fail "so-kp 16 did not end closer than so-kp 4 ($e16 m against $e4 m)"
   grep -q "## Sweep of --so-kp" "$dir/sweep/report.md" || fail "report.md has no sweep table"
   grep -q "^| 16 | SO | 1 |" "$dir/sweep/report.md" || fail "the sweep table has no row for 16"
+  grep -q "^--so-kp is swept: each run used the value in its id" "$dir/sweep/report.md" ||
+    fail "report.md does not say that the SO kp it states is not the runs'"
   # Without a sweep the columns are those of the study.
   "$exe" $one --out "$dir/plain" || fail "the study without a sweep failed"
   head -n 1 "$dir/plain/metrics.csv" | grep -q '^scenario,' || fail "metrics.csv without a sweep has another first column"

@@ -338,6 +338,9 @@ ShardManifest parseManifest(const std::string &text, const std::string &path)
 {
   Reader in(text, path);
   ShardManifest m;
+  if (!in.atEnd() && in.lines[0] != title && in.lines[0].rfind("sovs-experiments shard ", 0) == 0)
+    in.fail("is the manifest of an earlier version of sovs-experiments, which --merge cannot verify: make the shard "
+            "again");
   if (in.atEnd() || in.lines[0] != title)
     in.fail(std::string("is not a shard manifest: it does not start with '") + title + "'");
   ++in.line;

@@ -147,6 +147,9 @@ void parseShard(CommandLine &c, const std::string &v)
   c.shard_count = static_cast<unsigned int>(n);
 }
 
+// Each value of a sweep is a whole set of runs, and its options are kept for each.
+const size_t max_sweep_values = 1000;
+
 // A swept value as the run ids and the metrics column show it: 10 significant digits, or as many more as it takes
 // to read back the very number (two values never share an id, and the id names the value the runs use).
 std::string sweepText(double x)
@@ -189,6 +192,9 @@ void parseSweep(CommandLine &c, const std::string &v)
     const double x = scratch.options.*(o->field);
     if (std::find(numbers.begin(), numbers.end(), x) != numbers.end())
       continue;
+    if (numbers.size() == max_sweep_values)
+      throw vpException(vpException::badValue, "--sweep %s: more than %zu values in '%.80s...'", name.c_str(),
+                        max_sweep_values, v.c_str());
     numbers.push_back(x);
     sweep.values.push_back(sweepText(x));
   }
@@ -337,8 +343,9 @@ const std::vector<Section> &table()
          [](CommandLine &c, const std::string &v) { c.merge_dirs.push_back(v); }},
         {"--sweep", "NAME=LIST",
          "repeat the selected runs for each value of the numeric option --NAME (e.g.\n"
-         "so-kp=4,8,11.56,16), each within that option's bounds; the value is appended to the\n"
-         "run ids and is the first column of metrics.csv",
+         "so-kp=4,8,11.56,16), each within that option's bounds, at most 1000 values; the value\n"
+         "is appended to the run ids and is the first column of metrics.csv; --NAME itself is\n"
+         "then not given",
          parseSweep}}},
   };
   return sections;

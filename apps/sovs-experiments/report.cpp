@@ -460,6 +460,9 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt, const s
      << (opt.limits_aware ? "on" : "off") << "; pose filter in front of every controller "
      << (opt.pose_filter ? "on" : "off (the observer always has one)") << ". Noisy runs are made once per seed; the claims use their mean over the "
      << "seeds.\n\n";
+  if (!runs.empty() && !runs.front().spec.sweep_name.empty())
+    md << "--" << runs.front().spec.sweep_name << " is swept: each run used the value in its id and in the first "
+       << "column of metrics.csv (see the sweep table), not the one stated above.\n\n";
   if (!missing_runs.empty()) {
     md << "**The study was interrupted** after " << runs.size() << " of " << runs.size() + missing_runs.size()
        << " runs; a claim that needs a missing run is marked \"not run\". Missing runs:";

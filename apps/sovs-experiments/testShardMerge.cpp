@@ -354,6 +354,8 @@ TEST_F(ShardMerge, RefusesManifestsThatDoNotFollowTheFormat)
        "the 'setting' record has 4 fields, expected 3"},
       {[](std::string t) { return t + "extra\t1\n"; }, "expected a 'checksum' record, got 'extra"},
       {[](std::string t) { return replaceOnce(t, "sovs-experiments shard manifest", "sovs-experiments shard 1/2"); },
+       "is the manifest of an earlier version of sovs-experiments"},
+      {[](std::string t) { return replaceOnce(t, "sovs-experiments shard manifest", "sovs-experiments"); },
        "is not a shard manifest"},
   };
   for (const Case &c : cases) {
