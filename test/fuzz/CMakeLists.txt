@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Fuzz targets: the second-order control law, the tag pose estimator and the option parser of sovs-experiments.
+# Fuzz targets: the second-order control law, the tag pose estimator, the option parser of sovs-experiments and its
+# merge of shards.
 # With SOVS_FUZZ (clang) each is a libFuzzer binary, which scripts/run-fuzz runs; otherwise each replays its seed
 # corpus (corpus/<target>) and its regression inputs (regressions/<target>, what fuzzing found) as a ctest case.
 function(sovs_add_fuzzer name)
@@ -26,9 +27,16 @@ sovs_add_fuzzer(fuzzTagPoseEstimator LIBS visp_tag_pose)
 if(TARGET sovs-experiments-options)
   sovs_add_fuzzer(fuzzExperimentOptions LIBS sovs-experiments-options)
 endif()
+if(TARGET sovs-experiments-merge)
+  sovs_add_fuzzer(fuzzMergeShards LIBS sovs-experiments-merge)
+endif()
 
 if(SOVS_FUZZ AND BUILD_VISION_SIM)
   # Writes the seed corpus committed in corpus/ (rerun it when an input layout changes).
   add_executable(makeSeedCorpus makeSeedCorpus.cpp)
   target_link_libraries(makeSeedCorpus PRIVATE visp_vision_sim visp_tag_pose)
+  if(TARGET sovs-experiments-merge)
+    target_link_libraries(makeSeedCorpus PRIVATE sovs-experiments-merge)
+    target_compile_definitions(makeSeedCorpus PRIVATE SOVS_DATA_DIR="${SOVS_DATA_DIR}" SOVS_HAVE_MERGE)
+  endif()
 endif()

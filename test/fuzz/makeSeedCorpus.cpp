@@ -4,6 +4,7 @@
 // regression inputs into <regressions dir>/<target>/ (each case of issue 9 and each kind of defect fuzzing found).
 // Usage: makeSeedCorpus <corpus dir> <regressions dir>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <limits>
 #include <optional>
@@ -16,6 +17,12 @@
 #include <visp3/vision_sim/vpSimulatedTagCamera.h>
 
 #include "fuzzInput.h"
+#ifdef SOVS_HAVE_MERGE
+#include "../../apps/sovs-experiments/manifest.h"
+#include "../../apps/sovs-experiments/merge.h"
+#include "../../apps/sovs-experiments/output.h"
+#include "../../apps/sovs-experiments/sweep.h"
+#endif
 
 namespace
 {
@@ -355,6 +362,113 @@ void optionSeeds(const std::string &dir)
   };
   saveCommandLines(dir, "command-line-", lines);
 }
+#ifdef SOVS_HAVE_MERGE
+// fuzzMergeShards: shard 1/1 of the study of \e args as the study writes it, with made-up time series and metrics:
+// shard.txt (its sizes, hashes and checksum as the target's placeholders, after \e edit), NUL, metrics.csv, then
+// for each run NUL, its file name, a line break and its time series.
+std::string shardFolder(std::vector<std::string> args, const std::function<std::string(std::string)> &edit = nullptr)
+{
+  args.insert(args.begin(), "sovs-experiments");
+  args.insert(args.end(), {"--shard", "1/1"});
+  std::vector<const char *> argv;
+  for (const std::string &a : args)
+    argv.push_back(a.c_str());
+  const std::string model = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
+  const study::CommandLine cl = study::parseCommandLine(static_cast<int>(argv.size()), argv.data(), model);
+  const study::Plan plan = study::makePlan(cl);
+  study::ShardManifest m;
+  m.index = m.count = 1;
+  m.total = plan.runs.size();
+  m.args = cl.study_args;
+  m.settings = study::studySettings(cl, model);
+  std::string metrics = study::metricsHeader(cl.sweep.name) + "\n", series;
+  for (size_t i = 0; i < plan.runs.size(); ++i) {
+    study::RunResult r;
+    r.spec = plan.runs[i];
+    r.csv = r.spec.id() + ".csv";
+    r.metrics.t_conv = 0.15;
+    r.metrics.err_t_final = 0.002 * (i + 1);
+    r.metrics.err_r_final = 0.3;
+    r.metrics.rms_err_t = 0.05;
+    r.metrics.rms_err_r = 4.;
+    r.metrics.path_ratio = 1.02;
+    r.metrics.tau_tv = 2.;
+    r.metrics.tau_max = 9.;
+    r.metrics.sigma_min_J = 0.1;
+    metrics += (r.spec.sweep_name.empty() ? "" : r.spec.sweep_value + ",") + study::metricsRow(r) + "\n";
+    const std::string bytes =
+        "time,err_t,err_r\n0,0.1,10\n0.1,0.05,5\n0.2," + std::to_string(0.002 * (i + 1)) + ",0.3\n";
+    study::ShardRun run;
+    run.file = r.csv;
+    run.digest.size = bytes.size();
+    run.digest.hash = study::fnv1a64(bytes.data(), bytes.size());
+    run.metrics = r.metrics;
+    m.runs.push_back(run);
+    series += std::string(1, '\0') + r.csv + "\n" + bytes;
+  }
+  m.metrics_csv.size = metrics.size();
+  m.metrics_csv.hash = study::fnv1a64(metrics.data(), metrics.size());
+  std::string text = study::manifestText(m);
+  auto placeholders = [&](const std::string &file, const study::FileDigest &d) {
+    const std::string from = "\t" + std::to_string(d.size) + "\t" + study::hexHash(d.hash) + "\t";
+    const size_t at = text.find(from.substr(0, from.size() - 1));
+    if (at != std::string::npos)
+      text.replace(at, from.size() - 1, "\t@SIZE:" + file + "@\t@HASH:" + file + "@");
+  };
+  placeholders("metrics.csv", m.metrics_csv);
+  for (const study::ShardRun &run : m.runs)
+    placeholders(run.file, run.digest);
+  text = text.substr(0, text.rfind("checksum\t"));
+  if (edit)
+    text = edit(text);
+  return text + "checksum\t@CHECKSUM@\n" + std::string(1, '\0') + metrics + series;
+}
+
+const std::vector<std::string> one_run = {"--scenario", "fixed-L1", "--controller", "SO", "--edot", "Lv",
+                                          "--noise",    "0",        "--duration",   "0.2"};
+
+void mergeSeeds(const std::string &dir)
+{
+  save(dir, "one-run", shardFolder(one_run));
+  save(dir, "sweep",
+       shardFolder({"--scenario", "fixed-L2", "--controller", "FO,SO", "--edot", "Lv", "--noise", "0", "--duration",
+                    "0.5", "--sweep", "so-kp=4,8"}));
+  save(dir, "real", shardFolder({"--scenario", "real-L1", "--controller", "SO", "--edot", "fd", "--duration", "1"}));
+}
+
+// The cases of issue 17 that reach the merge through a shard folder.
+void mergeRegressions(const std::string &dir)
+{
+  auto replace = [](const std::string &from, const std::string &to) {
+    return [=](std::string t) {
+      const size_t at = t.find(from);
+      return at == std::string::npos ? t : t.replace(at, from.size(), to);
+    };
+  };
+  save(dir, "issue-17-shards-4000000000", shardFolder(one_run, replace("shard\t1/1", "shard\t1/4000000000")));
+  // --help among the recorded arguments of a sweep left its option sets empty, and makePlan read past them.
+  save(dir, "issue-17-help-in-a-sweep",
+       shardFolder(
+           {"--scenario", "fixed-L1", "--controller", "SO", "--edot", "Lv", "--noise", "0", "--sweep", "so-kp=4,8"},
+           replace("setting\t", "arg\t--help\nsetting\t")));
+  save(dir, "issue-17-gain-no-run-used", shardFolder(one_run, replace("setting\t", "arg\t--so-kp\narg\t5\nsetting\t")));
+  // lost_frames and scaled_steps are the 21st and 22nd fields of a run record.
+  auto field = [](size_t k, const std::string &value) {
+    return [=](std::string t) {
+      size_t at = t.find("\nrun\t") + 1;
+      for (size_t i = 0; i < k; ++i)
+        at = t.find('\t', at) + 1;
+      return t.replace(at, t.find('\t', at) - at, value);
+    };
+  };
+  save(dir, "issue-17-lost-frames-1e300", shardFolder(one_run, field(21, "1e300")));
+  save(dir, "issue-17-scaled-steps-minus-5", shardFolder(one_run, field(22, "-5")));
+  std::string random = shardFolder(one_run);
+  for (size_t k = random.rfind('\n', random.size() - 2) + 1; k < random.size(); ++k)
+    random[k] = static_cast<char>(1 + (k * 2654435761u >> 11) % 255);
+  save(dir, "issue-17-series-of-random-bytes", random);
+}
+#endif
 } // namespace
 
 int main(int argc, char **argv)
@@ -371,6 +485,10 @@ int main(int argc, char **argv)
     servoRegressions(regressions + "/fuzzServoSecondOrder");
     tagRegressions(regressions + "/fuzzTagPoseEstimator");
     optionRegressions(regressions + "/fuzzExperimentOptions");
+#ifdef SOVS_HAVE_MERGE
+    mergeSeeds(corpus + "/fuzzMergeShards");
+    mergeRegressions(regressions + "/fuzzMergeShards");
+#endif
   } catch (const vpException &e) {
     std::cerr << "makeSeedCorpus: " << e.getMessage() << std::endl;
     return EXIT_FAILURE;
