@@ -197,6 +197,12 @@ if(BUILD_TESTS)
   sovs_experiments_refuses(merge-and-list "--list does not go with --merge" --merge ${refused_out} --list)
   sovs_experiments_refuses(merge-no-shard "'${CMAKE_CURRENT_SOURCE_DIR}' has no shard.txt" --merge
                            ${CMAKE_CURRENT_SOURCE_DIR})
+  # A shard records its arguments one a line: a model path with a tab is refused before any run.
+  set(tabbed_model "${CMAKE_CURRENT_BINARY_DIR}/model\twith a tab.xml")
+  configure_file(${SOVS_DATA_DIR}/kinova_gen3.xml "${tabbed_model}" COPYONLY)
+  sovs_experiments_refuses(shard-tab-in-argument "--shard: the argument '${tabbed_model}' holds a tab"
+                           --scenario fixed-L1 --controller SO --noise 0 --duration 0.2 --controller-model
+                           "${tabbed_model}" --shard 1/2)
   set(values 1)
   foreach(k RANGE 2 1001)
     string(APPEND values ",${k}")

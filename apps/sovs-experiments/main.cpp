@@ -93,6 +93,8 @@ int main(int argc, char **argv)
       return EXIT_SUCCESS;
     }
 
+    if (cl.shard_count)
+      checkShardManifest(cl, default_model);
     vpIoTools::makeDirectory(opt.out_dir);
     clearStudyOutputs(opt.out_dir);
     std::signal(SIGINT, onSignal);

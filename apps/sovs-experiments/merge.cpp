@@ -232,6 +232,14 @@ Plan shardOf(const Plan &plan, unsigned int index, unsigned int count)
   return part;
 }
 
+void checkShardManifest(const CommandLine &cl, const std::string &default_model)
+{
+  ShardManifest m;
+  m.args = cl.study_args;
+  m.settings = studySettings(cl, default_model);
+  manifestText(m);
+}
+
 void writeShardManifest(const CommandLine &cl, const std::string &default_model, size_t total,
                         const std::vector<RunResult> &done)
 {

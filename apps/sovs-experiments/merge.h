@@ -16,6 +16,12 @@ namespace study
 Plan shardOf(const Plan &plan, unsigned int index, unsigned int count);
 
 /*!
+  Throws, before a shard makes its runs, what writeShardManifest() would throw for \e cl's arguments and settings.
+  \exception vpException::badValue : an argument holds a tab, a line break or another control character.
+*/
+void checkShardManifest(const CommandLine &cl, const std::string &default_model);
+
+/*!
   Writes DIR/shard.txt (manifest.h) for the shard of \e cl's study whose whole plan has \e total runs, once its runs
   \e done are written: the study's arguments and settings, and the size, hash and metrics (at full precision, which
   metrics.csv rounds) of each run, so that --merge can verify every file and write the unsharded report.md byte for
