@@ -157,9 +157,10 @@ public:
     char *end = nullptr;
     errno = 0;
     const double x = std::strtod(text.c_str(), &end);
-    // nan and inf are what a diverged run may hold (the merge checks where); hexadecimal is never written.
+    // nan and inf are what a diverged run may hold (the merge checks where); hexadecimal is never written, nor a
+    // number beyond the largest double (ERANGE with an infinite result; an underflow is a denormal the writer wrote).
     if (text.empty() || *end != '\0' || text.find_first_of("xX") != std::string::npos ||
-        (errno == ERANGE && std::isfinite(x) && x != 0.)) {
+        (errno == ERANGE && !std::isfinite(x))) {
       failAt(what + " '" + text + "' is not a number");
     }
     return x;

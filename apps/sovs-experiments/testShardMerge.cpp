@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <sys/stat.h>
@@ -255,6 +256,10 @@ TEST_F(ShardMerge, RefusesSeriesThatAreNotTheShardsFiles)
   write(series, random);
   EXPECT_TRUE(mergeRefused({"'" + series + "' is not a time series"}));
 
+  write(series, "");
+  EXPECT_TRUE(mergeRefused({"'" + series + "' is not a time series (it is shorter than its header)"}));
+  write(series, seriesOf(0).substr(0, seriesOf(0).size() - 3));
+  EXPECT_TRUE(mergeRefused({"'" + series + "' is not a time series (its last line is cut)"}));
   write(series, seriesOf(1)); // a series of another run: printable, but not the file the manifest names
   EXPECT_TRUE(mergeRefused({"'" + series + "' does not match its size and hash in '" + s1 + "/shard.txt'"}));
 
@@ -315,6 +320,8 @@ TEST_F(ShardMerge, RefusesImpossibleMetrics)
       {13, "inf", "tau_max inf is impossible"},
       {5, "0x1p-3", "err_t_final of " + firstSeries() + " '0x1p-3' is not a number"},
       {5, "", "err_t_final of " + firstSeries() + " '' is not a number"},
+      {5, "1e400", "err_t_final of " + firstSeries() + " '1e400' is not a number"},
+      {5, "0.001 ", "err_t_final of " + firstSeries() + " '0.001 ' is not a number"},
       {23, "2", "ok of " + firstSeries() + " '2' is neither 0 nor 1"},
       {1, "../escape.csv", "'../escape.csv' is not the name of a file in the shard's folder"},
       {1, "fixed-L1_SO_L1_fd_noise0_seed1_so-kp4.csv", "records a run the study does not plan: fixed-L1_SO_L1_fd"},
@@ -369,6 +376,9 @@ TEST_F(ShardMerge, RefusesManifestsThatDoNotFollowTheFormat)
   EXPECT_TRUE(mergeRefused({"'" + s1 + "/shard.txt' does not end with a line break"}));
   write(s1 + "/shard.txt", "");
   EXPECT_TRUE(mergeRefused({"'" + s1 + "/shard.txt' is not a shard manifest"}));
+  writeShard(s1, study_args, 1, 2);
+  write(s1 + "/metrics.csv", "");
+  EXPECT_TRUE(mergeRefused({"'" + s1 + "/metrics.csv' does not match its size and hash"}));
   // A manifest larger than any the study writes is refused before it is read.
   fs::resize_file(s1 + "/shard.txt", study::max_manifest_bytes + 1);
   EXPECT_TRUE(mergeRefused({"'" + s1 + "/shard.txt' holds 67108865 bytes, more than the 67108864 it may"}));
@@ -454,6 +464,14 @@ TEST_F(ShardMerge, RefusesShardsThatAreNotOneStudyEachOnce)
   EXPECT_TRUE(refused([&] { merge({s1, s2}); }, vpException::badValue, {"is the folder of shard 2/2"}));
 }
 
+TEST(Plan, RefusesASweepWhoseValuesWereNeverChecked)
+{
+  // --help leaves the sweep's option sets unmade: the plan is refused, not read past them.
+  const study::CommandLine cl = parse({"--sweep", "so-kp=4,8", "--help"});
+  EXPECT_TRUE(refused([&] { study::makePlan(cl); }, vpException::notInitialized,
+                      {"makePlan: the sweep of --so-kp has 2 values but 0 checked option sets"}));
+}
+
 TEST(StudyOutputs, AStudyRemovesOnlyWhatItWrites)
 {
   const std::string dir = work + "/outputs";
@@ -509,6 +527,8 @@ TEST(Manifest, ReadsWhatItWrites)
   r.metrics.note = "speed limit at 0.5 s";
   r.metrics.lost_frames = 7;
   r.metrics.scaled_steps = 12;
+  r.metrics.min_margin_px = std::numeric_limits<double>::denorm_min(); // read back, not refused as an underflow
+  r.metrics.tau_tv = std::numeric_limits<double>::infinity();          // as a diverged run may hold
   m.runs.push_back(r);
   const study::ShardManifest back = study::parseManifest(study::manifestText(m), "x");
   EXPECT_EQ(back.index, 3u);
@@ -521,6 +541,9 @@ TEST(Manifest, ReadsWhatItWrites)
   EXPECT_EQ(study::metricsRow({study::RunSpec(), back.runs[0].metrics, "", true}),
             study::metricsRow({study::RunSpec(), r.metrics, "", true}));
   EXPECT_EQ(back.runs[0].metrics.note, r.metrics.note);
+  EXPECT_EQ(back.runs[0].metrics.min_margin_px, r.metrics.min_margin_px);
+  EXPECT_EQ(back.runs[0].metrics.tau_tv, r.metrics.tau_tv);
+  EXPECT_EQ(back.runs[0].metrics.err_t_final, r.metrics.err_t_final);
   // FNV-1a 64 of "a", the value its definition gives.
   EXPECT_EQ(study::hexHash(study::fnv1a64("a", 1)), "af63dc4c8601ec8c");
   // A line break in an argument cannot be recorded.
