@@ -4,7 +4,8 @@
 #   jobs:  --jobs 1 and --jobs 3 write byte-identical metrics.csv, run CSVs and report.md;
 #   shard: three shards run by GNU parallel, then --merge, by the README's recipe, give the unsharded metrics.csv,
 #          run CSVs and report.md byte for byte;
-#          --merge refuses overlapping, missing and incomplete shards;
+#          --merge refuses shards given twice, missing or changed, a time series that is not the shard's file
+#          (random bytes, a link), and a folder a plain study reused; folders named with quotes and spaces merge;
 #   sweep: --sweep so-kp=4,16 makes each run for each value, with the value in the run id, as the first metrics
 #          column and in the report's sweep table, and the value acts.
 set -u
@@ -71,17 +72,48 @@ shard)
   refused() { # refused <expected message> <arguments...>
     expected=$1
     shift
-    out=$("$exe" --no-plots --quiet --out "$dir/refused" "$@" 2>&1) && fail "--merge $* was accepted"
+    out=$("$exe" --no-plots --quiet --out "$dir/refused" "$@" 2>&1)
+    rc=$?
+    [ "$rc" -eq 1 ] || fail "--merge $*: exit status $rc, expected 1 ($out)"
     echo "$out" | grep -qF -- "$expected" || fail "--merge $*: expected '$expected', got '$out'"
+    [ -e "$dir/refused" ] && fail "--merge $* was refused but wrote into --out"
   }
-  refused "overlapping shards: shard 2/3 ('$res/shard2') and shard 2/3 ('$res/shard2')" \
+  refused "'$res/shard2' and '$res/shard2' are the same folder, given twice" \
     --merge "$res/shard1" "$res/shard2" "$res/shard2" "$res/shard3"
+  refused "'$res/shard2' and '$res/./shard2/' are the same folder, given twice" \
+    --merge "$res/shard1" "$res/shard2" "$res/./shard2/" "$res/shard3"
   refused "missing shard 3/3 of the 3" --merge "$res/shard1" "$res/shard2"
   refused "'$dir/one' has no shard.txt" --merge "$dir/one"
-  cp -r "$res/shard2" "$res/cut"
-  head -n 2 "$res/shard2/metrics.csv" >"$res/cut/metrics.csv"
-  refused "runs are missing (an interrupted shard?)" --merge "$res/shard1" "$res/cut" "$res/shard3"
+  cp -r "$res/shard2" "$dir/cut"
+  head -n 2 "$res/shard2/metrics.csv" >"$dir/cut/metrics.csv"
+  refused "'$dir/cut/metrics.csv' does not match its size and hash in '$dir/cut/shard.txt'" \
+    --merge "$res/shard1" "$dir/cut" "$res/shard3"
   refused "--merge takes the study from the shards' shard.txt" --merge "$res/shard1" --scenario fixed-L2
+  refused "--shard does not go with --merge" --merge "$res/shard1" "$res/shard2" "$res/shard3" --shard 1/3
+  # A time series of random bytes, a link to /dev/full, a dangling link: refused naming the file.
+  first=$(series "$res/shard1" | head -n 1)
+  cp -r "$res/shard1" "$dir/bad"
+  head -c 4096 /dev/urandom >"$dir/bad/$first"
+  refused "'$dir/bad/$first'" --merge "$dir/bad" "$res/shard2" "$res/shard3"
+  ln -sf /dev/full "$dir/bad/$first"
+  refused "'$dir/bad/$first' is a symbolic link" --merge "$dir/bad" "$res/shard2" "$res/shard3"
+  ln -sf "$dir/nowhere.csv" "$dir/bad/$first"
+  refused "'$dir/bad/$first' is a symbolic link" --merge "$dir/bad" "$res/shard2" "$res/shard3"
+  # A plain study into a shard's folder removes what the shard wrote there: no stale manifest or time series.
+  cp -r "$res/shard1" "$dir/reused"
+  echo "kept" >"$dir/reused/notes.txt"
+  "$exe" --scenario fixed-L2 --controller SO --edot Lv --noise 0 --duration 0.2 --no-plots --quiet \
+    --out "$dir/reused" || fail "the study into a shard's folder failed"
+  [ -e "$dir/reused/shard.txt" ] && fail "a plain study kept the shard.txt of an earlier shard"
+  [ "$(series "$dir/reused")" = "fixed-L2_SO_L2_Lv_noise0_seed1.csv" ] ||
+    fail "a plain study kept the time series of an earlier one: $(series "$dir/reused")"
+  [ "$(cat "$dir/reused/notes.txt")" = "kept" ] || fail "a plain study removed a file it does not write"
+  refused "'$dir/reused' has no shard.txt" --merge "$dir/reused" "$res/shard2" "$res/shard3"
+  # Folders whose names hold a quote and spaces.
+  cp -r "$res/shard1" "$dir/it's shard 1"
+  "$exe" --merge "$dir/it's shard 1" "$res/shard2" "$res/shard3" --no-plots --quiet --out "$dir/merged 'q'" ||
+    fail "--merge from a folder named with a quote failed"
+  same "$dir/one" "$dir/merged 'q'" metrics.csv report.md $(series "$dir/one")
   echo "3 shards by GNU parallel, merged: metrics.csv, report.md and $n run CSVs byte-identical to the unsharded study"
   ;;
 sweep)
@@ -98,6 +130,8 @@ sweep)
   awk "BEGIN { exit !($e16 < $e4) }" || fail "so-kp 16 did not end closer than so-kp 4 ($e16 m against $e4 m)"
   grep -q "## Sweep of --so-kp" "$dir/sweep/report.md" || fail "report.md has no sweep table"
   grep -q "^| 16 | SO | 1 |" "$dir/sweep/report.md" || fail "the sweep table has no row for 16"
+  grep -q "^--so-kp is swept: each run used the value in its id" "$dir/sweep/report.md" ||
+    fail "report.md does not say that the SO kp it states is not the runs'"
   # Without a sweep the columns are those of the study.
   "$exe" $one --out "$dir/plain" || fail "the study without a sweep failed"
   head -n 1 "$dir/plain/metrics.csv" | grep -q '^scenario,' || fail "metrics.csv without a sweep has another first column"
