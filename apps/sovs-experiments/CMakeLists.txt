@@ -7,12 +7,12 @@ target_compile_options(sovs-experiments-options PRIVATE -Wall -Wextra)
 
 # The plan, metrics.csv, report.md, the figures and the shards' manifest and merge, which make no run, so that
 # test/fuzz can drive the merge.
-add_library(sovs-experiments-merge STATIC sweep.cpp output.cpp report.cpp rotation_report.cpp plots.cpp manifest.cpp
-                                          merge.cpp)
-target_link_libraries(sovs-experiments-merge PUBLIC sovs-experiments-options)
+add_library(sovs-experiments-merge STATIC sweep.cpp output.cpp report.cpp rotation_report.cpp scenarios.cpp plots.cpp
+                                          manifest.cpp merge.cpp)
+target_link_libraries(sovs-experiments-merge PUBLIC sovs-experiments-options visp_sovs visp_vision_sim)
 target_compile_options(sovs-experiments-merge PRIVATE -Wall -Wextra)
 
-add_executable(sovs-experiments main.cpp scenarios.cpp recorder.cpp torque_run.cpp vision_run.cpp arm.cpp scheduler.cpp)
+add_executable(sovs-experiments main.cpp recorder.cpp torque_run.cpp vision_run.cpp arm.cpp scheduler.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(sovs-experiments PRIVATE sovs-experiments-merge visp_sovs visp_robot_mujoco visp_tag_pose
                                                visp_vision_sim visp_vs visp_io Threads::Threads)
