@@ -13,8 +13,8 @@ vpServoFirstOrderAcceleration::vpServoFirstOrderAcceleration(vpServo &task_, dou
 void vpServoFirstOrderAcceleration::setGamma(double gamma_)
 {
   if (!std::isfinite(gamma_) || gamma_ <= 0.)
-    throw vpException(vpException::badValue, "vpServoFirstOrderAcceleration: gamma = %g 1/s must be finite and > 0",
-                      gamma_);
+    throw vpException(vpException::badValue,
+                      "vpServoFirstOrderAcceleration::setGamma: gamma = %g 1/s must be finite and > 0", gamma_);
   gamma = gamma_;
 }
 
@@ -22,7 +22,8 @@ void vpServoFirstOrderAcceleration::setFeedForward(bool enable, double dt_)
 {
   if (enable && !(std::isfinite(dt_) && dt_ > 0.))
     throw vpException(vpException::badValue,
-                      "vpServoFirstOrderAcceleration: the feed-forward time step dt = %g s must be > 0", dt_);
+                      "vpServoFirstOrderAcceleration::setFeedForward: the feed-forward time step dt = %g s must be > 0",
+                      dt_);
   feedforward = enable;
   dt = dt_;
   reset();
@@ -32,7 +33,8 @@ void vpServoFirstOrderAcceleration::setDesiredFeatureRate(const vpColVector &s_s
 {
   for (unsigned int i = 0; i < s_star_dot.size(); ++i)
     if (!std::isfinite(s_star_dot[i]))
-      throw vpException(vpException::badValue, "vpServoFirstOrderAcceleration: s*_dot[%u] is not finite (%g)", i,
+      throw vpException(vpException::badValue,
+                        "vpServoFirstOrderAcceleration::setDesiredFeatureRate: s*_dot[%u] is not finite (%g)", i,
                         s_star_dot[i]);
   sd_dot = s_star_dot;
 }
@@ -63,73 +65,113 @@ void checkTwist(const vpColVector &v_c)
 {
   if (v_c.size() != 6)
     throw vpException(vpException::dimensionError,
-                      "vpServoFirstOrderAcceleration: the camera twist must have 6 values, got %u", v_c.size());
+                      "vpServoFirstOrderAcceleration::computeControlLaw: the camera twist must have 6 values, got %u",
+                      v_c.size());
   for (unsigned int i = 0; i < 6; ++i)
     if (!std::isfinite(v_c[i]))
-      throw vpException(vpException::badValue, "vpServoFirstOrderAcceleration: v_c[%u] is not finite (%g)", i, v_c[i]);
+      throw vpException(vpException::badValue,
+                        "vpServoFirstOrderAcceleration::computeControlLaw: v_c[%u] is not finite (%g)", i, v_c[i]);
+}
+
+// A NaN or infinite pose reaches the task through ViSP's features as a non-finite error: refused as a bad input.
+void checkError(const vpColVector &e)
+{
+  for (unsigned int i = 0; i < e.size(); ++i)
+    if (!std::isfinite(e[i]))
+      throw vpException(vpException::badValue,
+                        "vpServoFirstOrderAcceleration::computeControlLaw: the vpServo task's error e[%u] = %g is not "
+                        "finite: check the features (a non-finite pose?)",
+                        i, e[i]);
+}
+
+void checkResult(const vpColVector &x, const char *name)
+{
+  for (unsigned int i = 0; i < x.size(); ++i)
+    if (!std::isfinite(x[i]))
+      throw vpException(vpException::fatalError,
+                        "vpServoFirstOrderAcceleration::computeControlLaw: %s[%u] = %g is not finite: check the "
+                        "features and the gains",
+                        name, i, x[i]);
 }
 } // namespace
 
 vpColVector vpServoFirstOrderAcceleration::computeControlLaw(const vpColVector &v_c)
 {
   checkTwist(v_c);
-  v = task->computeControlLaw();
-  return accelerationFrom(v_c);
+  const vpColVector v_law = task->computeControlLaw();
+  checkError(task->getError());
+  return accelerationFrom(v_c, v_law, false, vpColVector());
 }
 
 vpColVector vpServoFirstOrderAcceleration::computeControlLaw(const vpColVector &v_c, double t)
 {
   if (!std::isfinite(t) || t < 0.)
-    throw vpException(vpException::badValue, "vpServoFirstOrderAcceleration: the time t = %g s must be finite and >= 0",
-                      t);
+    throw vpException(vpException::badValue,
+                      "vpServoFirstOrderAcceleration::computeControlLaw: the time t = %g s must be finite and >= 0", t);
   checkTwist(v_c);
   if (decay_form == VISP_DECAY) {
-    v = task->computeControlLaw(t);
-  } else {
-    // vpServo computes e, L^+ and the gain of this call; the law is then v = L^+ (-lambda (e - exp(-mu t) e(0))).
-    task->computeControlLaw();
-    const vpColVector &e = task->getError();
-    if (!has_e0) {
-      e0 = e;
-      has_e0 = true;
-    }
-    if (e0.size() != e.size())
-      throw vpException(vpException::dimensionError,
-                        "vpServoFirstOrderAcceleration: the task dimension changed from %u to %u since e(0)", e0.size(),
-                        e.size());
-    const double lambda = task->lambda.getLastValue();
-    v = task->getTaskJacobianPseudoInverse() * (-lambda * (e - std::exp(-mu_paper * t) * e0));
+    const vpColVector v_law = task->computeControlLaw(t);
+    checkError(task->getError());
+    return accelerationFrom(v_c, v_law, false, vpColVector());
   }
-  return accelerationFrom(v_c);
+  // vpServo computes e, L^+ and the gain of this call; the law is then v = L^+ (-lambda (e - exp(-mu t) e(0))).
+  task->computeControlLaw();
+  const vpColVector &e = task->getError();
+  checkError(e);
+  // e(0) is kept only once the whole call has succeeded.
+  const vpColVector &e_start = has_e0 ? e0 : e;
+  if (e_start.size() != e.size())
+    throw vpException(
+        vpException::dimensionError,
+        "vpServoFirstOrderAcceleration::computeControlLaw: the task dimension changed from %u to %u since "
+        "e(0)",
+        e_start.size(), e.size());
+  const double lambda = task->lambda.getLastValue();
+  const vpColVector v_law = task->getTaskJacobianPseudoInverse() * (-lambda * (e - std::exp(-mu_paper * t) * e_start));
+  return accelerationFrom(v_c, v_law, !has_e0, e);
 }
 
-vpColVector vpServoFirstOrderAcceleration::accelerationFrom(const vpColVector &v_c)
+vpColVector vpServoFirstOrderAcceleration::accelerationFrom(const vpColVector &v_c, const vpColVector &v_law,
+                                                            bool keep_e0, const vpColVector &e_first)
 {
-  if (v.size() != 6)
+  if (v_law.size() != 6)
     throw vpException(vpException::dimensionError,
-                      "vpServoFirstOrderAcceleration: the vpServo task gives %u velocities, not a 6-DoF camera twist",
-                      v.size());
+                      "vpServoFirstOrderAcceleration::computeControlLaw: the vpServo task gives %u velocities, not a "
+                      "6-DoF camera twist",
+                      v_law.size());
 
+  // Everything is computed into temporaries and committed at the end: a refused call leaves the object as it was.
+  vpColVector v_new = v_law;
   if (sd_dot.size() > 0) {
     const vpMatrix Lp = task->getTaskJacobianPseudoInverse();
     if (Lp.getCols() != sd_dot.size())
       throw vpException(vpException::dimensionError,
-                        "vpServoFirstOrderAcceleration: s*_dot has %u values, the vpServo task has dimension %u",
+                        "vpServoFirstOrderAcceleration::computeControlLaw: s*_dot has %u values, the vpServo task has "
+                        "dimension %u",
                         sd_dot.size(), Lp.getCols());
-    v += Lp * sd_dot;
+    v_new += Lp * sd_dot;
   }
+  checkResult(v_new, "v");
 
+  vpColVector a_ff_new(6, 0.);
   if (feedforward && hasPrevious)
-    a_ff = (v - v_prev) / dt;
-  else
-    a_ff = 0.;
-  v_prev = v;
-  hasPrevious = true;
+    a_ff_new = (v_new - v_prev) / dt;
+  checkResult(a_ff_new, "a_ff");
 
   // (27)/(28) prescribe the twist rate; the classical acceleration that realises it removes [v x w; 0] (16).
-  vpColVector a = a_ff + gamma * (v - v_c);
+  vpColVector a = a_ff_new + gamma * (v_new - v_c);
   a[0] -= v_c[1] * v_c[5] - v_c[2] * v_c[4];
   a[1] -= v_c[2] * v_c[3] - v_c[0] * v_c[5];
   a[2] -= v_c[0] * v_c[4] - v_c[1] * v_c[3];
+  checkResult(a, "a");
+
+  v = v_new;
+  v_prev = v_new;
+  a_ff = a_ff_new;
+  hasPrevious = true;
+  if (keep_e0) {
+    e0 = e_first;
+    has_e0 = true;
+  }
   return a;
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // vpCameraVelocityIntegrator: the acceleration-to-velocity step of the paper's real-robot mode (section IV).
 #include <cstdio>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -123,4 +124,41 @@ TEST(CameraVelocityIntegrator, DrivesVpSimulatorCameraToConvergence)
               converged_at, e_norm);
   EXPECT_TRUE(finite);
   EXPECT_LT(e_norm, 1e-4);
+}
+
+// A step whose result would not be finite is refused, naming dt and the acceleration, and the twist is kept: the
+// next valid step gives exactly what an untouched twin gives.
+TEST(CameraVelocityIntegrator, RefusesStepsThatOverflowAndKeepsItsTwist)
+{
+  const vpColVector v0 = toVisp(Random(42).twist(0.3, 0.6)), a = toVisp(Random(43).twist(1., 2.));
+  const vpColVector huge(6, 1e300); // 1e298 m/s and rad/s after the first half-step: their cross product overflows
+  struct Case {
+    vpColVector a;
+    double dt;
+    int code;
+    std::initializer_list<std::string> parts;
+  };
+  vpColVector nan_a = a, short_a(5, 0.);
+  nan_a[4] = std::nan("");
+  const Case cases[] = {
+      {huge, 1e-2, vpException::badValue, {"vpCameraVelocityIntegrator::integrate", "a[0] = 1e+300", "dt = 0.01"}},
+      {a, 1e300, vpException::badValue, {"vpCameraVelocityIntegrator::integrate", "dt = 1e+300", "non-finite"}},
+      {nan_a, 1e-2, vpException::badValue, {"vpCameraVelocityIntegrator::integrate", "a[4]", "nan"}},
+      {short_a, 1e-2, vpException::dimensionError, {"vpCameraVelocityIntegrator::integrate", "got 5"}},
+      {a, 0., vpException::badValue, {"vpCameraVelocityIntegrator::integrate", "dt = 0 s"}},
+      {a, -1e-3, vpException::badValue, {"dt = -0.001 s"}},
+      {a, std::numeric_limits<double>::infinity(), vpException::badValue, {"dt = inf s"}},
+  };
+  for (const Case &c : cases) {
+    vpCameraVelocityIntegrator integrator(v0), twin(v0);
+    EXPECT_TRUE(throwsWith<vpException>([&] { integrator.integrate(c.a, c.dt); }, c.code, c.parts));
+    EXPECT_EQ((integrator.getVelocity() - v0).frobeniusNorm(), 0.);
+    EXPECT_EQ((integrator.integrate(a, 0.01) - twin.integrate(a, 0.01)).frobeniusNorm(), 0.);
+  }
+  vpCameraVelocityIntegrator integrator(v0);
+  vpColVector bad_v0 = v0;
+  bad_v0[0] = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(throwsWith<vpException>([&] { integrator.reset(bad_v0); }, vpException::badValue,
+                                      {"vpCameraVelocityIntegrator::reset", "v0[0]", "inf"}));
+  EXPECT_EQ((integrator.getVelocity() - v0).frobeniusNorm(), 0.);
 }

@@ -2,12 +2,15 @@
 // The first-order baselines FO (27) and FOFF (28) of vpServoFirstOrderAcceleration, driving ViSP's vpServo velocity
 // law (26) through a free-flying camera.
 #include <cstdio>
+#include <limits>
 
 #include <gtest/gtest.h>
 
 #include <visp3/sovs/vpFeatureQuaternion.h>
 #include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
 #include <visp3/sovs/vpServoFirstOrderAcceleration.h>
+#include <visp3/visual_features/vpFeatureThetaU.h>
+#include <visp3/visual_features/vpFeatureTranslation.h>
 #include <visp3/vs/vpServo.h>
 
 #include "../sovsTestSupport.h"
@@ -209,7 +212,122 @@ TEST(ServoFirstOrderAcceleration, DecayFormRejectsBadValues)
   vpServoFirstOrderAcceleration fo(T.task, 8.);
   EXPECT_TRUE(throwsWith<vpException>([&] { fo.setDecayForm(vpServoFirstOrderAcceleration::PAPER_DECAY, -1.); },
                                       vpException::badValue, {"mu = -1"}));
-  EXPECT_TRUE(throwsWith<vpException>(
-      [&] { fo.setDecayForm(static_cast<vpServoFirstOrderAcceleration::vpDecayForm>(7), 1.); }, vpException::badValue,
-      {"unknown form 7"}));
+  EXPECT_TRUE(
+      throwsWith<vpException>([&] { fo.setDecayForm(static_cast<vpServoFirstOrderAcceleration::vpDecayForm>(7), 1.); },
+                              vpException::badValue, {"unknown form 7"}));
+}
+
+namespace
+{
+// FO-PBVS on ViSP's own features, which take a NaN or infinite pose as it is.
+struct VispFeatureTask {
+  VispFeatureTask() : t(vpFeatureTranslation::cdMc), tu(vpFeatureThetaU::cdRc)
+  {
+    task.setServo(vpServo::EYEINHAND_CAMERA);
+    task.setInteractionMatrixType(vpServo::CURRENT);
+    task.setLambda(paperGain);
+    task.setMu(paperGain);
+    task.addFeature(t);
+    task.addFeature(tu);
+  }
+  void update(const vpHomogeneousMatrix &cdMc)
+  {
+    t.buildFrom(cdMc);
+    tu.buildFrom(cdMc);
+  }
+  vpFeatureTranslation t;
+  vpFeatureThetaU tu;
+  vpServo task;
+};
+
+enum Law { FO_25, FOFF_25, FO_VISP_26, FOFF_PAPER_26 };
+
+void configure(vpServoFirstOrderAcceleration &fo, Law law)
+{
+  if (law == FOFF_25 || law == FOFF_PAPER_26)
+    fo.setFeedForward(true, dt);
+  if (law == FOFF_PAPER_26)
+    fo.setDecayForm(vpServoFirstOrderAcceleration::PAPER_DECAY, paperGain);
+}
+
+vpColVector call(vpServoFirstOrderAcceleration &fo, Law law, const vpColVector &v_c, double t)
+{
+  return law == FO_25 || law == FOFF_25 ? fo.computeControlLaw(v_c) : fo.computeControlLaw(v_c, t);
+}
+} // namespace
+
+// A NaN or infinite pose reaches the task through ViSP's features as a non-finite error: refused (badValue naming the
+// error component), and the object unchanged. Before, the NaN became the velocity, FOFF's previous velocity, and the
+// paper's e(0) for ever. Each law is checked against an untouched twin on the calls that follow.
+TEST(ServoFirstOrderAcceleration, NonFinitePoseIsRefusedAndLeavesTheObjectUnchanged)
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  Random rng(32);
+  const vpHomogeneousMatrix cdMc_1 = rng.pose(0.3, 0.8), cdMc_2 = rng.pose(0.3, 0.8);
+  const vpColVector v_c = toVisp(rng.twist(0.1, 0.2));
+  for (Law law : {FO_25, FOFF_25, FO_VISP_26, FOFF_PAPER_26}) {
+    for (double bad : {nan, inf}) {
+      for (bool first : {true, false}) {
+        VispFeatureTask T, T_twin;
+        vpServoFirstOrderAcceleration fo(T.task), twin(T_twin.task);
+        configure(fo, law);
+        configure(twin, law);
+        vpHomogeneousMatrix cdMc_bad = cdMc_1;
+        cdMc_bad[1][3] = bad;
+        // The refused call comes first (it would have set the paper's e(0)) or between two valid calls (it would
+        // have become FOFF's previous velocity).
+        if (!first) {
+          T.update(cdMc_1);
+          T_twin.update(cdMc_1);
+          EXPECT_EQ((call(fo, law, v_c, 0.) - call(twin, law, v_c, 0.)).frobeniusNorm(), 0.);
+        }
+        const vpColVector v_before = fo.getVelocity(), a_ff_before = fo.getFeedForward();
+        T.update(cdMc_bad);
+        EXPECT_TRUE(throwsWith<vpException>([&] { call(fo, law, v_c, 0.5 * dt); }, vpException::badValue,
+                                            {"vpServoFirstOrderAcceleration::computeControlLaw", "error e[1]"}))
+            << "law " << law << ", bad value " << bad;
+        EXPECT_EQ((fo.getVelocity() - v_before).frobeniusNorm(), 0.);
+        EXPECT_EQ((fo.getFeedForward() - a_ff_before).frobeniusNorm(), 0.);
+        const double t0 = first ? 0. : dt;
+        for (const vpHomogeneousMatrix &cdMc : {cdMc_1, cdMc_2}) {
+          T.update(cdMc);
+          T_twin.update(cdMc);
+          const double t = cdMc == cdMc_1 ? t0 : t0 + dt;
+          const vpColVector a = call(fo, law, v_c, t), a_twin = call(twin, law, v_c, t);
+          EXPECT_TRUE(allFinite(a));
+          EXPECT_EQ((a - a_twin).frobeniusNorm(), 0.) << "law " << law << ", bad value " << bad;
+        }
+      }
+    }
+  }
+}
+
+// A finite but enormous twist overflows the Coriolis term: fatalError naming the component, the object unchanged.
+TEST(ServoFirstOrderAcceleration, OverflowingOutputIsRefusedAndLeavesTheObjectUnchanged)
+{
+  Random rng(33);
+  const vpHomogeneousMatrix cdMc = rng.pose(0.3, 0.8);
+  const vpColVector v_c = toVisp(rng.twist(0.1, 0.2));
+  VispFeatureTask T, T_twin;
+  vpServoFirstOrderAcceleration fo(T.task), twin(T_twin.task);
+  fo.setFeedForward(true, dt);
+  twin.setFeedForward(true, dt);
+  T.update(cdMc);
+  T_twin.update(cdMc);
+  EXPECT_EQ((fo.computeControlLaw(v_c) - twin.computeControlLaw(v_c)).frobeniusNorm(), 0.);
+  const vpColVector v_huge(6, 1e200);
+  EXPECT_TRUE(throwsWith<vpException>([&] { fo.computeControlLaw(v_huge); }, vpException::fatalError,
+                                      {"vpServoFirstOrderAcceleration::computeControlLaw", "a[0]", "not finite"}));
+  vpColVector v_short(5, 0.), v_nan = v_c;
+  v_nan[3] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(throwsWith<vpException>([&] { fo.computeControlLaw(v_short); }, vpException::dimensionError,
+                                      {"vpServoFirstOrderAcceleration::computeControlLaw", "got 5"}));
+  EXPECT_TRUE(
+      throwsWith<vpException>([&] { fo.computeControlLaw(v_nan, 0.); }, vpException::badValue, {"v_c[3]", "nan"}));
+  EXPECT_TRUE(throwsWith<vpException>([&] { fo.computeControlLaw(v_c, -1.); }, vpException::badValue,
+                                      {"vpServoFirstOrderAcceleration::computeControlLaw", "t = -1 s"}));
+  const vpHomogeneousMatrix cdMc_next = rng.pose(0.3, 0.8);
+  T.update(cdMc_next);
+  T_twin.update(cdMc_next);
+  EXPECT_EQ((fo.computeControlLaw(v_c) - twin.computeControlLaw(v_c)).frobeniusNorm(), 0.);
 }

@@ -44,9 +44,13 @@ public:
     \param a [in] : Classical camera acceleration (6 values, m/s² and rad/s², camera frame).
     \param dt [in] : Period (s), > 0.
     \return The new commanded twist.
+    \exception vpException : dimensionError for an \e a that is not 6 long; badValue for a non-finite \e a, a
+    \e dt that is not finite and > 0, or an \e a and \e dt whose step would make the twist non-finite (1e300 m/s²,
+    say). A refused step leaves the twist unchanged.
   */
   const vpColVector &integrate(const vpColVector &a, double dt);
-  //! Sets the commanded twist, e.g. to the measured one.
+  //! Sets the commanded twist, e.g. to the measured one; badValue (non-finite) or dimensionError (not 6 long), the
+  //! twist unchanged.
   void reset(const vpColVector &v0);
   //! Sets the commanded twist to zero.
   void reset();

@@ -79,10 +79,18 @@ public:
   //! Forgets the previous velocity (the next feed-forward term is zero) and, for PAPER_DECAY, \f${\bf e}(0)\f$.
   void reset();
 
-  //! Velocity from vpServo::computeControlLaw() (25), then the acceleration (27) or (28).
+  /*!
+    Velocity from vpServo::computeControlLaw() (25), then the acceleration (27) or (28).
+    \exception vpException : dimensionError for a \e v_c that is not 6 long or a task that is not a 6-DoF camera
+    task; badValue for a non-finite \e v_c or a non-finite error of the task (a NaN or infinite pose given to its
+    features); fatalError for a velocity, feed-forward term or acceleration that is not finite. A refused call
+    leaves this object as it was (previous velocity, feed-forward term, \f${\bf e}(0)\f$); the vpServo task itself
+    holds what its own computeControlLaw() computed.
+  */
   vpColVector computeControlLaw(const vpColVector &v_c);
   //! Velocity from (26) in the form of setDecayForm(), then the acceleration (27) or (28). \e t in [s], from the
-  //! start of the task.
+  //! start of the task (finite and >= 0, badValue otherwise). Errors as computeControlLaw(const vpColVector &); with
+  //! PAPER_DECAY, \f${\bf e}(0)\f$ is the error of the first call that succeeds.
   vpColVector computeControlLaw(const vpColVector &v_c, double t);
 
   //! Velocity of the first-order law at the last call.
@@ -95,7 +103,9 @@ public:
   bool hasFeedForward() const { return feedforward; }
 
 private:
-  vpColVector accelerationFrom(const vpColVector &v_c);
+  // (27) or (28) from the velocity law; commits the state (and e(0) when keep_e0) only when every output is finite.
+  vpColVector accelerationFrom(const vpColVector &v_c, const vpColVector &v_law, bool keep_e0,
+                               const vpColVector &e_first);
 
   vpServo *task;
   double gamma, dt, mu_paper;
