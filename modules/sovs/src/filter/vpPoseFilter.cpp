@@ -165,23 +165,29 @@ void vpPoseFilter::predict(const vpColVector &v, const vpColVector &a, double dt
   if (!initialized)
     return;
 
+  // Into temporaries, committed once the new state is known to be finite.
   // Camera displacement: exp(dt v + dt^2/2 v_dot) with the body-twist rate v_dot = a + [v x w; 0].
   Vector6 v_dot = acc;
   v_dot.head<3>() += tw.head<3>().cross(tw.tail<3>());
   Eigen::Quaterniond q_cam;
   Eigen::Vector3d t_cam;
   expSE3(dt * tw + 0.5 * dt * dt * v_dot, q_cam, t_cam);
-  p_oc += q_oc * t_cam;
-  q_oc = q_oc * q_cam;
+  Eigen::Vector3d p = p_oc + q_oc * t_cam;
+  Eigen::Quaterniond q = q_oc * q_cam;
   if (model == CONSTANT_VELOCITY_OBJECT) {
     // The object's motion as a drift of the camera's pose in the object frame, position and orientation apart.
-    p_oc += dt * drift.head<3>();
-    q_oc = expSO3(dt * drift.tail<3>()) * q_oc;
+    p += dt * drift.head<3>();
+    q = expSO3(dt * drift.tail<3>()) * q;
   }
-  q_oc.normalize();
-  predictVariance(position, dt);
-  predictVariance(orientation, dt);
-  checkState(where);
+  q.normalize();
+  Group pos = position, ori = orientation;
+  predictVariance(pos, dt);
+  predictVariance(ori, dt);
+  checkState(where, p, q, drift, pos, ori);
+  p_oc = p;
+  q_oc = q;
+  position = pos;
+  orientation = ori;
   writeOutput();
 }
 
@@ -205,40 +211,50 @@ const vpHomogeneousMatrix &vpPoseFilter::correct(const vpHomogeneousMatrix &cMo)
   const Eigen::Vector3d p_m = -R_oc * Eigen::Vector3d(cMo[0][3], cMo[1][3], cMo[2][3]);
   const Eigen::Quaterniond q_m = Eigen::Quaterniond(R_oc).normalized();
 
+  Eigen::Vector3d p = p_m;
+  Eigen::Quaterniond q = q_m;
+  Vector6 drift_new = Vector6::Zero();
+  Group pos = position, ori = orientation;
+  double k_t = 1., k_r = 1.;
   if (!initialized) {
-    p_oc = p_m;
-    q_oc = q_m;
-    drift.setZero();
-    initializeVariance(position);
-    initializeVariance(orientation);
-    gain_t = gain_r = 1.;
-    initialized = true;
+    initializeVariance(pos);
+    initializeVariance(ori);
   } else {
     const Eigen::Vector3d dp = p_m - p_oc;
     const Eigen::Vector3d dtheta = logSO3(q_m * q_oc.conjugate());
-    const Eigen::Vector2d K_t = correctVariance(position), K_r = correctVariance(orientation);
-    p_oc += K_t[0] * dp;
-    q_oc = expSO3(K_r[0] * dtheta) * q_oc;
-    q_oc.normalize();
+    const Eigen::Vector2d K_t = correctVariance(pos), K_r = correctVariance(ori);
+    p = p_oc + K_t[0] * dp;
+    q = expSO3(K_r[0] * dtheta) * q_oc;
+    q.normalize();
+    drift_new = drift;
     if (model == CONSTANT_VELOCITY_OBJECT) {
-      drift.head<3>() += K_t[1] * dp;
-      drift.tail<3>() += K_r[1] * dtheta;
+      drift_new.head<3>() += K_t[1] * dp;
+      drift_new.tail<3>() += K_r[1] * dtheta;
     }
-    gain_t = K_t[0];
-    gain_r = K_r[0];
+    k_t = K_t[0];
+    k_r = K_r[0];
   }
-  checkState(where);
+  checkState(where, p, q, drift_new, pos, ori);
+  p_oc = p;
+  q_oc = q;
+  drift = drift_new;
+  position = pos;
+  orientation = ori;
+  gain_t = k_t;
+  gain_r = k_r;
+  initialized = true;
   writeOutput();
   return cMo_filtered;
 }
 
-void vpPoseFilter::checkState(const char *where) const
+void vpPoseFilter::checkState(const char *where, const Eigen::Vector3d &p, const Eigen::Quaterniond &q,
+                              const Vector6 &drift_new, const Group &pos, const Group &ori)
 {
-  if (!p_oc.allFinite() || !q_oc.coeffs().allFinite() || !drift.allFinite())
+  if (!p.allFinite() || !q.coeffs().allFinite() || !drift_new.allFinite() || !pos.P.allFinite() || !ori.P.allFinite())
     throw vpException(vpException::fatalError,
                       "%s: the filtered pose is not finite (position %g %g %g, quaternion %g %g %g %g): check the "
-                      "twist, the acceleration and dt",
-                      where, p_oc[0], p_oc[1], p_oc[2], q_oc.w(), q_oc.x(), q_oc.y(), q_oc.z());
+                      "twist, the acceleration, dt and the measurement; the filter is unchanged",
+                      where, p[0], p[1], p[2], q.w(), q.x(), q.y(), q.z());
 }
 
 void vpPoseFilter::writeOutput()

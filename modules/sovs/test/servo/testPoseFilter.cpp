@@ -253,3 +253,80 @@ TEST(PoseFilter, RefusedInputs)
   EXPECT_TRUE(throwsWith<vpException>([&] { f.predict(v, six, 1e300); }, vpException::fatalError,
                                       {"vpPoseFilter::predict", "not finite"}));
 }
+
+namespace
+{
+bool samePose(const vpHomogeneousMatrix &A, const vpHomogeneousMatrix &B)
+{
+  for (unsigned int i = 0; i < 3; ++i)
+    for (unsigned int j = 0; j < 4; ++j)
+      if (A[i][j] != B[i][j])
+        return false;
+  return true;
+}
+
+// A measurement that is a proper rotation with finite entries, whose camera position -R^T t overflows.
+vpHomogeneousMatrix overflowingMeasurement()
+{
+  vpHomogeneousMatrix M(vpTranslationVector(1.5e308, 1.5e308, 0.), vpRotationMatrix(0., 0., vpMath::rad(45.)));
+  return M;
+}
+} // namespace
+
+// A call that throws leaves the filter as it was: after the refused call, it reports the same state as an untouched
+// twin, and the calls that follow give exactly the twin's poses. Before, the refused step was half applied: the filter
+// reported itself initialised, with the pose from before the failure.
+TEST(PoseFilter, RefusedStepsLeaveTheFilterUnchanged)
+{
+  const vpColVector six(6, 0.);
+  vpColVector v(6, 0.);
+  v[0] = 0.1;
+  v[5] = 0.2;
+  const vpHomogeneousMatrix cMo_1(0.01, -0.02, 1., 0.1, 0., 0.2), cMo_2(0.02, -0.01, 0.98, 0.12, 0.01, 0.19);
+
+  // From a reset: the first measurement overflows; the filter stays uninitialised.
+  {
+    vpPoseFilter f;
+    EXPECT_TRUE(throwsWith<vpException>([&] { f.correct(overflowingMeasurement()); }, vpException::fatalError,
+                                        {"vpPoseFilter::correct", "not finite", "unchanged"}));
+    EXPECT_FALSE(f.isInitialized());
+    EXPECT_TRUE(throwsWith<vpException>([&] { f.get_cMo(); }, vpException::notInitialized, {"vpPoseFilter::get_cMo"}));
+    EXPECT_EQ(f.getTranslationGain(), 0.);
+  }
+
+  for (vpPoseFilter::vpObjectMotionModel model :
+       {vpPoseFilter::STATIC_OBJECT, vpPoseFilter::CONSTANT_VELOCITY_OBJECT}) {
+    for (int failing = 0; failing < 3; ++failing) {
+      vpPoseFilter f(model), twin(model);
+      for (vpPoseFilter *g : {&f, &twin}) {
+        g->correct(cMo_1);
+        g->predict(v, six, T);
+        g->correct(cMo_2);
+      }
+      if (failing == 0)
+        EXPECT_TRUE(throwsWith<vpException>([&] { f.predict(v, six, 1e300); }, vpException::fatalError,
+                                            {"vpPoseFilter::predict", "not finite"}));
+      else if (failing == 1)
+        EXPECT_TRUE(throwsWith<vpException>([&] { f.correct(overflowingMeasurement()); }, vpException::fatalError,
+                                            {"vpPoseFilter::correct", "not finite"}));
+      else {
+        vpColVector huge(6, 1e300);
+        EXPECT_TRUE(throwsWith<vpException>([&] { f.predict(huge, huge, T); }, vpException::fatalError,
+                                            {"vpPoseFilter::predict", "not finite"}));
+      }
+      EXPECT_TRUE(f.isInitialized());
+      EXPECT_TRUE(samePose(f.get_cMo(), twin.get_cMo())) << "model " << model << ", failing call " << failing;
+      EXPECT_EQ(f.getTranslationGain(), twin.getTranslationGain());
+      EXPECT_EQ(f.getRotationGain(), twin.getRotationGain());
+      EXPECT_EQ((f.getObjectVelocity() - twin.getObjectVelocity()).frobeniusNorm(), 0.);
+      for (vpPoseFilter *g : {&f, &twin}) {
+        g->predict(v, six, T);
+        g->correct(cMo_1);
+        g->predict(v, six, T);
+      }
+      EXPECT_TRUE(samePose(f.get_cMo(), twin.get_cMo())) << "model " << model << ", failing call " << failing;
+      EXPECT_EQ(f.getTranslationGain(), twin.getTranslationGain());
+      EXPECT_EQ((f.getObjectVelocity() - twin.getObjectVelocity()).frobeniusNorm(), 0.);
+    }
+  }
+}

@@ -81,7 +81,9 @@ by 2 cm/s and 0.6 deg/s in a second); it starts at zero with the variance that t
 
   Errors: vpException::dimensionError for a twist or acceleration that is not 6 long, vpException::badValue for a
   non-finite value, a measurement that is not a rotation or a noise that is not positive, vpException::notInitialized
-  for get_cMo() before the first measurement, vpException::fatalError if the state stops being finite.
+  for get_cMo() before the first measurement, vpException::fatalError for a step whose state would not be finite (a
+  measurement or a motion of 1e300 m, say). A call that throws leaves the filter as it was: state, variances, gains,
+  isInitialized() and get_cMo().
   predict() and correct() do not allocate.
 
   \code
@@ -180,7 +182,9 @@ private:
   Eigen::Vector2d correctVariance(Group &g) const;
   void initializeVariance(Group &g) const;
   void writeOutput();
-  void checkState(const char *where) const;
+  // Throws fatalError unless the candidate state is finite.
+  static void checkState(const char *where, const Eigen::Vector3d &p, const Eigen::Quaterniond &q,
+                         const Vector6 &drift_new, const Group &pos, const Group &ori);
 
   vpObjectMotionModel model;
   bool initialized;
