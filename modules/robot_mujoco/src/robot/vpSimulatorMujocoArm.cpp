@@ -37,12 +37,31 @@ bool isBad(double x)
 {
   return !std::isfinite(x) || std::abs(x) > bad_value;
 }
+
+// Physics steps in a sampling time T > 0 of physics step dt: a whole number, to a relative 1e-9 (what the rounding of
+// T = k dt leaves), from 1 to vpSimulatorMujocoArm::max_sampling_steps.
+unsigned long long samplingSteps(const char *where, double T, double dt, unsigned long long max_steps)
+{
+  const double ratio = T / dt;
+  if (!(ratio <= static_cast<double>(max_steps)))
+    throw vpException(vpException::badValue,
+                      "%s: the sampling time T = %g s is %g physics steps of dt = %g s, more than the %llu that one "
+                      "setVelocity() may advance",
+                      where, T, ratio, dt, max_steps);
+  const double steps = std::round(ratio);
+  if (steps < 1.0 || std::abs(ratio - steps) > 1e-9 * steps)
+    throw vpException(
+        vpException::badValue,
+        "%s: the sampling time T = %g s is not a whole multiple of the physics step dt = %g s (%.9g steps)", where, T,
+        dt, ratio);
+  return static_cast<unsigned long long>(steps);
+}
 } // namespace
 
 vpSimulatorMujocoArm::vpSimulatorMujocoArm(const std::string &mjcf_file, const std::string &camera_site,
                                            const std::string &effector_site)
-    : vpRobotSimulator(), model(mjcf_file, camera_site), m(nullptr), d(nullptr), n(model.nq()), qpos_adr(), dof_adr(), mode(TORQUE_CONTROL),
-      friction_mode(FRICTION_EXPLICIT), kv(100.0), lambda_cam(1e-3), status()
+    : vpRobotSimulator(), model(mjcf_file, camera_site), m(nullptr), d(nullptr), n(model.nq()), qpos_adr(), dof_adr(),
+      mode(TORQUE_CONTROL), friction_mode(FRICTION_EXPLICIT), kv(100.0), lambda_cam(1e-3), status()
 {
   sovs_mujoco::installHandlers();
   char error[1024] = "";
@@ -77,8 +96,8 @@ vpSimulatorMujocoArm::vpSimulatorMujocoArm(const std::string &mjcf_file, const s
     const unsigned int joints = n;
     mj_deleteData(d);
     mj_deleteModel(m);
-    throw vpException(vpException::dimensionError, "vpSimulatorMujocoArm: the arm has %u joints, at most %u are supported",
-                      joints, max_joints);
+    throw vpException(vpException::dimensionError,
+                      "vpSimulatorMujocoArm: the arm has %u joints, at most %u are supported", joints, max_joints);
   }
   v_next = v_new = v_lo = v_hi = qacc = q_before = ddq_loop = tau_loop = lambda_stop = unit_force =
       Eigen::VectorXd::Zero(ne);
@@ -173,7 +192,10 @@ void vpSimulatorMujocoArm::setTimeStep(double dt)
                       "kv dt = %g >= 1, the discrete loop would oscillate",
                       dt, kv, kv * dt);
   }
+  const unsigned long long steps =
+      delta_t_ > 0.0 ? samplingSteps("vpSimulatorMujocoArm::setTimeStep", delta_t_, dt, max_sampling_steps) : 0;
   m->opt.timestep = dt;
+  sampling_steps = steps;
   // The constraints' impedance depends on the time step.
   mj_step1(m, d);
 }
@@ -318,8 +340,8 @@ void vpSimulatorMujocoArm::setVelocity(const vpRobot::vpControlFrameType frame, 
     vpRobot::setRobotState(vpRobot::STATE_VELOCITY_CONTROL);
   }
   setRobotFrame(frame);
-  if (delta_t_ > 0.0) {
-    step(static_cast<unsigned int>(std::lround(delta_t_ / m->opt.timestep)));
+  if (sampling_steps > 0) {
+    step(static_cast<unsigned int>(sampling_steps));
   }
 }
 
@@ -440,23 +462,47 @@ void vpSimulatorMujocoArm::get_cVe(vpVelocityTwistMatrix &cVe_out) const
 
 void vpSimulatorMujocoArm::setSamplingTime(const double &T)
 {
+  const char *where = "vpSimulatorMujocoArm::setSamplingTime";
   if (!std::isfinite(T) || T < 0.0) {
-    throw vpException(vpException::badValue,
-                      "vpSimulatorMujocoArm::setSamplingTime: T = %g s must be finite and >= 0", T);
+    throw vpException(vpException::badValue, "%s: T = %g s must be finite and >= 0", where, T);
   }
-  if (T > 0.0 && std::lround(T / m->opt.timestep) < 1) {
-    throw vpException(vpException::badValue,
-                      "vpSimulatorMujocoArm::setSamplingTime: T = %g s is shorter than the physics step %g s", T,
-                      m->opt.timestep);
-  }
+  const unsigned long long steps = T > 0.0 ? samplingSteps(where, T, m->opt.timestep, max_sampling_steps) : 0;
   delta_t_ = T;
+  sampling_steps = steps;
 }
 
 vpRobot::vpRobotStateType vpSimulatorMujocoArm::setRobotState(const vpRobot::vpRobotStateType state)
 {
-  if (state == vpRobot::STATE_STOP) {
+  const vpRobot::vpRobotStateType now = getRobotState();
+  switch (state) {
+  case vpRobot::STATE_STOP:
+  case vpRobot::STATE_POSITION_CONTROL:
+    // Both hold the arm where it is: the velocity loop with a zero joint velocity command.
     dq_des.setZero();
     mode = JOINT_VELOCITY_CONTROL;
+    break;
+  case vpRobot::STATE_VELOCITY_CONTROL:
+    if (now != vpRobot::STATE_VELOCITY_CONTROL) {
+      // Entered from another state, the velocity loop holds the arm until the first setVelocity().
+      dq_des.setZero();
+      mode = JOINT_VELOCITY_CONTROL;
+    }
+    break;
+  case vpRobot::STATE_FORCE_TORQUE_CONTROL:
+    if (now != vpRobot::STATE_FORCE_TORQUE_CONTROL) {
+      throw vpException(vpException::badValue,
+                        "vpSimulatorMujocoArm::setRobotState: STATE_FORCE_TORQUE_CONTROL (%d) is entered by "
+                        "setTorque(), which gives the torque",
+                        static_cast<int>(state));
+    }
+    break;
+  default:
+    throw vpException(vpException::badValue,
+                      "vpSimulatorMujocoArm::setRobotState: state %d is not supported, use STATE_STOP (%d), "
+                      "STATE_POSITION_CONTROL (%d), STATE_VELOCITY_CONTROL (%d), or setTorque()",
+                      static_cast<int>(state), static_cast<int>(vpRobot::STATE_STOP),
+                      static_cast<int>(vpRobot::STATE_POSITION_CONTROL),
+                      static_cast<int>(vpRobot::STATE_VELOCITY_CONTROL));
   }
   return vpRobot::setRobotState(state);
 }

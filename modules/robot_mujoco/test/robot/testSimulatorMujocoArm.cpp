@@ -19,6 +19,7 @@
 #include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
 #include <visp3/sovs/vpPaperScene.h>
 
+#include "../../../sovs/test/sovsTestSupport.h"
 #include "gen3TestSupport.h"
 
 namespace
@@ -369,7 +370,8 @@ TEST(vpSimulatorMujocoArm, IsAViSPRobot)
   // The pose vector of REFERENCE_FRAME is the camera pose (translation, Rxyz).
   vpColVector p;
   robot.getPosition(vpRobot::REFERENCE_FRAME, p);
-  const vpHomogeneousMatrix fMc(vpTranslationVector(p[0], p[1], p[2]), vpRotationMatrix(vpRxyzVector(p[3], p[4], p[5])));
+  const vpHomogeneousMatrix fMc(vpTranslationVector(p[0], p[1], p[2]),
+                                vpRotationMatrix(vpRxyzVector(p[3], p[4], p[5])));
   EXPECT_LT((vpColVector(vpPoseVector(fMc.inverse() * arm.get_fMc()))).frobeniusNorm(), 1e-12);
 
   // The camera twist given in the base frame: the same motion as its camera-frame expression.
@@ -428,4 +430,139 @@ TEST(vpSimulatorMujocoArm, SaturatesCameraTwistsLikeViSPRobots)
   arm.setVelocity(vpRobot::CAMERA_FRAME, v);
   arm.step(300);
   EXPECT_NEAR(arm.getCameraVelocity()[0], 0.02, 1e-4);
+}
+
+// The sampling time is a whole number of physics steps, in either call order: 0.0014 s at 1 ms (which advanced 1 ms),
+// 0.004 s then a 9 ms step (which advanced nothing) and 4294967.296 s (whose step count overflowed an unsigned int
+// and advanced 0 s) are refused, naming both values, and the sampling time in force is kept.
+TEST(vpSimulatorMujocoArm, SamplingTimeIsAWholeNumberOfPhysicsSteps)
+{
+  vpSimulatorMujocoArm arm(arm_file, camera_site);
+  arm.setJointPositions(gen3_test::homePosture());
+  arm.setSamplingTime(0.004);
+  EXPECT_TRUE(
+      sovs_test::throwsWith<vpException>([&] { arm.setSamplingTime(0.0014); }, vpException::badValue,
+                                         {"vpSimulatorMujocoArm::setSamplingTime", "T = 0.0014 s", "dt = 0.001 s"}));
+  EXPECT_TRUE(
+      sovs_test::throwsWith<vpException>([&] { arm.setSamplingTime(4294967.296); }, vpException::badValue,
+                                         {"vpSimulatorMujocoArm::setSamplingTime", "T = 4.29497e+06 s", "1000000"}));
+  EXPECT_TRUE(
+      sovs_test::throwsWith<vpException>([&] { arm.setSamplingTime(1e300); }, vpException::badValue, {"T = 1e+300 s"}));
+  EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { arm.setSamplingTime(1e-4); }, vpException::badValue,
+                                                 {"T = 0.0001 s", "dt = 0.001 s"}));
+  EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { arm.setSamplingTime(std::nan("")); }, vpException::badValue,
+                                                 {"T = nan"}));
+  EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { arm.setTimeStep(0.009); }, vpException::badValue,
+                                                 {"vpSimulatorMujocoArm::setTimeStep", "T = 0.004 s", "dt = 0.009 s"}));
+  EXPECT_EQ(arm.getTimeStep(), 0.001);
+  EXPECT_EQ(arm.getSamplingTime(), 0.004);
+  // What is kept still works: one call advances exactly 4 steps of 1 ms; a 2 ms step then gives 2 steps.
+  const vpColVector dq(arm.nq(), 0.0);
+  arm.setVelocity(vpRobot::JOINT_STATE, dq);
+  EXPECT_NEAR(arm.getTime(), 0.004, 1e-15);
+  arm.setTimeStep(0.002);
+  arm.setVelocity(vpRobot::JOINT_STATE, dq);
+  EXPECT_NEAR(arm.getTime(), 0.008, 1e-15);
+  // A long sampling time that is a whole number of steps advances all of it (one call of 1000 steps).
+  arm.setSamplingTime(2.0);
+  arm.setVelocity(vpRobot::JOINT_STATE, dq);
+  EXPECT_NEAR(arm.getTime(), 2.008, 1e-12);
+  // Back to no stepping: a call only changes the command.
+  arm.setSamplingTime(0.0);
+  arm.setVelocity(vpRobot::JOINT_STATE, dq);
+  EXPECT_NEAR(arm.getTime(), 2.008, 1e-12);
+}
+
+// The vpRobot state machine: position control and stop hold the arm instead of running the last velocity command;
+// the torque state is entered by setTorque() only; unsupported states are refused with the state unchanged.
+TEST(vpSimulatorMujocoArm, RobotStatesHoldOrAreRefused)
+{
+  for (vpRobot::vpRobotStateType hold : {vpRobot::STATE_POSITION_CONTROL, vpRobot::STATE_STOP}) {
+    vpSimulatorMujocoArm arm(arm_file, camera_site);
+    arm.setJointPositions(gen3_test::homePosture());
+    vpColVector dq(arm.nq(), 0.0);
+    dq[0] = 0.3;
+    arm.setVelocity(vpRobot::JOINT_STATE, dq);
+    arm.step(200);
+    EXPECT_NEAR(arm.getJointVelocities()[0], 0.3, 1e-3);
+    EXPECT_EQ(arm.setRobotState(hold), hold);
+    arm.step(200);
+    const vpColVector q_held = arm.getJointPositions();
+    arm.step(1000);
+    EXPECT_LT(arm.getJointVelocities().frobeniusNorm(), 1e-6) << "state " << hold;
+    EXPECT_LT((arm.getJointPositions() - q_held).frobeniusNorm(), 1e-6) << "state " << hold;
+    // setVelocity() enters velocity control again.
+    arm.setVelocity(vpRobot::JOINT_STATE, dq);
+    EXPECT_EQ(arm.getRobotState(), vpRobot::STATE_VELOCITY_CONTROL);
+    arm.step(200);
+    EXPECT_NEAR(arm.getJointVelocities()[0], 0.3, 1e-3);
+  }
+
+  vpSimulatorMujocoArm arm(arm_file, camera_site);
+  arm.setJointPositions(gen3_test::homePosture());
+  EXPECT_TRUE(sovs_test::throwsWith<vpException>(
+      [&] { arm.setRobotState(vpRobot::STATE_FORCE_TORQUE_CONTROL); }, vpException::badValue,
+      {"vpSimulatorMujocoArm::setRobotState", "STATE_FORCE_TORQUE_CONTROL", "setTorque"}));
+  EXPECT_EQ(arm.getRobotState(), vpRobot::STATE_STOP);
+  EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { arm.setRobotState(vpRobot::STATE_ACCELERATION_CONTROL); },
+                                                 vpException::badValue,
+                                                 {"vpSimulatorMujocoArm::setRobotState", "state 3"}));
+  EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { arm.setRobotState(static_cast<vpRobot::vpRobotStateType>(42)); },
+                                                 vpException::badValue, {"state 42"}));
+  EXPECT_EQ(arm.getRobotState(), vpRobot::STATE_STOP);
+  arm.setTorque(vpColVector(arm.nq(), 0.0));
+  EXPECT_EQ(arm.getRobotState(), vpRobot::STATE_FORCE_TORQUE_CONTROL);
+  EXPECT_EQ(arm.setRobotState(vpRobot::STATE_FORCE_TORQUE_CONTROL), vpRobot::STATE_FORCE_TORQUE_CONTROL);
+  EXPECT_EQ(arm.getControlMode(), vpSimulatorMujocoArm::TORQUE_CONTROL);
+}
+
+// The rest of the vpRobot surface: wrong sizes, unsupported frames and non-finite values are refused and change
+// neither the command nor the state; a joint position outside its range is refused with the arm where it was.
+TEST(vpSimulatorMujocoArm, RobotSurfaceRefusesBadInputs)
+{
+  vpSimulatorMujocoArm arm(arm_file, camera_site);
+  arm.setJointPositions(gen3_test::homePosture());
+  vpColVector dq(arm.nq(), 0.0);
+  dq[1] = 0.2;
+  arm.setVelocity(vpRobot::JOINT_STATE, dq);
+  const vpSimulatorMujocoArm::vpControlMode mode = arm.getControlMode();
+  vpColVector twist_nan(6, 0.0), joint_nan = dq;
+  twist_nan[4] = std::nan("");
+  joint_nan[3] = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { arm.setVelocity(vpRobot::CAMERA_FRAME, vpColVector(5, 0.0)); },
+                                                 vpException::dimensionError,
+                                                 {"vpSimulatorMujocoArm::setVelocity", "5"}));
+  EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { arm.setVelocity(vpRobot::JOINT_STATE, vpColVector(6, 0.0)); },
+                                                 vpException::dimensionError,
+                                                 {"vpSimulatorMujocoArm::setVelocity", "6"}));
+  EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { arm.setVelocity(vpRobot::CAMERA_FRAME, twist_nan); },
+                                                 vpException::badValue, {"vpSimulatorMujocoArm::setVelocity", "nan"}));
+  EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { arm.setVelocity(vpRobot::JOINT_STATE, joint_nan); },
+                                                 vpException::badValue, {"vpSimulatorMujocoArm::setVelocity", "inf"}));
+  EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { arm.setVelocity(vpRobot::MIXT_FRAME, vpColVector(6, 0.0)); },
+                                                 vpException::badValue,
+                                                 {"vpSimulatorMujocoArm::setVelocity", "frame"}));
+  EXPECT_EQ(arm.getControlMode(), mode);
+  arm.step(300);
+  EXPECT_NEAR(arm.getJointVelocities()[1], 0.2, 1e-3);
+
+  vpColVector p;
+  EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { arm.getPosition(vpRobot::MIXT_FRAME, p); },
+                                                 vpException::badValue,
+                                                 {"vpSimulatorMujocoArm::getPosition", "frame"}));
+  EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { arm.getVelocity(vpRobot::MIXT_FRAME, p); },
+                                                 vpException::badValue,
+                                                 {"vpSimulatorMujocoArm::getVelocity", "frame"}));
+  const vpColVector q_before = arm.getJointPositions();
+  vpColVector q_out = gen3_test::homePosture();
+  q_out[1] = 10.0;
+  EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { arm.setPosition(vpRobot::JOINT_STATE, q_out); },
+                                                 vpException::badValue, {"q[1] = 10", "range"}));
+  EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { arm.setPosition(vpRobot::JOINT_STATE, vpColVector(3, 0.0)); },
+                                                 vpException::dimensionError, {"3"}));
+  vpColVector pose_nan(6, 0.0);
+  pose_nan[0] = std::nan("");
+  EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { arm.setPosition(vpRobot::REFERENCE_FRAME, pose_nan); },
+                                                 vpException::badValue, {"setPosition", "nan"}));
+  EXPECT_EQ((arm.getJointPositions() - q_before).frobeniusNorm(), 0.0);
 }

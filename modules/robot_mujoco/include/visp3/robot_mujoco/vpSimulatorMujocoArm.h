@@ -141,7 +141,8 @@ public:
   //! Number of joints.
   unsigned int nq() const { return n; }
 
-  //! Physics time step (s), > 0; default 1e-3.
+  //! Physics time step (s), > 0 with kv dt < 1; default 1e-3. With a sampling time set (setSamplingTime()) it must
+  //! divide it into a whole number of steps; badValue otherwise, naming both, the step unchanged.
   void setTimeStep(double dt);
   //! Physics time step (s).
   double getTimeStep() const { return m->opt.timestep; }
@@ -221,10 +222,27 @@ public:
   void get_cVe(vpVelocityTwistMatrix &cVe) const;
   //! Camera pose in the end-effector frame (identity when the end-effector is the camera).
   vpHomogeneousMatrix get_eMc() const { return eMc; }
-  //! Simulated time each setVelocity() call advances (s), >= 0; 0 (default): none, see step().
+  /*!
+    Simulated time each setVelocity() call advances (s), >= 0; 0 (default): none, see step(). A \e T > 0 must be a
+    whole number of physics steps (getTimeStep(), to a relative 1e-9), from 1 to max_sampling_steps; setTimeStep()
+    keeps the same rule for the sampling time in force.
+    \exception vpException::badValue : Non-finite or negative, not a whole multiple of the physics step (naming both),
+    or more than max_sampling_steps steps; the sampling time is then unchanged.
+  */
   void setSamplingTime(const double &T) override;
-  //! STATE_STOP brings the arm to rest (zero joint velocity command); the other states are vpRobot's.
+  /*!
+    The state machine of ViSP's robots, as this plant realises it:
+    - STATE_STOP and STATE_POSITION_CONTROL hold the arm where it is (the velocity loop with a zero joint velocity
+      command, until the next command); setPosition() places the arm at rest in any state;
+    - STATE_VELOCITY_CONTROL, entered from another state, holds the arm likewise until the first setVelocity(), which
+      enters it by itself;
+    - STATE_FORCE_TORQUE_CONTROL is entered by setTorque(), which gives the torque: asked for here from another state
+      it is refused (vpException::badValue), and from itself it changes nothing;
+    - STATE_ACCELERATION_CONTROL and any other value are refused (vpException::badValue), the state unchanged.
+  */
   vpRobot::vpRobotStateType setRobotState(const vpRobot::vpRobotStateType state) override;
+  //! The most physics steps that one setVelocity() may advance with setSamplingTime().
+  static const unsigned long long max_sampling_steps = 1000000ULL;
   //! Nothing to initialise: the arm is ready once constructed.
   void init() override {}
   //@}
@@ -296,6 +314,7 @@ private:
   std::vector<int> qpos_adr, dof_adr;
   vpControlMode mode;
   vpFrictionMode friction_mode;
+  unsigned long long sampling_steps = 0; // physics steps of the sampling time
   double kv, lambda_cam;
   vpLimitStatus status;
 
