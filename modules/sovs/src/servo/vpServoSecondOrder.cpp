@@ -11,6 +11,8 @@
 #include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
 #include <visp3/sovs/vpServoSecondOrder.h>
 
+#include "vpErrorObserver.h"
+
 namespace
 {
 vpMatrix toVisp(const Eigen::MatrixXd &M)
@@ -77,7 +79,7 @@ const char *edotName(vpServoSecondOrder::vpErrorDerivativeType type)
 
 vpServoSecondOrder::vpServoSecondOrder()
     : dim(0), lType(vpServo::CURRENT), edotType(ERROR_DERIVATIVE_LV), kp(0.), kd(0.), dt_fd(0.), threshold(1e-6),
-      omega_o(15.), gainsSet(false), motionSet(false), hasPrevious(false), rank(0), v_cd(Vector6::Zero()),
+      omega_o(15.), gainsSet(false), motionSet(false), hasPrevious(false), v_cd(Vector6::Zero()),
       v_cd_dot(Vector6::Zero()), obs_gain(Eigen::Vector3d::Zero())
 {
 }
@@ -160,15 +162,39 @@ void vpServoSecondOrder::checkEntry(const Entry &f, unsigned int index, const ch
                       where, index, typeid(*f.s_star).name(), typeid(*f.s).name());
 }
 
-void vpServoSecondOrder::resize()
+void vpServoSecondOrder::Step::resize(Eigen::Index n)
 {
-  const Eigen::Index n = dim;
-  for (Eigen::VectorXd *x : {&e, &e_prev, &e_dot, &sd_dot, &sd_ddot, &rhs, &values, &values_star, &r_star, &d_star,
-                             &obs_e, &obs_e_dot, &obs_d, &obs_nu, &u})
+  for (Eigen::VectorXd *x : {&e, &e_dot, &r_star, &d_star, &u, &obs_e, &obs_e_dot, &obs_d, &obs_nu})
     x->setZero(n);
   for (MatrixX6 *M : {&L, &L_dot, &L_star, &L_star_dot, &L_hat, &L_hat_dot, &L_cd, &L_cd_dot})
     M->setZero(n, 6);
   Lp.setZero(6, n);
+  rank = 0;
+}
+
+void vpServoSecondOrder::Step::swap(Step &o)
+{
+  for (auto x :
+       {std::make_pair(&e, &o.e), std::make_pair(&e_dot, &o.e_dot), std::make_pair(&r_star, &o.r_star),
+        std::make_pair(&d_star, &o.d_star), std::make_pair(&u, &o.u), std::make_pair(&obs_e, &o.obs_e),
+        std::make_pair(&obs_e_dot, &o.obs_e_dot), std::make_pair(&obs_d, &o.obs_d), std::make_pair(&obs_nu, &o.obs_nu)})
+    x.first->swap(*x.second);
+  for (auto M : {std::make_pair(&L, &o.L), std::make_pair(&L_dot, &o.L_dot), std::make_pair(&L_star, &o.L_star),
+                 std::make_pair(&L_star_dot, &o.L_star_dot), std::make_pair(&L_hat, &o.L_hat),
+                 std::make_pair(&L_hat_dot, &o.L_hat_dot), std::make_pair(&L_cd, &o.L_cd),
+                 std::make_pair(&L_cd_dot, &o.L_cd_dot)})
+    M.first->swap(*M.second);
+  Lp.swap(o.Lp);
+  std::swap(rank, o.rank);
+}
+
+void vpServoSecondOrder::resize()
+{
+  const Eigen::Index n = dim;
+  for (Eigen::VectorXd *x : {&sd_dot, &sd_ddot, &rhs, &values, &values_star})
+    x->setZero(n);
+  cur.resize(n);
+  next.resize(n);
   hasPrevious = false;
 }
 
@@ -225,12 +251,9 @@ void vpServoSecondOrder::updateObserverGains()
   if (dt_fd <= 0.)
     return;
   // Eigenvalues of (I - K C) A at the discrete images of a third-order Butterworth pattern of radius omega_o, the
-  // pole pattern of the steady-state Kalman filter of this chain of integrators driven by white noise on d_dot.
-  // With (z - z1)(z^2 - 2 r cos(th) z + r^2) = z^3 + c2 z^2 + c1 z + c0 (derivation in the class documentation):
-  const double T = dt_fd, wT = omega_o * T;
-  const double z1 = std::exp(-wT), r = std::exp(-0.5 * wT), th = 0.5 * std::sqrt(3.) * wT;
-  const double c2 = -(z1 + 2. * r * std::cos(th)), c1 = r * r + 2. * z1 * r * std::cos(th), c0 = -z1 * r * r;
-  obs_gain << 1. + c0, (3. - 3. * c0 - c1 + c2) / (2. * T), (1. + c0 + c1 + c2) / (T * T);
+  // pole pattern of the steady-state Kalman filter of this chain of integrators driven by white noise on d_dot; in a
+  // form accurate at any omega_o T (sovs_detail::observerGain()).
+  obs_gain = sovs_detail::observerGain(omega_o, dt_fd);
 }
 
 void vpServoSecondOrder::setDesiredCameraMotion(const vpColVector &v_star, const vpColVector &a_star)
@@ -300,7 +323,7 @@ void vpServoSecondOrder::computeError(const Entry &f, Eigen::Index row)
   if (f.own_error) {
     f.s->selectedValues(f.select, values.data() + row);
     f.s_star->selectedValues(f.select, values_star.data() + row);
-    e.segment(row, f.dim) = values.segment(row, f.dim) - values_star.segment(row, f.dim);
+    next.e.segment(row, f.dim) = values.segment(row, f.dim) - values_star.segment(row, f.dim);
     return;
   }
   const vpColVector ek = f.s->error(*f.s_star, f.select);
@@ -310,7 +333,7 @@ void vpServoSecondOrder::computeError(const Entry &f, Eigen::Index row)
                       "selected components",
                       static_cast<int>(row), ek.size(), f.dim);
   for (unsigned int i = 0; i < f.dim; ++i)
-    e[row + i] = ek[i];
+    next.e[row + i] = ek[i];
 }
 
 void vpServoSecondOrder::computeControlLaw(const vpColVector &v, vpColVector &a)
@@ -333,6 +356,9 @@ void vpServoSecondOrder::computeControlLaw(const vpColVector &v, vpColVector &a)
   for (unsigned int i = 0; i < 6; ++i)
     tw[i] = v[i];
 
+  // Every result goes to next and is committed by one swap at the end: a call that throws leaves the task as it
+  // was (the previous error, e-dot estimator and observer state, and what the getters return).
+  Step &s = next;
   const Vector6 zero = Vector6::Zero();
   Eigen::Index row = 0;
   for (unsigned int k = 0; k < features.size(); ++k) {
@@ -341,11 +367,11 @@ void vpServoSecondOrder::computeControlLaw(const vpColVector &v, vpColVector &a)
     if (!f.owned_star && !f.s_star->isInitialized())
       throw vpException(vpException::notInitialized,
                         "%s: the desired feature of feature %u was never built; call its buildFrom() first", where, k);
-    auto Lk = L.middleRows(row, f.dim), Lk_dot = L_dot.middleRows(row, f.dim);
-    auto Lk_star = L_star.middleRows(row, f.dim), Lk_star_dot = L_star_dot.middleRows(row, f.dim);
+    auto Lk = s.L.middleRows(row, f.dim), Lk_dot = s.L_dot.middleRows(row, f.dim);
+    auto Lk_star = s.L_star.middleRows(row, f.dim), Lk_star_dot = s.L_star_dot.middleRows(row, f.dim);
     if (motionSet)
-      f.s->computeInteractionWithDesiredMotion(tw, v_cd, f.select, Lk, Lk_dot, L_cd.middleRows(row, f.dim),
-                                               L_cd_dot.middleRows(row, f.dim));
+      f.s->computeInteractionWithDesiredMotion(tw, v_cd, f.select, Lk, Lk_dot, s.L_cd.middleRows(row, f.dim),
+                                               s.L_cd_dot.middleRows(row, f.dim));
     else
       f.s->computeInteraction(tw, f.select, Lk, Lk_dot);
     computeError(f, row);
@@ -357,11 +383,11 @@ void vpServoSecondOrder::computeControlLaw(const vpColVector &v, vpColVector &a)
     if (star_moves || lType != vpServo::CURRENT)
       f.s_star->computeInteraction(star_moves ? v_cd : zero, f.select, Lk_star, Lk_star_dot);
     if (motionSet) {
-      auto r = r_star.segment(row, f.dim), d = d_star.segment(row, f.dim);
+      auto r = s.r_star.segment(row, f.dim), d = s.d_star.segment(row, f.dim);
       if (relative) {
-        r.noalias() = L_cd.middleRows(row, f.dim).lazyProduct(v_cd);
-        d.noalias() = L_cd.middleRows(row, f.dim).lazyProduct(v_cd_dot);
-        d.noalias() += L_cd_dot.middleRows(row, f.dim).lazyProduct(v_cd);
+        r.noalias() = s.L_cd.middleRows(row, f.dim).lazyProduct(v_cd);
+        d.noalias() = s.L_cd.middleRows(row, f.dim).lazyProduct(v_cd_dot);
+        d.noalias() += s.L_cd_dot.middleRows(row, f.dim).lazyProduct(v_cd);
       } else {
         r.noalias() = -Lk_star.lazyProduct(v_cd);
         d.noalias() = -Lk_star.lazyProduct(v_cd_dot);
@@ -370,25 +396,23 @@ void vpServoSecondOrder::computeControlLaw(const vpColVector &v, vpColVector &a)
     }
     row += f.dim;
   }
-  checkFiniteResult(e, "e");
+  checkFiniteResult(s.e, "e");
 
   estimateErrorDerivative(tw);
-  checkFiniteResult(e_dot, "e_dot");
-  e_prev = e;
-  hasPrevious = true;
+  checkFiniteResult(s.e_dot, "e_dot");
 
   switch (lType) {
   case vpServo::DESIRED:
-    L_hat = L_star;
-    L_hat_dot.setZero();
+    s.L_hat = s.L_star;
+    s.L_hat_dot.setZero();
     break;
   case vpServo::MEAN:
-    L_hat = 0.5 * (L + L_star);
-    L_hat_dot = 0.5 * L_dot;
+    s.L_hat = 0.5 * (s.L + s.L_star);
+    s.L_hat_dot = 0.5 * s.L_dot;
     break;
   default:
-    L_hat = L;
-    L_hat_dot = L_dot;
+    s.L_hat = s.L;
+    s.L_hat_dot = s.L_dot;
     break;
   }
 
@@ -397,55 +421,61 @@ void vpServoSecondOrder::computeControlLaw(const vpColVector &v, vpColVector &a)
   Vector6 coriolis;
   coriolis.head<3>() = tw.head<3>().cross(tw.tail<3>());
   coriolis.tail<3>().setZero();
-  rhs = sd_ddot - kd * e_dot - kp * e;
+  rhs = sd_ddot - kd * s.e_dot - kp * s.e;
   if (motionSet)
-    rhs -= d_star;
+    rhs -= s.d_star;
   if (edotType == ERROR_DERIVATIVE_OBSERVER)
-    rhs -= obs_d;
-  rhs.noalias() -= L.lazyProduct(coriolis);
-  rhs.noalias() -= L_hat_dot.lazyProduct(tw);
+    rhs -= s.obs_d;
+  rhs.noalias() -= s.L.lazyProduct(coriolis);
+  rhs.noalias() -= s.L_hat_dot.lazyProduct(tw);
   pseudoInverse();
 
-  if (a.size() != 6)
-    a.resize(6, false);
-  const Vector6 acc = Lp.lazyProduct(rhs);
+  const Vector6 acc = s.Lp.lazyProduct(rhs);
   for (unsigned int i = 0; i < 6; ++i)
     if (!std::isfinite(acc[i]))
       throw vpException(vpException::fatalError, "%s: acceleration component %u is not finite (%g): check the features",
                         where, i, acc[i]);
-  for (unsigned int i = 0; i < 6; ++i)
-    a[i] = acc[i];
 
   if (edotType == ERROR_DERIVATIVE_OBSERVER) {
     // What the commanded acceleration makes of e_ddot until the next call: the observer's input.
-    u.noalias() = L.lazyProduct(acc + coriolis);
-    u.noalias() += L_dot.lazyProduct(tw);
-    u -= sd_ddot;
+    s.u.noalias() = s.L.lazyProduct(acc + coriolis);
+    s.u.noalias() += s.L_dot.lazyProduct(tw);
+    s.u -= sd_ddot;
     if (motionSet)
-      u += d_star;
+      s.u += s.d_star;
   }
+
+  // Commit: nothing below throws.
+  if (a.size() != 6)
+    a.resize(6, false);
+  for (unsigned int i = 0; i < 6; ++i)
+    a[i] = acc[i];
+  cur.swap(next);
+  hasPrevious = true;
 }
 
 void vpServoSecondOrder::estimateErrorDerivative(const Vector6 &tw)
 {
+  // Into next, from the previous call's results in cur.
+  Step &s = next;
   // e_dot from the twists alone: exact for a fixed s* (LV) or a known motion of it.
   auto fromTwists = [&] {
-    e_dot.noalias() = L.lazyProduct(tw);
-    e_dot -= sd_dot;
+    s.e_dot.noalias() = s.L.lazyProduct(tw);
+    s.e_dot -= sd_dot;
     if (motionSet)
-      e_dot += r_star;
+      s.e_dot += s.r_star;
   };
   switch (edotType) {
   case ERROR_DERIVATIVE_LV:
-    e_dot.noalias() = L.lazyProduct(tw);
+    s.e_dot.noalias() = s.L.lazyProduct(tw);
     break;
   case ERROR_DERIVATIVE_LV_MINUS_SDOT:
-    e_dot.noalias() = L.lazyProduct(tw);
-    e_dot -= sd_dot;
+    s.e_dot.noalias() = s.L.lazyProduct(tw);
+    s.e_dot -= sd_dot;
     break;
   case ERROR_DERIVATIVE_FINITE_DIFFERENCE:
     if (hasPrevious)
-      e_dot = (e - e_prev) / dt_fd;
+      s.e_dot = (s.e - cur.e) / dt_fd;
     else
       fromTwists();
     break;
@@ -454,35 +484,32 @@ void vpServoSecondOrder::estimateErrorDerivative(const Vector6 &tw)
     break;
   case ERROR_DERIVATIVE_OBSERVER:
     if (hasPrevious) {
-      // Prediction over T with the previous call's u and d_hat held, then correction by the measured error.
-      const double T = dt_fd;
-      obs_e += T * obs_e_dot + 0.5 * T * T * (u + obs_d);
-      obs_e_dot += T * (u + obs_d);
-      obs_nu = e - obs_e;
-      obs_e += obs_gain[0] * obs_nu;
-      obs_e_dot += obs_gain[1] * obs_nu;
-      obs_d += obs_gain[2] * obs_nu;
+      s.obs_e = cur.obs_e;
+      s.obs_e_dot = cur.obs_e_dot;
+      s.obs_d = cur.obs_d;
+      sovs_detail::observerUpdate(s.obs_e, s.obs_e_dot, s.obs_d, s.obs_nu, obs_gain, dt_fd, s.e, cur.u);
     } else {
       fromTwists();
-      obs_e = e;
-      obs_e_dot = e_dot;
-      obs_d.setZero();
+      s.obs_e = s.e;
+      s.obs_e_dot = s.e_dot;
+      s.obs_d.setZero();
     }
-    e_dot = obs_e_dot;
+    s.e_dot = s.obs_e_dot;
     break;
   }
 }
 
 void vpServoSecondOrder::pseudoInverse()
 {
+  Step &s = next;
   // L^+ = (L^T L)^+ L^T through the 6x6 normal matrix: fixed size, no allocation. Lazy products keep Eigen's
   // blocked GEMM, made for large matrices, out of these 6 x n ones.
-  const Matrix6 A = L_hat.transpose().lazyProduct(L_hat);
+  const Matrix6 A = s.L_hat.transpose().lazyProduct(s.L_hat);
   if (!A.allFinite())
     throw vpException(vpException::fatalError,
                       "vpServoSecondOrder::computeControlLaw: L^T L is not finite (the interaction matrix reaches %g): "
                       "check the features",
-                      L_hat.cwiseAbs().maxCoeff());
+                      s.L_hat.cwiseAbs().maxCoeff());
 
   // Well-conditioned case (all PBVS and IBVS tasks away from singularities): invert by Cholesky. The 1-norm
   // condition number is within a factor 6 of lambda_max / lambda_min; below 1e10 every singular value is far above
@@ -492,8 +519,8 @@ void vpServoSecondOrder::pseudoInverse()
     const Matrix6 Ainv = llt.solve(Matrix6::Identity());
     const double cond = A.cwiseAbs().colwise().sum().maxCoeff() * Ainv.cwiseAbs().colwise().sum().maxCoeff();
     if (std::isfinite(cond) && cond < 1e10) {
-      Lp.noalias() = Ainv.lazyProduct(L_hat.transpose());
-      rank = 6;
+      s.Lp.noalias() = Ainv.lazyProduct(s.L_hat.transpose());
+      s.rank = 6;
       return;
     }
   }
@@ -504,51 +531,51 @@ void vpServoSecondOrder::pseudoInverse()
   const Vector6 &lambda = eig.eigenvalues(); // increasing order
   const double lambda_max = lambda[5];
   Vector6 inv = Vector6::Zero();
-  rank = 0;
+  s.rank = 0;
   if (lambda_max > 0.) {
     const double cut = threshold * threshold * lambda_max;
     for (int i = 0; i < 6; ++i)
       if (lambda[i] > cut) {
         inv[i] = 1. / lambda[i];
-        ++rank;
+        ++s.rank;
       }
   }
   const Matrix6 &V = eig.eigenvectors();
   const Matrix6 Ainv = V * inv.asDiagonal() * V.transpose();
-  Lp.noalias() = Ainv.lazyProduct(L_hat.transpose());
+  s.Lp.noalias() = Ainv.lazyProduct(s.L_hat.transpose());
 }
 
 vpColVector vpServoSecondOrder::getError() const
 {
-  return toVisp(e);
+  return toVisp(cur.e);
 }
 vpColVector vpServoSecondOrder::getErrorDerivative() const
 {
-  return toVisp(e_dot);
+  return toVisp(cur.e_dot);
 }
 vpColVector vpServoSecondOrder::getObserverDisturbance() const
 {
-  return toVisp(edotType == ERROR_DERIVATIVE_OBSERVER ? obs_d : Eigen::VectorXd(Eigen::VectorXd::Zero(dim)));
+  return toVisp(edotType == ERROR_DERIVATIVE_OBSERVER ? cur.obs_d : Eigen::VectorXd(Eigen::VectorXd::Zero(dim)));
 }
 vpColVector vpServoSecondOrder::getDesiredMotionFeedForward() const
 {
-  return toVisp(motionSet ? Eigen::VectorXd(-d_star) : Eigen::VectorXd(Eigen::VectorXd::Zero(dim)));
+  return toVisp(motionSet ? Eigen::VectorXd(-cur.d_star) : Eigen::VectorXd(Eigen::VectorXd::Zero(dim)));
 }
 vpMatrix vpServoSecondOrder::getInteractionMatrix() const
 {
-  return toVisp(Eigen::MatrixXd(L));
+  return toVisp(Eigen::MatrixXd(cur.L));
 }
 vpMatrix vpServoSecondOrder::getInteractionMatrixEstimate() const
 {
-  return toVisp(Eigen::MatrixXd(L_hat));
+  return toVisp(Eigen::MatrixXd(cur.L_hat));
 }
 vpMatrix vpServoSecondOrder::getInteractionMatrixDerivative() const
 {
-  return toVisp(Eigen::MatrixXd(L_hat_dot));
+  return toVisp(Eigen::MatrixXd(cur.L_hat_dot));
 }
 vpMatrix vpServoSecondOrder::getPseudoInverse() const
 {
-  return toVisp(Eigen::MatrixXd(Lp));
+  return toVisp(Eigen::MatrixXd(cur.Lp));
 }
 
 void vpServoSecondOrder::print(std::ostream &os) const
@@ -564,5 +591,6 @@ void vpServoSecondOrder::print(std::ostream &os) const
     os << ", observer bandwidth " << omega_o << " rad/s";
   if (motionSet)
     os << "\n  desired camera twist " << v_cd.transpose();
-  os << "\n  e = " << e.transpose() << "\n  e_dot = " << e_dot.transpose() << "\n  rank = " << rank << std::endl;
+  os << "\n  e = " << cur.e.transpose() << "\n  e_dot = " << cur.e_dot.transpose() << "\n  rank = " << cur.rank
+     << std::endl;
 }

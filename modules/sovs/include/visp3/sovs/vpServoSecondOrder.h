@@ -89,6 +89,9 @@
   places the eigenvalues of the estimation error dynamics \f$(I - KC)A\f$, \f$C = [1\ 0\ 0]\f$, at the roots of
   \f$z^3 + c_2 z^2 + c_1 z + c_0\f$:
   \f[ K = \left(1 + c_0,\ \ \frac{3 - 3c_0 - c_1 + c_2}{2T},\ \ \frac{1 + c_0 + c_1 + c_2}{T^2}\right), \f]
+  evaluated, for a small \f$\omega_o T\f$ where these differences cancel, through \f$\epsilon_i = z_i - 1\f$ (with
+  expm1): \f$K = (-(s_1 + s_2 + s_3),\ (s_2 + \frac32 s_3)/T,\ -s_3/T^2)\f$ for the elementary symmetric functions
+  \f$s_j\f$ of the \f$\epsilon_i\f$, accurate to rounding at any \f$\omega_o T\f$.
   with the roots \f$e^{sT}\f$ of the third-order Butterworth pattern \f$s \in \omega_o\{-1,\ e^{\pm 2i\pi/3}\}\f$,
   the pole pattern of the steady-state Kalman filter of this chain of integrators with white noise on \f$\dot d\f$.
   A ramp of \f$d\f$ is then followed with the lag \f$\tilde d \approx 2\dot d/\omega_o\f$, against the measurement
@@ -117,7 +120,9 @@
   Errors: vpException::badValue for a bad value (non-finite, negative gain, unknown enumerator, a desired feature of
   another type), vpException::dimensionError for a size, vpException::notInitialized for a call made before its
   setup (no feature, a feature never built or destroyed, no gains, no desired motion for
-  ERROR_DERIVATIVE_FROM_MOTION), vpException::fatalError for a result that is not finite.
+  ERROR_DERIVATIVE_FROM_MOTION), vpException::fatalError for a result that is not finite. A call that throws leaves
+  the task as it was: the getters return what the last successful call computed, and the finite difference and the
+  observer continue from it.
 
   \code
 #include <visp3/sovs/vpFeatureQuaternion.h>
@@ -254,7 +259,7 @@ public:
   //! \f$\widehat{\bf L}_s^+\f$ of the last call.
   vpMatrix getPseudoInverse() const;
   //! Rank of \f$\widehat{\bf L}_s\f$ at the last call.
-  unsigned int getRank() const { return rank; }
+  unsigned int getRank() const { return cur.rank; }
   //! Proportional gain \f$k_p\f$ (1/s²).
   double getKp() const { return kp; }
   //! Derivative gain \f$k_d\f$ (1/s).
@@ -291,7 +296,20 @@ private:
   void estimateErrorDerivative(const Vector6 &tw);
   void updateObserverGains();
   void resize();
-  void pseudoInverse(); // fills Lp and rank from L_hat
+  void pseudoInverse(); // fills next.Lp and next.rank from next.L_hat
+
+  // What one call computes. A call writes into next and, once it has succeeded, swaps it with cur, which the getters
+  // and the next call read: a call that throws leaves the task as it was, without copying or allocating.
+  struct Step {
+    Eigen::VectorXd e, e_dot;
+    Eigen::VectorXd r_star, d_star;                     // desired-motion parts of e_dot and e_ddot
+    Eigen::VectorXd obs_e, obs_e_dot, obs_d, obs_nu, u; // observer state, innovation, commanded part of e_ddot
+    MatrixX6 L, L_dot, L_star, L_star_dot, L_hat, L_hat_dot, L_cd, L_cd_dot;
+    Eigen::Matrix<double, 6, Eigen::Dynamic> Lp;
+    unsigned int rank = 0;
+    void resize(Eigen::Index n);
+    void swap(Step &other);
+  };
 
   std::vector<Entry> features;
   std::vector<std::unique_ptr<vpBasicFeatureSecondOrder>> ownedDesired;
@@ -300,14 +318,10 @@ private:
   vpErrorDerivativeType edotType;
   double kp, kd, dt_fd, threshold, omega_o;
   bool gainsSet, motionSet, hasPrevious;
-  unsigned int rank;
   Vector6 v_cd, v_cd_dot;   // twist of c* and its rate, in c*
   Eigen::Vector3d obs_gain; // observer gain K
-  Eigen::VectorXd e, e_prev, e_dot, sd_dot, sd_ddot, rhs, values, values_star;
-  Eigen::VectorXd r_star, d_star;                     // desired-motion parts of e_dot and e_ddot
-  Eigen::VectorXd obs_e, obs_e_dot, obs_d, obs_nu, u; // observer state, innovation, commanded part of e_ddot
-  MatrixX6 L, L_dot, L_star, L_star_dot, L_hat, L_hat_dot, L_cd, L_cd_dot;
-  Eigen::Matrix<double, 6, Eigen::Dynamic> Lp;
+  Eigen::VectorXd sd_dot, sd_ddot, rhs, values, values_star;
+  Step cur, next;
   Eigen::LLT<Matrix6> llt;
   Eigen::SelfAdjointEigenSolver<Matrix6> eig;
 };
