@@ -94,21 +94,37 @@ const vpColVector &vpPBVSVelocityController::update(const vpHomogeneousMatrix &c
   if (law == SECOND_ORDER && !gainsSet)
     throw vpException(vpException::notInitialized,
                       "vpPBVSVelocityController::update: the gains were never set; call setGains(kp, kd) first");
-  buildFeatures(filtered ? filter.correct(cMo) : cMo);
-  if (law == FIRST_ORDER) {
-    v = fo.computeControlLaw();
-    e = fo.getError();
-    if (filtered)
-      filter.predict(v, vpColVector(6, 0.), dt);
-  } else {
-    if (braking)
-      so.resetErrorDerivative();
-    so.computeControlLaw(v_measured, a);
-    e = so.getError();
-    if (filtered)
-      filter.predict(v_measured, a, dt);
-    v = integrator.integrate(a, dt);
+  // The command, error and acceleration are committed at the end; a failure in between restarts the estimators that
+  // may have moved (the documented reset).
+  vpColVector v_new, e_new, a_new(6, 0.);
+  try {
+    buildFeatures(filtered ? filter.correct(cMo) : cMo);
+    if (law == FIRST_ORDER) {
+      v_new = fo.computeControlLaw();
+      e_new = fo.getError();
+      for (unsigned int i = 0; i < v_new.size(); ++i)
+        if (!std::isfinite(v_new[i]))
+          throw vpException(vpException::fatalError,
+                            "vpPBVSVelocityController::update: the FO velocity v[%u] = %g is not finite", i, v_new[i]);
+      if (filtered)
+        filter.predict(v_new, a_new, dt);
+    } else {
+      if (braking)
+        so.resetErrorDerivative();
+      so.computeControlLaw(v_measured, a_new);
+      e_new = so.getError();
+      if (filtered)
+        filter.predict(v_measured, a_new, dt);
+      v_new = integrator.integrate(a_new, dt);
+    }
+  } catch (...) {
+    filter.reset();
+    so.resetErrorDerivative();
+    throw;
   }
+  v = v_new;
+  e = e_new;
+  a = a_new;
   braking = false;
   return v;
 }

@@ -3,6 +3,7 @@
 // paper's pose noise: the filtered law holds the goal closer and commands a smoother velocity, for both laws, and a
 // lost measurement resets the filter without a jump.
 #include <cstdio>
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -95,4 +96,64 @@ TEST(PBVSVelocityController, LostMeasurementResetsThePoseFilter)
   EXPECT_TRUE(std::isfinite(r.rms_t));
   // A step of the noise through the damping alone would move the command by about kd sigma_t = 0.03 m/s.
   EXPECT_LT(r.v_jump, 0.01);
+}
+
+// A failed update() keeps the command, error and acceleration of the last successful one and restarts the pose filter
+// and the SO law's e-dot estimator (the documented reset): the next update then gives exactly what a twin gives after
+// the same restart.
+TEST(PBVSVelocityController, FailedUpdateKeepsTheCommandAndRestartsTheEstimators)
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const vpHomogeneousMatrix wMc_0 = cdMo.inverse() * vpHomogeneousMatrix(0.03, -0.04, 0.02, 0.05, -0.05, 0.06);
+  vpColVector v_meas(6, 0.);
+  v_meas[0] = 0.01;
+  v_meas[4] = -0.02;
+  vpHomogeneousMatrix not_rotation = wMc_0.inverse();
+  not_rotation[0][0] *= 1.5;
+  for (vpPBVSVelocityController::vpLawType law :
+       {vpPBVSVelocityController::FIRST_ORDER, vpPBVSVelocityController::SECOND_ORDER}) {
+    for (int failing = 0; failing < 3; ++failing) {
+      if (failing == 2 && law == vpPBVSVelocityController::FIRST_ORDER)
+        continue; // the FO law does not read the measured twist
+      vpPBVSVelocityController A(law, vpPBVSVelocityController::TRANSLATION_CMO, cdMo),
+          B(law, vpPBVSVelocityController::TRANSLATION_CMO, cdMo);
+      for (vpPBVSVelocityController *c : {&A, &B}) {
+        c->setGains(law == vpPBVSVelocityController::FIRST_ORDER ? 2.35 : paperKp, paperKd);
+        c->setErrorDerivative(vpServoSecondOrder::ERROR_DERIVATIVE_FINITE_DIFFERENCE, T);
+        c->setPoseFilter(true);
+      }
+      vpHomogeneousMatrix wMc = wMc_0;
+      for (int k = 0; k < 3; ++k) {
+        A.update(wMc.inverse(), v_meas, T);
+        B.update(wMc.inverse(), v_meas, T);
+        wMc = wMc * vpExponentialMap::direct(A.getVelocity(), T);
+      }
+      vpColVector v_nan = v_meas;
+      v_nan[2] = nan;
+      if (failing == 0)
+        EXPECT_TRUE(throwsWith<vpException>([&] { A.update(not_rotation, v_meas, T); }, vpException::badValue,
+                                            {"not a rotation"}));
+      else if (failing == 1)
+        EXPECT_TRUE(throwsWith<vpException>([&] { A.update(wMc.inverse(), v_meas, -T); }, vpException::badValue,
+                                            {"vpPBVSVelocityController::update", "dt = -0.05"}));
+      else
+        EXPECT_TRUE(throwsWith<vpException>([&] { A.update(wMc.inverse(), v_nan, T); }, vpException::badValue,
+                                            {"v[2]", "nan"}));
+      EXPECT_EQ((A.getVelocity() - B.getVelocity()).frobeniusNorm(), 0.) << "law " << law << ", case " << failing;
+      EXPECT_EQ((A.getError() - B.getError()).frobeniusNorm(), 0.);
+      EXPECT_EQ((A.getAcceleration() - B.getAcceleration()).frobeniusNorm(), 0.);
+      EXPECT_EQ(A.isBraking(), B.isBraking());
+      if (failing != 1) { // a refused dt is checked first and restarts nothing
+        B.setPoseFilter(true);
+        B.setErrorDerivative(vpServoSecondOrder::ERROR_DERIVATIVE_FINITE_DIFFERENCE, T);
+      }
+      for (int k = 0; k < 2; ++k) {
+        const vpColVector &v_A = A.update(wMc.inverse(), v_meas, T);
+        const vpColVector &v_B = B.update(wMc.inverse(), v_meas, T);
+        EXPECT_TRUE(allFinite(v_A));
+        EXPECT_EQ((v_A - v_B).frobeniusNorm(), 0.) << "law " << law << ", case " << failing;
+        wMc = wMc * vpExponentialMap::direct(v_A, T);
+      }
+    }
+  }
 }

@@ -99,6 +99,11 @@ public:
     \param v_measured [in] : Measured camera twist (6 values, camera frame), for the SO law.
     \param dt [in] : Control period (s).
     \return The camera velocity command.
+    \exception vpException : badValue for a \e dt that is not finite and > 0, a pose that is not a rotation or not
+    finite, a non-finite \e v_measured; dimensionError for a \e v_measured that is not 6 long; notInitialized for the
+    SO law before setGains(); fatalError for a result that is not finite. After a failed call the command,
+    getError(), getAcceleration() and isBraking() are those of the last successful call, and the pose filter and the
+    e-dot estimator of the SO law restart, as after a lost measurement (the documented reset state).
   */
   const vpColVector &update(const vpHomogeneousMatrix &cMo, const vpColVector &v_measured, double dt);
   //! One control period without a measurement: the command decays towards zero.
