@@ -2,6 +2,7 @@
 //! \example tutorial-01-so-pbvs-camera.cpp
 //! Second-order PBVS on ViSP's free-flying camera: the quaternion features, the acceleration law (20), and its
 //! integration into the velocity commands that vpSimulatorCamera (like any velocity-controlled robot) accepts.
+#include <exception>
 #include <fstream>
 #include <iostream>
 
@@ -53,6 +54,12 @@ int main()
     return residual < 1e-4 ? EXIT_SUCCESS : EXIT_FAILURE;
   } catch (const vpException &e) {
     std::cerr << "Catch an exception: " << e.getMessage() << std::endl;
+    return EXIT_FAILURE;
+  } catch (const std::exception &e) {
+    std::cerr << "Catch an exception: " << e.what() << std::endl;
+    return EXIT_FAILURE;
+  } catch (...) {
+    std::cerr << "Catch an unknown exception" << std::endl;
     return EXIT_FAILURE;
   }
 }

@@ -2,6 +2,7 @@
 //! \example tutorial-02-so-ibvs-camera.cpp
 //! Second-order IBVS on four image points with ViSP's free-flying camera, for each of the three interaction matrix
 //! choices of the paper: current (G1), desired (G2) and mean (G3).
+#include <exception>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -62,6 +63,12 @@ int main()
     return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
   } catch (const vpException &e) {
     std::cerr << "Catch an exception: " << e.getMessage() << std::endl;
+    return EXIT_FAILURE;
+  } catch (const std::exception &e) {
+    std::cerr << "Catch an exception: " << e.what() << std::endl;
+    return EXIT_FAILURE;
+  } catch (...) {
+    std::cerr << "Catch an unknown exception" << std::endl;
     return EXIT_FAILURE;
   }
 }

@@ -2,6 +2,7 @@
 //! \example tutorial-03-so-pbvs-gen3-torque.cpp
 //! Second-order PBVS at torque level on the simulated Kinova Gen3: the camera acceleration of (20) becomes joint
 //! accelerations (23) and joint torques by computed torque (24), which MuJoCo applies to the arm.
+#include <exception>
 #include <fstream>
 #include <iostream>
 
@@ -57,6 +58,12 @@ int main()
     return residual < 1e-3 ? EXIT_SUCCESS : EXIT_FAILURE;
   } catch (const vpException &e) {
     std::cerr << "Catch an exception: " << e.getMessage() << std::endl;
+    return EXIT_FAILURE;
+  } catch (const std::exception &e) {
+    std::cerr << "Catch an exception: " << e.what() << std::endl;
+    return EXIT_FAILURE;
+  } catch (...) {
+    std::cerr << "Catch an unknown exception" << std::endl;
     return EXIT_FAILURE;
   }
 }

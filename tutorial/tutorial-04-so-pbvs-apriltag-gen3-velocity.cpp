@@ -3,6 +3,7 @@
 //! Vision in the loop at velocity level, as on the real Gen3 (the paper's section IV): a tag36h11 marker is
 //! rendered from the camera pose, ViSP detects it and estimates its pose, and the second-order PBVS acceleration is
 //! integrated into camera velocity commands for the arm's own velocity controller.
+#include <exception>
 #include <fstream>
 #include <iostream>
 
@@ -30,7 +31,7 @@ int main()
                                    cdMo);
     servo.setGains(4.5, 2 * std::sqrt(4.5)); // the paper's kp, critically damped
 
-    const double dt = 0.05;     // 20 Hz vision
+    const double dt = 0.05;    // 20 Hz vision
     robot.setSamplingTime(dt); // as a ViSP robot: each setVelocity() advances dt of simulated time
     vpImage<unsigned char> I;
     std::ofstream log("tutorial-04.csv"); // time (s), |e|, for the figure of the documentation
@@ -41,7 +42,7 @@ int main()
       if (estimator.track(I) == vpTagPoseEstimator::TAG_DETECTED)
         v = servo.update(estimator.get_cMo(), robot.getCameraVelocity(), dt);
       else
-        v = servo.updateWithoutMeasurement(dt); // brake smoothly until the tag is seen again
+        v = servo.updateWithoutMeasurement(dt);    // brake smoothly until the tag is seen again
       robot.setVelocity(vpRobot::CAMERA_FRAME, v); // 50 steps of 1 ms physics
       log << k * dt << ',' << servo.getError().frobeniusNorm() << '\n';
       if (k % 20 == 0)
@@ -52,6 +53,12 @@ int main()
     return residual < 5e-3 ? EXIT_SUCCESS : EXIT_FAILURE;
   } catch (const vpException &e) {
     std::cerr << "Catch an exception: " << e.getMessage() << std::endl;
+    return EXIT_FAILURE;
+  } catch (const std::exception &e) {
+    std::cerr << "Catch an exception: " << e.what() << std::endl;
+    return EXIT_FAILURE;
+  } catch (...) {
+    std::cerr << "Catch an unknown exception" << std::endl;
     return EXIT_FAILURE;
   }
 }

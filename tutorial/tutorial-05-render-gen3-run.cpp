@@ -2,6 +2,7 @@
 //! \example tutorial-05-render-gen3-run.cpp
 //! Pictures of a run, without a display: the second-order PBVS of tutorial 03 on the simulated Gen3, rendered by
 //! MuJoCo offscreen (EGL) 25 times per second of simulated time, with the desired camera pose drawn as a frame.
+#include <exception>
 #include <iostream>
 
 #include <visp3/io/vpVideoWriter.h>
@@ -71,6 +72,12 @@ int main()
     return residual < 1e-3 ? EXIT_SUCCESS : EXIT_FAILURE;
   } catch (const vpException &e) {
     std::cerr << "Catch an exception: " << e.getMessage() << std::endl;
+    return EXIT_FAILURE;
+  } catch (const std::exception &e) {
+    std::cerr << "Catch an exception: " << e.what() << std::endl;
+    return EXIT_FAILURE;
+  } catch (...) {
+    std::cerr << "Catch an unknown exception" << std::endl;
     return EXIT_FAILURE;
   }
 }

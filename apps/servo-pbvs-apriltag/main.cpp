@@ -409,6 +409,8 @@ int main(int argc, char **argv)
     std::cerr << "servo-pbvs-apriltag: " << e.getStringMessage() << std::endl;
   } catch (const std::exception &e) {
     std::cerr << "servo-pbvs-apriltag: " << e.what() << std::endl;
+  } catch (...) {
+    std::cerr << "servo-pbvs-apriltag: unknown exception" << std::endl;
   }
   return EXIT_FAILURE;
 }
