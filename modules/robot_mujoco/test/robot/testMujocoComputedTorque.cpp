@@ -18,6 +18,8 @@
 #include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
 #include <visp3/sovs/vpComputedTorque.h>
 
+#include "../../../sovs/test/sovsTestSupport.h"
+
 namespace
 {
 const std::string arm_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
@@ -405,7 +407,52 @@ TEST(vpComputedTorque, HugeJointVelocityThrows)
   vpMujocoArmModel model(arm_file, camera_site);
   vpComputedTorque ct(model);
   Eigen::VectorXd tau;
-  EXPECT_THROW(ct.compute(Eigen::VectorXd::Zero(7), Eigen::VectorXd::Constant(7, 1e200), vpArmModel::Vector6::Zero(),
-                          tau),
-               vpException);
+  EXPECT_THROW(
+      ct.compute(Eigen::VectorXd::Zero(7), Eigen::VectorXd::Constant(7, 1e200), vpArmModel::Vector6::Zero(), tau),
+      vpException);
+}
+
+// A finite acceleration so large (1e308) that the torque overflows is refused (fatalError naming tau), and leaves the caller's
+// torque and every getter as they were: the next call then gives exactly what an untouched twin gives. Both the plain
+// and the limits-aware mappings, whose scaled-step counter must not count the refused call.
+TEST(vpComputedTorque, OverflowingTorqueLeavesTheControllerUnchanged)
+{
+  std::mt19937 rng(90);
+  for (bool limits : {false, true}) {
+    vpMujocoArmModel model_A(arm_file, camera_site), model_B(arm_file, camera_site);
+    vpComputedTorque A(model_A), B(model_B);
+    A.setManipulabilityGain(0.1);
+    B.setManipulabilityGain(0.1);
+    if (limits) {
+      const Eigen::VectorXd dq_max = Eigen::VectorXd::Constant(7, 1.0), tau_max = Eigen::VectorXd::Constant(7, 50.0);
+      A.setLimits(dq_max, tau_max, 1e-3);
+      B.setLimits(dq_max, tau_max, 1e-3);
+    }
+    Eigen::VectorXd q, dq, tau_A, tau_B;
+    drawState(model_A, rng, q, dq);
+    vpArmModel::Vector6 a;
+    a << 0.3, -0.2, 0.1, 0.5, -0.4, 0.2;
+    A.compute(q, dq, a, tau_A);
+    B.compute(q, dq, a, tau_B);
+    const Eigen::VectorXd tau_before = tau_A;
+    const unsigned long scaled_before = A.getScaledSteps();
+    const vpArmModel::Vector6 a_huge = vpArmModel::Vector6::Constant(1e308);
+    EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { A.compute(q, dq, a_huge, tau_A); }, vpException::fatalError,
+                                                   {"tau", "not finite"}))
+        << "limits " << limits;
+    EXPECT_EQ((tau_A - tau_before).norm(), 0.0);
+    EXPECT_EQ((A.getJointAcceleration() - B.getJointAcceleration()).norm(), 0.0);
+    EXPECT_EQ((A.getCameraVelocity() - B.getCameraVelocity()).norm(), 0.0);
+    EXPECT_EQ((A.getManipulabilityGradient() - B.getManipulabilityGradient()).norm(), 0.0);
+    EXPECT_EQ(A.getSmallestSingularValue(), B.getSmallestSingularValue());
+    EXPECT_EQ(A.getLastScale(), B.getLastScale());
+    EXPECT_EQ(A.getScaledSteps(), scaled_before);
+    Eigen::VectorXd q2, dq2;
+    drawState(model_A, rng, q2, dq2);
+    A.compute(q2, dq2, a, tau_A);
+    B.compute(q2, dq2, a, tau_B);
+    EXPECT_EQ((tau_A - tau_B).norm(), 0.0) << "limits " << limits;
+    EXPECT_EQ((A.getJointAcceleration() - B.getJointAcceleration()).norm(), 0.0);
+    EXPECT_EQ(A.getScaledSteps(), B.getScaledSteps());
+  }
 }

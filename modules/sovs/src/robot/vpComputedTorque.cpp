@@ -86,14 +86,15 @@ vpArmModel::Vector6 bracket(const vpArmModel::Vector6 &xi1, const vpArmModel::Ve
 
 vpComputedTorque::vpComputedTorque(vpArmModel &arm_model)
     : model(arm_model), k_null(10.0), k_posture(0.0), k_manip(0.0), k_centre(0.0), lambda(1e-4), limits_aware(false),
-      dt_limits(0.0), sigma_min(0.0), last_scale(1.0), scaled_steps(0), q_rest(), q_mid(), q_halfrange(), ddq(),
-      ddq0(), ddq_a(), grad_manip(), dq_max(), tau_max(), tau_a(), tau_b(), v(), Jp(), N()
+      dt_limits(0.0), sigma_min(0.0), last_scale(1.0), scaled_steps(0), q_rest(), q_mid(), q_halfrange(), ddq(), ddq0(),
+      ddq_a(), grad_manip(), dq_max(), tau_max(), tau_a(), tau_b(), v(), Jp(), N()
 {
   const Eigen::Index n = static_cast<Eigen::Index>(model.nq());
   if (n == 0) {
     throw vpException(vpException::dimensionError, "vpComputedTorque: the arm model has no joint");
   }
-  ddq = ddq0 = ddq_a = grad_manip = tau_a = tau_b = q_rest = q_mid = Eigen::VectorXd::Zero(n);
+  ddq = ddq0 = ddq_a = grad_manip = tau_a = tau_b = q_rest = q_mid = ddq_next = grad_next = tau_next =
+      Eigen::VectorXd::Zero(n);
   q_halfrange = dq_max = tau_max = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
   v.setZero();
   Jp = Eigen::MatrixXd::Zero(n, 6);
@@ -199,8 +200,8 @@ void vpComputedTorque::checkModel() const
       M.cols() != static_cast<Eigen::Index>(n) || model.get_h().size() != static_cast<Eigen::Index>(n) ||
       model.get_friction().size() != static_cast<Eigen::Index>(n)) {
     std::ostringstream os;
-    os << "vpComputedTorque: the arm model of " << n << " joints returned cJc 6 x " << cJc.cols() << ", M "
-       << M.rows() << " x " << M.cols() << ", h of size " << model.get_h().size() << " and friction of size "
+    os << "vpComputedTorque: the arm model of " << n << " joints returned cJc 6 x " << cJc.cols() << ", M " << M.rows()
+       << " x " << M.cols() << ", h of size " << model.get_h().size() << " and friction of size "
        << model.get_friction().size();
     throw vpException(vpException::dimensionError, os.str());
   }
@@ -220,7 +221,7 @@ double vpComputedTorque::limitScale(const ConstVectorRef &dq)
   auto worst = [&](double s) {
     double w = 0.0;
     for (unsigned int i = 0; i < n; ++i) {
-      const double speed = dq(i) + dt_limits * (ddq(i) + s * ddq_a(i));
+      const double speed = dq(i) + dt_limits * (ddq_next(i) + s * ddq_a(i));
       const double torque = tau_b(i) + s * tau_a(i);
       w = std::max(w, std::abs(speed) / dq_max(i) - 1.0);
       w = std::max(w, std::abs(torque) / tau_max(i) - 1.0);
@@ -242,7 +243,7 @@ double vpComputedTorque::limitScale(const ConstVectorRef &dq)
     }
   };
   for (unsigned int i = 0; i < n; ++i) {
-    const double c_v = dq(i) + dt_limits * ddq(i), d_v = dt_limits * ddq_a(i);
+    const double c_v = dq(i) + dt_limits * ddq_next(i), d_v = dt_limits * ddq_a(i);
     if (d_v != 0.0) {
       consider((dq_max(i) - c_v) / d_v);
       consider((-dq_max(i) - c_v) / d_v);
@@ -261,7 +262,10 @@ void vpComputedTorque::resolve(const ConstVectorRef &q, const ConstVectorRef &dq
   checkModel();
   const unsigned int n = model.nq();
   const vpArmModel::Matrix6X &cJc = model.get_cJc();
-  v.noalias() = cJc * dq;
+  // Into the *_next members and locals, committed once the torque is known to be finite: a call that throws leaves
+  // the getters and the caller's tau as they were.
+  vpArmModel::Vector6 v_next;
+  v_next.noalias() = cJc * dq;
 
   // Damped pseudo-inverse from the eigen-decomposition of cJc cJc^T = U S^2 U^T (fixed 6x6, no allocation):
   // cJc^+ = cJc^T U diag(1 / (s_i^2 + l_i^2)) U^T, with the numerical filtering of Maciejewski and Klein,
@@ -279,7 +283,7 @@ void vpComputedTorque::resolve(const ConstVectorRef &q, const ConstVectorRef &dq
     const double den = s2 + l2;
     inv_s2(i) = den > 0.0 ? 1.0 / den : 0.0;
   }
-  sigma_min = std::sqrt(std::max(eig.eigenvalues()(0), 0.0));
+  const double sigma_next = std::sqrt(std::max(eig.eigenvalues()(0), 0.0));
   const Eigen::Matrix<double, 6, 6> JJt_inv = eig.eigenvectors() * inv_s2.asDiagonal() * eig.eigenvectors().transpose();
   Jp.noalias() = cJc.transpose() * JJt_inv;
 
@@ -293,9 +297,9 @@ void vpComputedTorque::resolve(const ConstVectorRef &q, const ConstVectorRef &dq
       for (unsigned int i = 0; i < k; ++i) {
         g += Jp.row(i).dot(bracket(cJc.col(i), Jk));
       }
-      grad_manip(k) = 2.0 * g;
+      grad_next(k) = 2.0 * g;
     }
-    ddq0.noalias() += k_manip * grad_manip;
+    ddq0.noalias() += k_manip * grad_next;
   }
   if (k_centre > 0.0) {
     for (unsigned int i = 0; i < n; ++i) {
@@ -311,32 +315,40 @@ void vpComputedTorque::resolve(const ConstVectorRef &q, const ConstVectorRef &dq
   N.setIdentity();
   N.noalias() -= Jp.lazyProduct(cJc);
 
-  // (23) with the drift: ddq = Jp (s a - a_drift) + N ddq0; ddq holds the part without a, ddq_a the part per unit s.
-  ddq.noalias() = Jp * model.get_c_a_drift();
-  ddq = -ddq;
-  ddq.noalias() += N * ddq0;
+  // (23) with the drift: ddq = Jp (s a - a_drift) + N ddq0; ddq_next holds the part without a, ddq_a the part per
+  // unit s.
+  ddq_next.noalias() = Jp * model.get_c_a_drift();
+  ddq_next = -ddq_next;
+  ddq_next.noalias() += N * ddq0;
   ddq_a.noalias() = Jp * a;
 
   // (24), the friction term evaluated by the model.
-  if (tau.size() != static_cast<Eigen::Index>(n)) {
-    tau.resize(n);
-  }
-  last_scale = 1.0;
+  double scale = 1.0;
   if (limits_aware) {
-    tau_b.noalias() = model.get_M() * ddq;
+    tau_b.noalias() = model.get_M() * ddq_next;
     tau_b += model.get_h();
     tau_b += model.get_friction();
     tau_a.noalias() = model.get_M() * ddq_a;
-    last_scale = limitScale(dq);
-    if (last_scale < 1.0) {
-      ++scaled_steps;
-    }
+    scale = limitScale(dq);
   }
-  ddq.noalias() += last_scale * ddq_a;
-  tau.noalias() = model.get_M() * ddq;
-  tau += model.get_h();
-  tau += model.get_friction();
-  checkFinite("tau", tau, vpException::fatalError);
+  ddq_next.noalias() += scale * ddq_a;
+  tau_next.noalias() = model.get_M() * ddq_next;
+  tau_next += model.get_h();
+  tau_next += model.get_friction();
+  checkFinite("tau", tau_next, vpException::fatalError);
+
+  ddq.swap(ddq_next);
+  grad_manip.swap(grad_next);
+  v = v_next;
+  sigma_min = sigma_next;
+  last_scale = scale;
+  if (scale < 1.0) {
+    ++scaled_steps;
+  }
+  if (tau.size() != static_cast<Eigen::Index>(n)) {
+    tau.resize(n);
+  }
+  tau = tau_next;
 }
 
 vpColVector vpComputedTorque::compute(const vpColVector &q, const vpColVector &dq, const vpColVector &a)

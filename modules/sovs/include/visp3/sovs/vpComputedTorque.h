@@ -96,6 +96,9 @@ public:
     \param dq [in] : Joint velocities (rad/s).
     \param a [in] : Commanded classical camera acceleration in the camera frame (m/s², rad/s²).
     \param tau [out] : Joint torques (N·m).
+    \exception vpException : dimensionError for a size, badValue for a non-finite input, fatalError for a model
+    output or a torque that is not finite (an acceleration of 1e300, say). A call that throws leaves \e tau and what
+    the getters return as they were; the model keeps the update() of this call.
   */
   void compute(const ConstVectorRef &q, const ConstVectorRef &dq, const vpArmModel::Vector6 &a, Eigen::VectorXd &tau);
   /*!
@@ -136,6 +139,7 @@ private:
   double dt_limits, sigma_min, last_scale;
   unsigned long scaled_steps;
   Eigen::VectorXd q_rest, q_mid, q_halfrange, ddq, ddq0, ddq_a, grad_manip, dq_max, tau_max, tau_a, tau_b;
+  Eigen::VectorXd ddq_next, grad_next, tau_next; // the step's results until they are committed
   vpArmModel::Vector6 v;
   Eigen::MatrixXd Jp, N;
 };
