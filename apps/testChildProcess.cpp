@@ -1,0 +1,186 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/*
+  sovs::ChildProcess with real children: exit statuses, the time limit, standard input through a pipe, a child that
+  never reads its input or floods its output, a missing program, arguments passed without a shell, an interruption,
+  and what a stopped child leaves in its process group.
+*/
+#include <cmath>
+#include <csignal>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <sys/stat.h>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <visp3/core/vpException.h>
+#include <visp3/core/vpIoTools.h>
+
+#include "childProcess.h"
+
+namespace
+{
+const std::string work = SOVS_TEST_DIR;
+
+sovs::ChildOptions limits(double time_limit, double idle_limit = 60.)
+{
+  sovs::ChildOptions o;
+  o.time_limit = time_limit;
+  o.idle_limit = idle_limit;
+  return o;
+}
+
+// A process that has ended: no longer listed, or a zombie waiting for its parent.
+bool ended(long pid)
+{
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(stat, line))
+    return true;
+  const size_t paren = line.rfind(')');
+  return paren != std::string::npos && paren + 2 < line.size() && line[paren + 2] == 'Z';
+}
+} // namespace
+
+TEST(ChildProcess, ExitStatuses)
+{
+  const sovs::ChildResult t = sovs::runChild({"true"});
+  EXPECT_TRUE(t.ok());
+  EXPECT_EQ(t.exit_status, 0);
+  EXPECT_EQ(t.signal, 0);
+  const sovs::ChildResult f = sovs::runChild({"/bin/false"});
+  EXPECT_FALSE(f.ok());
+  EXPECT_EQ(f.exit_status, 1);
+  EXPECT_FALSE(f.timed_out);
+  EXPECT_EQ(f.describe(), "exit status 1");
+}
+
+TEST(ChildProcess, StandardErrorIsCaptured)
+{
+  const sovs::ChildResult r = sovs::runChild({"ls", "/nonexistent-folder-of-the-test"});
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.lastErrorLines().find("/nonexistent-folder-of-the-test"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+}
+
+TEST(ChildProcess, TimeLimitStopsTheChild)
+{
+  const sovs::ChildResult r = sovs::runChild({"sleep", "100"}, "", limits(0.5));
+  EXPECT_TRUE(r.timed_out);
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.signal, SIGTERM);
+  EXPECT_NE(r.describe().find("time limit"), std::string::npos) << r.describe();
+}
+
+TEST(ChildProcess, CatEchoesItsInput)
+{
+  // 4 MB, far more than a pipe holds: the output must be read while the input is written.
+  std::string input;
+  for (unsigned int i = 0; input.size() < 4000000; ++i)
+    input += "line " + std::to_string(i) + " ';\"$x` \\\n";
+  const sovs::ChildResult r = sovs::runChild({"cat"}, input, limits(60.));
+  EXPECT_TRUE(r.ok()) << r.describe();
+  EXPECT_EQ(r.out.size(), input.size());
+  EXPECT_TRUE(r.out == input);
+}
+
+TEST(ChildProcess, AChildThatNeverReadsCannotBlockTheWriter)
+{
+  const std::string input(16 << 20, 'x');
+  sovs::ChildProcess child({"sleep", "100"}, limits(100., 0.5));
+  EXPECT_FALSE(child.write(input.data(), input.size()));
+  const sovs::ChildResult r = child.finish();
+  EXPECT_TRUE(r.timed_out);
+  EXPECT_EQ(r.signal, SIGTERM);
+}
+
+TEST(ChildProcess, AChildThatClosesItsInputFailsTheWrite)
+{
+  const std::string input(16 << 20, 'x');
+  sovs::ChildProcess child({"true"}, limits(60.));
+  EXPECT_FALSE(child.write(input.data(), input.size()));
+  const sovs::ChildResult r = child.finish();
+  EXPECT_TRUE(r.ok()) << r.describe();
+  EXPECT_FALSE(r.timed_out);
+}
+
+TEST(ChildProcess, AFloodOfOutputIsReadWithoutInput)
+{
+  const sovs::ChildResult r = sovs::runChild({"head", "-c", "10000000", "/dev/zero"}, "", limits(60.));
+  EXPECT_TRUE(r.ok()) << r.describe();
+  EXPECT_EQ(r.out.size(), 10000000u);
+}
+
+TEST(ChildProcess, AMissingProgramIsNamed)
+{
+  try {
+    sovs::runChild({"sovs-no-such-program", "--version"});
+    FAIL() << "a missing program was started";
+  } catch (const vpException &e) {
+    EXPECT_EQ(e.getCode(), vpException::ioError);
+    EXPECT_NE(std::string(e.getMessage()).find("'sovs-no-such-program' is not found in the PATH"), std::string::npos)
+        << e.getMessage();
+  }
+  try {
+    sovs::runChild({"/nonexistent/sovs-no-such-program"});
+    FAIL() << "a missing program was started";
+  } catch (const vpException &e) {
+    EXPECT_EQ(e.getCode(), vpException::ioError);
+    EXPECT_NE(std::string(e.getMessage()).find("no program '/nonexistent/sovs-no-such-program'"), std::string::npos)
+        << e.getMessage();
+  }
+  EXPECT_EQ(sovs::findProgram("sovs-no-such-program"), "");
+  EXPECT_NE(sovs::findProgram("cat"), "");
+  EXPECT_EQ(sovs::findProgram("/"), "") << "a folder is not a program";
+}
+
+TEST(ChildProcess, ArgumentsArePassedLiterally)
+{
+  vpIoTools::remove(work);
+  vpIoTools::makeDirectory(work);
+  const std::string touched = work + "/F";
+  const std::string argument = "x';touch " + touched + ";' \"$(touch " + touched + ")\" `touch " + touched + "` *";
+  const sovs::ChildResult r = sovs::runChild({"printf", "%s", argument});
+  EXPECT_TRUE(r.ok()) << r.describe();
+  EXPECT_EQ(r.out, argument);
+  EXPECT_FALSE(vpIoTools::checkFilename(touched)) << "an argument was run by a shell";
+}
+
+TEST(ChildProcess, AnInterruptionStopsTheChild)
+{
+  sovs::ChildProcess child({"sleep", "100"}, limits(100.));
+  sovs::interruptChildren();
+  const sovs::ChildResult r = child.finish();
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_FALSE(r.timed_out);
+  EXPECT_EQ(r.signal, SIGTERM);
+  // A child started after the interruption runs as usual.
+  EXPECT_TRUE(sovs::runChild({"true"}).ok());
+}
+
+TEST(ChildProcess, TheWholeProcessGroupIsStopped)
+{
+  // sh prints the process id of its background sleep, then waits for it; both are stopped at the limit.
+  sovs::ChildProcess child({"sh", "-c", "sleep 100 & echo $!; wait"}, limits(1.));
+  const sovs::ChildResult r = child.finish();
+  EXPECT_TRUE(r.timed_out);
+  const long grandchild = std::atol(r.out.c_str());
+  ASSERT_GT(grandchild, 0) << r.out;
+  EXPECT_TRUE(ended(grandchild)) << "the child's own child " << grandchild << " is still running";
+}
+
+TEST(ChildProcess, BadLimitsAreRefused)
+{
+  for (double limit : {0., -1., std::nan("")}) {
+    try {
+      sovs::ChildProcess child({"true"}, limits(limit));
+      FAIL() << "time limit " << limit << " accepted";
+    } catch (const vpException &e) {
+      EXPECT_EQ(e.getCode(), vpException::badValue);
+      EXPECT_NE(std::string(e.getMessage()).find("ChildProcess::ChildProcess: time limit"), std::string::npos)
+          << e.getMessage();
+    }
+  }
+  EXPECT_THROW(sovs::ChildProcess child({}), vpException);
+}
