@@ -151,7 +151,8 @@ ChildProcess::ChildProcess(const std::vector<std::string> &argv, const ChildOpti
   posix_spawnattr_setpgroup(&attributes, 0);
   posix_spawnattr_setsigdefault(&attributes, &defaults);
   posix_spawnattr_setsigmask(&attributes, &none);
-  interruptions = interruption_count;
+  interruptions = opt.interruption_baseline >= 0 ? static_cast<unsigned long>(opt.interruption_baseline)
+                                                 : interruption_count.load();
   const int rc = posix_spawnp(&child, program.c_str(), &actions, &attributes, args.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attributes);
@@ -362,5 +363,10 @@ std::string findProgram(const std::string &name)
 void interruptChildren()
 {
   ++interruption_count;
+}
+
+unsigned long interruptionCount()
+{
+  return interruption_count;
 }
 } // namespace sovs

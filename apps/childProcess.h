@@ -17,6 +17,12 @@ struct ChildOptions {
   double idle_limit = 60.;
   //! in [s]: how long the child may still run after an interruption (interruptChildren()) before it gets SIGTERM.
   double interrupt_grace = 0.;
+  /*!
+    The interruptionCount() from which on an interruption stops the child; -1 for the count at its start. A caller
+    that starts children one after another passes the count from before the first, so that a child started after an
+    interruption is stopped too.
+  */
+  long interruption_baseline = -1;
   //! Where the child's standard output goes: captured (ChildResult::out) or discarded.
   bool capture_stdout = true;
 };
@@ -101,6 +107,9 @@ std::string findProgram(const std::string &name);
   ChildOptions::interrupt_grace). Async-signal-safe: meant for a SIGINT or SIGTERM handler.
 */
 void interruptChildren();
+
+//! How many times interruptChildren() was called.
+unsigned long interruptionCount();
 } // namespace sovs
 
 #endif

@@ -159,6 +159,30 @@ TEST(ChildProcess, AnInterruptionStopsTheChild)
   EXPECT_TRUE(sovs::runChild({"true"}).ok());
 }
 
+TEST(ChildProcess, AChildStartedAfterAnInterruptionSinceItsBaselineIsStopped)
+{
+  sovs::ChildOptions o = limits(100.);
+  o.interruption_baseline = static_cast<long>(sovs::interruptionCount());
+  sovs::interruptChildren();
+  const sovs::ChildResult r = sovs::runChild({"sleep", "100"}, "", o);
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_EQ(r.signal, SIGTERM);
+}
+
+TEST(ChildProcess, AGraceLetsTheChildFinish)
+{
+  // cat ends as soon as its input is closed, well within the grace after the interruption.
+  sovs::ChildOptions o = limits(100.);
+  o.interrupt_grace = 60.;
+  sovs::ChildProcess child({"cat"}, o);
+  sovs::interruptChildren();
+  EXPECT_TRUE(child.write("abc", 3));
+  const sovs::ChildResult r = child.finish();
+  EXPECT_TRUE(r.ok()) << r.describe();
+  EXPECT_FALSE(r.interrupted);
+  EXPECT_EQ(r.out, "abc");
+}
+
 TEST(ChildProcess, TheWholeProcessGroupIsStopped)
 {
   // sh prints the process id of its background sleep, then waits for it; both are stopped at the limit.

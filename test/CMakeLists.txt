@@ -35,3 +35,7 @@ endif()
 # Every source file of the tree carries the licence's SPDX line.
 add_test(NAME testSpdxLines COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_spdx.cmake)
 set_tests_properties(testSpdxLines PROPERTIES LABELS integration)
+
+# No source starts a program through a shell: no system(), no popen().
+add_test(NAME testNoShell COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_shell.cmake)
+set_tests_properties(testNoShell PROPERTIES LABELS integration)

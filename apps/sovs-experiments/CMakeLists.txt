@@ -9,16 +9,22 @@ add_executable(sovs-experiments main.cpp scenarios.cpp recorder.cpp torque_run.c
                                 vision_run.cpp arm.cpp scheduler.cpp sweep.cpp merge.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(sovs-experiments PRIVATE sovs-experiments-options visp_sovs visp_robot_mujoco visp_tag_pose
-                                               visp_vision_sim visp_vs visp_io Threads::Threads)
+                                               visp_vision_sim visp_vs visp_io sovs-child-process Threads::Threads)
 target_compile_options(sovs-experiments PRIVATE -Wall -Wextra)
 target_compile_definitions(sovs-experiments PRIVATE SOVS_DATA_DIR="${SOVS_DATA_DIR}")
 install(TARGETS sovs-experiments RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# A run's time series read back, on its own so that test/fuzz can drive it.
+add_library(sovs-run-log STATIC runLog.cpp)
+target_link_libraries(sovs-run-log PUBLIC visp_core)
+target_compile_options(sovs-run-log PRIVATE -Wall -Wextra)
 
 # Videos of the runs (--video, sovs-video) when the arm renderer was built; otherwise --video says why it is missing.
 if(SOVS_HAVE_ARM_RENDERER)
   # video.cpp compiled once for the two programs, the test and the benchmark.
   add_library(sovs-video-frames OBJECT video.cpp)
-  target_link_libraries(sovs-video-frames PUBLIC visp_robot_mujoco visp_vision_sim visp_io)
+  target_link_libraries(sovs-video-frames PUBLIC visp_robot_mujoco visp_vision_sim visp_io sovs-child-process
+                                                  sovs-run-log)
   target_compile_options(sovs-video-frames PRIVATE -Wall -Wextra)
   target_link_libraries(sovs-experiments PRIVATE sovs-video-frames)
   add_executable(sovs-video video_main.cpp study.cpp scenarios.cpp)
@@ -33,6 +39,59 @@ if(SOVS_HAVE_ARM_RENDERER)
     target_compile_definitions(testRunVideo PRIVATE SOVS_EXPERIMENTS_EXE="$<TARGET_FILE:sovs-experiments>"
                                                     SOVS_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/video-test")
     add_dependencies(testRunVideo sovs-experiments)
+
+    # sovs-video refuses bad options and inputs with the value or the file in the message, exit status 1.
+    set(video_dir ${CMAKE_CURRENT_BINARY_DIR}/video-cli)
+    set(video_csv ${video_dir}/run/fixed-L1_SO_L1_Lv_noise0_seed1.csv)
+    add_test(NAME sovs-video-inputs COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/make_video_inputs.sh
+                                            $<TARGET_FILE:sovs-experiments> ${video_dir})
+    set_tests_properties(sovs-video-inputs PROPERTIES LABELS app FIXTURES_SETUP video-inputs)
+    function(sovs_video_refuses name expected)
+      cmake_parse_arguments(V "" "PATH" "" ${ARGN})
+      sovs_add_refusal_test(sovs-video-refuses-${name} sovs-video "${expected}" ${V_UNPARSED_ARGUMENTS})
+      set_tests_properties(sovs-video-refuses-${name} PROPERTIES FIXTURES_REQUIRED video-inputs TIMEOUT 120)
+      if(V_PATH)
+        set_tests_properties(sovs-video-refuses-${name} PROPERTIES ENVIRONMENT "PATH=${V_PATH}:$ENV{PATH}")
+      endif()
+    endfunction()
+    sovs_video_refuses(fps "--fps 1e12 is out of bounds: 0.1 <= F <= 1000" --fps 1e12 ${video_csv})
+    sovs_video_refuses(fps-zero "--fps 0 is out of bounds: 0.1 <= F <= 1000" --fps 0 ${video_csv})
+    sovs_video_refuses(fps-nan "--fps expects a number, got 'nan'" --fps nan ${video_csv})
+    sovs_video_refuses(fps-twice "option --fps is given twice" --fps 25 --fps 30 ${video_csv})
+    sovs_video_refuses(timeout "--timeout 0 is out of bounds: 0.1 <= S <= 3600" --timeout 0 ${video_csv})
+    sovs_video_refuses(model "--model '/nonexistent.xml' is not a readable file" --model /nonexistent.xml ${video_csv})
+    sovs_video_refuses(unknown-option "unknown option '--bogus'" --bogus ${video_csv})
+    sovs_video_refuses(no-run "no run given" --fps 25)
+    sovs_video_refuses(frame-before "time -1 s is outside the run '${video_csv}' (0 to 1 s)" NO_FILE ${video_dir}/f.png
+                       --frame -1 ${video_dir}/f.png ${video_csv})
+    sovs_video_refuses(frame-after "time 1e+09 s is outside the run '${video_csv}' (0 to 1 s)" NO_FILE ${video_dir}/f.png
+                       --frame 1e9 ${video_dir}/f.png ${video_csv})
+    sovs_video_refuses(frame-extension "'${video_dir}/f.tif' is not a .png, .jpg or .jpeg file" NO_FILE
+                       ${video_dir}/f.tif --frame 0.5 ${video_dir}/f.tif ${video_csv})
+    sovs_video_refuses(frame-missing-folder "cannot write '${video_dir}/missing/f.png' (No such file or directory)"
+                       --frame 0.5 ${video_dir}/missing/f.png ${video_csv})
+    sovs_video_refuses(frame-proc "cannot write '/proc/f.png'" --frame 0.5 /proc/f.png ${video_csv})
+    sovs_video_refuses(frame-full-disk "cannot write '${video_dir}/full.png' (No space left on device)" --frame 0.5
+                       ${video_dir}/full.png ${video_csv})
+    sovs_video_refuses(not-finite "'${video_dir}/fixed-L1_nan.csv' line 4, column 'err_t': nan is not finite"
+                       ${video_dir}/fixed-L1_nan.csv)
+    sovs_video_refuses(billions-of-frames "1e+08 s at 25 frames per second make 2.5e+09 frames, more than the 100000"
+                       ${video_dir}/fixed-L1_far.csv)
+    sovs_video_refuses(frames-overflow "1e+300 s at 25 frames per second make 2.5e+301 frames" --frame 0
+                       ${video_dir}/f.png ${video_dir}/fixed-L1_farther.csv)
+    # ffmpeg programs that misbehave: no video written is an error, one that never reads meets the time limit.
+    sovs_video_refuses(ffmpeg-writes-nothing
+                       "ffmpeg ended with exit status 0 but wrote no complete video to '${video_dir}/run/fixed-L1_SO_L1_Lv_noise0_seed1.mp4'"
+                       PATH ${video_dir}/bin-writes-nothing ${video_csv})
+    sovs_video_refuses(ffmpeg-never-reads "ffmpeg stopped taking the frames of '${video_dir}/run/fixed-L1_SO_L1_Lv_noise0_seed1.mp4' (it took none for the time limit)"
+                       PATH ${video_dir}/bin-never-reads --timeout 1 ${video_csv})
+    # SIGTERM stops sovs-video and its ffmpeg; a read-only folder is named as such.
+    add_test(NAME sovs-video-children COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_video_children.sh
+                                              $<TARGET_FILE:sovs-video> ${video_dir})
+    set_tests_properties(sovs-video-children PROPERTIES LABELS app FIXTURES_REQUIRED video-inputs TIMEOUT 120
+                         FAIL_REGULAR_EXPRESSION "FAIL")
+    set_tests_properties(sovs-video-refuses-ffmpeg-never-reads sovs-video-refuses-ffmpeg-writes-nothing
+                         sovs-video-children PROPERTIES RESOURCE_LOCK video-cli-run)
   endif()
   if(BUILD_BENCHMARKS)
     sovs_add_benchmark(benchmarkVideoFrame benchmarkVideoFrame.cpp LIBS sovs-video-frames)
@@ -179,6 +238,20 @@ if(BUILD_TESTS)
   sovs_experiments_refuses(jobs "--jobs 0 is out of bounds: integer 1 to 1024" --jobs 0)
   sovs_experiments_refuses(shard "--shard K 4 is out of bounds: integer 1 to 3" --shard 4/3)
   sovs_experiments_refuses(shard-form "--shard expects K/N" --shard 2)
+
+  # An output folder named with quotes, semicolons and commands: figures drawn, nothing run; a NaN in a plotted column
+  # is refused with the file, line and column.
+  add_test(NAME sovs-experiments-quoted-out
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_quoted_out.sh $<TARGET_FILE:sovs-experiments>
+                   ${CMAKE_CURRENT_BINARY_DIR}/quoted-out)
+  set_tests_properties(sovs-experiments-quoted-out PROPERTIES LABELS app TIMEOUT 300 FAIL_REGULAR_EXPRESSION "FAIL")
+
+  # SIGTERM while the figures are drawn stops every gnuplot, and the study says so.
+  add_test(NAME sovs-experiments-gnuplot-stopped
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_gnuplot_stopped.sh $<TARGET_FILE:sovs-experiments>
+                   ${CMAKE_CURRENT_BINARY_DIR}/gnuplot-stopped)
+  set_tests_properties(sovs-experiments-gnuplot-stopped PROPERTIES LABELS app TIMEOUT 120 FAIL_REGULAR_EXPRESSION
+                       "FAIL")
 
   # A quick run of one scenario, twice with the same seed: metrics.csv has every row and column asked for, finite
   # values, and the same numbers both times.

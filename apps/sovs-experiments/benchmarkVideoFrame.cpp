@@ -7,13 +7,13 @@
 
   Run: ./benchmarkVideoFrame --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 */
-#include <cstdlib>
 #include <string>
 
 #include <benchmark/benchmark.h>
 
 #include <visp3/core/vpIoTools.h>
 
+#include "childProcess.h"
 #include "video.h"
 
 namespace
@@ -22,9 +22,13 @@ std::string makeRun(const std::string &scenario, const std::string &id)
 {
   const std::string dir = std::string(SOVS_BENCHMARK_DIR) + "/" + scenario, csv = dir + "/" + id + ".csv";
   if (!vpIoTools::checkFilename(csv)) {
-    const std::string command = std::string(SOVS_EXPERIMENTS_EXE) + " --scenario " + scenario +
-                                " --controller SO --edot fd,Lv --noise 0 --duration 10 --no-plots --quiet --out " + dir;
-    if (std::system(command.c_str()) != 0)
+    sovs::ChildOptions limits;
+    limits.time_limit = limits.idle_limit = 600.;
+    const sovs::ChildResult r =
+        sovs::runChild({SOVS_EXPERIMENTS_EXE, "--scenario", scenario, "--controller", "SO", "--edot", "fd,Lv", "--noise",
+                        "0", "--duration", "10", "--no-plots", "--quiet", "--out", dir},
+                       "", limits);
+    if (!r.ok() || !vpIoTools::checkFilename(csv))
       return "";
   }
   return csv;

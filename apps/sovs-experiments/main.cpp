@@ -7,12 +7,14 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <new>
 #include <sstream>
 #include <unistd.h>
 
 #include <visp3/core/vpException.h>
 #include <visp3/core/vpIoTools.h>
 
+#include "childProcess.h"
 #include "merge.h"
 #include "options.h"
 #include "output.h"
@@ -32,6 +34,7 @@ extern "C" void onSignal(int sig)
 {
   stop_signal = sig;
   stop_requested = true;
+  sovs::interruptChildren();
 }
 
 // The line of a finished run.
@@ -121,8 +124,7 @@ int main(int argc, char **argv)
         std::cout << (tty ? "\r" + std::string(status_width, ' ') + "\r" : "") << counter(printed + 1, total) << " "
                   << summary(done[printed]) << (tty ? "" : timeLeft(p)) << std::endl;
       if (tty) {
-        std::string status =
-            counter(p.done, total) + (p.running.empty() ? "" : " running: " + p.running) + timeLeft(p);
+        std::string status = counter(p.done, total) + (p.running.empty() ? "" : " running: " + p.running) + timeLeft(p);
         if (status.size() > 160)
           status = status.substr(0, 157) + "...";
         std::cout << "\r" << std::string(status_width, ' ') << "\r" << status << std::flush;
@@ -149,8 +151,12 @@ int main(int argc, char **argv)
     return missing.empty() ? EXIT_SUCCESS : 128 + stop_signal;
   } catch (const vpException &e) {
     std::cerr << "sovs-experiments: " << e.getMessage() << std::endl;
+  } catch (const std::bad_alloc &) {
+    std::cerr << "sovs-experiments: out of memory" << std::endl;
   } catch (const std::exception &e) {
     std::cerr << "sovs-experiments: " << e.what() << std::endl;
+  } catch (...) {
+    std::cerr << "sovs-experiments: unexpected error" << std::endl;
   }
   return EXIT_FAILURE;
 }

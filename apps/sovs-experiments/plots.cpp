@@ -4,21 +4,74 @@
 // (second column). Drawn by gnuplot from the per-run CSV files.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <future>
+#include <iterator>
 #include <map>
 #include <sstream>
 
 #include <visp3/core/vpException.h>
 #include <visp3/core/vpIoTools.h>
 
+#include "childProcess.h"
 #include "output.h"
 
 namespace study
 {
 namespace
 {
+// A file name as a gnuplot string: in single quotes, where a quote is written twice and nothing else is special.
+// A line break would end the command, and gnuplot has no way to write it.
+std::string quoted(const std::string &path)
+{
+  std::string q = "'";
+  for (char c : path) {
+    if (c == '\n' || c == '\r')
+      throw vpException(vpException::badValue,
+                        "the figures cannot name '%s' in a gnuplot script: it holds a line break", path.c_str());
+    q += c == '\'' ? std::string("''") : std::string(1, c);
+  }
+  return q + "'";
+}
+
+// The columns a figure may draw: a value that is not finite there is refused, not drawn as a gap.
+const char *const plotted[] = {"time",  "x",        "y",      "z",      "xd",         "yd",        "zd",    "err_t",
+                               "err_r", "px_u0",    "px_v0",  "px_u1",  "px_v1",      "px_u2",     "px_v2", "px_u3",
+                               "px_v3", "tau_norm", "v_norm", "w_norm", "a_lin_norm", "a_ang_norm"};
+
+// Checks that every plotted column of a run's time series holds finite numbers; names the file, line and column.
+void checkPlotted(const std::string &path)
+{
+  std::ifstream f(path);
+  std::string line;
+  if (!f || !std::getline(f, line))
+    throw vpException(vpException::ioError, "cannot read the time series '%s' for the figures", path.c_str());
+  std::vector<std::string> names;
+  std::stringstream header(line);
+  std::string name;
+  while (std::getline(header, name, ','))
+    names.push_back(name);
+  std::vector<bool> check(names.size(), false);
+  for (size_t c = 0; c < names.size(); ++c)
+    check[c] = std::find(std::begin(plotted), std::end(plotted), names[c]) != std::end(plotted);
+  for (size_t l = 2; std::getline(f, line); ++l) {
+    std::stringstream ss(line);
+    std::string cell;
+    for (size_t c = 0; c < names.size() && std::getline(ss, cell, ','); ++c) {
+      if (!check[c])
+        continue;
+      char *end = nullptr;
+      const double x = std::strtod(cell.c_str(), &end);
+      if (cell.empty() || *end != '\0' || !std::isfinite(x))
+        throw vpException(vpException::badValue,
+                          "'%s' line %zu, column '%s': '%s' is not a finite number, the figures cannot draw it",
+                          path.c_str(), l, names[c].c_str(), cell.c_str());
+    }
+  }
+}
+
 // Column numbers (1-based, as gnuplot counts) of a CSV file, from its header.
 std::map<std::string, int> columns(const std::string &path)
 {
@@ -83,24 +136,42 @@ bool completePng(const std::string &path)
   return f.seekg(-12, std::ios::end) && f.read(tail, 12) && std::equal(tail, tail + 12, iend);
 }
 
-// Runs gnuplot on DIR/<file>.gp, which draws DIR/<file>.png; its messages go to DIR/<file>.log, kept if it fails.
-// gnuplot exits with 0 when the PNG could not be written, so the PNG itself is checked.
-void drawNow(const Options &opt, const std::string &file)
+// Runs gnuplot on DIR/<file>.gp (given on its standard input, no shell), which draws DIR/<file>.png; its messages go
+// to DIR/<file>.log when it fails. gnuplot exits with 0 when the PNG could not be written, so the PNG itself is
+// checked.
+void drawNow(const Options &opt, const std::string &file, unsigned long interruptions)
 {
   const std::string base = opt.out_dir + "/" + file;
-  const std::string cmd = "gnuplot '" + base + ".gp' 2> '" + base + ".log'";
-  if (std::system(cmd.c_str()) != 0 || !completePng(base + ".png"))
-    throw vpException(vpException::ioError, "gnuplot failed to write '%s.png' from '%s.gp' (see '%s.log')",
-                      base.c_str(), base.c_str(), base.c_str());
-  vpIoTools::remove(base + ".log");
+  std::ifstream gp(base + ".gp", std::ios::binary);
+  const std::string script((std::istreambuf_iterator<char>(gp)), std::istreambuf_iterator<char>());
+  if (!gp)
+    throw vpException(vpException::ioError, "cannot read '%s.gp' back for gnuplot", base.c_str());
+  sovs::ChildOptions limits;
+  limits.time_limit = limits.idle_limit = 300.; // a figure takes seconds
+  limits.capture_stdout = false;
+  limits.interruption_baseline = static_cast<long>(interruptions);
+  const sovs::ChildResult r = sovs::runChild({"gnuplot"}, script, limits);
+  if (!r.ok() || !completePng(base + ".png")) {
+    std::ofstream log(base + ".log");
+    log << r.err;
+    throw vpException(vpException::ioError, "gnuplot failed to write '%s.png' from '%s.gp' (%s: %s; see '%s.log')",
+                      base.c_str(), base.c_str(), r.describe().c_str(), r.lastErrorLines().c_str(), base.c_str());
+  }
+  std::remove((base + ".log").c_str()); // from an earlier failure in the same folder
 }
 
 // The figures being drawn, each by its own gnuplot process, all at the same time (like the runs, on every core).
-typedef std::vector<std::future<void>> Drawings;
+// An interruption while they are drawn stops them all, those started after it too.
+struct Drawings {
+  std::vector<std::future<void>> futures;
+  unsigned long interruptions = sovs::interruptionCount();
+};
 
 void draw(const Options &opt, const std::string &file, Drawings &drawings)
 {
-  drawings.push_back(std::async(std::launch::async, [&opt, file]() { drawNow(opt, file); }));
+  const unsigned long interruptions = drawings.interruptions;
+  drawings.futures.push_back(
+      std::async(std::launch::async, [&opt, file, interruptions]() { drawNow(opt, file, interruptions); }));
 }
 
 struct Panel {
@@ -113,10 +184,12 @@ void writeFigure(const std::string &file, const std::string &title, const std::v
 {
   if (group.empty())
     return;
+  for (const RunResult *r : group)
+    checkPlotted(opt.out_dir + "/" + r->csv);
   const std::string script = opt.out_dir + "/" + file + ".gp";
   std::ofstream gp(script);
   gp << "set terminal pngcairo size 2000,1300 font 'Sans,10'\n"
-     << "set output '" << opt.out_dir << "/" << file << ".png'\n"
+     << "set output " << quoted(opt.out_dir + "/" + file + ".png") << "\n"
      << "set datafile separator ','\n"
      << "set multiplot layout 3,4 title '" << title << "' font 'Sans,14'\n"
      << "set key top right font 'Sans,8'\n"
@@ -149,13 +222,14 @@ void writeFigure(const std::string &file, const std::string &title, const std::v
           gp << "set xlabel 'x (m)'; set ylabel 'y (m)'; set zlabel 'z (m)'; set view 60,30\nsplot ";
           for (size_t i = 0; i < runs.size(); ++i) {
             const std::string csv = opt.out_dir + "/" + runs[i]->csv;
+            const std::string qcsv = quoted(csv);
             std::map<std::string, int> c = columns(csv);
-            gp << (i ? ", " : "") << "'" << csv << "' every ::1 using " << c["x"] << ":" << c["y"] << ":" << c["z"]
+            gp << (i ? ", " : "") << qcsv << " every ::1 using " << c["x"] << ":" << c["y"] << ":" << c["z"]
                << " with lines lw 2 lc rgb '" << colors[i % 8] << "' title '" << label(runs[i]->spec) << "'";
           }
           const std::string csv0 = opt.out_dir + "/" + runs[0]->csv;
           std::map<std::string, int> c = columns(csv0);
-          gp << ", '" << csv0 << "' every ::1::1 using " << c["xd"] << ":" << c["yd"] << ":" << c["zd"]
+          gp << ", " << quoted(csv0) << " every ::1::1 using " << c["xd"] << ":" << c["yd"] << ":" << c["zd"]
              << " with points pt 7 ps 1.5 lc rgb 'black' title 'goal at t = 0'\n";
           gp << "set xlabel; set ylabel; set zlabel\n";
           continue;
@@ -165,9 +239,10 @@ void writeFigure(const std::string &file, const std::string &title, const std::v
           gp << "set yrange [720:0]; set xrange [0:1280]\nplot ";
           for (size_t i = 0; i < runs.size(); ++i) {
             const std::string csv = opt.out_dir + "/" + runs[i]->csv;
+            const std::string qcsv = quoted(csv);
             std::map<std::string, int> c = columns(csv);
             for (int k = 0; k < 4; ++k)
-              gp << (i || k ? ", " : "") << "'" << csv << "' every ::1 using " << c["px_u" + std::to_string(k)] << ":"
+              gp << (i || k ? ", " : "") << qcsv << " every ::1 using " << c["px_u" + std::to_string(k)] << ":"
                  << c["px_v" + std::to_string(k)] << " with lines lc rgb '" << colors[i % 8] << "' "
                  << (k == 0 ? "title '" + label(runs[i]->spec) + "'" : "notitle");
           }
@@ -192,12 +267,13 @@ void writeFigure(const std::string &file, const std::string &title, const std::v
         gp << "plot ";
         for (size_t i = 0; i < runs.size(); ++i) {
           const std::string csv = opt.out_dir + "/" + runs[i]->csv;
+          const std::string qcsv = quoted(csv);
           std::map<std::string, int> c = columns(csv);
-          gp << (i ? ", " : "") << "'" << csv << "' every ::1 using " << c["time"] << ":" << c[p.y]
+          gp << (i ? ", " : "") << qcsv << " every ::1 using " << c["time"] << ":" << c[p.y]
              << " with lines lw 1.5 lc rgb '" << colors[i % 8] << "' title '" << label(runs[i]->spec)
              << (bounded(*runs[i]) ? "" : " (diverged, clipped)") << "'";
           if (!p.y2.empty())
-            gp << ", '" << csv << "' every ::1 using " << c["time"] << ":" << c[p.y2]
+            gp << ", " << qcsv << " every ::1 using " << c["time"] << ":" << c[p.y2]
                << " axes x1y2 with lines dt 2 lc rgb '" << colors[i % 8] << "' notitle";
         }
         gp << "\n";
@@ -214,19 +290,23 @@ void writeRealFigures(const std::string &path_file, const std::string &image_fil
 {
   if (runs.empty())
     return;
+  for (const RunResult *r : runs)
+    checkPlotted(opt.out_dir + "/" + r->csv);
   const char *colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf"};
   {
     const std::string script = opt.out_dir + "/" + path_file + ".gp";
     std::ofstream gp(script);
-    gp << "set terminal pngcairo size 1800,550 font 'Sans,10'\nset output '" << opt.out_dir << "/" << path_file
-       << ".png'\nset datafile separator ','\nset multiplot layout 1,3 title '" << title
+    gp << "set terminal pngcairo size 1800,550 font 'Sans,10'\nset output "
+       << quoted(opt.out_dir + "/" + path_file + ".png")
+       << "\nset datafile separator ','\nset multiplot layout 1,3 title '" << title
        << "' font 'Sans,13'\nset grid\nset key top right font 'Sans,8'\n";
     gp << "set title '3D camera path'; set xlabel 'x (m)'; set ylabel 'y (m)'; set zlabel 'z (m)'; set view 60,30\n"
        << "splot ";
     for (size_t i = 0; i < runs.size(); ++i) {
       const std::string csv = opt.out_dir + "/" + runs[i]->csv;
+      const std::string qcsv = quoted(csv);
       std::map<std::string, int> c = columns(csv);
-      gp << (i ? ", " : "") << "'" << csv << "' every ::1 using " << c["x"] << ":" << c["y"] << ":" << c["z"]
+      gp << (i ? ", " : "") << qcsv << " every ::1 using " << c["x"] << ":" << c["y"] << ":" << c["z"]
          << " with lines lw 2 lc rgb '" << colors[i % 8] << "' title '" << label(runs[i]->spec) << "'";
     }
     gp << "\nset xlabel 't (s)'\n";
@@ -237,10 +317,11 @@ void writeRealFigures(const std::string &path_file, const std::string &image_fil
          << p[2] << "'\nplot ";
       for (size_t i = 0; i < runs.size(); ++i) {
         const std::string csv = opt.out_dir + "/" + runs[i]->csv;
+        const std::string qcsv = quoted(csv);
         std::map<std::string, int> c = columns(csv);
-        gp << (i ? ", " : "") << "'" << csv << "' every ::1 using " << c["time"] << ":" << c[p[3]]
-           << " with lines lw 1.5 lc rgb '" << colors[i % 8] << "' title '" << label(runs[i]->spec) << "', '" << csv
-           << "' every ::1 using " << c["time"] << ":" << c[p[4]] << " axes x1y2 with lines dt 2 lc rgb '"
+        gp << (i ? ", " : "") << qcsv << " every ::1 using " << c["time"] << ":" << c[p[3]]
+           << " with lines lw 1.5 lc rgb '" << colors[i % 8] << "' title '" << label(runs[i]->spec) << "', " << qcsv
+           << " every ::1 using " << c["time"] << ":" << c[p[4]] << " axes x1y2 with lines dt 2 lc rgb '"
            << colors[i % 8] << "' notitle";
       }
       gp << "\n";
@@ -252,12 +333,14 @@ void writeRealFigures(const std::string &path_file, const std::string &image_fil
   {
     const std::string script = opt.out_dir + "/" + image_file + ".gp";
     std::ofstream gp(script);
-    gp << "set terminal pngcairo size 1800,450 font 'Sans,10'\nset output '" << opt.out_dir << "/" << image_file
-       << ".png'\nset datafile separator ','\nset multiplot layout 1," << runs.size() << " title '" << title
+    gp << "set terminal pngcairo size 1800,450 font 'Sans,10'\nset output "
+       << quoted(opt.out_dir + "/" + image_file + ".png") << "\nset datafile separator ','\nset multiplot layout 1,"
+       << runs.size() << " title '" << title
        << ": tag corners in the image (grey: the tag at the start)' font 'Sans,13'\n"
        << "set xrange [0:1280]; set yrange [720:0]; set size ratio -1; set xlabel 'u (px)'; set ylabel 'v (px)'\n";
     for (const RunResult *r : runs) {
       const std::string csv = opt.out_dir + "/" + r->csv;
+      const std::string qcsv = quoted(csv);
       std::map<std::string, int> c = columns(csv);
       gp << "set title '" << label(r->spec) << "'\nplot ";
       for (int k = 0; k < 4; ++k) {
@@ -266,9 +349,9 @@ void writeRealFigures(const std::string &path_file, const std::string &image_fil
         const std::string u1 = std::to_string(c["px_u" + std::to_string((k + 1) % 4)]);
         const std::string v1 = std::to_string(c["px_v" + std::to_string((k + 1) % 4)]);
         // One side of the polygon at the start, then the corner's trajectory.
-        gp << (k ? ", " : "") << "'" << csv << "' every ::1::1 using " << u0 << ":" << v0 << ":($" << u1 << "-$" << u0
-           << "):($" << v1 << "-$" << v0 << ") with vectors nohead lc rgb 'grey' lw 2 notitle, '" << csv
-           << "' every ::1 using " << u0 << ":" << v0 << " with lines lw 1.5 lc rgb '" << colors[k] << "' notitle";
+        gp << (k ? ", " : "") << qcsv << " every ::1::1 using " << u0 << ":" << v0 << ":($" << u1 << "-$" << u0
+           << "):($" << v1 << "-$" << v0 << ") with vectors nohead lc rgb 'grey' lw 2 notitle, " << qcsv
+           << " every ::1 using " << u0 << ":" << v0 << " with lines lw 1.5 lc rgb '" << colors[k] << "' notitle";
       }
       gp << "\n";
     }
@@ -283,7 +366,7 @@ void writeRealFigures(const std::string &path_file, const std::string &image_fil
 
 void writeFigures(const std::vector<RunResult> &runs, const Options &opt)
 {
-  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) {
+  if (sovs::findProgram("gnuplot").empty()) {
     std::cerr << "sovs-experiments: gnuplot not found, no figures drawn" << std::endl;
     return;
   }
@@ -303,9 +386,8 @@ void writeFigures(const std::vector<RunResult> &runs, const Options &opt)
               select([](const RunSpec &s) { return s.scenario == "fixed-L2"; }), opt, drawings);
   writeFigure("fig3-ibvs", "SO-PBVS (L_s^1, L_s^2) against SO-IBVS (G^1, G^2, G^3) (cf. Fig. 3)",
               select([](const RunSpec &s) {
-                return s.scenario == "fixed-ibvs" ||
-                       ((s.scenario == "fixed-L1" || s.scenario == "fixed-L2") && s.controller == Controller::SO &&
-                        s.edot == EDot::Lv);
+                return s.scenario == "fixed-ibvs" || ((s.scenario == "fixed-L1" || s.scenario == "fixed-L2") &&
+                                                      s.controller == Controller::SO && s.edot == EDot::Lv);
               }),
               opt, drawings);
   writeFigure("fig4-tracking",
@@ -320,9 +402,9 @@ void writeFigures(const std::vector<RunResult> &runs, const Options &opt)
   writeRealFigures("fig6-real-L2", "fig8-real-L2-image",
                    "Rendered tag, velocity-level PBVS on the Gen3, L_s^2 (cf. Figs. 6, 8)",
                    select([](const RunSpec &s) { return s.scenario == "real-L2"; }), opt, drawings);
-  for (std::future<void> &d : drawings)
+  for (std::future<void> &d : drawings.futures)
     d.wait();
-  for (std::future<void> &d : drawings)
+  for (std::future<void> &d : drawings.futures)
     d.get(); // the first failure, once every gnuplot has ended
 }
 } // namespace study

@@ -5,20 +5,25 @@
   a message and a failure exit status.
 */
 #include <algorithm>
+#include <cmath>
 #include <atomic>
-#include <cstdio>
+#include <cstdlib>
+#include <cstddef>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include <visp3/core/vpException.h>
 #include <visp3/core/vpIoTools.h>
+#include <visp3/io/vpImageIo.h>
 
+#include "childProcess.h"
 #include "video.h"
 
 namespace
@@ -28,31 +33,26 @@ const std::string work = SOVS_TEST_DIR;
 const std::string fixed_run = "fixed-L1_SO_L1_Lv_noise0_seed1", real_run = "real-L1_SO_L1_fd_noise0_seed1";
 const unsigned int width = 1280, height = 720;
 
-// Runs a shell command; its standard output and error, and its exit status.
-std::string shell(const std::string &command, int &status)
+// Runs a program (no shell); its standard output and error, and its exit status.
+std::string run(const std::vector<std::string> &argv, int &status)
 {
-  std::string out;
-  FILE *p = popen((command + " 2>&1").c_str(), "r");
-  if (!p) {
-    status = -1;
-    return out;
-  }
-  char buffer[4096];
-  size_t n;
-  while ((n = fread(buffer, 1, sizeof(buffer), p)) > 0)
-    out.append(buffer, n);
-  const int rc = pclose(p);
-  status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-  return out;
+  sovs::ChildOptions limits;
+  limits.time_limit = limits.idle_limit = 600.;
+  const sovs::ChildResult r = sovs::runChild(argv, "", limits);
+  status = r.exit_status;
+  return r.out + r.err;
 }
 
-std::string makeRun(const std::string &scenario, const std::string &options, const std::string &dir)
+std::string makeRun(const std::string &scenario, const std::vector<std::string> &options, const std::string &dir)
 {
   vpIoTools::remove(dir);
+  std::vector<std::string> argv = {exe, "--scenario", scenario, "--controller", "SO", "--noise", "0"};
+  argv.insert(argv.end(), options.begin(), options.end());
+  for (const char *a : {"--no-plots", "--quiet", "--video", "--out"})
+    argv.push_back(a);
+  argv.push_back(dir);
   int status = 0;
-  const std::string out = shell(exe + " --scenario " + scenario + " --controller SO --noise 0 " + options +
-                                    " --no-plots --quiet --video --out " + dir,
-                                status);
+  const std::string out = run(argv, status);
   EXPECT_EQ(status, 0) << out;
   return out;
 }
@@ -61,11 +61,10 @@ std::string makeRun(const std::string &scenario, const std::string &options, con
 std::string probe(const std::string &mp4)
 {
   int status = 0;
-  const std::string out = shell("ffprobe -v error -select_streams v:0 -count_frames -show_entries "
-                                "stream=codec_name,width,height,nb_read_frames:format=duration -of "
-                                "default=noprint_wrappers=1 " +
-                                    mp4,
-                                status);
+  const std::string out =
+      run({"ffprobe", "-v", "error", "-select_streams", "v:0", "-count_frames", "-show_entries",
+           "stream=codec_name,width,height,nb_read_frames:format=duration", "-of", "default=noprint_wrappers=1", mp4},
+          status);
   EXPECT_EQ(status, 0) << out;
   return out;
 }
@@ -82,13 +81,15 @@ double field(const std::string &probed, const std::string &key)
 std::vector<std::vector<unsigned char>> decode(const std::string &mp4)
 {
   std::vector<std::vector<unsigned char>> frames;
-  FILE *p = popen(("ffmpeg -v error -i " + mp4 + " -f rawvideo -pix_fmt gray -").c_str(), "r");
-  if (!p)
-    return frames;
-  std::vector<unsigned char> frame(width * height);
-  while (fread(frame.data(), 1, frame.size(), p) == frame.size())
-    frames.push_back(frame);
-  pclose(p);
+  sovs::ChildOptions limits;
+  limits.time_limit = limits.idle_limit = 600.;
+  const sovs::ChildResult r =
+      sovs::runChild({"ffmpeg", "-v", "error", "-i", mp4, "-f", "rawvideo", "-pix_fmt", "gray", "-"}, "", limits);
+  EXPECT_TRUE(r.ok()) << r.describe() << ": " << r.err;
+  const size_t frame = static_cast<size_t>(width) * height;
+  for (size_t at = 0; at + frame <= r.out.size(); at += frame)
+    frames.emplace_back(r.out.begin() + static_cast<std::ptrdiff_t>(at),
+                        r.out.begin() + static_cast<std::ptrdiff_t>(at + frame));
   return frames;
 }
 
@@ -113,13 +114,55 @@ template <typename F> void rewrite(const std::string &from, const std::string &t
     out << filter(i, line) << "\n";
 }
 
+// Runs f, which must throw a vpException of the code given whose message contains the text given.
+template <typename F> void expectError(F f, int code, const std::string &text)
+{
+  try {
+    f();
+    ADD_FAILURE() << "no error, expected one with '" << text << "'";
+  } catch (const vpException &e) {
+    EXPECT_EQ(e.getCode(), code) << e.getMessage();
+    EXPECT_NE(std::string(e.getMessage()).find(text), std::string::npos) << e.getMessage();
+  }
+}
+
+unsigned int writeVideo(const std::string &csv, const std::string &mp4, const study::VideoOptions &options)
+{
+  std::atomic<bool> stop{false};
+  return study::writeVideo("fixed-L1", csv, mp4, options, stop);
+}
+
+// A CSV of a header and rows given as text.
+std::string writeCsv(const std::string &path, const std::string &text)
+{
+  std::ofstream(path) << text;
+  return path;
+}
+
+// An ffmpeg of the test, first in the PATH while it lives: a shell script with the body given.
+class FakeFfmpeg
+{
+public:
+  FakeFfmpeg(const std::string &dir, const std::string &body) : old_path(std::getenv("PATH"))
+  {
+    vpIoTools::makeDirectory(dir);
+    std::ofstream(dir + "/ffmpeg") << "#!/bin/sh\n" << body << "\n";
+    chmod((dir + "/ffmpeg").c_str(), 0755);
+    setenv("PATH", (dir + ":" + old_path).c_str(), 1);
+  }
+  ~FakeFfmpeg() { setenv("PATH", old_path.c_str(), 1); }
+
+private:
+  std::string old_path;
+};
+
 class RunVideo : public ::testing::Test
 {
 protected:
   static void SetUpTestSuite()
   {
     // SO-PBVS from Table I: t_conv 1.7 s; at 4 s the error is 1e-5 of its start (critically damped, kp 11.56).
-    makeRun("fixed-L1", "--duration 4", work + "/fixed");
+    makeRun("fixed-L1", {"--duration", "4"}, work + "/fixed");
   }
   const std::string csv = work + "/fixed/" + fixed_run + ".csv", mp4 = work + "/fixed/" + fixed_run + ".mp4";
 };
@@ -135,7 +178,6 @@ TEST_F(RunVideo, FfprobeReportsFramesSizeAndDuration)
   // 0 to 4 s at 25 frames per second, both ends: 101 frames of 40 ms.
   EXPECT_EQ(field(p, "nb_read_frames"), 101.) << p;
   EXPECT_NEAR(field(p, "duration"), 4.04, 1e-3) << p;
-  EXPECT_FALSE(vpIoTools::checkFilename(mp4 + ".ffmpeg.log")) << "ffmpeg's log is removed after a success";
 }
 
 TEST_F(RunVideo, TheArmMovesThenSettles)
@@ -173,7 +215,7 @@ TEST_F(RunVideo, OneFrameAsAnImage)
 
 TEST(RunVideoSectionIV, TheCameraViewShowsTheRenderedTag)
 {
-  makeRun("real-L1", "--edot fd --duration 2", work + "/real");
+  makeRun("real-L1", {"--edot", "fd", "--duration", "2"}, work + "/real");
   const std::string mp4 = work + "/real/" + real_run + ".mp4";
   EXPECT_EQ(field(probe(mp4), "nb_read_frames"), 51.);
   const std::vector<std::vector<unsigned char>> frames = decode(mp4);
@@ -247,21 +289,144 @@ TEST_F(RunVideo, ClearErrors)
   std::ofstream(cut, std::ios::app) << "4.01,0.1,0.2";
   EXPECT_EQ(study::RunLog(cut).rows(), full.rows());
 
-  // ffmpeg refusing the output: its own message comes back.
-  try {
-    std::atomic<bool> stop{false};
-    study::writeVideo("fixed-L1", good, dir + "/out.not-a-video-format", options, stop);
-    FAIL() << "ffmpeg's failure went unnoticed";
-  } catch (const vpException &e) {
-    EXPECT_EQ(e.getCode(), vpException::ioError);
-    EXPECT_NE(std::string(e.getMessage()).find("ffmpeg failed"), std::string::npos) << e.getMessage();
-  }
-
+  // A video is an MP4 file.
+  expectError([&]() { writeVideo(good, dir + "/out.not-a-video-format", options); }, vpException::badValue,
+              "'" + dir + "/out.not-a-video-format' is not a .mp4 file");
   // No ffmpeg in the PATH: --video says so before any run is made.
   int status = 0;
-  const std::string out = shell(
-      "env PATH=/nonexistent " + exe + " --scenario fixed-L1 --video --quiet --out " + dir + "/no-ffmpeg", status);
+  const std::string out = run(
+      {"env", "PATH=/nonexistent", exe, "--scenario", "fixed-L1", "--video", "--quiet", "--out", dir + "/no-ffmpeg"},
+      status);
   EXPECT_NE(status, 0);
   EXPECT_NE(out.find("ffmpeg program, which is not in the PATH"), std::string::npos) << out;
   EXPECT_FALSE(vpIoTools::checkDirectory(dir + "/no-ffmpeg"));
+}
+
+TEST_F(RunVideo, AnFfmpegThatMisbehavesIsAnError)
+{
+  const std::string dir = work + "/fake-ffmpeg", out = dir + "/video.mp4";
+  vpIoTools::remove(dir);
+  vpIoTools::makeDirectory(dir);
+  study::VideoOptions options;
+  options.model_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
+  {
+    // Its own words come back with its exit status.
+    FakeFfmpeg fake(dir + "/bin-fails", "cat > /dev/null; echo 'Unknown encoder libx264' >&2; exit 3");
+    expectError([&]() { writeVideo(csv, out, options); }, vpException::ioError,
+                "ffmpeg failed on '" + out + "' (exit status 3): Unknown encoder libx264");
+  }
+  {
+    // Exit status 0 and no video: the file is checked, not the status alone. What an earlier run left there does not
+    // count.
+    vpIoTools::copy(mp4, out);
+    FakeFfmpeg fake(dir + "/bin-writes-nothing", "cat > /dev/null; exit 0");
+    expectError([&]() { writeVideo(csv, out, options); }, vpException::ioError,
+                "ffmpeg ended with exit status 0 but wrote no complete video to '" + out + "'");
+  }
+  {
+    // Half a video: the boxes of the file do not cover it.
+    FakeFfmpeg fake(dir + "/bin-writes-half",
+                    "for a; do last=$a; done; cat > /dev/null; head -c 20000 '" + mp4 + "' > \"$last\"");
+    expectError([&]() { writeVideo(csv, out, options); }, vpException::ioError, "wrote no complete video");
+  }
+  {
+    // It never reads: the writer gives up at the time limit instead of hanging.
+    options.timeout = 0.5;
+    FakeFfmpeg fake(dir + "/bin-never-reads", "exec sleep 100");
+    expectError([&]() { writeVideo(csv, out, options); }, vpException::ioError,
+                "ffmpeg stopped taking the frames of '" + out + "' (it took none for the time limit)");
+  }
+}
+
+TEST_F(RunVideo, BadInputIsRefusedWithTheFileLineAndColumn)
+{
+  const std::string dir = work + "/bad-input";
+  vpIoTools::remove(dir);
+  vpIoTools::makeDirectory(dir);
+  study::VideoOptions options;
+  options.model_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
+
+  // Not finite where the video reads: refused with the line and the column. Elsewhere it does not matter.
+  std::ifstream in(csv);
+  std::string header, row1, row2;
+  std::getline(in, header);
+  std::getline(in, row1);
+  std::getline(in, row2);
+  std::vector<std::string> names;
+  {
+    std::stringstream ss(header);
+    std::string n;
+    while (std::getline(ss, n, ','))
+      names.push_back(n);
+  }
+  auto withValue = [&](const std::string &row, const std::string &column, const std::string &value) {
+    std::vector<std::string> f;
+    std::stringstream ss(row);
+    std::string x;
+    while (std::getline(ss, x, ','))
+      f.push_back(x);
+    f[static_cast<size_t>(std::find(names.begin(), names.end(), column) - names.begin())] = value;
+    std::string out;
+    for (const std::string &v : f)
+      out += (out.empty() ? "" : ",") + v;
+    return out;
+  };
+  for (const char *value : {"nan", "inf", "-inf"}) {
+    const std::string bad = writeCsv(dir + "/err_t-" + value + ".csv",
+                                     header + "\n" + row1 + "\n" + withValue(row2, "err_t", value) + "\n");
+    const study::RunLog log(bad);
+    expectError([&]() { study::FrameComposer composer("fixed-L1", log, options); }, vpException::badValue,
+                "'" + bad + "' line 3, column 'err_t': ");
+    expectError([&]() { study::FrameComposer composer("fixed-L1", log, options); }, vpException::badValue,
+                "is not finite");
+  }
+  const std::string unread =
+      writeCsv(dir + "/edot-nan.csv", header + "\n" + row1 + "\n" + withValue(row2, "edot0", "nan") + "\n");
+  const study::RunLog unread_log(unread);
+  EXPECT_NO_THROW(study::FrameComposer("fixed-L1", unread_log, options));
+
+  // Times 0 and 1e8, or 0 and 1e300: billions of frames, refused before any is made.
+  for (const char *t : {"1e8", "1e300"}) {
+    const std::string far = writeCsv(dir + "/far-" + std::string(t) + ".csv",
+                                     header + "\n" + row1 + "\n" + withValue(row2, "time", t) + "\n");
+    const study::RunLog log(far);
+    expectError([&]() { study::FrameComposer composer("fixed-L1", log, options); }, vpException::badValue,
+                "more than the 100000 a video may have");
+  }
+  // A time that does not follow, a repeated or nameless column.
+  expectError([&]() { study::RunLog(writeCsv(dir + "/back.csv", header + "\n" + row2 + "\n" + row1 + "\n")); },
+              vpException::badValue, "line 3: time 0 does not follow");
+  expectError([&]() { study::RunLog(writeCsv(dir + "/twice.csv", "time,x,x\n0,1,2\n")); }, vpException::badValue,
+              "column 'x' appears twice");
+  expectError([&]() { study::RunLog(writeCsv(dir + "/nameless.csv", "time,,x\n0,1,2\n")); }, vpException::badValue,
+              "column 2 has no name");
+
+  // Frames per second out of bounds.
+  const study::RunLog log(csv);
+  for (double fps : {1e12, 0., -1., std::nan("")}) {
+    options.fps = fps;
+    expectError([&]() { study::FrameComposer composer("fixed-L1", log, options); }, vpException::badValue,
+                "frames per second is out of bounds: 0.1 <= F <= 1000");
+  }
+  options.fps = 25.;
+
+  // One frame as an image: a time outside the run, another extension, a folder that is missing, a full disk.
+  for (double t : {-1., 1e9, -0.03, 4.03})
+    expectError([&]() { study::writeVideoFrame("fixed-L1", csv, t, dir + "/frame.png", options); },
+                vpException::badValue, "s is outside the run '" + csv + "' (0 to 4 s)");
+  EXPECT_NO_THROW(study::writeVideoFrame("fixed-L1", csv, 4.01, dir + "/last.png", options)) << "within half a frame";
+  expectError([&]() { study::writeVideoFrame("fixed-L1", csv, 1., dir + "/frame.tif", options); },
+              vpException::badValue, "'" + dir + "/frame.tif' is not a .png, .jpg or .jpeg file");
+  expectError([&]() { study::writeVideoFrame("fixed-L1", csv, 1., dir + "/missing/frame.png", options); },
+              vpException::ioError, "cannot write '" + dir + "/missing/frame.png' (No such file or directory)");
+  const std::string full = dir + "/full.png";
+  ASSERT_EQ(symlink("/dev/full", full.c_str()), 0);
+  expectError([&]() { study::writeVideoFrame("fixed-L1", csv, 1., full, options); }, vpException::ioError,
+              "cannot write '" + full + "' (No space left on device)");
+  // What is written is the frame: a PNG of 1280x720.
+  study::writeVideoFrame("fixed-L1", csv, 1., dir + "/frame.png", options);
+  vpImage<vpRGBa> I;
+  vpImageIo::read(I, dir + "/frame.png");
+  EXPECT_EQ(I.getWidth(), width);
+  EXPECT_EQ(I.getHeight(), height);
 }

@@ -2,15 +2,18 @@
 // A video frame is 1280x720: on the left (640x540) the Gen3 rendered by vpMujocoArmRenderer from the logged joint
 // positions, with the desired and current camera frames and the camera's path; on the right the run's name, the
 // time and the camera's view (640x360, the 1280x720 camera at half size); below (1280x180) the position error, the
-// rotation error and the torque norm up to the current time. Frames go to the ffmpeg program through a socket.
+// rotation error and the torque norm up to the current time. Frames go to the ffmpeg program through
+// sovs::ChildProcess.
 #include "video.h"
 
 #include <algorithm>
 #include <array>
 #include <cassert>
+#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -20,13 +23,11 @@
 #include <iostream>
 #include <limits>
 #include <memory>
-#include <signal.h>
-#include <spawn.h>
 #include <sstream>
-#include <sys/socket.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
+
+#include <opencv2/imgcodecs.hpp>
 
 #include <visp3/core/vpException.h>
 #include <visp3/core/vpFont.h>
@@ -35,13 +36,11 @@
 #include <visp3/core/vpIoTools.h>
 #include <visp3/core/vpMath.h>
 #include <visp3/core/vpMeterPixelConversion.h>
-#include <visp3/io/vpImageIo.h>
 #include <visp3/robot_mujoco/vpMujocoArmRenderer.h>
 #include <visp3/vision_sim/vpSimulatedTagCamera.h>
 
+#include "childProcess.h"
 #include "scenarios.h"
-
-extern char **environ;
 
 namespace study
 {
@@ -59,151 +58,156 @@ const vpColor current_color(60, 220, 90), desired_color(255, 70, 70), path_color
 const vpColor sight_color(150, 230, 160), label_box(20, 22, 28);
 const vpColor plot_colors[3] = {vpColor(255, 160, 40), vpColor(80, 200, 255), vpColor(220, 120, 255)};
 
-std::vector<std::string> splitFields(const std::string &line)
+bool endsWith(const std::string &s, const std::string &end)
 {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    out.push_back(item);
-  if (!line.empty() && line.back() == ',')
-    out.push_back("");
-  return out;
+  return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
 }
 
-//! Full path of an executable found in the PATH, empty if none.
-std::string findProgram(const std::string &name)
+std::string lowercase(std::string s)
 {
-  const char *path = std::getenv("PATH");
-  std::stringstream ss(path ? path : "");
-  std::string dir;
-  while (std::getline(ss, dir, ':')) {
-    const std::string candidate = (dir.empty() ? std::string(".") : dir) + "/" + name;
-    if (access(candidate.c_str(), X_OK) == 0)
-      return candidate;
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+// Before a program writes there: the folder exists and the file can be opened for writing (the reason otherwise).
+// The file is emptied, so that what was there before cannot pass for the program's output.
+void checkWritable(const std::string &path)
+{
+  const std::string dir = vpIoTools::getParent(path);
+  struct stat st;
+  if (!dir.empty() && !(stat(dir.c_str(), &st) == 0 && S_ISDIR(st.st_mode)))
+    throw vpException(vpException::ioError, "cannot write '%s': no folder '%s'", path.c_str(), dir.c_str());
+  const int fd = open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0)
+    throw vpException(vpException::ioError, "cannot write '%s' (%s)", path.c_str(), std::strerror(errno));
+  close(fd);
+}
+
+// Writes bytes to a file, checking the open, every write and the close.
+void writeFile(const std::string &path, const std::vector<unsigned char> &bytes)
+{
+  const int fd = open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0)
+    throw vpException(vpException::ioError, "cannot write '%s' (%s)", path.c_str(), std::strerror(errno));
+  size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR)
+      continue;
+    if (n <= 0) {
+      const int e = n < 0 ? errno : EIO;
+      close(fd);
+      throw vpException(vpException::ioError, "cannot write '%s' (%s)", path.c_str(), std::strerror(e));
+    }
+    done += static_cast<size_t>(n);
   }
-  return "";
-}
-
-std::string lastLines(const std::string &file, size_t n)
-{
-  std::ifstream f(file);
-  std::vector<std::string> lines;
-  std::string line;
-  while (std::getline(f, line))
-    if (!line.empty())
-      lines.push_back(line);
-  std::string out;
-  for (size_t i = lines.size() > n ? lines.size() - n : 0; i < lines.size(); ++i)
-    out += (out.empty() ? "" : " | ") + lines[i];
-  return out.empty() ? "(no message)" : out;
+  if (close(fd) != 0)
+    throw vpException(vpException::ioError, "cannot write '%s' (%s)", path.c_str(), std::strerror(errno));
 }
 
 /*
-  The ffmpeg program, encoding raw RGBA frames from its standard input into H.264. Its input is one end of a socket
-  pair rather than a pipe, so that a write after ffmpeg died fails with EPIPE instead of raising SIGPIPE in this
-  process. ffmpeg runs in its own process group: a Ctrl-C in the terminal stops the study, which then closes the
-  input, and ffmpeg finishes a valid file with the frames it had.
+  An MP4 file is a sequence of boxes, each starting with its size (32 bits, big-endian; 1 for a 64-bit size that
+  follows the type, 0 for "to the end of the file") and its type. A complete video has an ftyp box first, then moov
+  (the index) and mdat (the frames), and the boxes cover the file exactly: a file cut short by a full disk or a
+  killed encoder does not.
+*/
+bool completeMp4(const std::string &path)
+{
+  std::ifstream f(path, std::ios::binary);
+  if (!f.seekg(0, std::ios::end))
+    return false;
+  const std::streamoff size = f.tellg();
+  f.seekg(0);
+  std::streamoff at = 0;
+  bool ftyp = false, moov = false, mdat = false;
+  while (at < size) {
+    unsigned char h[16];
+    if (size - at < 8 || !f.seekg(at) || !f.read(reinterpret_cast<char *>(h), 8))
+      return false;
+    std::uint64_t box = (std::uint64_t(h[0]) << 24) | (std::uint64_t(h[1]) << 16) | (std::uint64_t(h[2]) << 8) | h[3];
+    const std::string type(reinterpret_cast<char *>(h) + 4, 4);
+    if (box == 1) {
+      if (size - at < 16 || !f.read(reinterpret_cast<char *>(h) + 8, 8))
+        return false;
+      box = 0;
+      for (int i = 8; i < 16; ++i)
+        box = (box << 8) | h[i];
+    } else if (box == 0) {
+      box = static_cast<std::uint64_t>(size - at);
+    }
+    if (box < 8 || box > static_cast<std::uint64_t>(size - at))
+      return false;
+    if (at == 0 && type != "ftyp")
+      return false;
+    ftyp |= type == "ftyp";
+    moov |= type == "moov";
+    mdat |= type == "mdat";
+    at += static_cast<std::streamoff>(box);
+  }
+  return ftyp && moov && mdat;
+}
+
+/*
+  The ffmpeg program, encoding raw RGBA frames from its standard input into H.264. sovs::ChildProcess starts it in its
+  own process group: a Ctrl-C in the terminal stops the study, which then closes the input, and ffmpeg finishes a
+  valid file with the frames it had (within the grace after the interruption; then it is stopped).
 */
 class FfmpegEncoder
 {
 public:
-  FfmpegEncoder(const std::string &mp4_path, unsigned int width, unsigned int height, double fps)
-      : mp4(mp4_path), log_path(mp4_path + ".ffmpeg.log"), frame_bytes(4 * static_cast<size_t>(width) * height)
+  FfmpegEncoder(const std::string &mp4_path, unsigned int width, unsigned int height, double fps, double timeout)
+      : mp4(mp4_path), frame_bytes(4 * static_cast<size_t>(width) * height)
   {
-    const std::string dir = vpIoTools::getParent(mp4);
-    if (!dir.empty() && !vpIoTools::checkDirectory(dir))
-      throw vpException(vpException::ioError, "cannot write '%s': no folder '%s'", mp4.c_str(), dir.c_str());
-    const std::string ffmpeg = findProgram("ffmpeg");
+    checkWritable(mp4);
+    const std::string ffmpeg = sovs::findProgram("ffmpeg");
     if (ffmpeg.empty())
       throw vpException(vpException::ioError,
                         "cannot write '%s': the ffmpeg program is not in the PATH (Debian: "
                         "apt-get install ffmpeg)",
                         mp4.c_str());
-    int fds[2];
-    if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0)
-      throw vpException(vpException::ioError, "cannot write '%s': socketpair: %s", mp4.c_str(), std::strerror(errno));
-    fd = fds[0];
     std::ostringstream size, rate;
     size << width << "x" << height;
     rate << std::setprecision(10) << fps;
-    const std::vector<std::string> args = {
-        ffmpeg,     "-hide_banner", "-loglevel",   "error",      "-y",         "-f",       "rawvideo",
-        "-pix_fmt", "rgba",         "-video_size", size.str(),   "-framerate", rate.str(), "-i",
-        "pipe:0",   "-c:v",         "libx264",     "-preset",    "veryfast",   "-crf",     "20",
-        "-pix_fmt", "yuv420p",      "-movflags",   "+faststart", mp4};
-    std::vector<char *> argv;
-    for (const std::string &a : args)
-      argv.push_back(const_cast<char *>(a.c_str()));
-    argv.push_back(nullptr);
-
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, fds[1], STDIN_FILENO);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawnattr_t attributes;
-    posix_spawnattr_init(&attributes);
-    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
-    posix_spawnattr_setpgroup(&attributes, 0);
-    const int rc = posix_spawn(&pid, ffmpeg.c_str(), &actions, &attributes, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    posix_spawnattr_destroy(&attributes);
-    close(fds[1]);
-    if (rc != 0) {
-      close(fd);
-      throw vpException(vpException::ioError, "cannot start %s: %s", ffmpeg.c_str(), std::strerror(rc));
-    }
-  }
-
-  ~FfmpegEncoder()
-  {
-    if (pid > 0) {
-      close(fd);
-      int status = 0;
-      waitpid(pid, &status, 0);
-    }
+    sovs::ChildOptions limits;
+    limits.time_limit = std::numeric_limits<double>::infinity(); // a long run makes a long video
+    limits.idle_limit = timeout;
+    limits.interrupt_grace = 10.; // time enough to finish the file
+    limits.capture_stdout = false;
+    child.reset(new sovs::ChildProcess(
+        {ffmpeg,     "-hide_banner", "-loglevel",   "error",      "-y",         "-f",       "rawvideo",
+         "-pix_fmt", "rgba",         "-video_size", size.str(),   "-framerate", rate.str(), "-i",
+         "pipe:0",   "-c:v",         "libx264",     "-preset",    "veryfast",   "-crf",     "20",
+         "-pix_fmt", "yuv420p",      "-movflags",   "+faststart", "-f",         "mp4",      mp4},
+        limits));
   }
 
   void write(const vpImage<vpRGBa> &frame)
   {
     assert(frame.getSize() * 4 == frame_bytes);
-    const char *data = reinterpret_cast<const char *>(frame.bitmap);
-    size_t sent = 0;
-    while (sent < frame_bytes) {
-      const ssize_t n = send(fd, data + sent, frame_bytes - sent, MSG_NOSIGNAL);
-      if (n < 0 && errno == EINTR)
-        continue;
-      if (n <= 0) {
-        finish();
-        throw vpException(vpException::ioError, "ffmpeg stopped reading frames for '%s'", mp4.c_str());
-      }
-      sent += static_cast<size_t>(n);
+    if (!child->write(reinterpret_cast<const char *>(frame.bitmap), frame_bytes)) {
+      const sovs::ChildResult r = child->finish();
+      throw vpException(vpException::ioError, "ffmpeg stopped taking the frames of '%s' (%s): %s", mp4.c_str(),
+                        r.timed_out ? "it took none for the time limit" : r.describe().c_str(),
+                        r.lastErrorLines().c_str());
     }
   }
 
   //! Closes the input, waits for ffmpeg to finish the file; throws with ffmpeg's own words if it failed.
   void finish()
   {
-    if (pid <= 0)
-      return;
-    close(fd);
-    int status = 0;
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
-    pid = -1;
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-      throw vpException(vpException::ioError, "ffmpeg failed on '%s' (%s %d): %s", mp4.c_str(),
-                        WIFEXITED(status) ? "exit status" : "signal",
-                        WIFEXITED(status) ? WEXITSTATUS(status) : WTERMSIG(status), lastLines(log_path, 3).c_str());
-    std::remove(log_path.c_str());
+    const sovs::ChildResult r = child->finish();
+    if (!r.ok())
+      throw vpException(vpException::ioError, "ffmpeg failed on '%s' (%s): %s", mp4.c_str(), r.describe().c_str(),
+                        r.lastErrorLines().c_str());
+    if (!completeMp4(mp4))
+      throw vpException(vpException::ioError, "ffmpeg ended with exit status 0 but wrote no complete video to '%s'",
+                        mp4.c_str());
   }
 
 private:
-  std::string mp4, log_path;
+  std::string mp4;
   size_t frame_bytes;
-  int fd = -1;
-  pid_t pid = -1;
+  std::unique_ptr<sovs::ChildProcess> child;
 };
 
 // Liang-Barsky: the part of the segment inside the rectangle; false when none is, or a point is not finite.
@@ -326,8 +330,7 @@ public:
         renderer(options.model_file, arm_width, arm_height), title_font(makeFont(22)), font(makeFont(16)),
         small_font(makeFont(14))
   {
-    if (!(fps > 0.) || !std::isfinite(fps))
-      throw vpException(vpException::badValue, "video: frames per second must be > 0, got %g", fps);
+    const unsigned int n = videoFrameCount(log, fps);
     const std::vector<double> &time = log.column("time");
     for (unsigned int j = 0; j < renderer.nq(); ++j) {
       const std::string name = "q" + std::to_string(j);
@@ -350,8 +353,7 @@ public:
       log.column(corner_v[i]);
     }
 
-    const double t0 = time.front(), duration = time.back() - time.front();
-    const unsigned int n = static_cast<unsigned int>(std::floor(duration * fps + 1e-6)) + 1;
+    const double t0 = time.front();
     for (unsigned int k = 0; k < n; ++k)
       frame_rows.push_back(log.rowAt(t0 + k / fps));
     t_end = time.back();
@@ -594,7 +596,7 @@ private:
              const vpColor &color, int side) const
   {
     vpImagePoint ip;
-    if (!renderer.project(b_p, ip))
+    if (!renderer.project(b_p, ip) || !std::isfinite(ip.get_u()) || !std::isfinite(ip.get_v()))
       return;
     const vpImagePoint size = font->getMeasure(text);
     const double u = std::min(std::max(ip.get_u() + 14, r.left + 4), r.right - size.get_j() - 4);
@@ -672,69 +674,6 @@ private:
   vpImage<unsigned char> tag_image;
 };
 
-RunLog::RunLog(const std::string &csv_path) : file(csv_path), n_rows(0)
-{
-  std::ifstream f(csv_path);
-  if (!f)
-    throw vpException(vpException::ioError, "cannot read the time series '%s'", csv_path.c_str());
-  std::string line;
-  if (!std::getline(f, line) || line.empty())
-    throw vpException(vpException::badValue, "'%s' has no header line", csv_path.c_str());
-  const std::vector<std::string> names = splitFields(line);
-  for (size_t i = 0; i < names.size(); ++i)
-    index[names[i]] = i;
-  values.assign(names.size(), std::vector<double>());
-
-  std::vector<std::string> lines;
-  while (std::getline(f, line))
-    if (!line.empty())
-      lines.push_back(line);
-  for (size_t l = 0; l < lines.size(); ++l) {
-    const std::vector<std::string> fields = splitFields(lines[l]);
-    if (fields.size() != names.size()) {
-      if (l + 1 == lines.size() && fields.size() < names.size())
-        break; // the run was stopped while this line was written
-      throw vpException(vpException::badValue, "'%s' line %zu has %zu fields, the header %zu", csv_path.c_str(), l + 2,
-                        fields.size(), names.size());
-    }
-    for (size_t c = 0; c < fields.size(); ++c) {
-      char *end = nullptr;
-      const double x = std::strtod(fields[c].c_str(), &end);
-      if (fields[c].empty() || *end != '\0')
-        throw vpException(vpException::badValue, "'%s' line %zu, column '%s': '%s' is not a number", csv_path.c_str(),
-                          l + 2, names[c].c_str(), fields[c].c_str());
-      values[c].push_back(x);
-    }
-    ++n_rows;
-  }
-  if (n_rows == 0)
-    throw vpException(vpException::badValue, "'%s' has no rows", csv_path.c_str());
-  const std::vector<double> &time = column("time");
-  for (size_t i = 1; i < n_rows; ++i)
-    if (!(time[i] > time[i - 1]))
-      throw vpException(vpException::badValue, "'%s' line %zu: time %g does not follow %g", csv_path.c_str(), i + 2,
-                        time[i], time[i - 1]);
-}
-
-const std::vector<double> &RunLog::column(const std::string &name) const
-{
-  const auto it = index.find(name);
-  if (it == index.end())
-    throw vpException(vpException::badValue, "'%s' has no column '%s'", file.c_str(), name.c_str());
-  return values[it->second];
-}
-
-size_t RunLog::rowAt(double t) const
-{
-  const std::vector<double> &time = column("time");
-  const size_t i = static_cast<size_t>(std::lower_bound(time.begin(), time.end(), t) - time.begin());
-  if (i == 0)
-    return 0;
-  if (i == time.size())
-    return time.size() - 1;
-  return t - time[i - 1] <= time[i] - t ? i - 1 : i;
-}
-
 FrameComposer::FrameComposer(const std::string &scenario, const RunLog &log, const VideoOptions &options)
     : impl(new Impl(scenario, log, options))
 {
@@ -761,7 +700,7 @@ void FrameComposer::compose(unsigned int k, vpImage<vpRGBa> &frame)
 
 void checkVideoSupport()
 {
-  if (findProgram("ffmpeg").empty())
+  if (sovs::findProgram("ffmpeg").empty())
     throw vpException(vpException::fatalError,
                       "videos need the ffmpeg program, which is not in the PATH (Debian: apt-get install ffmpeg)");
 }
@@ -769,9 +708,11 @@ void checkVideoSupport()
 unsigned int writeVideo(const std::string &scenario, const std::string &csv_path, const std::string &mp4_path,
                         const VideoOptions &options, const std::atomic<bool> &stop)
 {
+  if (!endsWith(lowercase(mp4_path), ".mp4"))
+    throw vpException(vpException::badValue, "writeVideo: '%s' is not a .mp4 file", mp4_path.c_str());
   const RunLog log(csv_path);
   FrameComposer composer(scenario, log, options);
-  FfmpegEncoder encoder(mp4_path, frame_width, frame_height, options.fps);
+  FfmpegEncoder encoder(mp4_path, frame_width, frame_height, options.fps, options.timeout);
   vpImage<vpRGBa> F;
   unsigned int k = 0;
   for (; k < composer.frames() && (k == 0 || !stop); ++k) { // at least one frame: a valid file
@@ -785,11 +726,26 @@ unsigned int writeVideo(const std::string &scenario, const std::string &csv_path
 void writeVideoFrame(const std::string &scenario, const std::string &csv_path, double t, const std::string &image_path,
                      const VideoOptions &options)
 {
+  const std::string name = lowercase(image_path);
+  const bool png = endsWith(name, ".png");
+  if (!png && !endsWith(name, ".jpg") && !endsWith(name, ".jpeg"))
+    throw vpException(vpException::badValue, "writeVideoFrame: '%s' is not a .png, .jpg or .jpeg file",
+                      image_path.c_str());
   const RunLog log(csv_path);
   FrameComposer composer(scenario, log, options);
+  const std::vector<double> &time = log.column("time");
+  const double half_frame = 0.5 / options.fps;
+  if (!(t >= time.front() - half_frame && t <= time.back() + half_frame))
+    throw vpException(vpException::badValue, "writeVideoFrame: time %g s is outside the run '%s' (%g to %g s)", t,
+                      csv_path.c_str(), time.front(), time.back());
   vpImage<vpRGBa> F;
   composer.compose(composer.frameAt(t), F);
-  vpImageIo::write(F, image_path);
+  cv::Mat image;
+  vpImageConvert::convert(F, image);
+  std::vector<unsigned char> bytes;
+  if (!cv::imencode(png ? ".png" : ".jpg", image, bytes))
+    throw vpException(vpException::ioError, "cannot encode the frame for '%s'", image_path.c_str());
+  writeFile(image_path, bytes);
 }
 
 void writeRunVideo(const RunSpec &spec, const Options &options, const std::atomic<bool> &stop)

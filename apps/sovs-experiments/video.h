@@ -5,7 +5,6 @@
 #define sovs_video_h
 
 #include <atomic>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -13,44 +12,16 @@
 #include <visp3/core/vpImage.h>
 #include <visp3/core/vpRGBa.h>
 
+#include "runLog.h"
 #include "study.h"
 
 namespace study
 {
-//! A run's time series (DIR/<run>.csv), its columns found by their header names.
-class RunLog
-{
-public:
-  /*!
-    Reads the file. A last line cut short (a run interrupted while writing it) is left out.
-    \exception vpException::ioError : The file cannot be read.
-    \exception vpException::badValue : No header, no row, a row with the wrong number of fields or a field that is
-    not a number; the message gives the line and the column.
-  */
-  explicit RunLog(const std::string &csv_path);
-
-  size_t rows() const { return n_rows; }
-  bool has(const std::string &column) const { return index.count(column) > 0; }
-  /*!
-    The values of a column, one per row.
-    \exception vpException::badValue : No such column; the message names it and the file.
-  */
-  const std::vector<double> &column(const std::string &name) const;
-  //! The row whose time is nearest to \e t (s).
-  size_t rowAt(double t) const;
-  const std::string &path() const { return file; }
-
-private:
-  std::string file;
-  std::map<std::string, size_t> index;
-  std::vector<std::vector<double>> values;
-  size_t n_rows;
-};
-
 //! How a video is made.
 struct VideoOptions {
-  double fps = 25.;       //!< in [1/s]: frames per second of simulated time
+  double fps = 25.;       //!< in [1/s]: frames per second of simulated time, min_video_fps to max_video_fps
   std::string model_file; //!< MJCF of the arm
+  double timeout = 60.;   //!< in [s]: the longest ffmpeg may take to accept a frame or to finish the file
 };
 
 /*!
@@ -67,7 +38,9 @@ public:
   /*!
     \param scenario [in] : The run's scenario (makeScene()).
     \param log [in] : The run's time series; it must outlive the composer.
-    \exception vpException::badValue : A column the frames need is missing (the message names it), or fps <= 0.
+    \exception vpException::badValue : A column the frames need is missing or holds a value that is not finite (the
+    message names it), the frames per second are out of bounds or the run would make more than max_video_frames
+    frames (videoFrameCount()).
     \exception vpException : The arm renderer cannot start (no EGL display, unreadable model).
   */
   FrameComposer(const std::string &scenario, const RunLog &log, const VideoOptions &options);
@@ -93,16 +66,28 @@ private:
 void checkVideoSupport();
 
 /*!
-  Writes the video of a run, the frames of FrameComposer in H.264 (by the ffmpeg program), at \e options.fps. When
-  \e stop becomes true the frames written so far stay a valid, shorter video.
+  Writes the video of a run, the frames of FrameComposer in H.264 (by the ffmpeg program, started by
+  sovs::ChildProcess), at \e options.fps. When \e stop becomes true the frames written so far stay a valid, shorter
+  video. The file written is checked: an MP4 whose boxes do not cover it exactly, or no file, is an error.
   \param scenario [in] : The run's scenario (makeScene()).
+  \param mp4_path [in] : The video, a .mp4 file.
   \return The number of frames written.
-  \exception vpException : Missing column, unreadable file, ffmpeg missing or failing; the message says which.
+  \exception vpException::badValue : A path that does not end in .mp4; as FrameComposer.
+  \exception vpException::ioError : An unreadable CSV, a folder that is missing or cannot be written, ffmpeg missing,
+  failing, taking no frame or not ending within \e options.timeout, or stopped after an interruption
+  (sovs::interruptChildren()), or a video not written; the message names the file and gives ffmpeg's own words.
 */
 unsigned int writeVideo(const std::string &scenario, const std::string &csv_path, const std::string &mp4_path,
                         const VideoOptions &options, const std::atomic<bool> &stop);
 
-//! The frame of the video at time \e t (s), written as an image file (PNG by its extension).
+/*!
+  The frame of the video at time \e t (s), written as an image file, PNG or JPEG by its extension (.png, .jpg,
+  .jpeg). The write and the close of the file are checked.
+  \exception vpException::badValue : \e t outside the run (from its first time to its last, within half a frame), or
+  another extension; as FrameComposer.
+  \exception vpException::ioError : The image cannot be written (a missing or read-only folder, a full disk); the
+  message names the file and the reason.
+*/
 void writeVideoFrame(const std::string &scenario, const std::string &csv_path, double t, const std::string &image_path,
                      const VideoOptions &options);
 

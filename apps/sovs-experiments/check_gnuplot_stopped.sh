@@ -1,0 +1,37 @@
+#!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
+# SIGTERM to the study while it waits for a gnuplot that never ends stops that gnuplot too, and the study says so
+# with a failure exit status.
+# Usage: check_gnuplot_stopped.sh <sovs-experiments> <work dir>
+set -u
+exe=$1 dir=$2
+fail() {
+  echo "FAIL: $*"
+  exit 1
+}
+rm -rf "$dir"
+mkdir -p "$dir/bin"
+printf '#!/bin/sh\necho $$ >>"%s/gnuplot.pid"\nexec sleep 1000\n' "$dir" >"$dir/bin/gnuplot"
+chmod +x "$dir/bin/gnuplot"
+PATH="$dir/bin:$PATH" "$exe" --scenario fixed-L1 --controller SO --edot Lv --noise 0 --duration 0.5 --quiet \
+  --out "$dir/out" 2>"$dir/study.err" &
+pid=$!
+waited=0
+until [ -s "$dir/gnuplot.pid" ]; do
+  [ $waited -lt 600 ] || { kill $pid; fail "gnuplot was not started within 60 s"; }
+  sleep 0.1
+  waited=$((waited + 1))
+done
+kill -s TERM $pid
+wait $pid
+rc=$?
+[ $rc -ne 0 ] || fail "exit status 0 after SIGTERM"
+grep -q "gnuplot failed to write .*stopped after an interruption" "$dir/study.err" ||
+  fail "no message: $(cat "$dir/study.err")"
+for child in $(cat "$dir/gnuplot.pid"); do
+  if kill -0 "$child" 2>/dev/null && ! grep -q '^State:.*Z' "/proc/$child/status" 2>/dev/null; then
+    kill "$child"
+    fail "gnuplot ($child) is still running"
+  fi
+done
+echo "SIGTERM: exit status $rc, every gnuplot stopped: $(cat "$dir/study.err")"
