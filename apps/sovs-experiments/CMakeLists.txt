@@ -62,6 +62,7 @@ if(SOVS_HAVE_ARM_RENDERER)
     sovs_video_refuses(model "--model '/nonexistent.xml' is not a readable file" --model /nonexistent.xml ${video_csv})
     sovs_video_refuses(unknown-option "unknown option '--bogus'" --bogus ${video_csv})
     sovs_video_refuses(no-run "no run given" --fps 25)
+    sovs_video_refuses(folder "cannot read the time series '${video_dir}': it is a folder" ${video_dir})
     sovs_video_refuses(frame-before "time -1 s is outside the run '${video_csv}' (0 to 1 s)" NO_FILE ${video_dir}/f.png
                        --frame -1 ${video_dir}/f.png ${video_csv})
     sovs_video_refuses(frame-after "time 1e+09 s is outside the run '${video_csv}' (0 to 1 s)" NO_FILE ${video_dir}/f.png

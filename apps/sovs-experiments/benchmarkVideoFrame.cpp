@@ -25,8 +25,8 @@ std::string makeRun(const std::string &scenario, const std::string &id)
     sovs::ChildOptions limits;
     limits.time_limit = limits.idle_limit = 600.;
     const sovs::ChildResult r =
-        sovs::runChild({SOVS_EXPERIMENTS_EXE, "--scenario", scenario, "--controller", "SO", "--edot", "fd,Lv", "--noise",
-                        "0", "--duration", "10", "--no-plots", "--quiet", "--out", dir},
+        sovs::runChild({SOVS_EXPERIMENTS_EXE, "--scenario", scenario, "--controller", "SO", "--edot", "fd,Lv",
+                        "--noise", "0", "--duration", "10", "--no-plots", "--quiet", "--out", dir},
                        "", limits);
     if (!r.ok() || !vpIoTools::checkFilename(csv))
       return "";

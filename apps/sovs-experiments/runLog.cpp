@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <sys/stat.h>
 
 #include <visp3/core/vpException.h>
 
@@ -28,6 +29,9 @@ std::vector<std::string> splitFields(const std::string &line)
 
 RunLog::RunLog(const std::string &csv_path) : file(csv_path), n_rows(0)
 {
+  struct stat st;
+  if (stat(csv_path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+    throw vpException(vpException::ioError, "cannot read the time series '%s': it is a folder", csv_path.c_str());
   std::ifstream f(csv_path);
   if (!f)
     throw vpException(vpException::ioError, "cannot read the time series '%s'", csv_path.c_str());
@@ -99,6 +103,14 @@ const std::vector<double> &RunLog::column(const std::string &name) const
     throw vpException(vpException::badValue, "'%s' line %zu, column '%s': %g is not finite", file.c_str(), line,
                       name.c_str(), values[it->second][line - 2]);
   return values[it->second];
+}
+
+std::vector<std::string> RunLog::columnNames() const
+{
+  std::vector<std::string> names(index.size());
+  for (const auto &c : index)
+    names[c.second] = c.first;
+  return names;
 }
 
 size_t RunLog::rowAt(double t) const

@@ -35,6 +35,8 @@ public:
     names the file, the column and the first such line.
   */
   const std::vector<double> &column(const std::string &name) const;
+  //! The names of the columns, in the order of the header.
+  std::vector<std::string> columnNames() const;
   //! The row whose time is nearest to \e t (s).
   size_t rowAt(double t) const;
   const std::string &path() const { return file; }

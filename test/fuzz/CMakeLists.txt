@@ -26,6 +26,10 @@ sovs_add_fuzzer(fuzzTagPoseEstimator LIBS visp_tag_pose)
 if(TARGET sovs-experiments-options)
   sovs_add_fuzzer(fuzzExperimentOptions LIBS sovs-experiments-options)
 endif()
+# The CSV reader of sovs-video.
+if(TARGET sovs-run-log)
+  sovs_add_fuzzer(fuzzRunLog LIBS sovs-run-log)
+endif()
 
 if(SOVS_FUZZ AND BUILD_VISION_SIM)
   # Writes the seed corpus committed in corpus/ (rerun it when an input layout changes).

@@ -355,6 +355,36 @@ void optionSeeds(const std::string &dir)
   };
   saveCommandLines(dir, "command-line-", lines);
 }
+// fuzzRunLog: the text of a run's CSV time series, as sovs-experiments writes it (here with a few of its columns).
+std::string runCsv(const std::vector<std::string> &times, const std::string &err_t = "0.01")
+{
+  std::string csv = "time,q0,q1,x,y,z,err_t,err_r,px_u0,px_v0,tau_norm\n";
+  for (size_t i = 0; i < times.size(); ++i)
+    csv += times[i] + ",0.1,-0.2,0.3,0.4,0.5," + (i == 1 ? err_t : std::string("0.01")) + ",2.5,640.5,360.25,3\n";
+  return csv;
+}
+
+void runLogSeeds(const std::string &dir)
+{
+  save(dir, "run-five-rows", runCsv({"0", "0.001", "0.002", "0.003", "0.004"}));
+  save(dir, "run-cut-short", runCsv({"0", "0.02", "0.04"}) + "0.06,0.1,-0.2");
+  save(dir, "run-one-row", runCsv({"1.5"}));
+}
+
+// Each case of issue 17 on the CSV reader: a time span of billions of frames, a value that is not finite, a time
+// that goes back, repeated and nameless columns.
+void runLogRegressions(const std::string &dir)
+{
+  save(dir, "issue-17-times-0-1e8", runCsv({"0", "1e8"}));
+  save(dir, "issue-17-times-0-1e300", runCsv({"0", "1e300"}));
+  save(dir, "issue-17-times-huge-span", runCsv({"-1.7e308", "1.7e308"}));
+  save(dir, "issue-17-err_t-nan", runCsv({"0", "0.04", "0.08"}, "nan"));
+  save(dir, "issue-17-err_t-inf", runCsv({"0", "0.04", "0.08"}, "-inf"));
+  save(dir, "issue-17-time-back", runCsv({"0", "0.04", "0.02"}));
+  save(dir, "issue-17-time-nan", runCsv({"0", "nan"}));
+  save(dir, "issue-17-repeated-column", "time,x,x\n0,1,2\n");
+  save(dir, "issue-17-nameless-column", "time,,x\n0,1,2\n");
+}
 } // namespace
 
 int main(int argc, char **argv)
@@ -371,6 +401,8 @@ int main(int argc, char **argv)
     servoRegressions(regressions + "/fuzzServoSecondOrder");
     tagRegressions(regressions + "/fuzzTagPoseEstimator");
     optionRegressions(regressions + "/fuzzExperimentOptions");
+    runLogSeeds(corpus + "/fuzzRunLog");
+    runLogRegressions(regressions + "/fuzzRunLog");
   } catch (const vpException &e) {
     std::cerr << "makeSeedCorpus: " << e.getMessage() << std::endl;
     return EXIT_FAILURE;
