@@ -86,9 +86,10 @@ if(SOVS_HAVE_ARM_RENDERER)
                        PATH ${video_dir}/bin-writes-nothing ${video_csv})
     sovs_video_refuses(ffmpeg-never-reads "ffmpeg stopped taking the frames of '${video_dir}/run/fixed-L1_SO_L1_Lv_noise0_seed1.mp4' (it took none for the time limit)"
                        PATH ${video_dir}/bin-never-reads --timeout 1 ${video_csv})
-    # SIGTERM stops sovs-video and its ffmpeg; a read-only folder is named as such.
+    # SIGTERM stops sovs-video and its ffmpeg, and sovs-experiments --video with its; a read-only folder is named as
+    # such; an ffmpeg that writes nothing fails the study.
     add_test(NAME sovs-video-children COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_video_children.sh
-                                              $<TARGET_FILE:sovs-video> ${video_dir})
+                                              $<TARGET_FILE:sovs-video> $<TARGET_FILE:sovs-experiments> ${video_dir})
     set_tests_properties(sovs-video-children PROPERTIES LABELS app FIXTURES_REQUIRED video-inputs TIMEOUT 120
                          FAIL_REGULAR_EXPRESSION "FAIL")
     set_tests_properties(sovs-video-refuses-ffmpeg-never-reads sovs-video-refuses-ffmpeg-writes-nothing
