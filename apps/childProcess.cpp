@@ -139,6 +139,10 @@ ChildProcess::ChildProcess(const std::vector<std::string> &argv, const ChildOpti
   else
     posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_adddup2(&actions, err[1], STDERR_FILENO);
+#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 34))
+  // Nothing else of this process: files opened without close-on-exec (std::ofstream's) stay out of the child.
+  posix_spawn_file_actions_addclosefrom_np(&actions, STDERR_FILENO + 1);
+#endif
   posix_spawnattr_t attributes;
   posix_spawnattr_init(&attributes);
   // Its own process group: a Ctrl-C in the terminal reaches this process, which then stops the child.

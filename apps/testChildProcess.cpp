@@ -4,12 +4,16 @@
   never reads its input or floods its output, a missing program, arguments passed without a shell, an interruption,
   and what a stopped child leaves in its process group.
 */
+#include <algorithm>
 #include <cmath>
 #include <csignal>
 #include <cstdlib>
+#include <fcntl.h>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <sys/stat.h>
+#include <unistd.h>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -192,6 +196,26 @@ TEST(ChildProcess, TheWholeProcessGroupIsStopped)
   const long grandchild = std::atol(r.out.c_str());
   ASSERT_GT(grandchild, 0) << r.out;
   EXPECT_TRUE(ended(grandchild)) << "the child's own child " << grandchild << " is still running";
+}
+
+TEST(ChildProcess, TheChildGetsNoOtherDescriptor)
+{
+  // A file opened without close-on-exec, as std::ofstream opens it, at descriptor 100.
+  vpIoTools::makeDirectory(work);
+  const int fd = open((work + "/open-file").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(dup2(fd, 100), 100);
+  close(fd);
+  const sovs::ChildResult r = sovs::runChild({"ls", "/proc/self/fd"});
+  close(100);
+  EXPECT_TRUE(r.ok()) << r.describe();
+  std::istringstream listed(r.out);
+  std::string entry;
+  std::vector<std::string> fds;
+  while (listed >> entry)
+    fds.push_back(entry);
+  EXPECT_NE(std::find(fds.begin(), fds.end(), "2"), fds.end()) << r.out;
+  EXPECT_EQ(std::find(fds.begin(), fds.end(), "100"), fds.end()) << "descriptor 100 reached the child: " << r.out;
 }
 
 TEST(ChildProcess, BadLimitsAreRefused)
