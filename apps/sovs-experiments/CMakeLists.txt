@@ -248,7 +248,8 @@ if(BUILD_TESTS)
                    ${CMAKE_CURRENT_BINARY_DIR}/quoted-out)
   set_tests_properties(sovs-experiments-quoted-out PROPERTIES LABELS app TIMEOUT 300 FAIL_REGULAR_EXPRESSION "FAIL")
 
-  # SIGTERM while the figures are drawn stops every gnuplot, and the study says so.
+  # SIGTERM while the figures are drawn stops every gnuplot, and the study says so; a gnuplot that draws nothing is an
+  # error, whatever an earlier study left in the folder.
   add_test(NAME sovs-experiments-gnuplot-stopped
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_gnuplot_stopped.sh $<TARGET_FILE:sovs-experiments>
                    ${CMAKE_CURRENT_BINARY_DIR}/gnuplot-stopped)

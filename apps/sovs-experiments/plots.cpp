@@ -5,12 +5,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <future>
 #include <iterator>
 #include <map>
 #include <sstream>
+#include <unistd.h>
 
 #include <visp3/core/vpException.h>
 #include <visp3/core/vpIoTools.h>
@@ -150,12 +153,18 @@ void drawNow(const Options &opt, const std::string &file, unsigned long interrup
   limits.time_limit = limits.idle_limit = 300.; // a figure takes seconds
   limits.capture_stdout = false;
   limits.interruption_baseline = static_cast<long>(interruptions);
+  // A figure of an earlier study in the folder must not pass for this one; emptied, not removed, it stays what it was
+  // (a link stays a link).
+  if (truncate((base + ".png").c_str(), 0) != 0 && errno != ENOENT && errno != EINVAL)
+    throw vpException(vpException::ioError, "cannot write '%s.png' (%s)", base.c_str(), std::strerror(errno));
   const sovs::ChildResult r = sovs::runChild({"gnuplot"}, script, limits);
   if (!r.ok() || !completePng(base + ".png")) {
     std::ofstream log(base + ".log");
     log << r.err;
-    throw vpException(vpException::ioError, "gnuplot failed to write '%s.png' from '%s.gp' (%s: %s; see '%s.log')",
-                      base.c_str(), base.c_str(), r.describe().c_str(), r.lastErrorLines().c_str(), base.c_str());
+    const std::string why =
+        r.ok() ? "exit status 0, but the PNG is missing or incomplete" : r.describe() + ": " + r.lastErrorLines();
+    throw vpException(vpException::ioError, "gnuplot failed to write '%s.png' from '%s.gp' (%s; see '%s.log')",
+                      base.c_str(), base.c_str(), why.c_str(), base.c_str());
   }
   std::remove((base + ".log").c_str()); // from an earlier failure in the same folder
 }
