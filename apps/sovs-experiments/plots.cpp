@@ -3,9 +3,9 @@
 // torque norm, image-plane trajectories and 3D camera path (first column), error, camera velocity and acceleration
 // (second column). Drawn by gnuplot from the per-run CSV files.
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>

@@ -5,10 +5,10 @@
   a message and a failure exit status.
 */
 #include <algorithm>
-#include <cmath>
 #include <atomic>
-#include <cstdlib>
+#include <cmath>
 #include <cstddef>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <sstream>

@@ -3,8 +3,8 @@
 //! The video of a run of sovs-experiments already on disk, made from its CSV time series: the arm, the camera's view
 //! and the error strip, as sovs-experiments --video makes them after each run.
 #include <atomic>
-#include <csignal>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <iostream>
 #include <new>
