@@ -195,7 +195,14 @@ TEST(ChildProcess, TheWholeProcessGroupIsStopped)
   EXPECT_TRUE(r.timed_out);
   const long grandchild = std::atol(r.out.c_str());
   ASSERT_GT(grandchild, 0) << r.out;
-  EXPECT_TRUE(ended(grandchild)) << "the child's own child " << grandchild << " is still running";
+  // The signals are sent when finish() returns; the grandchild, which nobody here waits for, ends when the system
+  // gets to it.
+  bool gone = ended(grandchild);
+  for (int i = 0; i < 200 && !gone; ++i) {
+    usleep(50000);
+    gone = ended(grandchild);
+  }
+  EXPECT_TRUE(gone) << "the child's own child " << grandchild << " is still running 10 s after it was stopped";
 }
 
 TEST(ChildProcess, TheChildGetsNoOtherDescriptor)
