@@ -39,3 +39,8 @@ set_tests_properties(testSpdxLines PROPERTIES LABELS integration)
 # No source starts a program through a shell: no system(), no popen().
 add_test(NAME testNoShell COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_shell.cmake)
 set_tests_properties(testNoShell PROPERTIES LABELS integration)
+# The same check on a tree with two calls and three longer names that end the same way (std::system_error, ...).
+add_test(NAME testNoShellCatches
+         COMMAND ${CMAKE_COMMAND} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/no-shell-check
+                 -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/check_no_shell.cmake -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_shell_catches.cmake)
+set_tests_properties(testNoShellCatches PROPERTIES LABELS integration)
