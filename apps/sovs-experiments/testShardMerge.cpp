@@ -307,12 +307,12 @@ TEST_F(ShardMerge, RefusesImpossibleMetrics)
     size_t field;
     std::string value, expected;
   };
-  // Fields: 0 run, 1 file, 2 size, 3 hash, 4 t_conv, 5 err_t_final, ..., 21 lost_frames, 22 scaled_steps, 23 ok.
+  // Fields: 0 run, 1 file, 2 size, 3 hash, 4 t_conv, 5 err_t_final, ..., 22 lost_frames, 23 scaled_steps, 24 ok.
   const std::vector<Case> cases = {
-      {21, "1e300", "lost_frames of " + firstSeries() + " expects an integer, got '1e300'"},
-      {22, "-5", "scaled_steps of " + firstSeries() + " expects an integer, got '-5'"},
-      {21, "42", "lost_frames 42 is impossible (expected 0 to 41)"},
-      {22, "2002", "scaled_steps 2002 is impossible (expected 0 to 2001)"},
+      {22, "1e300", "lost_frames of " + firstSeries() + " expects an integer, got '1e300'"},
+      {23, "-5", "scaled_steps of " + firstSeries() + " expects an integer, got '-5'"},
+      {22, "42", "lost_frames 42 is impossible (expected 0 to 41)"},
+      {23, "2002", "scaled_steps 2002 is impossible (expected 0 to 2001)"},
       {4, "2.5", "t_conv 2.5 is impossible (expected -1 or 0 to"},
       {5, "-0.001", "err_t_final -0.001 is impossible"},
       {6, "181", "err_r_final 181 is impossible (expected 0 to 180"},
@@ -322,7 +322,7 @@ TEST_F(ShardMerge, RefusesImpossibleMetrics)
       {5, "", "err_t_final of " + firstSeries() + " '' is not a number"},
       {5, "1e400", "err_t_final of " + firstSeries() + " '1e400' is not a number"},
       {5, "0.001 ", "err_t_final of " + firstSeries() + " '0.001 ' is not a number"},
-      {23, "2", "ok of " + firstSeries() + " '2' is neither 0 nor 1"},
+      {24, "2", "ok of " + firstSeries() + " '2' is neither 0 nor 1"},
       {1, "../escape.csv", "'../escape.csv' is not the name of a file in the shard's folder"},
       {1, "fixed-L1_SO_L1_fd_noise0_seed1_so-kp4.csv", "records a run the study does not plan: fixed-L1_SO_L1_fd"},
       {2, "18446744073709551616", "the size of " + firstSeries() + " expects an integer"},

@@ -30,6 +30,10 @@ endif()
 if(TARGET sovs-experiments-merge)
   sovs_add_fuzzer(fuzzMergeShards LIBS sovs-experiments-merge)
 endif()
+# The CSV reader of sovs-video.
+if(TARGET sovs-run-log)
+  sovs_add_fuzzer(fuzzRunLog LIBS sovs-run-log)
+endif()
 
 if(SOVS_FUZZ AND BUILD_VISION_SIM)
   # Writes the seed corpus committed in corpus/ (rerun it when an input layout changes).

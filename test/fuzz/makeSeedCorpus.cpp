@@ -452,7 +452,7 @@ void mergeRegressions(const std::string &dir)
            {"--scenario", "fixed-L1", "--controller", "SO", "--edot", "Lv", "--noise", "0", "--sweep", "so-kp=4,8"},
            replace("setting\t", "arg\t--help\nsetting\t")));
   save(dir, "issue-17-gain-no-run-used", shardFolder(one_run, replace("setting\t", "arg\t--so-kp\narg\t5\nsetting\t")));
-  // lost_frames and scaled_steps are the 21st and 22nd fields of a run record.
+  // lost_frames and scaled_steps are the 22nd and 23rd fields of a run record.
   auto field = [](size_t k, const std::string &value) {
     return [=](std::string t) {
       size_t at = t.find("\nrun\t") + 1;
@@ -461,14 +461,44 @@ void mergeRegressions(const std::string &dir)
       return t.replace(at, t.find('\t', at) - at, value);
     };
   };
-  save(dir, "issue-17-lost-frames-1e300", shardFolder(one_run, field(21, "1e300")));
-  save(dir, "issue-17-scaled-steps-minus-5", shardFolder(one_run, field(22, "-5")));
+  save(dir, "issue-17-lost-frames-1e300", shardFolder(one_run, field(22, "1e300")));
+  save(dir, "issue-17-scaled-steps-minus-5", shardFolder(one_run, field(23, "-5")));
   std::string random = shardFolder(one_run);
   for (size_t k = random.rfind('\n', random.size() - 2) + 1; k < random.size(); ++k)
     random[k] = static_cast<char>(1 + (k * 2654435761u >> 11) % 255);
   save(dir, "issue-17-series-of-random-bytes", random);
 }
 #endif
+// fuzzRunLog: the text of a run's CSV time series, as sovs-experiments writes it (here with a few of its columns).
+std::string runCsv(const std::vector<std::string> &times, const std::string &err_t = "0.01")
+{
+  std::string csv = "time,q0,q1,x,y,z,err_t,err_r,px_u0,px_v0,tau_norm\n";
+  for (size_t i = 0; i < times.size(); ++i)
+    csv += times[i] + ",0.1,-0.2,0.3,0.4,0.5," + (i == 1 ? err_t : std::string("0.01")) + ",2.5,640.5,360.25,3\n";
+  return csv;
+}
+
+void runLogSeeds(const std::string &dir)
+{
+  save(dir, "run-five-rows", runCsv({"0", "0.001", "0.002", "0.003", "0.004"}));
+  save(dir, "run-cut-short", runCsv({"0", "0.02", "0.04"}) + "0.06,0.1,-0.2");
+  save(dir, "run-one-row", runCsv({"1.5"}));
+}
+
+// Each case of issue 17 on the CSV reader: a time span of billions of frames, a value that is not finite, a time
+// that goes back, repeated and nameless columns.
+void runLogRegressions(const std::string &dir)
+{
+  save(dir, "issue-17-times-0-1e8", runCsv({"0", "1e8"}));
+  save(dir, "issue-17-times-0-1e300", runCsv({"0", "1e300"}));
+  save(dir, "issue-17-times-huge-span", runCsv({"-1.7e308", "1.7e308"}));
+  save(dir, "issue-17-err_t-nan", runCsv({"0", "0.04", "0.08"}, "nan"));
+  save(dir, "issue-17-err_t-inf", runCsv({"0", "0.04", "0.08"}, "-inf"));
+  save(dir, "issue-17-time-back", runCsv({"0", "0.04", "0.02"}));
+  save(dir, "issue-17-time-nan", runCsv({"0", "nan"}));
+  save(dir, "issue-17-repeated-column", "time,x,x\n0,1,2\n");
+  save(dir, "issue-17-nameless-column", "time,,x\n0,1,2\n");
+}
 } // namespace
 
 int main(int argc, char **argv)
@@ -489,6 +519,8 @@ int main(int argc, char **argv)
     mergeSeeds(corpus + "/fuzzMergeShards");
     mergeRegressions(regressions + "/fuzzMergeShards");
 #endif
+    runLogSeeds(corpus + "/fuzzRunLog");
+    runLogRegressions(regressions + "/fuzzRunLog");
   } catch (const vpException &e) {
     std::cerr << "makeSeedCorpus: " << e.getMessage() << std::endl;
     return EXIT_FAILURE;
