@@ -280,6 +280,9 @@ if(BUILD_TESTS)
   # The shards' manifest and --merge on shards made without a simulation, and each way they can be damaged or mixed.
   sovs_add_gtest(testShardMerge testShardMerge.cpp LIBS sovs-experiments-merge LABELS app)
   target_compile_definitions(testShardMerge PRIVATE SOVS_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/shard-merge")
+  # A value that is not finite in a plotted column of a time series: refused, naming the file, line and column.
+  sovs_add_gtest(testFigures testFigures.cpp LIBS sovs-experiments-merge LABELS app)
+  target_compile_definitions(testFigures PRIVATE SOVS_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/figures")
 
   # The rotation feature: large-rotation plans L1 against T1, FO and SO with L v, by default; the Table I/II
   # scenarios plan theta u only when --feature lists it, and section IV not at all.

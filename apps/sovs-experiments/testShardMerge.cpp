@@ -335,7 +335,7 @@ TEST_F(ShardMerge, RefusesImpossibleMetrics)
   }
   // A non-finite metric is what a diverged run holds: accepted when the run is not ok.
   writeShard(s1, study_args, 1, 2);
-  editManifest(s1, [&](std::string t) { return replaceRunField(replaceRunField(t, 13, "inf"), 23, "0"); });
+  editManifest(s1, [&](std::string t) { return replaceRunField(replaceRunField(t, 13, "inf"), 24, "0"); });
   EXPECT_TRUE(mergeRefused({"row 1 of '" + s1 + "/metrics.csv'"}));
 }
 
