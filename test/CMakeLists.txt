@@ -63,3 +63,8 @@ add_test(NAME testNoShellCatches
          COMMAND ${CMAKE_COMMAND} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/no-shell-check
                  -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/check_no_shell.cmake -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_shell_catches.cmake)
 set_tests_properties(testNoShellCatches PROPERTIES LABELS integration)
+
+# scripts/compare-study, which compares two study output folders run by run.
+add_test(NAME compare-study COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_compare_study.sh ${PROJECT_SOURCE_DIR}
+                                    ${CMAKE_CURRENT_BINARY_DIR}/compare-study)
+set_tests_properties(compare-study PROPERTIES LABELS integration FAIL_REGULAR_EXPRESSION "FAIL")

@@ -239,6 +239,10 @@ public:
     - STATE_FORCE_TORQUE_CONTROL is entered by setTorque(), which gives the torque: asked for here from another state
       it is refused (vpException::badValue), and from itself it changes nothing;
     - STATE_ACCELERATION_CONTROL and any other value are refused (vpException::badValue), the state unchanged.
+
+    A new plant reports STATE_STOP, as ViSP's robots do, but is in torque control with a zero torque
+    (getControlMode() is TORQUE_CONTROL): step() before any command lets the arm move under gravity. The first
+    setTorque(), setVelocity() or setRobotState() sets the behaviour above.
   */
   vpRobot::vpRobotStateType setRobotState(const vpRobot::vpRobotStateType state) override;
   //! The most physics steps that one setVelocity() may advance with setSamplingTime().
