@@ -61,6 +61,8 @@ std::string metricsRow(const RunResult &r);
 
 //! The gnuplot figures; a script that cannot be written or a figure gnuplot fails to draw throws vpException::ioError.
 void writeFigures(const std::vector<RunResult> &runs, const Options &options);
+//! \e x at \e p significant digits for the report, "-" when negative (not measured).
+std::string fmt(double x, int p = 3);
 //! The section "The rotation feature" of report.md (nothing if no large-rotation run was made): per angle,
 //! controller, feature and noise condition, the checks at 170 and 179 deg and the verdict, all from the runs.
 void writeRotationFeature(std::ostream &md, const std::vector<RunResult> &runs, const Options &options);

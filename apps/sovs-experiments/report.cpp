@@ -17,6 +17,15 @@
 
 namespace study
 {
+std::string fmt(double x, int p)
+{
+  if (x < 0.)
+    return "-";
+  std::ostringstream s;
+  s << std::setprecision(p) << x;
+  return s.str();
+}
+
 namespace
 {
 struct Claim {
@@ -74,15 +83,6 @@ private:
   const std::vector<RunResult> &runs;
   std::map<std::string, Metrics> cache;
 };
-
-std::string fmt(double x, int p = 3)
-{
-  if (x < 0.)
-    return "-";
-  std::ostringstream s;
-  s << std::setprecision(p) << x;
-  return s.str();
-}
 
 // A claim from a comparison of measured runs; `test` fills the evidence and returns the verdict.
 Claim claim(const std::string &where, const std::string &text, const std::vector<const Metrics *> &needed,

@@ -15,15 +15,6 @@ namespace study
 {
 namespace
 {
-std::string fmt(double x, int p = 3)
-{
-  if (x < 0.)
-    return "-";
-  std::ostringstream s;
-  s << std::setprecision(p) << x;
-  return s.str();
-}
-
 // The error stays below 2 % of its initial value from some time on; a limit may have acted on the way.
 bool converged(const Metrics &m)
 {

@@ -65,6 +65,15 @@ inline void checkFiniteResult(const Eigen::MatrixBase<Derived> &M, const char *w
                           name, static_cast<int>(i), static_cast<int>(j), M(i, j), values);
 }
 
+// The rotation block of a vpRotationMatrix or a vpHomogeneousMatrix, read in place: getRotationMatrix() would
+// allocate.
+template <typename Matrix> inline void rotationEntries(const Matrix &M, double R[3][3])
+{
+  for (unsigned int i = 0; i < 3; ++i)
+    for (unsigned int j = 0; j < 3; ++j)
+      R[i][j] = M[i][j];
+}
+
 // The quaternion (w, x, y, z) of a rotation, not yet normalised. Shepperd's method: divide by the largest of the four
 // candidates for accuracy at any angle, the half turn included.
 inline void quaternionOfRotation(const double R[3][3], double &w, double &x, double &y, double &z)

@@ -77,20 +77,15 @@ void vpFeatureQuaternion::setFromRotation(const double R[3][3])
 vpFeatureQuaternion &vpFeatureQuaternion::buildFrom(const vpRotationMatrix &R)
 {
   double Rm[3][3];
-  for (unsigned int i = 0; i < 3; ++i)
-    for (unsigned int j = 0; j < 3; ++j)
-      Rm[i][j] = R[i][j];
+  sovs_detail::rotationEntries(R, Rm);
   setFromRotation(Rm);
   return *this;
 }
 
 vpFeatureQuaternion &vpFeatureQuaternion::buildFrom(const vpHomogeneousMatrix &M)
 {
-  // Read the entries in place: vpHomogeneousMatrix::getRotationMatrix() would allocate.
   double Rm[3][3];
-  for (unsigned int i = 0; i < 3; ++i)
-    for (unsigned int j = 0; j < 3; ++j)
-      Rm[i][j] = M[i][j];
+  sovs_detail::rotationEntries(M, Rm);
   setFromRotation(Rm);
   return *this;
 }

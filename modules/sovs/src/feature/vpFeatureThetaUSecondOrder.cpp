@@ -115,20 +115,15 @@ void vpFeatureThetaUSecondOrder::setFromRotation(const double R[3][3])
 vpFeatureThetaUSecondOrder &vpFeatureThetaUSecondOrder::buildFrom(const vpRotationMatrix &R)
 {
   double Rm[3][3];
-  for (unsigned int i = 0; i < 3; ++i)
-    for (unsigned int j = 0; j < 3; ++j)
-      Rm[i][j] = R[i][j];
+  sovs_detail::rotationEntries(R, Rm);
   setFromRotation(Rm);
   return *this;
 }
 
 vpFeatureThetaUSecondOrder &vpFeatureThetaUSecondOrder::buildFrom(const vpHomogeneousMatrix &M)
 {
-  // Read the entries in place: vpHomogeneousMatrix::getRotationMatrix() would allocate.
   double Rm[3][3];
-  for (unsigned int i = 0; i < 3; ++i)
-    for (unsigned int j = 0; j < 3; ++j)
-      Rm[i][j] = M[i][j];
+  sovs_detail::rotationEntries(M, Rm);
   setFromRotation(Rm);
   return *this;
 }

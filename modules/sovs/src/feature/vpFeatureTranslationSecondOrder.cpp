@@ -53,9 +53,7 @@ vpFeatureTranslationSecondOrder &vpFeatureTranslationSecondOrder::buildFrom(cons
 {
   // Read the entries in place: getRotationMatrix() and getTranslationVector() would allocate.
   double Rm[3][3];
-  for (unsigned int i = 0; i < 3; ++i)
-    for (unsigned int j = 0; j < 3; ++j)
-      Rm[i][j] = M[i][j];
+  sovs_detail::rotationEntries(M, Rm);
   return buildFrom(M[0][3], M[1][3], M[2][3], Rm);
 }
 
@@ -63,9 +61,7 @@ vpFeatureTranslationSecondOrder &vpFeatureTranslationSecondOrder::buildFrom(cons
                                                                             const vpRotationMatrix &R_)
 {
   double Rm[3][3];
-  for (unsigned int i = 0; i < 3; ++i)
-    for (unsigned int j = 0; j < 3; ++j)
-      Rm[i][j] = R_[i][j];
+  sovs_detail::rotationEntries(R_, Rm);
   return buildFrom(t[0], t[1], t[2], Rm);
 }
 
