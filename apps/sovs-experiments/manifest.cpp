@@ -434,8 +434,9 @@ FileDigest digestFile(const std::string &path, uint64_t max_bytes, bool series, 
   char last = '\n';
   for (size_t n; (n = f.read(buffer, sizeof(buffer))) > 0;) {
     if (series) {
+      static const char start[] = "time,";
       const size_t head = d.size < 5 ? std::min<size_t>(n, 5 - d.size) : 0;
-      if (std::memcmp(buffer, &"time,"[d.size], head) != 0)
+      if (head > 0 && std::memcmp(buffer, start + d.size, head) != 0)
         throw vpException(vpException::badValue, "--merge: '%s' is not a time series (it does not start 'time,')",
                           path.c_str());
       for (size_t i = 0; i < n; ++i) {
