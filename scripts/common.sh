@@ -8,6 +8,8 @@ SOVS_PACKAGES=(cmake g++ make pkg-config libvisp-dev libeigen3-dev libopencv-dev
                googletest libgtest-dev libbenchmark-dev gnuplot-nox
                parallel # the sharded-study test (GNU parallel)
                libegl-dev libgl1-mesa-dri ffmpeg) # videos: headless OpenGL (EGL, Mesa's llvmpipe), H.264 encoder
+# scripts/run-fuzz: clang with libFuzzer and the sanitizers' runtimes.
+SOVS_FUZZ_PACKAGES=(clang-14 libclang-rt-14-dev libomp-14-dev)
 
 sovs_install_packages() {
   local missing=()
