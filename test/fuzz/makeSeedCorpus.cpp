@@ -436,7 +436,7 @@ void mergeSeeds(const std::string &dir)
   save(dir, "real", shardFolder({"--scenario", "real-L1", "--controller", "SO", "--edot", "fd", "--duration", "1"}));
 }
 
-// The cases of issue 17 that reach the merge through a shard folder.
+// The damaged and mixed shards that once crashed or fooled the merge, as shard folders.
 void mergeRegressions(const std::string &dir)
 {
   auto replace = [](const std::string &from, const std::string &to) {
@@ -485,8 +485,8 @@ void runLogSeeds(const std::string &dir)
   save(dir, "run-one-row", runCsv({"1.5"}));
 }
 
-// Each case of issue 17 on the CSV reader: a time span of billions of frames, a value that is not finite, a time
-// that goes back, repeated and nameless columns.
+// Each case that once crashed or fooled the CSV reader: a time span of billions of frames, a value that is not
+// finite, a time that goes back, repeated and nameless columns.
 void runLogRegressions(const std::string &dir)
 {
   save(dir, "issue-17-times-0-1e8", runCsv({"0", "1e8"}));

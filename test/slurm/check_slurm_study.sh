@@ -22,7 +22,7 @@ for c in munged munge unmunge slurmctld slurmd sbatch sinfo squeue scontrol scan
   command -v "$c" >/dev/null || skip "$c not found (Debian: apt-get install slurm-wlm munge)"
 done
 
-# The study of the issue, small enough for the 2-core machine: fixed-L1 and tracking-L2, two seeds (33 runs).
+# A study small enough for the 2-core machine: fixed-L1 and tracking-L2, two seeds (33 runs).
 study="--scenario fixed-L1,tracking-L2 --seeds 2"
 tasks=4 cpus=1
 deadline=$((SECONDS + ${SOVS_SLURM_TEST_SECONDS:-280}))
