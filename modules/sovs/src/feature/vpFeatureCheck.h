@@ -106,6 +106,17 @@ inline void quaternionOfRotation(const double R[3][3], double &w, double &x, dou
   }
 }
 
+// The unit quaternion (w, x, y, z) of a rotation: quaternionOfRotation(), normalised.
+inline void unitQuaternionOfRotation(const double R[3][3], double &w, double &x, double &y, double &z)
+{
+  quaternionOfRotation(R, w, x, y, z);
+  const double n = std::sqrt(w * w + x * x + y * y + z * z);
+  w /= n;
+  x /= n;
+  y /= n;
+  z /= n;
+}
+
 inline Eigen::Matrix3d skew(const Eigen::Vector3d &w)
 {
   Eigen::Matrix3d S;

@@ -69,9 +69,8 @@ void vpFeatureQuaternion::setFromRotation(const double R[3][3])
   sovs_detail::checkRotation(R, "vpFeatureQuaternion::buildFrom");
 
   double w, x, y, z;
-  sovs_detail::quaternionOfRotation(R, w, x, y, z);
-  const double n = std::sqrt(w * w + x * x + y * y + z * z);
-  setQuaternion(w / n, x / n, y / n, z / n);
+  sovs_detail::unitQuaternionOfRotation(R, w, x, y, z);
+  setQuaternion(w, x, y, z);
 }
 
 vpFeatureQuaternion &vpFeatureQuaternion::buildFrom(const vpRotationMatrix &R)

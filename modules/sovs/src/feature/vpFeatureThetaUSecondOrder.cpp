@@ -107,9 +107,8 @@ void vpFeatureThetaUSecondOrder::setFromRotation(const double R[3][3])
   sovs_detail::checkRotation(R, "vpFeatureThetaUSecondOrder::buildFrom");
   // Through the quaternion: accurate near pi, where the skew part of R, which vpThetaUVector reads, vanishes.
   double w, x, y, z;
-  sovs_detail::quaternionOfRotation(R, w, x, y, z);
-  const double n = std::sqrt(w * w + x * x + y * y + z * z);
-  setFromQuaternion(w / n, x / n, y / n, z / n);
+  sovs_detail::unitQuaternionOfRotation(R, w, x, y, z);
+  setFromQuaternion(w, x, y, z);
 }
 
 vpFeatureThetaUSecondOrder &vpFeatureThetaUSecondOrder::buildFrom(const vpRotationMatrix &R)
