@@ -68,3 +68,8 @@ set_tests_properties(testNoShellCatches PROPERTIES LABELS integration)
 add_test(NAME compare-study COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_compare_study.sh ${PROJECT_SOURCE_DIR}
                                     ${CMAKE_CURRENT_BINARY_DIR}/compare-study)
 set_tests_properties(compare-study PROPERTIES LABELS integration FAIL_REGULAR_EXPRESSION "FAIL")
+
+# scripts/check-study-checksums, which checks a study's outputs against the recorded checksums of the default study.
+add_test(NAME check-study-checksums COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study/check_study_checksums.sh
+                                            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/check-study-checksums)
+set_tests_properties(check-study-checksums PROPERTIES LABELS integration FAIL_REGULAR_EXPRESSION "FAIL")
