@@ -20,8 +20,23 @@ sovs_install_packages() {
   echo "sovs: installing ${missing[*]}"
   local sudo=""
   [ "$(id -u)" -ne 0 ] && sudo="sudo"
-  $sudo apt-get update -qq
+  [ -n "${SOVS_APT_UPDATED:-}" ] || $sudo apt-get update -qq
+  SOVS_APT_UPDATED=1
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+# Adds a deb-src line for the installed suite when apt has none, so that `apt-get source` can fetch ViSP's source.
+sovs_enable_deb_src() {
+  grep -rqs "^Types:.*deb-src" /etc/apt/sources.list.d/ && return 0
+  grep -qs "^deb-src" /etc/apt/sources.list && return 0
+  local sudo="" suite
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  suite="$(. /etc/os-release && echo "$VERSION_CODENAME")"
+  printf 'Types: deb-src\nURIs: http://deb.debian.org/debian\nSuites: %s\nComponents: main\nSigned-By: %s\n' \
+    "$suite" /usr/share/keyrings/debian-archive-keyring.gpg | $sudo tee /etc/apt/sources.list.d/sovs-deb-src.sources \
+    >/dev/null
+  $sudo apt-get update -qq
+  SOVS_APT_UPDATED=1
 }
 
 sovs_prepare() {
