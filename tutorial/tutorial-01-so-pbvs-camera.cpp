@@ -13,9 +13,12 @@
 #include <visp3/sovs/vpPaperScene.h>
 #include <visp3/sovs/vpServoSecondOrder.h>
 
-int main()
+#include "tutorialOutput.h"
+
+int main(int argc, const char **argv)
 {
   try {
+    const std::string out = tutorialOutputFolder(argc, argv, "tutorial-01"); // --out DIR, else a temporary one
     // Table I of the paper: camera start and goal in the base frame.
     const vpHomogeneousMatrix wMc = vpPaperScene::tableI_bMc0();
     const vpHomogeneousMatrix wMcd = vpPaperScene::tableI_bMcd();
@@ -27,6 +30,7 @@ int main()
     robot.setMaxTranslationVelocity(5.);
     robot.setPosition(wMc);
 
+    //! [Features]
     // s = (c*t_c, q), s* = 0: the paper's L_s^1.
     vpFeatureTranslationSecondOrder t(vpFeatureTranslationSecondOrder::cdMc);
     vpFeatureQuaternion q(vpFeatureQuaternion::cdRc);
@@ -34,10 +38,14 @@ int main()
     task.addFeature(t);
     task.addFeature(q);
     task.setGains(11.56, 6.8); // critically damped: kd^2 = 4 kp
+    //! [Features]
 
-    vpCameraVelocityIntegrator integrator; // starts at rest
-    std::ofstream log("tutorial-01.csv");  // time (s), |e|, for the figure of the documentation
+    vpCameraVelocityIntegrator integrator;       // starts at rest
+    std::ofstream log(out + "/tutorial-01.csv"); // time (s), |e|, for the figure of the documentation
+    if (!log)
+      throw vpException(vpException::ioError, "tutorial-01: cannot write %s/tutorial-01.csv", out.c_str());
     log << "t,e\n";
+    //! [Loop]
     for (unsigned int k = 0; k <= 600; ++k) {
       const vpHomogeneousMatrix cdMc = wMcd.inverse() * robot.getPosition();
       t.buildFrom(cdMc);
@@ -49,8 +57,9 @@ int main()
       if (k % 100 == 0)
         std::cout << "t = " << k * dt << " s  |e| = " << task.getError().frobeniusNorm() << std::endl;
     }
+    //! [Loop]
     const double residual = task.getError().frobeniusNorm();
-    std::cout << "final error norm: " << residual << std::endl;
+    std::cout << "final error norm: " << residual << "; " << out << "/tutorial-01.csv" << std::endl;
     return residual < 1e-4 ? EXIT_SUCCESS : EXIT_FAILURE;
   } catch (const vpException &e) {
     std::cerr << "Catch an exception: " << e.getMessage() << std::endl;

@@ -13,6 +13,8 @@
 #include <visp3/sovs/vpFeaturePointSecondOrder.h>
 #include <visp3/sovs/vpServoSecondOrder.h>
 
+#include "tutorialOutput.h"
+
 // Projects the corners of a 10 cm square target into point features, seen from pose cMo.
 void project(vpPoint P[4], const vpHomogeneousMatrix &cMo, vpFeaturePointSecondOrder p[4])
 {
@@ -22,9 +24,10 @@ void project(vpPoint P[4], const vpHomogeneousMatrix &cMo, vpFeaturePointSecondO
   }
 }
 
-int main()
+int main(int argc, const char **argv)
 {
   try {
+    const std::string out = tutorialOutputFolder(argc, argv, "tutorial-02"); // --out DIR, else a temporary one
     vpPoint P[4] = {vpPoint(-0.05, -0.05, 0), vpPoint(0.05, -0.05, 0), vpPoint(0.05, 0.05, 0), vpPoint(-0.05, 0.05, 0)};
     const vpHomogeneousMatrix cdMo(0, 0, 0.5, 0, 0, 0);
     const vpHomogeneousMatrix cMo(0.08, -0.05, 0.65, vpMath::rad(10), vpMath::rad(-15), vpMath::rad(20));
@@ -35,11 +38,13 @@ int main()
       vpFeaturePointSecondOrder p[4], pd[4];
       project(P, cdMo, pd);
       project(P, cMo, p);
+      //! [Task]
       vpServoSecondOrder task;
       for (int i = 0; i < 4; ++i)
         task.addFeature(p[i], pd[i]);
       task.setInteractionMatrixType(type);
       task.setGains(11.56, 6.8);
+      //! [Task]
 
       vpSimulatorCamera robot;
       robot.setSamplingTime(dt);
@@ -48,7 +53,10 @@ int main()
       vpCameraVelocityIntegrator integrator;
       const char *name =
           type == vpServo::CURRENT ? "G1 (current)" : (type == vpServo::DESIRED ? "G2 (desired)" : "G3 (mean)");
-      std::ofstream log(std::string("tutorial-02-") + std::string(name).substr(0, 2) + ".csv"); // time (s), |e|
+      const std::string file = out + "/tutorial-02-" + std::string(name).substr(0, 2) + ".csv"; // time (s), |e|
+      std::ofstream log(file);
+      if (!log)
+        throw vpException(vpException::ioError, "tutorial-02: cannot write %s", file.c_str());
       log << "t,e\n";
       for (unsigned int k = 0; k <= 800; ++k) {
         project(P, robot.getPosition().inverse() * wMo, p);
@@ -57,7 +65,7 @@ int main()
         log << k * dt << ',' << task.getError().frobeniusNorm() << '\n';
       }
       const double residual = task.getError().frobeniusNorm();
-      std::cout << name << ": image error norm after 8 s = " << residual << std::endl;
+      std::cout << name << ": image error norm after 8 s = " << residual << "; " << file << std::endl;
       failures += residual < 1e-4 ? 0 : 1;
     }
     return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;

@@ -14,9 +14,13 @@
 #include <visp3/sovs/vpPaperScene.h>
 #include <visp3/sovs/vpServoSecondOrder.h>
 
-int main()
+#include "tutorialOutput.h"
+
+int main(int argc, const char **argv)
 {
   try {
+    const std::string out = tutorialOutputFolder(argc, argv, "tutorial-03"); // --out DIR, else a temporary one
+    //! [Arm]
     const std::string gen3 = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
     vpSimulatorMujocoArm robot(gen3, "camera_color_optical"); // the plant, stepped at 1 kHz
     vpMujocoArmModel model(gen3, "camera_color_optical");     // the controller's model of it
@@ -25,6 +29,7 @@ int main()
     // Table I: camera start and goal in the base frame; inverse kinematics starts from the model's home posture.
     const vpHomogeneousMatrix bMc0 = vpPaperScene::tableI_bMc0(), bMcd = vpPaperScene::tableI_bMcd();
     robot.setCameraPose(bMc0, model.getKeyframe("home"));
+    //! [Arm]
 
     vpFeatureTranslationSecondOrder t(vpFeatureTranslationSecondOrder::cdMc);
     vpFeatureQuaternion q(vpFeatureQuaternion::cdRc);
@@ -34,8 +39,11 @@ int main()
     task.setGains(11.56, 6.8);
 
     vpColVector tau(7), a(6);
-    std::ofstream log("tutorial-03.csv"); // time (s), |e|, |tau| (N m), for the figure of the documentation
+    std::ofstream log(out + "/tutorial-03.csv"); // time (s), |e|, |tau| (N m), for the figure of the documentation
+    if (!log)
+      throw vpException(vpException::ioError, "tutorial-03: cannot write %s/tutorial-03.csv", out.c_str());
     log << "t,e,tau\n";
+    //! [Loop]
     for (unsigned int k = 0; k <= 6000; ++k) { // 6 s at 1 kHz
       const vpColVector q_j = robot.getJointPositions(), dq_j = robot.getJointVelocities();
       if (k % 50 == 0) { // the visual law at 20 Hz, its acceleration held in between
@@ -47,6 +55,7 @@ int main()
       tau = torque.compute(q_j, dq_j, a);
       robot.setTorque(tau);
       robot.step();
+      //! [Loop]
       if (k % 10 == 0)
         log << k / 1000. << ',' << task.getError().frobeniusNorm() << ',' << tau.frobeniusNorm() << '\n';
       if (k % 1000 == 0)
@@ -54,7 +63,7 @@ int main()
                   << "  |tau| = " << tau.frobeniusNorm() << " N m" << std::endl;
     }
     const double residual = task.getError().frobeniusNorm();
-    std::cout << "final error norm: " << residual << std::endl;
+    std::cout << "final error norm: " << residual << "; " << out << "/tutorial-03.csv" << std::endl;
     return residual < 1e-3 ? EXIT_SUCCESS : EXIT_FAILURE;
   } catch (const vpException &e) {
     std::cerr << "Catch an exception: " << e.getMessage() << std::endl;

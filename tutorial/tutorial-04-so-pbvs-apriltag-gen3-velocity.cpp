@@ -13,15 +13,19 @@
 #include <visp3/tag_pose/vpTagPoseEstimator.h>
 #include <visp3/vision_sim/vpSimulatedTagCamera.h>
 
-int main()
+#include "tutorialOutput.h"
+
+int main(int argc, const char **argv)
 {
   try {
+    const std::string out = tutorialOutputFolder(argc, argv, "tutorial-04"); // --out DIR, else a temporary one
     vpSimulatorMujocoArm robot(std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml", "camera_color_optical");
     robot.setCameraPose(vpPaperScene::tableII_bMc0(), robot.getModel().getKeyframe("home")); // Table II start
 
     // The tag on the table; its rendered frame has z into the marker face, hence the half turn about x.
     const vpHomogeneousMatrix bMo = vpPaperScene::tableII_bMo() * vpHomogeneousMatrix(0, 0, 0, M_PI, 0, 0);
     const double tag_size = 0.025; // m, small enough to be seen whole from the start pose
+    //! [Vision]
     const vpCameraParameters cam = vpSimulatedTagCamera::getGen3ColorCamera720p();
     vpSimulatedTagCamera camera(cam, 1280, 720, tag_size);
     vpTagPoseEstimator estimator(tag_size, 0, cam);
@@ -30,13 +34,17 @@ int main()
     vpPBVSVelocityController servo(vpPBVSVelocityController::SECOND_ORDER, vpPBVSVelocityController::TRANSLATION_CDMC,
                                    cdMo);
     servo.setGains(4.5, 2 * std::sqrt(4.5)); // the paper's kp, critically damped
+    //! [Vision]
 
     const double dt = 0.05;    // 20 Hz vision
     robot.setSamplingTime(dt); // as a ViSP robot: each setVelocity() advances dt of simulated time
     vpImage<unsigned char> I;
-    std::ofstream log("tutorial-04.csv"); // time (s), |e|, for the figure of the documentation
+    std::ofstream log(out + "/tutorial-04.csv"); // time (s), |e|, for the figure of the documentation
+    if (!log)
+      throw vpException(vpException::ioError, "tutorial-04: cannot write %s/tutorial-04.csv", out.c_str());
     log << "t,e\n";
     for (unsigned int k = 0; k <= 120; ++k) {
+      //! [Step]
       camera.acquire(I, robot.get_fMc().inverse() * bMo);
       vpColVector v;
       if (estimator.track(I) == vpTagPoseEstimator::TAG_DETECTED)
@@ -44,12 +52,13 @@ int main()
       else
         v = servo.updateWithoutMeasurement(dt);    // brake smoothly until the tag is seen again
       robot.setVelocity(vpRobot::CAMERA_FRAME, v); // 50 steps of 1 ms physics
+      //! [Step]
       log << k * dt << ',' << servo.getError().frobeniusNorm() << '\n';
       if (k % 20 == 0)
         std::cout << "t = " << k * dt << " s  |e| = " << servo.getError().frobeniusNorm() << std::endl;
     }
     const double residual = servo.getError().frobeniusNorm();
-    std::cout << "final error norm: " << residual << std::endl;
+    std::cout << "final error norm: " << residual << "; " << out << "/tutorial-04.csv" << std::endl;
     return residual < 5e-3 ? EXIT_SUCCESS : EXIT_FAILURE;
   } catch (const vpException &e) {
     std::cerr << "Catch an exception: " << e.getMessage() << std::endl;

@@ -15,9 +15,12 @@
 #include <visp3/sovs/vpPaperScene.h>
 #include <visp3/sovs/vpServoSecondOrder.h>
 
-int main()
+#include "tutorialOutput.h"
+
+int main(int argc, const char **argv)
 {
   try {
+    const std::string out = tutorialOutputFolder(argc, argv, "tutorial-05"); // --out DIR, else a temporary one
     const std::string gen3 = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
     vpSimulatorMujocoArm robot(gen3, "camera_color_optical");
     vpMujocoArmModel model(gen3, "camera_color_optical");
@@ -32,6 +35,7 @@ int main()
     task.addFeature(q);
     task.setGains(11.56, 6.8);
 
+    //! [Renderer]
     // A fixed viewpoint from behind the robot that sees the arm at the start and at the goal.
     vpMujocoArmRenderer renderer(gen3, 640, 540);
     const vpColVector q_goal = model.inverseKinematics(bMcd, robot.getJointPositions());
@@ -41,7 +45,8 @@ int main()
     renderer.addFrame(bMcd, 0.15); // the desired camera pose: x red, y green, z blue
     vpImage<vpRGBa> I;
     vpVideoWriter writer;
-    writer.setFileName("tutorial-05-%03d.png");
+    writer.setFileName(out + "/tutorial-05-%03d.png");
+    //! [Renderer]
 
     vpColVector tau(7), a(6);
     for (unsigned int k = 0; k <= 4000; ++k) { // 4 s at 1 kHz
@@ -52,6 +57,7 @@ int main()
         q.buildFrom(cdMc);
         task.computeControlLaw(robot.getCameraVelocity(), a);
       }
+      //! [Picture]
       if (k % 40 == 0) { // a picture every 40 ms
         renderer.setJointPositions(q_j);
         renderer.render(I);
@@ -59,16 +65,17 @@ int main()
           writer.open(I);
         writer.saveFrame(I);
       }
+      //! [Picture]
       tau = torque.compute(q_j, dq_j, a);
       robot.setTorque(tau);
       robot.step();
     }
     writer.close();
     const double residual = task.getError().frobeniusNorm();
-    std::cout << "final error norm: " << residual << "; pictures tutorial-05-000.png to tutorial-05-100.png"
+    std::cout << "final error norm: " << residual << "; pictures " << out << "/tutorial-05-000.png to -100.png"
               << std::endl
-              << "as a video: ffmpeg -framerate 25 -i tutorial-05-%03d.png -pix_fmt yuv420p tutorial-05.mp4"
-              << std::endl;
+              << "as a video: ffmpeg -framerate 25 -i " << out
+              << "/tutorial-05-%03d.png -pix_fmt yuv420p tutorial-05.mp4" << std::endl;
     return residual < 1e-3 ? EXIT_SUCCESS : EXIT_FAILURE;
   } catch (const vpException &e) {
     std::cerr << "Catch an exception: " << e.getMessage() << std::endl;
