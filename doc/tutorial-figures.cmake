@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Runs each tutorial in OUT and draws the figures of the tutorial pages from the CSV files they write.
+# Runs each tutorial with --out OUT and draws the figures of the tutorial pages from the CSV files they write.
 file(MAKE_DIRECTORY ${OUT})
 foreach(t ${TUTORIALS})
-  execute_process(COMMAND ${t} WORKING_DIRECTORY ${OUT} RESULT_VARIABLE rc OUTPUT_QUIET)
+  execute_process(COMMAND ${t} --out ${OUT} RESULT_VARIABLE rc OUTPUT_QUIET)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "${t} failed (${rc})")
   endif()
