@@ -50,7 +50,7 @@ if(TARGET sovs-experiments)
   set_tests_properties(slurm-study PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 330 RUN_SERIAL TRUE)
 endif()
 
-# The README's GNU parallel and Slurm recipes are the lines the scaling and Slurm tests run, word for word.
+# The GNU parallel and Slurm recipes of doc/scaling.md are the lines the scaling and Slurm tests run, word for word.
 add_test(NAME readme-recipes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_recipes.sh ${PROJECT_SOURCE_DIR}
                                      gnu-parallel slurm-study)
 set_tests_properties(readme-recipes PROPERTIES LABELS integration)

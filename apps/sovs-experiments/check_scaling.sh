@@ -2,8 +2,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The outputs of a study do not depend on how it is made. Usage: check_scaling.sh <sovs-experiments> <work dir> MODE
 #   jobs:  --jobs 1 and --jobs 3 write byte-identical metrics.csv, run CSVs and report.md;
-#   shard: three shards run by GNU parallel, then --merge, by the README's recipe, give the unsharded metrics.csv,
-#          run CSVs and report.md byte for byte;
+#   shard: three shards run by GNU parallel, then --merge, by the recipe of doc/scaling.md, give the unsharded
+#          metrics.csv, run CSVs and report.md byte for byte;
 #          --merge refuses shards given twice, missing or changed, a time series that is not the shard's file
 #          (random bytes, a link), and a folder a plain study reused; folders named with quotes and spaces merge;
 #   sweep: --sweep so-kp=4,16 makes each run for each value, with the value in the run id, as the first metrics
@@ -48,16 +48,16 @@ jobs)
 shard)
   command -v parallel >/dev/null || fail "GNU parallel is not installed (Debian package parallel)"
   reference
-  # The README's GNU parallel recipe, here on this machine alone (nodes ':'), the study without figures.
+  # The GNU parallel recipe of doc/scaling.md, here on this machine alone (nodes ':'), the study without figures.
   nodes=: shards=3 study="$study --no-plots"
   (
     cd "$dir" && PATH="$(dirname "$exe"):$PATH" || exit 1
-    # recipe gnu-parallel: begin (README.md, Scaling, word for word)
+    # recipe gnu-parallel: begin (doc/scaling.md, word for word)
     parallel -j1 --sshlogin "$nodes" --return results/shard{} --cleanup \
       sovs-experiments $study --quiet --shard {}/"$shards" --out results/shard{} ::: $(seq "$shards")
     sovs-experiments --merge results/shard* --out results/all
     # recipe gnu-parallel: end
-  ) || fail "the README's GNU parallel recipe failed"
+  ) || fail "the GNU parallel recipe of doc/scaling.md failed"
   res=$dir/results
   total=0
   for k in 1 2 3; do

@@ -345,7 +345,7 @@ const std::vector<Section> &table()
         flag("--quiet", "no progress display", &Options::quiet, true),
         flag("--list", "print the runs that would be made, and exit", &CommandLine::list),
         flag("--help", "this text", &CommandLine::help)}},
-      {"Scaling (the outputs do not depend on --jobs; see the README's Scaling section):",
+      {"Scaling (the outputs do not depend on --jobs; see doc/scaling.md):",
        {{"--jobs", "N",
          "runs made at once, each on its own thread (default the number of cores); integer\n"
          "1 <= N <= 1024",

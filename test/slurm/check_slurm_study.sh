@@ -161,13 +161,13 @@ ended() {
   esac
 }
 
-# submit <SCRATCH>: the README's Slurm recipe; sets array and merge, the job ids.
+# submit <SCRATCH>: the Slurm recipe of doc/scaling.md; sets array and merge, the job ids.
 submit() {
   local output
   output=$(
     export SCRATCH=$1 "$mark"
     cd "$src"
-    # recipe slurm-study: begin (README.md, Scaling, word for word)
+    # recipe slurm-study: begin (doc/scaling.md, word for word)
     scripts/slurm-study --tasks "$tasks" --cpus-per-task "$cpus" $study --out "$SCRATCH/study"
     # recipe slurm-study: end
   ) || fail "scripts/slurm-study failed: $output"
