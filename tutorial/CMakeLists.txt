@@ -46,4 +46,8 @@ if(BUILD_TESTS)
   tutorial_folder_test(refuses-missing-folder 1 "--out '${tmp}/missing' is not a writable folder" --out ${tmp}/missing)
   tutorial_folder_test(refuses-argument 1 "unexpected argument '--output'" --output ${tmp})
   tutorial_folder_test(refuses-out-without-folder 1 "unexpected argument '--out'" --out)
+  # A write that fails (the CSV file a link to /dev/full) is an error, not a silent success.
+  file(MAKE_DIRECTORY ${tmp}/full)
+  file(CREATE_LINK /dev/full ${tmp}/full/tutorial-01.csv SYMBOLIC)
+  tutorial_folder_test(full-disk 1 "tutorial-01: cannot write ${tmp}/full/tutorial-01.csv" --out ${tmp}/full)
 endif()

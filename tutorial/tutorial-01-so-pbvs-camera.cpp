@@ -58,6 +58,9 @@ int main(int argc, const char **argv)
         std::cout << "t = " << k * dt << " s  |e| = " << task.getError().frobeniusNorm() << std::endl;
     }
     //! [Loop]
+    log.close(); // a full disk shows here, when the buffer is written
+    if (!log)
+      throw vpException(vpException::ioError, "tutorial-01: cannot write %s/tutorial-01.csv", out.c_str());
     const double residual = task.getError().frobeniusNorm();
     std::cout << "final error norm: " << residual << "; " << out << "/tutorial-01.csv" << std::endl;
     return residual < 1e-4 ? EXIT_SUCCESS : EXIT_FAILURE;

@@ -64,6 +64,9 @@ int main(int argc, const char **argv)
         robot.setVelocity(vpRobot::CAMERA_FRAME, integrator.integrate(a, dt));
         log << k * dt << ',' << task.getError().frobeniusNorm() << '\n';
       }
+      log.close(); // a full disk shows here, when the buffer is written
+      if (!log)
+        throw vpException(vpException::ioError, "tutorial-02: cannot write %s", file.c_str());
       const double residual = task.getError().frobeniusNorm();
       std::cout << name << ": image error norm after 8 s = " << residual << "; " << file << std::endl;
       failures += residual < 1e-4 ? 0 : 1;

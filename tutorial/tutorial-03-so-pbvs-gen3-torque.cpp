@@ -62,6 +62,9 @@ int main(int argc, const char **argv)
         std::cout << "t = " << k / 1000. << " s  |e| = " << task.getError().frobeniusNorm()
                   << "  |tau| = " << tau.frobeniusNorm() << " N m" << std::endl;
     }
+    log.close(); // a full disk shows here, when the buffer is written
+    if (!log)
+      throw vpException(vpException::ioError, "tutorial-03: cannot write %s/tutorial-03.csv", out.c_str());
     const double residual = task.getError().frobeniusNorm();
     std::cout << "final error norm: " << residual << "; " << out << "/tutorial-03.csv" << std::endl;
     return residual < 1e-3 ? EXIT_SUCCESS : EXIT_FAILURE;

@@ -57,6 +57,9 @@ int main(int argc, const char **argv)
       if (k % 20 == 0)
         std::cout << "t = " << k * dt << " s  |e| = " << servo.getError().frobeniusNorm() << std::endl;
     }
+    log.close(); // a full disk shows here, when the buffer is written
+    if (!log)
+      throw vpException(vpException::ioError, "tutorial-04: cannot write %s/tutorial-04.csv", out.c_str());
     const double residual = servo.getError().frobeniusNorm();
     std::cout << "final error norm: " << residual << "; " << out << "/tutorial-04.csv" << std::endl;
     return residual < 5e-3 ? EXIT_SUCCESS : EXIT_FAILURE;
