@@ -1,22 +1,41 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <cmath>
+#include <iostream>
 #include <typeinfo>
 
 #include <visp3/core/vpException.h>
 #include <visp3/sovs/vpBasicFeatureSecondOrder.h>
+#include <visp3/sovs/vpEigenViSP.h>
 #include <visp3/sovs/vpServoSecondOrder.h>
+
+#include "vpFeatureCheck.h"
 
 namespace
 {
 typedef Eigen::Matrix<double, Eigen::Dynamic, 6> MatrixX6;
+typedef vpBasicFeatureSecondOrder::Twist Twist;
 
-vpMatrix toVisp(const MatrixX6 &M)
+// The four blocks of computeInteractionWithDesiredMotion(), in its order.
+enum Block { L_s, L_s_dot, L_s_cd, L_s_cd_dot };
+
+// L_s (which = L_s) or L_s_dot of computeInteraction() as a vpMatrix.
+vpMatrix cameraBlock(const vpBasicFeatureSecondOrder &f, const Twist &v, unsigned int select, Block which)
 {
-  vpMatrix out(static_cast<unsigned int>(M.rows()), 6);
-  for (Eigen::Index i = 0; i < M.rows(); ++i)
-    for (Eigen::Index j = 0; j < 6; ++j)
-      out[static_cast<unsigned int>(i)][static_cast<unsigned int>(j)] = M(i, j);
-  return out;
+  const unsigned int n = f.getDimension(select);
+  MatrixX6 L(n, 6), L_dot(n, 6);
+  f.computeInteraction(v, select, L, L_dot);
+  return sovs::toVisp(which == L_s ? L : L_dot);
+}
+
+// One block of computeInteractionWithDesiredMotion() as a vpMatrix.
+vpMatrix movingBlock(const vpBasicFeatureSecondOrder &f, const Twist &v, const Twist &v_cd, unsigned int select,
+                     Block which)
+{
+  const unsigned int n = f.getDimension(select);
+  MatrixX6 blocks[4] = {MatrixX6(n, 6), MatrixX6(n, 6), MatrixX6(n, 6), MatrixX6(n, 6)};
+  f.computeInteractionWithDesiredMotion(v, v_cd, select, blocks[L_s], blocks[L_s_dot], blocks[L_s_cd],
+                                        blocks[L_s_cd_dot]);
+  return sovs::toVisp(blocks[which]);
 }
 } // namespace
 
@@ -38,49 +57,33 @@ vpBasicFeatureSecondOrder::~vpBasicFeatureSecondOrder()
 
 vpMatrix vpBasicFeatureSecondOrder::interaction(unsigned int select)
 {
-  const unsigned int n = getDimension(select);
-  MatrixX6 L(n, 6), L_dot(n, 6);
-  computeInteraction(Twist::Zero(), select, L, L_dot);
-  return toVisp(L);
+  return cameraBlock(*this, Twist::Zero(), select, L_s);
 }
 
 vpMatrix vpBasicFeatureSecondOrder::interactionDerivative(const vpColVector &v, unsigned int select)
 {
-  const Twist tw = toTwist(v, "vpBasicFeatureSecondOrder::interactionDerivative", "v");
-  const unsigned int n = getDimension(select);
-  MatrixX6 L(n, 6), L_dot(n, 6);
-  computeInteraction(tw, select, L, L_dot);
-  return toVisp(L_dot);
+  return cameraBlock(*this, toTwist(v, "vpBasicFeatureSecondOrder::interactionDerivative", "v"), select, L_s_dot);
 }
 
 vpMatrix vpBasicFeatureSecondOrder::interactionDerivative(const vpColVector &v, const vpColVector &v_cd,
                                                           unsigned int select)
 {
-  const Twist tw = toTwist(v, "vpBasicFeatureSecondOrder::interactionDerivative", "v");
-  const Twist tw_cd = toTwist(v_cd, "vpBasicFeatureSecondOrder::interactionDerivative", "v_cd");
-  const unsigned int n = getDimension(select);
-  MatrixX6 L(n, 6), L_dot(n, 6), L_cd(n, 6), L_cd_dot(n, 6);
-  computeInteractionWithDesiredMotion(tw, tw_cd, select, L, L_dot, L_cd, L_cd_dot);
-  return toVisp(L_dot);
+  const char *where = "vpBasicFeatureSecondOrder::interactionDerivative";
+  const Twist tw = toTwist(v, where, "v");
+  return movingBlock(*this, tw, toTwist(v_cd, where, "v_cd"), select, L_s_dot);
 }
 
 vpMatrix vpBasicFeatureSecondOrder::interactionDesiredFrame(unsigned int select)
 {
-  const unsigned int n = getDimension(select);
-  MatrixX6 L(n, 6), L_dot(n, 6), L_cd(n, 6), L_cd_dot(n, 6);
-  computeInteractionWithDesiredMotion(Twist::Zero(), Twist::Zero(), select, L, L_dot, L_cd, L_cd_dot);
-  return toVisp(L_cd);
+  return movingBlock(*this, Twist::Zero(), Twist::Zero(), select, L_s_cd);
 }
 
 vpMatrix vpBasicFeatureSecondOrder::interactionDesiredFrameDerivative(const vpColVector &v, const vpColVector &v_cd,
                                                                       unsigned int select)
 {
-  const Twist tw = toTwist(v, "vpBasicFeatureSecondOrder::interactionDesiredFrameDerivative", "v");
-  const Twist tw_cd = toTwist(v_cd, "vpBasicFeatureSecondOrder::interactionDesiredFrameDerivative", "v_cd");
-  const unsigned int n = getDimension(select);
-  MatrixX6 L(n, 6), L_dot(n, 6), L_cd(n, 6), L_cd_dot(n, 6);
-  computeInteractionWithDesiredMotion(tw, tw_cd, select, L, L_dot, L_cd, L_cd_dot);
-  return toVisp(L_cd_dot);
+  const char *where = "vpBasicFeatureSecondOrder::interactionDesiredFrameDerivative";
+  const Twist tw = toTwist(v, where, "v");
+  return movingBlock(*this, tw, toTwist(v_cd, where, "v_cd"), select, L_s_cd_dot);
 }
 
 void vpBasicFeatureSecondOrder::computeInteractionWithDesiredMotion(const Twist &v, const Twist &, unsigned int select,
@@ -130,14 +133,43 @@ void vpBasicFeatureSecondOrder::checkInitialized(const char *where) const
 vpBasicFeatureSecondOrder::Twist vpBasicFeatureSecondOrder::toTwist(const vpColVector &v, const char *where,
                                                                     const char *name)
 {
-  if (v.size() != 6)
-    throw vpException(vpException::dimensionError, "%s: the twist %s must have 6 components (v, w), got %u", where,
-                      name, v.size());
-  Twist tw;
-  for (unsigned int i = 0; i < 6; ++i) {
-    if (!std::isfinite(v[i]))
-      throw vpException(vpException::badValue, "%s: %s[%u] is not finite (%g)", where, name, i, v[i]);
-    tw[i] = v[i];
-  }
-  return tw;
+  return sovs_detail::toVector6(v, where, name);
+}
+
+void vpBasicFeatureSecondOrder::resetComponents(unsigned int dim, unsigned int parameters)
+{
+  dim_s = dim;
+  nbParameters = parameters;
+  s.resize(dim_s, true);
+  if (flags == nullptr)
+    flags = new bool[nbParameters];
+  for (unsigned int i = 0; i < nbParameters; ++i)
+    flags[i] = false;
+}
+
+void vpBasicFeatureSecondOrder::selectRows(const ConstInteractionBlock &full, unsigned int select,
+                                           InteractionBlock rows) const
+{
+  Eigen::Index row = 0;
+  for (unsigned int i = 0; i < dim_s; ++i)
+    if (FEATURE_LINE[i] & select)
+      rows.row(row++) = full.row(i);
+}
+
+void vpBasicFeatureSecondOrder::printSelected(unsigned int select, const char *const names[]) const
+{
+  for (unsigned int i = 0; i < dim_s; ++i)
+    if (FEATURE_LINE[i] & select)
+      std::cout << "  " << names[i] << " = " << s[i];
+  std::cout << std::endl;
+}
+
+void vpBasicFeatureSecondOrder::display(const vpCameraParameters &, const vpImage<unsigned char> &, const vpColor &,
+                                        unsigned int) const
+{
+}
+
+void vpBasicFeatureSecondOrder::display(const vpCameraParameters &, const vpImage<vpRGBa> &, const vpColor &,
+                                        unsigned int) const
+{
 }

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Validation shared by the feature classes (internal header).
+// Validation shared by the features, the pose filter and the computed torque (internal header).
 #ifndef vpFeatureCheck_h
 #define vpFeatureCheck_h
 
@@ -9,29 +9,83 @@
 
 #include <Eigen/Core>
 
+#include <visp3/core/vpColVector.h>
 #include <visp3/core/vpException.h>
+#include <visp3/sovs/vpEigenViSP.h>
 
 namespace sovs_detail
 {
 // Largest deviation of R^T R from the identity accepted as a rotation.
 const double orthonormalityTolerance = 1e-6;
 
-// Throws vpException::badValue naming where (class::method) and the parameter unless value is finite.
+// Throws `code` naming where (class::method), the value `name` and its first entry that is not finite, with its
+// index: name = x for a scalar, name[i] for a column, name(i, j) for a matrix. `code` is vpException::badValue for an
+// input, vpException::fatalError for a computed result, which finite inputs can still overflow (|t| = 1e300,
+// Z = 1e-300); the parameters it was computed from, if given, end the message.
+template <typename Derived>
+void checkFinite(const Eigen::MatrixBase<Derived> &M, const char *where, const char *name,
+                 int code = vpException::badValue, std::initializer_list<double> parameters = {})
+{
+  if (M.allFinite())
+    return;
+  char context[256] = "";
+  int used = 0;
+  for (double p : parameters)
+    if (used >= 0 && used < static_cast<int>(sizeof(context)))
+      used += std::snprintf(context + used, sizeof(context) - static_cast<size_t>(used),
+                            used ? ", %g" : " for the parameters (%g", p);
+  if (used > 0 && used < static_cast<int>(sizeof(context)) - 1)
+    std::snprintf(context + used, sizeof(context) - static_cast<size_t>(used), ")");
+  for (Eigen::Index i = 0; i < M.rows(); ++i)
+    for (Eigen::Index j = 0; j < M.cols(); ++j) {
+      if (std::isfinite(M(i, j)))
+        continue;
+      char index[64] = "";
+      if (M.cols() > 1)
+        std::snprintf(index, sizeof(index), "(%d, %d)", static_cast<int>(i), static_cast<int>(j));
+      else if (M.rows() > 1)
+        std::snprintf(index, sizeof(index), "[%d]", static_cast<int>(i));
+      throw vpException(code, "%s: %s%s = %g is not finite%s", where, name, index, M(i, j), context);
+    }
+}
+
+// checkFinite() of one value.
 inline void checkFinite(double value, const char *where, const char *name)
 {
-  if (!std::isfinite(value))
-    throw vpException(vpException::badValue, "%s: %s is not finite (%g)", where, name, value);
+  checkFinite(Eigen::Matrix<double, 1, 1>::Constant(value), where, name);
+}
+
+// The 6 values of a twist or an acceleration (linear, angular); dimensionError for another size, badValue for a value
+// that is not finite.
+inline Eigen::Matrix<double, 6, 1> toVector6(const vpColVector &x, const char *where, const char *name)
+{
+  if (x.size() != 6)
+    throw vpException(vpException::dimensionError, "%s: %s must have 6 values (linear, angular), got %u", where, name,
+                      x.size());
+  checkFinite(sovs::asEigen(x), where, name);
+  return sovs::asEigen(x);
+}
+
+// Throws vpException::badValue unless (w, x, y, z) is a finite quaternion of norm 1 within unitNormTolerance.
+inline void checkUnitQuaternion(double w, double x, double y, double z, const char *where)
+{
+  // Largest | |q| - 1 | accepted for a unit quaternion.
+  const double unitNormTolerance = 1e-6;
+  if (!std::isfinite(w) || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
+    throw vpException(vpException::badValue, "%s: the quaternion (%g, %g, %g, %g) is not finite", where, w, x, y, z);
+  const double n = std::sqrt(w * w + x * x + y * y + z * z);
+  if (std::fabs(n - 1.) > unitNormTolerance)
+    throw vpException(vpException::badValue, "%s: the quaternion (%g, %g, %g, %g) has norm %.9g, not 1", where, w, x, y,
+                      z, n);
 }
 
 // Throws vpException::badValue unless R is a finite rotation matrix.
 inline void checkRotation(const double R[3][3], const char *where)
 {
+  checkFinite(Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(&R[0][0]), where, "R");
   double worst = 0.;
   for (unsigned int i = 0; i < 3; ++i)
     for (unsigned int j = 0; j < 3; ++j) {
-      if (!std::isfinite(R[i][j]))
-        throw vpException(vpException::badValue, "%s: rotation entry (%u, %u) is not finite (%g)", where, i, j,
-                          R[i][j]);
       double dot = 0.;
       for (unsigned int k = 0; k < 3; ++k)
         dot += R[k][i] * R[k][j];
@@ -43,26 +97,6 @@ inline void checkRotation(const double R[3][3], const char *where)
   if (worst > orthonormalityTolerance || det <= 0.)
     throw vpException(vpException::badValue, "%s: the matrix is not a rotation (max |R^T R - I| = %g, det = %g)", where,
                       worst, det);
-}
-
-// Throws vpException::fatalError naming the first non-finite entry of a computed block and the feature's parameters:
-// finite inputs can still overflow (|t| = 1e300, Z = 1e-300), and no caller must receive such a result silently.
-template <typename Derived>
-inline void checkFiniteResult(const Eigen::MatrixBase<Derived> &M, const char *where, const char *name,
-                              std::initializer_list<double> parameters)
-{
-  if (M.allFinite())
-    return;
-  char values[256];
-  int used = 0;
-  for (double p : parameters)
-    if (used >= 0 && used < static_cast<int>(sizeof(values)))
-      used += std::snprintf(values + used, sizeof(values) - static_cast<size_t>(used), used ? ", %g" : "%g", p);
-  for (Eigen::Index i = 0; i < M.rows(); ++i)
-    for (Eigen::Index j = 0; j < M.cols(); ++j)
-      if (!std::isfinite(M(i, j)))
-        throw vpException(vpException::fatalError, "%s: %s(%d, %d) = %g is not finite for the parameters (%s)", where,
-                          name, static_cast<int>(i), static_cast<int>(j), M(i, j), values);
 }
 
 // The rotation block of a vpRotationMatrix or a vpHomogeneousMatrix, read in place: getRotationMatrix() would

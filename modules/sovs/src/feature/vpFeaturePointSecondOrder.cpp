@@ -8,6 +8,19 @@
 
 #include "vpFeatureCheck.h"
 
+namespace
+{
+// The point (x, y) of the normalised image plane as a cross of 15 pixels in the image I.
+template <typename Image>
+void drawCross(const vpCameraParameters &cam, const Image &I, double x, double y, const vpColor &color,
+               unsigned int thickness)
+{
+  double u = 0., v = 0.;
+  vpMeterPixelConversion::convertPoint(cam, x, y, u, v);
+  vpDisplay::displayCross(I, vpImagePoint(v, u), 15, color, thickness);
+}
+} // namespace
+
 vpFeaturePointSecondOrder::vpFeaturePointSecondOrder() : vpBasicFeatureSecondOrder(), Z(1.)
 {
   init();
@@ -16,14 +29,8 @@ vpFeaturePointSecondOrder::vpFeaturePointSecondOrder() : vpBasicFeatureSecondOrd
 void vpFeaturePointSecondOrder::init()
 {
   // Two components (x, y) plus the depth, which is a parameter of L but not a feature.
-  dim_s = 2;
-  nbParameters = 3;
-  s.resize(dim_s, true);
+  resetComponents(2, 3);
   Z = 1.;
-  if (flags == nullptr)
-    flags = new bool[nbParameters];
-  for (unsigned int i = 0; i < nbParameters; ++i)
-    flags[i] = false;
 }
 
 void vpFeaturePointSecondOrder::set_x(double x)
@@ -76,17 +83,10 @@ void vpFeaturePointSecondOrder::computeInteraction(const Twist &v, unsigned int 
   Lf_dot << -rho_dot, 0, xd * rho + x * rho_dot, xd * y + x * yd, -2 * x * xd, yd, 0, -rho_dot, yd * rho + y * rho_dot,
       2 * y * yd, -xd * y - x * yd, -xd;
   const char *where = "vpFeaturePointSecondOrder::computeInteraction";
-  sovs_detail::checkFiniteResult(Lf, where, "L", {x, y, Z});
-  sovs_detail::checkFiniteResult(Lf_dot, where, "L_dot", {x, y, Z});
-
-  Eigen::Index row = 0;
-  for (unsigned int i = 0; i < 2; ++i) {
-    if (!(FEATURE_LINE[i] & select))
-      continue;
-    L.row(row) = Lf.row(i);
-    L_dot.row(row) = Lf_dot.row(i);
-    ++row;
-  }
+  sovs_detail::checkFinite(Lf, where, "L", vpException::fatalError, {x, y, Z});
+  sovs_detail::checkFinite(Lf_dot, where, "L_dot", vpException::fatalError, {x, y, Z});
+  selectRows(Lf, select, L);
+  selectRows(Lf_dot, select, L_dot);
 }
 
 bool vpFeaturePointSecondOrder::hasSameTypeAs(const vpBasicFeatureSecondOrder &other) const
@@ -112,24 +112,11 @@ vpFeaturePointSecondOrder *vpFeaturePointSecondOrder::duplicate() const
 void vpFeaturePointSecondOrder::display(const vpCameraParameters &cam, const vpImage<unsigned char> &I,
                                         const vpColor &color, unsigned int thickness) const
 {
-  double u = 0., v = 0.;
-  vpMeterPixelConversion::convertPoint(cam, s[0], s[1], u, v);
-  vpDisplay::displayCross(I, vpImagePoint(v, u), 15, color, thickness);
+  drawCross(cam, I, s[0], s[1], color, thickness);
 }
 
 void vpFeaturePointSecondOrder::display(const vpCameraParameters &cam, const vpImage<vpRGBa> &I, const vpColor &color,
                                         unsigned int thickness) const
 {
-  double u = 0., v = 0.;
-  vpMeterPixelConversion::convertPoint(cam, s[0], s[1], u, v);
-  vpDisplay::displayCross(I, vpImagePoint(v, u), 15, color, thickness);
-}
-
-unsigned int vpFeaturePointSecondOrder::selectX()
-{
-  return FEATURE_LINE[0];
-}
-unsigned int vpFeaturePointSecondOrder::selectY()
-{
-  return FEATURE_LINE[1];
+  drawCross(cam, I, s[0], s[1], color, thickness);
 }

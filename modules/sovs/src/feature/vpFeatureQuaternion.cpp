@@ -8,35 +8,23 @@
 
 #include "vpFeatureCheck.h"
 
-namespace
-{
-// Largest | |q| - 1 | accepted for a unit quaternion.
-const double unitNormTolerance = 1e-6;
-} // namespace
-
 using sovs_detail::skew;
 
-vpFeatureQuaternion::vpFeatureQuaternion() : vpBasicFeatureSecondOrder(), rotation(cdRc), q0(1.)
+vpFeatureQuaternion::vpFeatureQuaternion() : vpFeatureRotationSecondOrder(), rotation(cdRc), q0(1.)
 {
   init();
 }
 
 vpFeatureQuaternion::vpFeatureQuaternion(vpFeatureQuaternionRotationRepresentationType r)
-    : vpBasicFeatureSecondOrder(), rotation(r), q0(1.)
+    : vpFeatureRotationSecondOrder(), rotation(r), q0(1.)
 {
   init();
 }
 
 void vpFeatureQuaternion::init()
 {
-  dim_s = 3;
-  nbParameters = 3;
-  s.resize(dim_s, true);
+  resetComponents(3, 3);
   q0 = 1.;
-  if (flags == nullptr)
-    flags = new bool[nbParameters];
-  for (unsigned int i = 0; i < nbParameters; ++i)
-    flags[i] = false;
 }
 
 void vpFeatureQuaternion::setFeatureQuaternionType(vpFeatureQuaternionRotationRepresentationType r)
@@ -44,60 +32,40 @@ void vpFeatureQuaternion::setFeatureQuaternionType(vpFeatureQuaternionRotationRe
   rotation = r;
 }
 
-void vpFeatureQuaternion::setQuaternion(double w, double x, double y, double z)
+void vpFeatureQuaternion::setFromQuaternion(double w, double x, double y, double z)
 {
-  if (!std::isfinite(w) || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
-    throw vpException(vpException::badValue,
-                      "vpFeatureQuaternion::buildFrom: the quaternion (%g, %g, %g, %g) is not finite", w, x, y, z);
+  sovs_detail::checkUnitQuaternion(w, x, y, z, "vpFeatureQuaternion::buildFrom");
   const double n = std::sqrt(w * w + x * x + y * y + z * z);
-  if (std::fabs(n - 1.) > unitNormTolerance)
-    throw vpException(vpException::badValue,
-                      "vpFeatureQuaternion::buildFrom: the quaternion (%g, %g, %g, %g) has norm %.9g, not 1", w, x, y,
-                      z, n);
   // q and -q are the same rotation: keep the one with q0 >= 0, the rotation by at most pi.
   const double sign = (w < 0.) ? -1. : 1.;
   q0 = sign * w / n;
   s[0] = sign * x / n;
   s[1] = sign * y / n;
   s[2] = sign * z / n;
-  for (unsigned int i = 0; i < nbParameters; ++i)
-    flags[i] = true;
-}
-
-void vpFeatureQuaternion::setFromRotation(const double R[3][3])
-{
-  sovs_detail::checkRotation(R, "vpFeatureQuaternion::buildFrom");
-
-  double w, x, y, z;
-  sovs_detail::unitQuaternionOfRotation(R, w, x, y, z);
-  setQuaternion(w, x, y, z);
+  setFlags();
 }
 
 vpFeatureQuaternion &vpFeatureQuaternion::buildFrom(const vpRotationMatrix &R)
 {
-  double Rm[3][3];
-  sovs_detail::rotationEntries(R, Rm);
-  setFromRotation(Rm);
+  setFromRotation(R, "vpFeatureQuaternion::buildFrom");
   return *this;
 }
 
 vpFeatureQuaternion &vpFeatureQuaternion::buildFrom(const vpHomogeneousMatrix &M)
 {
-  double Rm[3][3];
-  sovs_detail::rotationEntries(M, Rm);
-  setFromRotation(Rm);
+  setFromRotation(M, "vpFeatureQuaternion::buildFrom");
   return *this;
 }
 
 vpFeatureQuaternion &vpFeatureQuaternion::buildFrom(const vpQuaternionVector &q)
 {
-  setQuaternion(q.w(), q.x(), q.y(), q.z());
+  setFromQuaternion(q.w(), q.x(), q.y(), q.z());
   return *this;
 }
 
 vpFeatureQuaternion &vpFeatureQuaternion::buildFrom(double w, double x, double y, double z)
 {
-  setQuaternion(w, x, y, z);
+  setFromQuaternion(w, x, y, z);
   return *this;
 }
 
@@ -118,39 +86,8 @@ void vpFeatureQuaternion::computeAngular(const Eigen::Vector3d &w, const Eigen::
   Lw_dot = 0.5 * sigma * (q0_dot * I + sigma * skew(q_dot));
   Lw_cd_dot = -0.5 * sigma * (q0_dot * I - sigma * skew(q_dot));
   const char *where = "vpFeatureQuaternion::computeInteraction";
-  sovs_detail::checkFiniteResult(Lw_dot, where, "L_dot angular block", {q0, s[0], s[1], s[2]});
-  sovs_detail::checkFiniteResult(Lw_cd_dot, where, "L_cd_dot angular block", {q0, s[0], s[1], s[2]});
-}
-
-void vpFeatureQuaternion::computeInteraction(const Twist &v, unsigned int select, InteractionBlock L,
-                                             InteractionBlock L_dot) const
-{
-  Eigen::Matrix3d Lw, Lw_dot, Lw_cd, Lw_cd_dot;
-  computeAngular(v.tail<3>(), Eigen::Vector3d::Zero(), Lw, Lw_dot, Lw_cd, Lw_cd_dot);
-  Eigen::Index row = 0;
-  for (unsigned int i = 0; i < 3; ++i)
-    if (FEATURE_LINE[i] & select) {
-      L.row(row) << 0., 0., 0., Lw.row(i);
-      L_dot.row(row) << 0., 0., 0., Lw_dot.row(i);
-      ++row;
-    }
-}
-
-void vpFeatureQuaternion::computeInteractionWithDesiredMotion(const Twist &v, const Twist &v_cd, unsigned int select,
-                                                              InteractionBlock L, InteractionBlock L_dot,
-                                                              InteractionBlock L_cd, InteractionBlock L_cd_dot) const
-{
-  Eigen::Matrix3d Lw, Lw_dot, Lw_cd, Lw_cd_dot;
-  computeAngular(v.tail<3>(), v_cd.tail<3>(), Lw, Lw_dot, Lw_cd, Lw_cd_dot);
-  Eigen::Index row = 0;
-  for (unsigned int i = 0; i < 3; ++i)
-    if (FEATURE_LINE[i] & select) {
-      L.row(row) << 0., 0., 0., Lw.row(i);
-      L_dot.row(row) << 0., 0., 0., Lw_dot.row(i);
-      L_cd.row(row) << 0., 0., 0., Lw_cd.row(i);
-      L_cd_dot.row(row) << 0., 0., 0., Lw_cd_dot.row(i);
-      ++row;
-    }
+  sovs_detail::checkFinite(Lw_dot, where, "L_dot angular block", vpException::fatalError, {q0, s[0], s[1], s[2]});
+  sovs_detail::checkFinite(Lw_cd_dot, where, "L_cd_dot angular block", vpException::fatalError, {q0, s[0], s[1], s[2]});
 }
 
 bool vpFeatureQuaternion::hasSameTypeAs(const vpBasicFeatureSecondOrder &other) const
@@ -162,11 +99,8 @@ bool vpFeatureQuaternion::hasSameTypeAs(const vpBasicFeatureSecondOrder &other) 
 void vpFeatureQuaternion::print(unsigned int select) const
 {
   std::cout << "Quaternion " << (rotation == cdRc ? "cdRc" : "cRcd") << ": q0 = " << q0;
-  const char *names[3] = {"q1", "q2", "q3"};
-  for (unsigned int i = 0; i < 3; ++i)
-    if (FEATURE_LINE[i] & select)
-      std::cout << "  " << names[i] << " = " << s[i];
-  std::cout << std::endl;
+  const char *const names[3] = {"q1", "q2", "q3"};
+  printSelected(select, names);
 }
 
 // vpServo::addFeature(s) duplicates s to stand for a zero desired feature: return the identity rotation.
@@ -175,28 +109,4 @@ vpFeatureQuaternion *vpFeatureQuaternion::duplicate() const
   vpFeatureQuaternion *q = new vpFeatureQuaternion(rotation);
   q->buildFrom(1., 0., 0., 0.);
   return q;
-}
-
-void vpFeatureQuaternion::display(const vpCameraParameters &, const vpImage<unsigned char> &, const vpColor &,
-                                  unsigned int) const
-{
-  // An orientation has no image-plane drawing, as for vpFeatureThetaU.
-}
-
-void vpFeatureQuaternion::display(const vpCameraParameters &, const vpImage<vpRGBa> &, const vpColor &,
-                                  unsigned int) const
-{
-}
-
-unsigned int vpFeatureQuaternion::selectQ1()
-{
-  return FEATURE_LINE[0];
-}
-unsigned int vpFeatureQuaternion::selectQ2()
-{
-  return FEATURE_LINE[1];
-}
-unsigned int vpFeatureQuaternion::selectQ3()
-{
-  return FEATURE_LINE[2];
 }

@@ -8,8 +8,6 @@
 
 namespace
 {
-// Largest | |q| - 1 | accepted for a unit quaternion (as vpFeatureQuaternion).
-const double unitNormTolerance = 1e-6;
 // Below this angle (rad) beta and gamma come from their series: the closed forms cancel to about eps / theta^4.
 const double seriesAngle = 0.1;
 
@@ -43,13 +41,13 @@ void checkType(vpFeatureThetaUSecondOrder::vpFeatureThetaUSecondOrderRotationRep
 
 using sovs_detail::skew;
 
-vpFeatureThetaUSecondOrder::vpFeatureThetaUSecondOrder() : vpBasicFeatureSecondOrder(), rotation(cdRc)
+vpFeatureThetaUSecondOrder::vpFeatureThetaUSecondOrder() : vpFeatureRotationSecondOrder(), rotation(cdRc)
 {
   init();
 }
 
 vpFeatureThetaUSecondOrder::vpFeatureThetaUSecondOrder(vpFeatureThetaUSecondOrderRotationRepresentationType r)
-    : vpBasicFeatureSecondOrder(), rotation(cdRc)
+    : vpFeatureRotationSecondOrder(), rotation(cdRc)
 {
   checkType(r, "vpFeatureThetaUSecondOrder::vpFeatureThetaUSecondOrder");
   rotation = r;
@@ -58,13 +56,7 @@ vpFeatureThetaUSecondOrder::vpFeatureThetaUSecondOrder(vpFeatureThetaUSecondOrde
 
 void vpFeatureThetaUSecondOrder::init()
 {
-  dim_s = 3;
-  nbParameters = 3;
-  s.resize(dim_s, true);
-  if (flags == nullptr)
-    flags = new bool[nbParameters];
-  for (unsigned int i = 0; i < nbParameters; ++i)
-    flags[i] = false;
+  resetComponents(3, 3);
 }
 
 void vpFeatureThetaUSecondOrder::setFeatureThetaUType(vpFeatureThetaUSecondOrderRotationRepresentationType r)
@@ -80,15 +72,7 @@ double vpFeatureThetaUSecondOrder::getTheta() const
 
 void vpFeatureThetaUSecondOrder::setFromQuaternion(double w, double x, double y, double z)
 {
-  if (!std::isfinite(w) || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
-    throw vpException(vpException::badValue,
-                      "vpFeatureThetaUSecondOrder::buildFrom: the quaternion (%g, %g, %g, %g) is not finite", w, x, y,
-                      z);
-  const double n = std::sqrt(w * w + x * x + y * y + z * z);
-  if (std::fabs(n - 1.) > unitNormTolerance)
-    throw vpException(vpException::badValue,
-                      "vpFeatureThetaUSecondOrder::buildFrom: the quaternion (%g, %g, %g, %g) has norm %.9g, not 1", w,
-                      x, y, z, n);
+  sovs_detail::checkUnitQuaternion(w, x, y, z, "vpFeatureThetaUSecondOrder::buildFrom");
   // q and -q are the same rotation: the one with w >= 0 turns by theta <= pi. atan2 keeps the angle accurate at
   // both ends, where acos(w) or asin(|v|) would not.
   const double sign = (w < 0.) ? -1. : 1.;
@@ -98,48 +82,30 @@ void vpFeatureThetaUSecondOrder::setFromQuaternion(double w, double x, double y,
   s[0] = k * x;
   s[1] = k * y;
   s[2] = k * z;
-  for (unsigned int i = 0; i < nbParameters; ++i)
-    flags[i] = true;
-}
-
-void vpFeatureThetaUSecondOrder::setFromRotation(const double R[3][3])
-{
-  sovs_detail::checkRotation(R, "vpFeatureThetaUSecondOrder::buildFrom");
-  // Through the quaternion: accurate near pi, where the skew part of R, which vpThetaUVector reads, vanishes.
-  double w, x, y, z;
-  sovs_detail::unitQuaternionOfRotation(R, w, x, y, z);
-  setFromQuaternion(w, x, y, z);
+  setFlags();
 }
 
 vpFeatureThetaUSecondOrder &vpFeatureThetaUSecondOrder::buildFrom(const vpRotationMatrix &R)
 {
-  double Rm[3][3];
-  sovs_detail::rotationEntries(R, Rm);
-  setFromRotation(Rm);
+  setFromRotation(R, "vpFeatureThetaUSecondOrder::buildFrom");
   return *this;
 }
 
 vpFeatureThetaUSecondOrder &vpFeatureThetaUSecondOrder::buildFrom(const vpHomogeneousMatrix &M)
 {
-  double Rm[3][3];
-  sovs_detail::rotationEntries(M, Rm);
-  setFromRotation(Rm);
+  setFromRotation(M, "vpFeatureThetaUSecondOrder::buildFrom");
   return *this;
 }
 
 vpFeatureThetaUSecondOrder &vpFeatureThetaUSecondOrder::buildFrom(const vpThetaUVector &tu)
 {
-  for (unsigned int i = 0; i < 3; ++i)
-    if (!std::isfinite(tu[i]))
-      throw vpException(vpException::badValue,
-                        "vpFeatureThetaUSecondOrder::buildFrom: the rotation vector (%g, %g, %g) is not finite", tu[0],
-                        tu[1], tu[2]);
+  sovs_detail::checkFinite(Eigen::Vector3d(tu[0], tu[1], tu[2]), "vpFeatureThetaUSecondOrder::buildFrom",
+                           "the rotation vector tu");
   const double theta = std::sqrt(tu[0] * tu[0] + tu[1] * tu[1] + tu[2] * tu[2]);
   if (theta <= M_PI) {
     for (unsigned int i = 0; i < 3; ++i)
       s[i] = tu[i];
-    for (unsigned int i = 0; i < nbParameters; ++i)
-      flags[i] = true;
+    setFlags();
     return *this;
   }
   // The same rotation by an angle of at most pi: the quaternion (cos(theta/2), sin(theta/2) u), made w >= 0.
@@ -175,40 +141,8 @@ void vpFeatureThetaUSecondOrder::computeAngular(const Eigen::Vector3d &w, const 
   Lw_dot = 0.5 * S_dot + sigma * even;
   Lw_cd_dot = 0.5 * S_dot - sigma * even;
   const char *where = "vpFeatureThetaUSecondOrder::computeInteraction";
-  sovs_detail::checkFiniteResult(Lw_dot, where, "L_dot angular block", {s[0], s[1], s[2]});
-  sovs_detail::checkFiniteResult(Lw_cd_dot, where, "L_cd_dot angular block", {s[0], s[1], s[2]});
-}
-
-void vpFeatureThetaUSecondOrder::computeInteraction(const Twist &v, unsigned int select, InteractionBlock L,
-                                                    InteractionBlock L_dot) const
-{
-  Eigen::Matrix3d Lw, Lw_dot, Lw_cd, Lw_cd_dot;
-  computeAngular(v.tail<3>(), Eigen::Vector3d::Zero(), Lw, Lw_dot, Lw_cd, Lw_cd_dot);
-  Eigen::Index row = 0;
-  for (unsigned int i = 0; i < 3; ++i)
-    if (FEATURE_LINE[i] & select) {
-      L.row(row) << 0., 0., 0., Lw.row(i);
-      L_dot.row(row) << 0., 0., 0., Lw_dot.row(i);
-      ++row;
-    }
-}
-
-void vpFeatureThetaUSecondOrder::computeInteractionWithDesiredMotion(const Twist &v, const Twist &v_cd,
-                                                                     unsigned int select, InteractionBlock L,
-                                                                     InteractionBlock L_dot, InteractionBlock L_cd,
-                                                                     InteractionBlock L_cd_dot) const
-{
-  Eigen::Matrix3d Lw, Lw_dot, Lw_cd, Lw_cd_dot;
-  computeAngular(v.tail<3>(), v_cd.tail<3>(), Lw, Lw_dot, Lw_cd, Lw_cd_dot);
-  Eigen::Index row = 0;
-  for (unsigned int i = 0; i < 3; ++i)
-    if (FEATURE_LINE[i] & select) {
-      L.row(row) << 0., 0., 0., Lw.row(i);
-      L_dot.row(row) << 0., 0., 0., Lw_dot.row(i);
-      L_cd.row(row) << 0., 0., 0., Lw_cd.row(i);
-      L_cd_dot.row(row) << 0., 0., 0., Lw_cd_dot.row(i);
-      ++row;
-    }
+  sovs_detail::checkFinite(Lw_dot, where, "L_dot angular block", vpException::fatalError, {s[0], s[1], s[2]});
+  sovs_detail::checkFinite(Lw_cd_dot, where, "L_cd_dot angular block", vpException::fatalError, {s[0], s[1], s[2]});
 }
 
 bool vpFeatureThetaUSecondOrder::hasSameTypeAs(const vpBasicFeatureSecondOrder &other) const
@@ -220,11 +154,8 @@ bool vpFeatureThetaUSecondOrder::hasSameTypeAs(const vpBasicFeatureSecondOrder &
 void vpFeatureThetaUSecondOrder::print(unsigned int select) const
 {
   std::cout << "ThetaU " << typeName(rotation) << ": theta = " << getTheta();
-  const char *names[3] = {"tux", "tuy", "tuz"};
-  for (unsigned int i = 0; i < 3; ++i)
-    if (FEATURE_LINE[i] & select)
-      std::cout << "  " << names[i] << " = " << s[i];
-  std::cout << std::endl;
+  const char *const names[3] = {"tux", "tuy", "tuz"};
+  printSelected(select, names);
 }
 
 // vpServo::addFeature(s) duplicates s to stand for a zero desired feature: return the identity rotation.
@@ -233,28 +164,4 @@ vpFeatureThetaUSecondOrder *vpFeatureThetaUSecondOrder::duplicate() const
   vpFeatureThetaUSecondOrder *tu = new vpFeatureThetaUSecondOrder(rotation);
   tu->buildFrom(vpThetaUVector(0., 0., 0.));
   return tu;
-}
-
-void vpFeatureThetaUSecondOrder::display(const vpCameraParameters &, const vpImage<unsigned char> &, const vpColor &,
-                                         unsigned int) const
-{
-  // An orientation has no image-plane drawing, as for vpFeatureThetaU.
-}
-
-void vpFeatureThetaUSecondOrder::display(const vpCameraParameters &, const vpImage<vpRGBa> &, const vpColor &,
-                                         unsigned int) const
-{
-}
-
-unsigned int vpFeatureThetaUSecondOrder::selectTUx()
-{
-  return FEATURE_LINE[0];
-}
-unsigned int vpFeatureThetaUSecondOrder::selectTUy()
-{
-  return FEATURE_LINE[1];
-}
-unsigned int vpFeatureThetaUSecondOrder::selectTUz()
-{
-  return FEATURE_LINE[2];
 }

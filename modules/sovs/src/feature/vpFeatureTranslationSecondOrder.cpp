@@ -24,13 +24,7 @@ vpFeatureTranslationSecondOrder::vpFeatureTranslationSecondOrder(vpFeatureTransl
 
 void vpFeatureTranslationSecondOrder::init()
 {
-  dim_s = 3;
-  nbParameters = 3;
-  s.resize(dim_s, true);
-  if (flags == nullptr)
-    flags = new bool[nbParameters];
-  for (unsigned int i = 0; i < nbParameters; ++i)
-    flags[i] = false;
+  resetComponents(3, 3);
 }
 
 void vpFeatureTranslationSecondOrder::setFeatureTranslationType(vpFeatureTranslationRepresentationType r)
@@ -73,8 +67,7 @@ vpFeatureTranslationSecondOrder &vpFeatureTranslationSecondOrder::set_t(double t
   s[0] = tx;
   s[1] = ty;
   s[2] = tz;
-  for (unsigned int i = 0; i < nbParameters; ++i)
-    flags[i] = true;
+  setFlags();
   return *this;
 }
 
@@ -111,9 +104,9 @@ void vpFeatureTranslationSecondOrder::computeFull(const Twist &v, const Twist &v
     Lf_dot << Eigen::Matrix3d::Zero(), skew(t_dot);
   }
   const char *where = "vpFeatureTranslationSecondOrder::computeInteraction";
-  sovs_detail::checkFiniteResult(Lf, where, "L", {s[0], s[1], s[2]});
-  sovs_detail::checkFiniteResult(Lf_dot, where, "L_dot", {s[0], s[1], s[2]});
-  sovs_detail::checkFiniteResult(Lf_cd_dot, where, "L_cd_dot", {s[0], s[1], s[2]});
+  sovs_detail::checkFinite(Lf, where, "L", vpException::fatalError, {s[0], s[1], s[2]});
+  sovs_detail::checkFinite(Lf_dot, where, "L_dot", vpException::fatalError, {s[0], s[1], s[2]});
+  sovs_detail::checkFinite(Lf_cd_dot, where, "L_cd_dot", vpException::fatalError, {s[0], s[1], s[2]});
 }
 
 void vpFeatureTranslationSecondOrder::computeInteraction(const Twist &v, unsigned int select, InteractionBlock L,
@@ -121,13 +114,8 @@ void vpFeatureTranslationSecondOrder::computeInteraction(const Twist &v, unsigne
 {
   Matrix36 Lf, Lf_dot, Lf_cd, Lf_cd_dot;
   computeFull(v, Twist::Zero(), Lf, Lf_dot, Lf_cd, Lf_cd_dot);
-  Eigen::Index row = 0;
-  for (unsigned int i = 0; i < 3; ++i)
-    if (FEATURE_LINE[i] & select) {
-      L.row(row) = Lf.row(i);
-      L_dot.row(row) = Lf_dot.row(i);
-      ++row;
-    }
+  selectRows(Lf, select, L);
+  selectRows(Lf_dot, select, L_dot);
 }
 
 void vpFeatureTranslationSecondOrder::computeInteractionWithDesiredMotion(const Twist &v, const Twist &v_cd,
@@ -137,15 +125,10 @@ void vpFeatureTranslationSecondOrder::computeInteractionWithDesiredMotion(const 
 {
   Matrix36 Lf, Lf_dot, Lf_cd, Lf_cd_dot;
   computeFull(v, v_cd, Lf, Lf_dot, Lf_cd, Lf_cd_dot);
-  Eigen::Index row = 0;
-  for (unsigned int i = 0; i < 3; ++i)
-    if (FEATURE_LINE[i] & select) {
-      L.row(row) = Lf.row(i);
-      L_dot.row(row) = Lf_dot.row(i);
-      L_cd.row(row) = Lf_cd.row(i);
-      L_cd_dot.row(row) = Lf_cd_dot.row(i);
-      ++row;
-    }
+  selectRows(Lf, select, L);
+  selectRows(Lf_dot, select, L_dot);
+  selectRows(Lf_cd, select, L_cd);
+  selectRows(Lf_cd_dot, select, L_cd_dot);
 }
 
 bool vpFeatureTranslationSecondOrder::hasSameTypeAs(const vpBasicFeatureSecondOrder &other) const
@@ -158,11 +141,8 @@ void vpFeatureTranslationSecondOrder::print(unsigned int select) const
 {
   const char *types[3] = {"cdMc", "cMcd", "cMo"};
   std::cout << "Translation " << types[translation] << ":";
-  const char *names[3] = {"tx", "ty", "tz"};
-  for (unsigned int i = 0; i < 3; ++i)
-    if (FEATURE_LINE[i] & select)
-      std::cout << "  " << names[i] << " = " << s[i];
-  std::cout << std::endl;
+  const char *const names[3] = {"tx", "ty", "tz"};
+  printSelected(select, names);
 }
 
 // vpServo::addFeature(s) duplicates s to stand for a zero desired feature: return the zero translation.
@@ -171,28 +151,4 @@ vpFeatureTranslationSecondOrder *vpFeatureTranslationSecondOrder::duplicate() co
   vpFeatureTranslationSecondOrder *t = new vpFeatureTranslationSecondOrder(translation);
   t->set_t(0., 0., 0.);
   return t;
-}
-
-void vpFeatureTranslationSecondOrder::display(const vpCameraParameters &, const vpImage<unsigned char> &,
-                                              const vpColor &, unsigned int) const
-{
-  // A 3D translation has no image-plane drawing, as for vpFeatureTranslation.
-}
-
-void vpFeatureTranslationSecondOrder::display(const vpCameraParameters &, const vpImage<vpRGBa> &, const vpColor &,
-                                              unsigned int) const
-{
-}
-
-unsigned int vpFeatureTranslationSecondOrder::selectTx()
-{
-  return FEATURE_LINE[0];
-}
-unsigned int vpFeatureTranslationSecondOrder::selectTy()
-{
-  return FEATURE_LINE[1];
-}
-unsigned int vpFeatureTranslationSecondOrder::selectTz()
-{
-  return FEATURE_LINE[2];
 }

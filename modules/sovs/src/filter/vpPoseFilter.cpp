@@ -55,18 +55,6 @@ void checkPositive(double x, const char *where, const char *name)
     throw vpException(vpException::badValue, "%s: %s = %g must be finite and > 0", where, name, x);
 }
 
-Vector6 toVector6(const vpColVector &x, const char *where, const char *name)
-{
-  if (x.size() != 6)
-    throw vpException(vpException::dimensionError, "%s: %s must have 6 values, got %u", where, name, x.size());
-  Vector6 out;
-  for (unsigned int i = 0; i < 6; ++i) {
-    if (!std::isfinite(x[i]))
-      throw vpException(vpException::badValue, "%s: %s[%u] is not finite (%g)", where, name, i, x[i]);
-    out[i] = x[i];
-  }
-  return out;
-}
 } // namespace
 
 vpPoseFilter::vpPoseFilter(vpObjectMotionModel model_)
@@ -160,7 +148,7 @@ Eigen::Vector2d vpPoseFilter::correctVariance(Group &g) const
 void vpPoseFilter::predict(const vpColVector &v, const vpColVector &a, double dt)
 {
   const char *where = "vpPoseFilter::predict";
-  const Vector6 tw = toVector6(v, where, "v"), acc = toVector6(a, where, "a");
+  const Vector6 tw = sovs_detail::toVector6(v, where, "v"), acc = sovs_detail::toVector6(a, where, "a");
   checkPositive(dt, where, "dt");
   if (!initialized)
     return;
@@ -195,11 +183,9 @@ const vpHomogeneousMatrix &vpPoseFilter::correct(const vpHomogeneousMatrix &cMo)
 {
   const char *where = "vpPoseFilter::correct";
   double R[3][3];
-  for (unsigned int i = 0; i < 3; ++i) {
-    for (unsigned int j = 0; j < 3; ++j)
-      R[i][j] = cMo[i][j];
+  sovs_detail::rotationEntries(cMo, R);
+  for (unsigned int i = 0; i < 3; ++i)
     sovs_detail::checkFinite(cMo[i][3], where, i == 0 ? "tx" : (i == 1 ? "ty" : "tz"));
-  }
   sovs_detail::checkRotation(R, where);
 
   // The measured camera pose in the object frame: oRc = cRo^T, o_t_c = -cRo^T c_t_o.

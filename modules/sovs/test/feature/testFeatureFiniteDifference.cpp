@@ -82,94 +82,7 @@ void checkType(const char *name, unsigned int dim, unsigned int seed,
 
 // Rotations are kept below 0.9 pi so that q0 >= 0.15 and the q0 >= 0 sign choice cannot flip within +-h.
 const double maxAngle = 0.9 * M_PI;
-} // namespace
 
-TEST(FeatureFiniteDifference, QuaternionCdRc)
-{
-  // The desired frame is fixed: cdMc(t) = cdMc exp(v t).
-  checkType("quaternion cdRc", 3, 1, [](Random &rng, const Vector6 &v) -> Factory {
-    const vpHomogeneousMatrix cdMc = rng.pose(1., maxAngle);
-    return [cdMc, v](double t) {
-      std::unique_ptr<vpFeatureQuaternion> f(new vpFeatureQuaternion(vpFeatureQuaternion::cdRc));
-      f->buildFrom(cdMc * expTwist(v, t));
-      return std::unique_ptr<vpBasicFeatureSecondOrder>(std::move(f));
-    };
-  });
-}
-
-TEST(FeatureFiniteDifference, QuaternionCRcd)
-{
-  // cMcd(t) = exp(v t)^-1 cMcd; the feature is the quaternion of its rotation cRcd.
-  checkType("quaternion cRcd", 3, 2, [](Random &rng, const Vector6 &v) -> Factory {
-    const vpHomogeneousMatrix cMcd = rng.pose(1., maxAngle);
-    return [cMcd, v](double t) {
-      std::unique_ptr<vpFeatureQuaternion> f(new vpFeatureQuaternion(vpFeatureQuaternion::cRcd));
-      f->buildFrom(expTwist(v, t).inverse() * cMcd);
-      return std::unique_ptr<vpBasicFeatureSecondOrder>(std::move(f));
-    };
-  });
-}
-
-TEST(FeatureFiniteDifference, TranslationCdMc)
-{
-  checkType("translation cdMc", 3, 3, [](Random &rng, const Vector6 &v) -> Factory {
-    const vpHomogeneousMatrix cdMc = rng.pose(1., maxAngle);
-    return [cdMc, v](double t) {
-      std::unique_ptr<vpFeatureTranslationSecondOrder> f(
-          new vpFeatureTranslationSecondOrder(vpFeatureTranslationSecondOrder::cdMc));
-      f->buildFrom(cdMc * expTwist(v, t));
-      return std::unique_ptr<vpBasicFeatureSecondOrder>(std::move(f));
-    };
-  });
-}
-
-TEST(FeatureFiniteDifference, TranslationCMcd)
-{
-  checkType("translation cMcd", 3, 4, [](Random &rng, const Vector6 &v) -> Factory {
-    const vpHomogeneousMatrix cMcd = rng.pose(1., maxAngle);
-    return [cMcd, v](double t) {
-      std::unique_ptr<vpFeatureTranslationSecondOrder> f(
-          new vpFeatureTranslationSecondOrder(vpFeatureTranslationSecondOrder::cMcd));
-      f->buildFrom(expTwist(v, t).inverse() * cMcd);
-      return std::unique_ptr<vpBasicFeatureSecondOrder>(std::move(f));
-    };
-  });
-}
-
-TEST(FeatureFiniteDifference, TranslationCMo)
-{
-  checkType("translation cMo", 3, 5, [](Random &rng, const Vector6 &v) -> Factory {
-    const vpHomogeneousMatrix cMo = rng.pose(2., maxAngle);
-    return [cMo, v](double t) {
-      std::unique_ptr<vpFeatureTranslationSecondOrder> f(
-          new vpFeatureTranslationSecondOrder(vpFeatureTranslationSecondOrder::cMo));
-      f->buildFrom(expTwist(v, t).inverse() * cMo);
-      return std::unique_ptr<vpBasicFeatureSecondOrder>(std::move(f));
-    };
-  });
-}
-
-TEST(FeatureFiniteDifference, ImagePoint)
-{
-  // A scene point fixed in the world, seen from the moving camera: cP(t) = exp(v t)^-1 cP.
-  checkType("image point", 2, 6, [](Random &rng, const Vector6 &v) -> Factory {
-    const double Z = rng.uniform(0.5, 3.);
-    vpColVector cP(4);
-    cP[0] = rng.uniform(-0.6, 0.6) * Z;
-    cP[1] = rng.uniform(-0.6, 0.6) * Z;
-    cP[2] = Z;
-    cP[3] = 1.;
-    return [cP, v](double t) {
-      const vpColVector P = expTwist(v, t).inverse() * cP;
-      std::unique_ptr<vpFeaturePointSecondOrder> f(new vpFeaturePointSecondOrder);
-      f->buildFrom(P[0] / P[2], P[1] / P[2], P[2]);
-      return std::unique_ptr<vpBasicFeatureSecondOrder>(std::move(f));
-    };
-  });
-}
-
-namespace
-{
 template <typename Feature, typename Type> Factory build(Type type, std::function<vpHomogeneousMatrix(double)> pose)
 {
   return [type, pose](double t) {
@@ -179,7 +92,8 @@ template <typename Feature, typename Type> Factory build(Type type, std::functio
   };
 }
 
-// Relative poses along the two motions wMc(t) = wMc exp(v t) and wMc*(t) = wMc* exp(v* t), perturbed on SE(3).
+// Relative poses along the two motions wMc(t) = wMc exp(v t) and wMc*(t) = wMc* exp(v* t), perturbed on SE(3); with
+// v* = 0, c* (or the object, for cMo) is fixed.
 std::function<vpHomogeneousMatrix(double)> cdMcAlong(const vpHomogeneousMatrix &cdMc, const Vector6 &v,
                                                      const Vector6 &v_cd)
 {
@@ -191,6 +105,72 @@ std::function<vpHomogeneousMatrix(double)> cMcdAlong(const vpHomogeneousMatrix &
   return [=](double t) { return expTwist(v, t).inverse() * cMcd * expTwist(v_cd, t); };
 }
 
+// A scene point fixed in the world, seen from the moving camera: cP(t) = exp(v t)^-1 cP.
+Factory pointAlong(Random &rng, const Vector6 &v)
+{
+  const double Z = rng.uniform(0.5, 3.);
+  vpColVector cP(4);
+  cP[0] = rng.uniform(-0.6, 0.6) * Z;
+  cP[1] = rng.uniform(-0.6, 0.6) * Z;
+  cP[2] = Z;
+  cP[3] = 1.;
+  return [cP, v](double t) {
+    const vpColVector P = expTwist(v, t).inverse() * cP;
+    std::unique_ptr<vpFeaturePointSecondOrder> f(new vpFeaturePointSecondOrder);
+    f->buildFrom(P[0] / P[2], P[1] / P[2], P[2]);
+    return std::unique_ptr<vpBasicFeatureSecondOrder>(std::move(f));
+  };
+}
+} // namespace
+
+TEST(FeatureFiniteDifference, QuaternionCdRc)
+{
+  // The desired frame is fixed: cdMc(t) = cdMc exp(v t).
+  checkType("quaternion cdRc", 3, 1, [](Random &rng, const Vector6 &v) {
+    return build<vpFeatureQuaternion>(vpFeatureQuaternion::cdRc, cdMcAlong(rng.pose(1., maxAngle), v, Vector6::Zero()));
+  });
+}
+
+TEST(FeatureFiniteDifference, QuaternionCRcd)
+{
+  // cMcd(t) = exp(v t)^-1 cMcd; the feature is the quaternion of its rotation cRcd.
+  checkType("quaternion cRcd", 3, 2, [](Random &rng, const Vector6 &v) {
+    return build<vpFeatureQuaternion>(vpFeatureQuaternion::cRcd, cMcdAlong(rng.pose(1., maxAngle), v, Vector6::Zero()));
+  });
+}
+
+TEST(FeatureFiniteDifference, TranslationCdMc)
+{
+  checkType("translation cdMc", 3, 3, [](Random &rng, const Vector6 &v) {
+    return build<vpFeatureTranslationSecondOrder>(vpFeatureTranslationSecondOrder::cdMc,
+                                                  cdMcAlong(rng.pose(1., maxAngle), v, Vector6::Zero()));
+  });
+}
+
+TEST(FeatureFiniteDifference, TranslationCMcd)
+{
+  checkType("translation cMcd", 3, 4, [](Random &rng, const Vector6 &v) {
+    return build<vpFeatureTranslationSecondOrder>(vpFeatureTranslationSecondOrder::cMcd,
+                                                  cMcdAlong(rng.pose(1., maxAngle), v, Vector6::Zero()));
+  });
+}
+
+TEST(FeatureFiniteDifference, TranslationCMo)
+{
+  // cMo(t) = exp(v t)^-1 cMo: the object is fixed.
+  checkType("translation cMo", 3, 5, [](Random &rng, const Vector6 &v) {
+    return build<vpFeatureTranslationSecondOrder>(vpFeatureTranslationSecondOrder::cMo,
+                                                  cMcdAlong(rng.pose(2., maxAngle), v, Vector6::Zero()));
+  });
+}
+
+TEST(FeatureFiniteDifference, ImagePoint)
+{
+  checkType("image point", 2, 6, pointAlong);
+}
+
+namespace
+{
 // theta u is continuous up to pi: within +-h the angle moves by at most 2e-5 rad, far from the flip at pi from
 // 179.9 deg (1.7e-3 rad away). A quarter of the samples lie in [179, 179.9] deg, a quarter below 0.2 rad (both sides
 // of the series threshold at 0.1 rad), the rest anywhere in [0, 179.9] deg.
@@ -332,28 +312,15 @@ TEST(FeatureFiniteDifference, DesiredFrameMovingTranslationCMo)
   // c t_o does not see c*; its desired value c* t_o moves as the same feature with c* as the camera, which the
   // one-frame TranslationCMo test covers.
   checkTwoFrames("translation cMo", 3, 15, false, [](Random &rng, const Vector6 &v, const Vector6 &) {
-    const vpHomogeneousMatrix cMo = rng.pose(2., maxAngle);
     return build<vpFeatureTranslationSecondOrder>(vpFeatureTranslationSecondOrder::cMo,
-                                                  [cMo, v](double t) { return expTwist(v, t).inverse() * cMo; });
+                                                  cMcdAlong(rng.pose(2., maxAngle), v, Vector6::Zero()));
   });
 }
 
 TEST(FeatureFiniteDifference, DesiredFrameMovingImagePoint)
 {
-  checkTwoFrames("image point", 2, 16, false, [](Random &rng, const Vector6 &v, const Vector6 &) -> Factory {
-    const double Z = rng.uniform(0.5, 3.);
-    vpColVector cP(4);
-    cP[0] = rng.uniform(-0.6, 0.6) * Z;
-    cP[1] = rng.uniform(-0.6, 0.6) * Z;
-    cP[2] = Z;
-    cP[3] = 1.;
-    return [cP, v](double t) {
-      const vpColVector P = expTwist(v, t).inverse() * cP;
-      std::unique_ptr<vpFeaturePointSecondOrder> f(new vpFeaturePointSecondOrder);
-      f->buildFrom(P[0] / P[2], P[1] / P[2], P[2]);
-      return std::unique_ptr<vpBasicFeatureSecondOrder>(std::move(f));
-    };
-  });
+  checkTwoFrames("image point", 2, 16, false,
+                 [](Random &rng, const Vector6 &v, const Vector6 &) { return pointAlong(rng, v); });
 }
 
 TEST(FeatureFiniteDifference, ZeroTwistGivesZeroDerivative)

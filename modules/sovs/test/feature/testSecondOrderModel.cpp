@@ -65,69 +65,49 @@ void checkModel(const char *name, unsigned int seed, const std::function<Builder
   std::printf("%-22s max |s_ddot(16) - FD| = %.2e   max |L v - FD| = %.2e   (max |L [v x w; 0]| = %.2f)\n", name, worst,
               worst_first, largest_coriolis);
 }
+
+// A feature of the pose of the camera relative to a frame x fixed in the world at a random wMx (c* or the object):
+// built from xMc (camera_in_x: cdRc, cdMc) or from cMx.
+template <typename Feature, typename Type>
+std::function<Builder(Random &)> relativeTo(Type type, double distance, double max_angle, bool camera_in_x)
+{
+  return [=](Random &rng) -> Builder {
+    const vpHomogeneousMatrix wMx = rng.pose(distance, max_angle);
+    return [=](const vpHomogeneousMatrix &wMc) {
+      std::unique_ptr<Feature> f(new Feature(type));
+      f->buildFrom(camera_in_x ? wMx.inverse() * wMc : wMc.inverse() * wMx);
+      return std::unique_ptr<vpBasicFeatureSecondOrder>(std::move(f));
+    };
+  };
+}
 } // namespace
 
 TEST(SecondOrderModel, QuaternionCdRc)
 {
-  checkModel("quaternion cdRc", 11, [](Random &rng) -> Builder {
-    const vpHomogeneousMatrix wMcd = rng.pose(0.5, M_PI / 3.);
-    return [wMcd](const vpHomogeneousMatrix &wMc) {
-      std::unique_ptr<vpFeatureQuaternion> f(new vpFeatureQuaternion(vpFeatureQuaternion::cdRc));
-      f->buildFrom(wMcd.inverse() * wMc);
-      return std::unique_ptr<vpBasicFeatureSecondOrder>(std::move(f));
-    };
-  });
+  checkModel("quaternion cdRc", 11, relativeTo<vpFeatureQuaternion>(vpFeatureQuaternion::cdRc, 0.5, M_PI / 3., true));
 }
 
 TEST(SecondOrderModel, QuaternionCRcd)
 {
-  checkModel("quaternion cRcd", 12, [](Random &rng) -> Builder {
-    const vpHomogeneousMatrix wMcd = rng.pose(0.5, M_PI / 3.);
-    return [wMcd](const vpHomogeneousMatrix &wMc) {
-      std::unique_ptr<vpFeatureQuaternion> f(new vpFeatureQuaternion(vpFeatureQuaternion::cRcd));
-      f->buildFrom(wMc.inverse() * wMcd);
-      return std::unique_ptr<vpBasicFeatureSecondOrder>(std::move(f));
-    };
-  });
+  checkModel("quaternion cRcd", 12, relativeTo<vpFeatureQuaternion>(vpFeatureQuaternion::cRcd, 0.5, M_PI / 3., false));
 }
 
 TEST(SecondOrderModel, TranslationCdMc)
 {
-  checkModel("translation cdMc", 13, [](Random &rng) -> Builder {
-    const vpHomogeneousMatrix wMcd = rng.pose(0.5, M_PI / 3.);
-    return [wMcd](const vpHomogeneousMatrix &wMc) {
-      std::unique_ptr<vpFeatureTranslationSecondOrder> f(
-          new vpFeatureTranslationSecondOrder(vpFeatureTranslationSecondOrder::cdMc));
-      f->buildFrom(wMcd.inverse() * wMc);
-      return std::unique_ptr<vpBasicFeatureSecondOrder>(std::move(f));
-    };
-  });
+  checkModel("translation cdMc", 13,
+             relativeTo<vpFeatureTranslationSecondOrder>(vpFeatureTranslationSecondOrder::cdMc, 0.5, M_PI / 3., true));
 }
 
 TEST(SecondOrderModel, TranslationCMcd)
 {
-  checkModel("translation cMcd", 14, [](Random &rng) -> Builder {
-    const vpHomogeneousMatrix wMcd = rng.pose(0.5, M_PI / 3.);
-    return [wMcd](const vpHomogeneousMatrix &wMc) {
-      std::unique_ptr<vpFeatureTranslationSecondOrder> f(
-          new vpFeatureTranslationSecondOrder(vpFeatureTranslationSecondOrder::cMcd));
-      f->buildFrom(wMc.inverse() * wMcd);
-      return std::unique_ptr<vpBasicFeatureSecondOrder>(std::move(f));
-    };
-  });
+  checkModel("translation cMcd", 14,
+             relativeTo<vpFeatureTranslationSecondOrder>(vpFeatureTranslationSecondOrder::cMcd, 0.5, M_PI / 3., false));
 }
 
 TEST(SecondOrderModel, TranslationCMo)
 {
-  checkModel("translation cMo", 15, [](Random &rng) -> Builder {
-    const vpHomogeneousMatrix wMo = rng.pose(1.5, M_PI);
-    return [wMo](const vpHomogeneousMatrix &wMc) {
-      std::unique_ptr<vpFeatureTranslationSecondOrder> f(
-          new vpFeatureTranslationSecondOrder(vpFeatureTranslationSecondOrder::cMo));
-      f->buildFrom(wMc.inverse() * wMo);
-      return std::unique_ptr<vpBasicFeatureSecondOrder>(std::move(f));
-    };
-  });
+  checkModel("translation cMo", 15,
+             relativeTo<vpFeatureTranslationSecondOrder>(vpFeatureTranslationSecondOrder::cMo, 1.5, M_PI, false));
 }
 
 TEST(SecondOrderModel, ImagePoint)

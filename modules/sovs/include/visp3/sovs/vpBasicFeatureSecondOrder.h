@@ -140,11 +140,36 @@ public:
   //! True once buildFrom() or a setter has given every component a value.
   bool isInitialized() const;
 
+  //! Draws nothing: a feature of a 3D pose has no image. vpFeaturePointSecondOrder draws its point.
+  void display(const vpCameraParameters &cam, const vpImage<unsigned char> &I, const vpColor &color = vpColor::green,
+               unsigned int thickness = 1) const override;
+  //! Draws nothing: a feature of a 3D pose has no image. vpFeaturePointSecondOrder draws its point.
+  void display(const vpCameraParameters &cam, const vpImage<vpRGBa> &I, const vpColor &color = vpColor::green,
+               unsigned int thickness = 1) const override;
+
 protected:
+  //! A full interaction matrix (all components, 6 columns) read in place by selectRows().
+  typedef Eigen::Ref<const Eigen::Matrix<double, Eigen::Dynamic, 6>> ConstInteractionBlock;
+
   //! Throws vpException::notInitialized naming \e where (class::method) if a component was never set.
   void checkInitialized(const char *where) const;
   //! Converts a vpColVector twist, throwing vpException::dimensionError or badValue naming \e where and \e name.
   static Twist toTwist(const vpColVector &v, const char *where, const char *name);
+  /*!
+    The init() of a feature: \e dim components and \e parameters flags (a point's depth is a parameter, not a
+    component), the components zero and no flag set.
+  */
+  void resetComponents(unsigned int dim, unsigned int parameters);
+  /*!
+    Copies the rows of \e full (one per component) that \e select keeps into \e rows, in order.
+    \param full [in] : Matrix of all the components.
+    \param select [in] : Selection of the components, as for interaction().
+    \param rows [out] : getDimension(select) rows.
+  */
+  void selectRows(const ConstInteractionBlock &full, unsigned int select, InteractionBlock rows) const;
+  //! The end of print(): "  name = value" for each selected component, \e names[i] naming component i, then a
+  //! new line, on std::cout.
+  void printSelected(unsigned int select, const char *const names[]) const;
 
 private:
   friend class vpServoSecondOrder;

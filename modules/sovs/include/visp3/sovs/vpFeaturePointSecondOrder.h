@@ -87,9 +87,9 @@ public:
   void set_Z(double Z);
 
   //! Selector of x for vpServo::addFeature() and interaction().
-  static unsigned int selectX();
+  static unsigned int selectX() { return FEATURE_LINE[0]; }
   //! Selector of y.
-  static unsigned int selectY();
+  static unsigned int selectY() { return FEATURE_LINE[1]; }
 
 private:
   double Z;

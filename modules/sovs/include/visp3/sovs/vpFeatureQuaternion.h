@@ -9,7 +9,7 @@
 #include <visp3/core/vpHomogeneousMatrix.h>
 #include <visp3/core/vpQuaternionVector.h>
 #include <visp3/core/vpRotationMatrix.h>
-#include <visp3/sovs/vpBasicFeatureSecondOrder.h>
+#include <visp3/sovs/vpFeatureRotationSecondOrder.h>
 
 /*!
   \class vpFeatureQuaternion
@@ -72,7 +72,7 @@ int main()
 }
   \endcode
 */
-class VISP_EXPORT vpFeatureQuaternion : public vpBasicFeatureSecondOrder
+class VISP_EXPORT vpFeatureQuaternion : public vpFeatureRotationSecondOrder
 {
 public:
   //! Which rotation the quaternion represents.
@@ -95,22 +95,8 @@ public:
   //! From a unit quaternion \f$(q_0, q_1, q_2, q_3)\f$ (badValue otherwise), turned to \f$q_0 \geq 0\f$.
   vpFeatureQuaternion &buildFrom(double q0, double q1, double q2, double q3);
 
-  void computeInteraction(const Twist &v, unsigned int select, InteractionBlock L,
-                          InteractionBlock L_dot) const override;
-  void computeInteractionWithDesiredMotion(const Twist &v, const Twist &v_cd, unsigned int select, InteractionBlock L,
-                                           InteractionBlock L_dot, InteractionBlock L_cd,
-                                           InteractionBlock L_cd_dot) const override;
-  //! Both types measure the camera relative to \f$c^*\f$: true.
-  bool dependsOnDesiredFrame() const override { return true; }
   //! True if \e other is a vpFeatureQuaternion (or derived) of the same rotation type.
   bool hasSameTypeAs(const vpBasicFeatureSecondOrder &other) const override;
-
-  //! Draws nothing: a rotation has no image (as vpFeatureThetaU).
-  void display(const vpCameraParameters &cam, const vpImage<unsigned char> &I, const vpColor &color = vpColor::green,
-               unsigned int thickness = 1) const override;
-  //! Draws nothing: a rotation has no image (as vpFeatureThetaU).
-  void display(const vpCameraParameters &cam, const vpImage<vpRGBa> &I, const vpColor &color = vpColor::green,
-               unsigned int thickness = 1) const override;
   //! A new feature of the same type and rotation type, at the identity (as vpBasicFeature::duplicate()).
   vpFeatureQuaternion *duplicate() const override;
   //! Three components, at the identity.
@@ -132,21 +118,19 @@ public:
   void setFeatureQuaternionType(vpFeatureQuaternionRotationRepresentationType r);
 
   //! Selector of \f$q_1\f$ for vpServo::addFeature() and interaction().
-  static unsigned int selectQ1();
+  static unsigned int selectQ1() { return FEATURE_LINE[0]; }
   //! Selector of \f$q_2\f$.
-  static unsigned int selectQ2();
+  static unsigned int selectQ2() { return FEATURE_LINE[1]; }
   //! Selector of \f$q_3\f$.
-  static unsigned int selectQ3();
+  static unsigned int selectQ3() { return FEATURE_LINE[2]; }
+
+protected:
+  void computeAngular(const Eigen::Vector3d &w, const Eigen::Vector3d &w_cd, Eigen::Matrix3d &Lw,
+                      Eigen::Matrix3d &Lw_dot, Eigen::Matrix3d &Lw_cd, Eigen::Matrix3d &Lw_cd_dot) const override;
+  //! Stores the quaternion of the represented rotation, its scalar part made non-negative, once validated.
+  void setFromQuaternion(double w, double x, double y, double z) override;
 
 private:
-  // The angular blocks of L, L_dot, L_cd and L_cd_dot (their linear blocks are zero).
-  void computeAngular(const Eigen::Vector3d &w, const Eigen::Vector3d &w_cd, Eigen::Matrix3d &Lw,
-                      Eigen::Matrix3d &Lw_dot, Eigen::Matrix3d &Lw_cd, Eigen::Matrix3d &Lw_cd_dot) const;
-  // Stores the quaternion of the represented rotation, scalar part made non-negative; validates it.
-  void setQuaternion(double w, double x, double y, double z);
-  // Quaternion extraction from the 9 entries of a rotation, validated as orthonormal.
-  void setFromRotation(const double R[3][3]);
-
   vpFeatureQuaternionRotationRepresentationType rotation;
   double q0;
 };

@@ -10,7 +10,7 @@
 #include <visp3/core/vpQuaternionVector.h>
 #include <visp3/core/vpRotationMatrix.h>
 #include <visp3/core/vpThetaUVector.h>
-#include <visp3/sovs/vpBasicFeatureSecondOrder.h>
+#include <visp3/sovs/vpFeatureRotationSecondOrder.h>
 
 /*!
   \class vpFeatureThetaUSecondOrder
@@ -96,7 +96,7 @@ int main()
 }
   \endcode
 */
-class VISP_EXPORT vpFeatureThetaUSecondOrder : public vpBasicFeatureSecondOrder
+class VISP_EXPORT vpFeatureThetaUSecondOrder : public vpFeatureRotationSecondOrder
 {
 public:
   //! Which rotation the rotation vector represents.
@@ -121,22 +121,8 @@ public:
   //! From a unit quaternion (badValue otherwise).
   vpFeatureThetaUSecondOrder &buildFrom(const vpQuaternionVector &q);
 
-  void computeInteraction(const Twist &v, unsigned int select, InteractionBlock L,
-                          InteractionBlock L_dot) const override;
-  void computeInteractionWithDesiredMotion(const Twist &v, const Twist &v_cd, unsigned int select, InteractionBlock L,
-                                           InteractionBlock L_dot, InteractionBlock L_cd,
-                                           InteractionBlock L_cd_dot) const override;
-  //! Both types measure the camera relative to \f$c^*\f$: true.
-  bool dependsOnDesiredFrame() const override { return true; }
   //! True if \e other is a vpFeatureThetaUSecondOrder (or derived) of the same rotation type.
   bool hasSameTypeAs(const vpBasicFeatureSecondOrder &other) const override;
-
-  //! Draws nothing: a rotation has no image (as vpFeatureThetaU).
-  void display(const vpCameraParameters &cam, const vpImage<unsigned char> &I, const vpColor &color = vpColor::green,
-               unsigned int thickness = 1) const override;
-  //! Draws nothing: a rotation has no image (as vpFeatureThetaU).
-  void display(const vpCameraParameters &cam, const vpImage<vpRGBa> &I, const vpColor &color = vpColor::green,
-               unsigned int thickness = 1) const override;
   //! A new feature of the same type and rotation type, at the identity (as vpBasicFeature::duplicate()).
   vpFeatureThetaUSecondOrder *duplicate() const override;
   //! Three components, at the identity, not built.
@@ -159,21 +145,21 @@ public:
   void setFeatureThetaUType(vpFeatureThetaUSecondOrderRotationRepresentationType r);
 
   //! Selector of \f$\theta u_x\f$ for vpServo::addFeature() and interaction().
-  static unsigned int selectTUx();
+  static unsigned int selectTUx() { return FEATURE_LINE[0]; }
   //! Selector of \f$\theta u_y\f$.
-  static unsigned int selectTUy();
+  static unsigned int selectTUy() { return FEATURE_LINE[1]; }
   //! Selector of \f$\theta u_z\f$.
-  static unsigned int selectTUz();
+  static unsigned int selectTUz() { return FEATURE_LINE[2]; }
+
+protected:
+  void computeAngular(const Eigen::Vector3d &w, const Eigen::Vector3d &w_cd, Eigen::Matrix3d &Lw,
+                      Eigen::Matrix3d &Lw_dot, Eigen::Matrix3d &Lw_cd, Eigen::Matrix3d &Lw_cd_dot) const override;
+  //! Stores the rotation vector of the unit quaternion (w, x, y, z), validated first; the one with
+  //! \f$\theta \leq \pi\f$. Computed through the quaternion, it stays accurate near \f$\pi\f$, where the skew part
+  //! of \f${\bf R}\f$ that vpThetaUVector reads vanishes.
+  void setFromQuaternion(double w, double x, double y, double z) override;
 
 private:
-  // The angular blocks of L, L_dot, L_cd and L_cd_dot (their linear blocks are zero).
-  void computeAngular(const Eigen::Vector3d &w, const Eigen::Vector3d &w_cd, Eigen::Matrix3d &Lw,
-                      Eigen::Matrix3d &Lw_dot, Eigen::Matrix3d &Lw_cd, Eigen::Matrix3d &Lw_cd_dot) const;
-  // Stores the rotation vector of the unit quaternion (w, x, y, z), validated first.
-  void setFromQuaternion(double w, double x, double y, double z);
-  // From the 9 entries of a rotation, validated as orthonormal.
-  void setFromRotation(const double R[3][3]);
-
   vpFeatureThetaUSecondOrderRotationRepresentationType rotation;
 };
 

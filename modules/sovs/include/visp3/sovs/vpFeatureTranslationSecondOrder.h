@@ -113,13 +113,6 @@ public:
   bool dependsOnDesiredFrame() const override { return translation != cMo; }
   //! True if \e other is a vpFeatureTranslationSecondOrder (or derived) of the same representation type.
   bool hasSameTypeAs(const vpBasicFeatureSecondOrder &other) const override;
-
-  //! Draws nothing: a 3D translation has no image (as vpFeatureTranslation).
-  void display(const vpCameraParameters &cam, const vpImage<unsigned char> &I, const vpColor &color = vpColor::green,
-               unsigned int thickness = 1) const override;
-  //! Draws nothing: a 3D translation has no image (as vpFeatureTranslation).
-  void display(const vpCameraParameters &cam, const vpImage<vpRGBa> &I, const vpColor &color = vpColor::green,
-               unsigned int thickness = 1) const override;
   //! A new feature of the same type and representation type, zero (as vpBasicFeature::duplicate()).
   vpFeatureTranslationSecondOrder *duplicate() const override;
   //! Three components, zero.
@@ -145,11 +138,11 @@ public:
   void setFeatureTranslationType(vpFeatureTranslationRepresentationType r);
 
   //! Selector of \f$t_x\f$ for vpServo::addFeature() and interaction().
-  static unsigned int selectTx();
+  static unsigned int selectTx() { return FEATURE_LINE[0]; }
   //! Selector of \f$t_y\f$.
-  static unsigned int selectTy();
+  static unsigned int selectTy() { return FEATURE_LINE[1]; }
   //! Selector of \f$t_z\f$.
-  static unsigned int selectTz();
+  static unsigned int selectTz() { return FEATURE_LINE[2]; }
 
 private:
   typedef Eigen::Matrix<double, 3, 6> Matrix36;
