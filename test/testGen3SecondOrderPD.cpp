@@ -58,7 +58,7 @@ Outcome run(bool use_cMo, unsigned int torque_per_servo)
   vpComputedTorque ct(model);
   // The seventh DoF: damped and held at the start posture in the null space of cJc, invisible to the camera.
   ct.setNullSpaceDamping(10.);
-  ct.setRestPosture(Eigen::Map<const Eigen::VectorXd>(q0.data, 7), 25.);
+  ct.setRestPosture(q0, 25.);
 
   vpFeatureTranslationSecondOrder t(use_cMo ? vpFeatureTranslationSecondOrder::cMo
                                             : vpFeatureTranslationSecondOrder::cdMc);

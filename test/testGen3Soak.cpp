@@ -82,7 +82,7 @@ TEST(Gen3Soak, SecondOrderPbvsWithNoiseAndJumpsStaysHealthy)
   const vpColVector q0 = plant.setCameraPose(goals[0], ikGuess());
   vpComputedTorque ct(model);
   ct.setNullSpaceDamping(10.);
-  ct.setRestPosture(Eigen::Map<const Eigen::VectorXd>(q0.data, 7), 25.);
+  ct.setRestPosture(q0, 25.);
 
   vpFeatureTranslationSecondOrder t(vpFeatureTranslationSecondOrder::cdMc);
   vpFeatureQuaternion q(vpFeatureQuaternion::cdRc);

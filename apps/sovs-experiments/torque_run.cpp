@@ -13,6 +13,7 @@
 #include <visp3/robot_mujoco/vpMujocoArmModel.h>
 #include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
 #include <visp3/sovs/vpComputedTorque.h>
+#include <visp3/sovs/vpEigenViSP.h>
 #include <visp3/sovs/vpFeaturePointSecondOrder.h>
 #include <visp3/sovs/vpFeatureQuaternion.h>
 #include <visp3/sovs/vpFeatureThetaUSecondOrder.h>
@@ -90,13 +91,7 @@ private:
   Vector6 drift;
 };
 
-vpColVector toVisp(const Eigen::VectorXd &x)
-{
-  vpColVector out(static_cast<unsigned int>(x.size()));
-  for (unsigned int i = 0; i < out.size(); ++i)
-    out[i] = x[i];
-  return out;
-}
+using sovs::toVisp;
 } // namespace
 
 RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<bool> &stop, const Progress &progress)
@@ -135,8 +130,7 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
   configureNullSpace(ct, model, opt);
   if (opt.limits_aware) {
     const vpColVector dq_max = plant.getVelocityLimits(), tau_max = plant.getTorqueLimits();
-    ct.setLimits(Eigen::Map<const Eigen::VectorXd>(dq_max.data, n), Eigen::Map<const Eigen::VectorXd>(tau_max.data, n),
-                 dt_torque);
+    ct.setLimits(dq_max, tau_max, dt_torque);
   }
   LimitMonitor limits(plant);
 

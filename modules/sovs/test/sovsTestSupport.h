@@ -22,19 +22,14 @@
 #include <visp3/core/vpRotationMatrix.h>
 #include <visp3/core/vpThetaUVector.h>
 #include <visp3/core/vpTranslationVector.h>
+#include <visp3/sovs/vpEigenViSP.h>
 #include <visp3/sovs/vpPaperScene.h>
 
 namespace sovs_test
 {
 typedef Eigen::Matrix<double, 6, 1> Vector6;
 
-inline vpColVector toVisp(const Vector6 &x)
-{
-  vpColVector out(6);
-  for (unsigned int i = 0; i < 6; ++i)
-    out[i] = x[i];
-  return out;
-}
+using sovs::toVisp;
 
 inline Vector6 toEigen(const vpColVector &x)
 {

@@ -19,16 +19,13 @@
 #include <visp3/core/vpQuaternionVector.h>
 #include <visp3/core/vpRxyzVector.h>
 
+#include <visp3/sovs/vpEigenViSP.h>
+
 #include "vpMujocoErrorHandler.h"
 
 namespace
 {
-vpColVector toVisp(const Eigen::VectorXd &x)
-{
-  vpColVector out(static_cast<unsigned int>(x.size()));
-  Eigen::Map<Eigen::VectorXd>(out.data, x.size()) = x;
-  return out;
-}
+using sovs::toVisp;
 
 // MuJoCo resets a simulation whose state holds a value it calls bad (mju_isBad: not finite or beyond mjMAXVAL); the
 // plant checks the same bound first and throws instead.

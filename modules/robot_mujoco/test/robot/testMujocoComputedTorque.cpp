@@ -68,12 +68,7 @@ vpArmModel::Vector6 cameraAccelerationByFiniteDifferences(vpMujocoArmModel &mode
   return a;
 }
 
-vpColVector toVisp(const Eigen::VectorXd &x)
-{
-  vpColVector v(static_cast<unsigned int>(x.size()));
-  Eigen::Map<Eigen::VectorXd>(v.data, x.size()) = x;
-  return v;
-}
+using sovs::toVisp;
 } // namespace
 
 // The chain a -> ddq (23) -> tau (24) -> plant forward dynamics -> ddq' -> a' = cJc ddq' + drift is exact up to

@@ -13,6 +13,9 @@
 #include <Eigen/Eigenvalues>
 
 #include <visp3/core/vpException.h>
+#include <visp3/sovs/vpEigenViSP.h>
+
+#include "../feature/vpFeatureCheck.h"
 
 namespace
 {
@@ -29,39 +32,34 @@ void checkSize(const char *name, Eigen::Index size, unsigned int expected)
   }
 }
 
-// Finiteness of an input (badValue) or of a value the model or the computation produced (fatalError).
-template <typename Derived>
-void checkFinite(const char *name, const Eigen::MatrixBase<Derived> &x, int code = vpException::badValue)
-{
-  if (x.allFinite()) {
-    return;
-  }
-  for (Eigen::Index j = 0; j < x.cols(); ++j) {
-    for (Eigen::Index i = 0; i < x.rows(); ++i) {
-      if (!std::isfinite(x(i, j))) {
-        std::ostringstream os;
-        os << "vpComputedTorque: " << name;
-        if (x.cols() > 1) {
-          os << "(" << i << ", " << j << ")";
-        } else {
-          os << "[" << i << "]";
-        }
-        os << " = " << x(i, j) << " is not finite";
-        throw vpException(code, os.str());
-      }
-    }
-  }
-}
-
 // The state and the command of one control step, as compute() and computeFromUpdatedModel() take them.
 void checkState(const vpComputedTorque::ConstVectorRef &q, const vpComputedTorque::ConstVectorRef &dq,
                 const vpArmModel::Vector6 &a, unsigned int n)
 {
   checkSize("q", q.size(), n);
   checkSize("dq", dq.size(), n);
-  checkFinite("q", q);
-  checkFinite("dq", dq);
-  checkFinite("a", a);
+  sovs_detail::checkFinite(q, "vpComputedTorque", "q");
+  sovs_detail::checkFinite(dq, "vpComputedTorque", "dq");
+  sovs_detail::checkFinite(a, "vpComputedTorque", "a");
+}
+
+// Two joint vectors of the model's size whose values at each joint must satisfy valid(a_i, b_i); the message names
+// the joint, both values and the rule they break.
+template <typename Valid>
+void checkJointPairs(const char *where, const char *a_name, const vpComputedTorque::ConstVectorRef &a,
+                     const char *b_name, const vpComputedTorque::ConstVectorRef &b, unsigned int n, const char *rule,
+                     Valid valid)
+{
+  checkSize(a_name, a.size(), n);
+  checkSize(b_name, b.size(), n);
+  for (unsigned int i = 0; i < n; ++i) {
+    if (!valid(a(i), b(i))) {
+      std::ostringstream os;
+      os << where << ": joint " << i + 1 << ": " << a_name << " = " << a(i) << " and " << b_name << " = " << b(i) << " "
+         << rule;
+      throw vpException(vpException::badValue, os.str());
+    }
+  }
 }
 
 // A gain or damping that must be finite and >= 0; `what` names it with its unit.
@@ -110,7 +108,7 @@ void vpComputedTorque::setNullSpaceDamping(double k)
 void vpComputedTorque::setRestPosture(const ConstVectorRef &q, double k)
 {
   checkSize("q_rest", q.size(), model.nq());
-  checkFinite("q_rest", q);
+  sovs_detail::checkFinite(q, "vpComputedTorque", "q_rest");
   checkNonNegative("posture gain k_posture", k, " 1/s²");
   q_rest = q;
   k_posture = k;
@@ -124,16 +122,10 @@ void vpComputedTorque::setManipulabilityGain(double k)
 
 void vpComputedTorque::setJointCentring(const ConstVectorRef &q_min, const ConstVectorRef &q_max, double k)
 {
-  checkSize("q_min", q_min.size(), model.nq());
-  checkSize("q_max", q_max.size(), model.nq());
+  checkJointPairs("vpComputedTorque::setJointCentring", "q_min", q_min, "q_max", q_max, model.nq(),
+                  "rad: the range is empty or not a number", [](double lo, double hi) { return lo < hi; });
   checkNonNegative("joint-centring gain k_c", k, " 1/s²");
   for (unsigned int i = 0; i < model.nq(); ++i) {
-    if (std::isnan(q_min(i)) || std::isnan(q_max(i)) || !(q_min(i) < q_max(i))) {
-      std::ostringstream os;
-      os << "vpComputedTorque: the range of joint " << i + 1 << " [" << q_min(i) << ", " << q_max(i)
-         << "] rad is empty or not a number";
-      throw vpException(vpException::badValue, os.str());
-    }
     const bool limited = std::isfinite(q_min(i)) && std::isfinite(q_max(i));
     q_mid(i) = limited ? 0.5 * (q_min(i) + q_max(i)) : 0.0;
     q_halfrange(i) = limited ? 0.5 * (q_max(i) - q_min(i)) : std::numeric_limits<double>::infinity();
@@ -149,21 +141,11 @@ void vpComputedTorque::setDamping(double lambda_)
 
 void vpComputedTorque::setLimits(const ConstVectorRef &dq_max_, const ConstVectorRef &tau_max_, double dt)
 {
-  checkSize("dq_max", dq_max_.size(), model.nq());
-  checkSize("tau_max", tau_max_.size(), model.nq());
-  for (unsigned int i = 0; i < model.nq(); ++i) {
-    if (!(dq_max_(i) > 0.0) || !(tau_max_(i) > 0.0)) {
-      std::ostringstream os;
-      os << "vpComputedTorque::setLimits: joint " << i + 1 << ": dq_max = " << dq_max_(i)
-         << " rad/s and tau_max = " << tau_max_(i) << " N·m must be > 0";
-      throw vpException(vpException::badValue, os.str());
-    }
-  }
-  if (!std::isfinite(dt) || dt <= 0.0) {
-    std::ostringstream os;
-    os << "vpComputedTorque::setLimits: the control period dt = " << dt << " s must be finite and > 0";
-    throw vpException(vpException::badValue, os.str());
-  }
+  if (!(std::isfinite(dt) && dt > 0.0))
+    throw vpException(vpException::badValue,
+                      "vpComputedTorque::setLimits: the control period dt = %g s must be finite and > 0", dt);
+  checkJointPairs("vpComputedTorque::setLimits", "dq_max", dq_max_, "tau_max", tau_max_, model.nq(),
+                  "(rad/s, N·m) must be > 0", [](double dq, double tau) { return dq > 0.0 && tau > 0.0; });
   dq_max = dq_max_;
   tau_max = tau_max_;
   dt_limits = dt;
@@ -205,11 +187,11 @@ void vpComputedTorque::checkModel() const
        << model.get_friction().size();
     throw vpException(vpException::dimensionError, os.str());
   }
-  checkFinite("model cJc", cJc, vpException::fatalError);
-  checkFinite("model a_drift", model.get_c_a_drift(), vpException::fatalError);
-  checkFinite("model M", M, vpException::fatalError);
-  checkFinite("model h", model.get_h(), vpException::fatalError);
-  checkFinite("model friction", model.get_friction(), vpException::fatalError);
+  sovs_detail::checkFinite(cJc, "vpComputedTorque", "model cJc", vpException::fatalError);
+  sovs_detail::checkFinite(model.get_c_a_drift(), "vpComputedTorque", "model a_drift", vpException::fatalError);
+  sovs_detail::checkFinite(M, "vpComputedTorque", "model M", vpException::fatalError);
+  sovs_detail::checkFinite(model.get_h(), "vpComputedTorque", "model h", vpException::fatalError);
+  sovs_detail::checkFinite(model.get_friction(), "vpComputedTorque", "model friction", vpException::fatalError);
 }
 
 double vpComputedTorque::limitScale(const ConstVectorRef &dq)
@@ -335,7 +317,7 @@ void vpComputedTorque::resolve(const ConstVectorRef &q, const ConstVectorRef &dq
   tau_next.noalias() = model.get_M() * ddq_next;
   tau_next += model.get_h();
   tau_next += model.get_friction();
-  checkFinite("tau", tau_next, vpException::fatalError);
+  sovs_detail::checkFinite(tau_next, "vpComputedTorque", "tau", vpException::fatalError);
 
   ddq.swap(ddq_next);
   grad_manip.swap(grad_next);
@@ -353,6 +335,17 @@ void vpComputedTorque::resolve(const ConstVectorRef &q, const ConstVectorRef &dq
 
 vpColVector vpComputedTorque::compute(const vpColVector &q, const vpColVector &dq, const vpColVector &a)
 {
+  return computeVisp(q, dq, a, true);
+}
+
+vpColVector vpComputedTorque::computeFromUpdatedModel(const vpColVector &q, const vpColVector &dq, const vpColVector &a)
+{
+  return computeVisp(q, dq, a, false);
+}
+
+vpColVector vpComputedTorque::computeVisp(const vpColVector &q, const vpColVector &dq, const vpColVector &a,
+                                          bool update_model)
+{
   const unsigned int n = model.nq();
   checkSize("q", q.size(), n);
   checkSize("dq", dq.size(), n);
@@ -361,12 +354,41 @@ vpColVector vpComputedTorque::compute(const vpColVector &q, const vpColVector &d
     os << "vpComputedTorque: the camera acceleration a has size " << a.size() << ", expected 6";
     throw vpException(vpException::dimensionError, os.str());
   }
-  const Eigen::Map<const Eigen::VectorXd> q_e(q.data, n);
-  const Eigen::Map<const Eigen::VectorXd> dq_e(dq.data, n);
   const Eigen::Map<const vpArmModel::Vector6> a_e(a.data);
   Eigen::VectorXd tau;
-  compute(q_e, dq_e, a_e, tau);
-  vpColVector tau_v(n);
-  Eigen::Map<Eigen::VectorXd>(tau_v.data, n) = tau;
-  return tau_v;
+  if (update_model)
+    compute(sovs::asEigen(q), sovs::asEigen(dq), a_e, tau);
+  else
+    computeFromUpdatedModel(sovs::asEigen(q), sovs::asEigen(dq), a_e, tau);
+  return sovs::toVisp(tau);
+}
+
+void vpComputedTorque::setRestPosture(const vpColVector &q_rest_, double k)
+{
+  setRestPosture(sovs::asEigen(q_rest_), k);
+}
+
+void vpComputedTorque::setJointCentring(const vpColVector &q_min, const vpColVector &q_max, double k)
+{
+  setJointCentring(sovs::asEigen(q_min), sovs::asEigen(q_max), k);
+}
+
+void vpComputedTorque::setLimits(const vpColVector &dq_max_, const vpColVector &tau_max_, double dt)
+{
+  setLimits(sovs::asEigen(dq_max_), sovs::asEigen(tau_max_), dt);
+}
+
+void vpComputedTorque::getJointAcceleration(vpColVector &ddq_) const
+{
+  ddq_ = sovs::toVisp(ddq);
+}
+
+void vpComputedTorque::getCameraVelocity(vpColVector &v_) const
+{
+  v_ = sovs::toVisp(v);
+}
+
+void vpComputedTorque::getManipulabilityGradient(vpColVector &grad) const
+{
+  grad = sovs::toVisp(grad_manip);
 }

@@ -9,28 +9,14 @@
 #include <visp3/sovs/vpFeaturePointSecondOrder.h>
 #include <visp3/sovs/vpFeatureQuaternion.h>
 #include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
+#include <visp3/sovs/vpEigenViSP.h>
 #include <visp3/sovs/vpServoSecondOrder.h>
 
 #include "vpErrorObserver.h"
 
 namespace
 {
-vpMatrix toVisp(const Eigen::MatrixXd &M)
-{
-  vpMatrix out(static_cast<unsigned int>(M.rows()), static_cast<unsigned int>(M.cols()));
-  for (Eigen::Index i = 0; i < M.rows(); ++i)
-    for (Eigen::Index j = 0; j < M.cols(); ++j)
-      out[static_cast<unsigned int>(i)][static_cast<unsigned int>(j)] = M(i, j);
-  return out;
-}
-
-vpColVector toVisp(const Eigen::VectorXd &x)
-{
-  vpColVector out(static_cast<unsigned int>(x.size()));
-  for (Eigen::Index i = 0; i < x.size(); ++i)
-    out[static_cast<unsigned int>(i)] = x[i];
-  return out;
-}
+using sovs::toVisp;
 
 void checkFiniteVector(const vpColVector &x, const char *where, const char *name)
 {

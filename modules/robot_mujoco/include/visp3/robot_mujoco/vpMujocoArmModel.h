@@ -121,6 +121,11 @@ public:
   const Eigen::VectorXd &get_h() const override { return h; }
   //! Friction torques at the last update().
   const Eigen::VectorXd &get_friction() const override { return friction; }
+  using vpArmModel::get_c_a_drift;
+  using vpArmModel::get_cJc;
+  using vpArmModel::get_friction;
+  using vpArmModel::get_h;
+  using vpArmModel::get_M;
 
   /*!
     Forward kinematics only, on a scratch copy of the data: the results of the last update() stay valid.

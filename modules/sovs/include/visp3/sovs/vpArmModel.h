@@ -8,8 +8,10 @@
 
 #include <Eigen/Core>
 
+#include <visp3/core/vpColVector.h>
 #include <visp3/core/vpConfig.h>
 #include <visp3/core/vpHomogeneousMatrix.h>
+#include <visp3/core/vpMatrix.h>
 
 /*!
   \class vpArmModel
@@ -31,6 +33,11 @@
   - get_M(): joint-space inertia matrix \f${\bf M}(\theta)\f$;
   - get_h(): bias forces \f${\bf C}(\theta,\dot\theta)\dot\theta + {\bf G}(\theta)\f$;
   - get_friction(): \f${\bf F}_v\dot\theta + {\bf F}_c\,\mathrm{sign}(\dot\theta)\f$.
+
+  A derived class implements the Eigen interface (update() on Eigen::Ref vectors, getters returning references to
+  its results), which a control loop calls without a copy. The vpColVector and vpMatrix overloads copy the same
+  values into ViSP types; a derived class that overrides a getter brings them back into scope with
+  `using vpArmModel::get_cJc;` (and so on).
 */
 class VISP_EXPORT vpArmModel
 {
@@ -62,6 +69,19 @@ public:
   virtual const Eigen::VectorXd &get_h() const = 0;
   //! Friction torques \f${\bf F}_v\dot\theta + {\bf F}_c\,\mathrm{sign}(\dot\theta)\f$ (N·m).
   virtual const Eigen::VectorXd &get_friction() const = 0;
+
+  //! vpColVector front end of update(): \e q (rad) and \e dq (rad/s), both of size nq().
+  void update(const vpColVector &q, const vpColVector &dq);
+  //! \param cJc [out] : get_cJc() as a 6 x nq() vpMatrix.
+  void get_cJc(vpMatrix &cJc) const;
+  //! \param a_drift [out] : get_c_a_drift() as a vpColVector of 6 values (m/s², rad/s²).
+  void get_c_a_drift(vpColVector &a_drift) const;
+  //! \param M [out] : get_M() as an nq() x nq() vpMatrix.
+  void get_M(vpMatrix &M) const;
+  //! \param h [out] : get_h() as a vpColVector (N·m).
+  void get_h(vpColVector &h) const;
+  //! \param friction [out] : get_friction() as a vpColVector (N·m).
+  void get_friction(vpColVector &friction) const;
 };
 
 #endif

@@ -61,8 +61,8 @@
 class VISP_EXPORT vpComputedTorque
 {
 public:
-  //! A read-only joint vector, bound without a copy (as vpArmModel::ConstVectorRef).
-  typedef Eigen::Ref<const Eigen::VectorXd> ConstVectorRef;
+  //! A read-only joint vector, bound without a copy.
+  using ConstVectorRef = vpArmModel::ConstVectorRef;
 
   //! \param model [in] : The controller's model of the arm; kept by reference.
   explicit vpComputedTorque(vpArmModel &model);
@@ -71,6 +71,8 @@ public:
   void setNullSpaceDamping(double k_null);
   //! \param q_rest [in] : Rest posture (rad). \param k_posture [in] : Stiffness towards it (1/s²), >= 0.
   void setRestPosture(const ConstVectorRef &q_rest, double k_posture);
+  //! vpColVector front end of setRestPosture().
+  void setRestPosture(const vpColVector &q_rest, double k_posture);
   //! \param k_manipulability [in] : Gain of the manipulability gradient (1/s²), >= 0; 0 (default) disables it.
   void setManipulabilityGain(double k_manipulability);
   /*!
@@ -78,6 +80,8 @@ public:
     \param k_centring [in] : Stiffness towards the middle of each range (1/s², for a displacement of half a range).
   */
   void setJointCentring(const ConstVectorRef &q_min, const ConstVectorRef &q_max, double k_centring);
+  //! vpColVector front end of setJointCentring().
+  void setJointCentring(const vpColVector &q_min, const vpColVector &q_max, double k_centring);
   //! Damping of the Jacobian pseudo-inverse (default 1e-4); 0 gives the plain pseudo-inverse.
   void setDamping(double lambda);
   /*!
@@ -86,6 +90,8 @@ public:
     \param dt [in] : Control period (s) over which the next joint speeds are predicted, > 0.
   */
   void setLimits(const ConstVectorRef &dq_max, const ConstVectorRef &tau_max, double dt);
+  //! vpColVector front end of setLimits().
+  void setLimits(const vpColVector &dq_max, const vpColVector &tau_max, double dt);
   //! Disables the limits-aware mapping.
   void clearLimits();
 
@@ -111,16 +117,24 @@ public:
                                Eigen::VectorXd &tau);
   //! vpColVector front end of compute(); throws on size mismatch.
   vpColVector compute(const vpColVector &q, const vpColVector &dq, const vpColVector &a);
+  //! vpColVector front end of computeFromUpdatedModel(); throws on size mismatch.
+  vpColVector computeFromUpdatedModel(const vpColVector &q, const vpColVector &dq, const vpColVector &a);
 
   //! Joint acceleration of the last compute().
   const Eigen::VectorXd &getJointAcceleration() const { return ddq; }
+  //! \param ddq [out] : getJointAcceleration() as a vpColVector (rad/s²).
+  void getJointAcceleration(vpColVector &ddq) const;
   //! Camera twist \f${^c}{\bf J}_c\dot\theta\f$ at the state of the last compute().
   const vpArmModel::Vector6 &getCameraVelocity() const { return v; }
+  //! \param v [out] : getCameraVelocity() as a vpColVector of 6 values (m/s, rad/s).
+  void getCameraVelocity(vpColVector &v) const;
   //! Smallest singular value of \f${^c}{\bf J}_c\f$ at the last compute() (m/rad or rad/rad).
   double getSmallestSingularValue() const { return sigma_min; }
   //! \f$\nabla_\theta\log\det({^c}{\bf J}_c{^c}{\bf J}_c^\top)\f$ (1/rad) at the last compute() (zero when
   //! \f$k_m\f$ = 0).
   const Eigen::VectorXd &getManipulabilityGradient() const { return grad_manip; }
+  //! \param grad [out] : getManipulabilityGradient() as a vpColVector (1/rad).
+  void getManipulabilityGradient(vpColVector &grad) const;
   //! Scale \e s of the last compute() (1 unless the limits-aware mapping reduced the acceleration).
   double getLastScale() const { return last_scale; }
   //! Number of compute() calls whose acceleration the limits-aware mapping scaled down.
@@ -130,6 +144,9 @@ public:
 
 private:
   void checkModel() const;
+  // The vpColVector front ends of compute() (update_model) and computeFromUpdatedModel(): the sizes checked, then
+  // Eigen views of q, dq and a.
+  vpColVector computeVisp(const vpColVector &q, const vpColVector &dq, const vpColVector &a, bool update_model);
   void resolve(const ConstVectorRef &q, const ConstVectorRef &dq, const vpArmModel::Vector6 &a, Eigen::VectorXd &tau);
   double limitScale(const ConstVectorRef &dq);
 
