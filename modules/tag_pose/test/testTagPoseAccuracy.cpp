@@ -13,6 +13,8 @@
 #include <visp3/core/vpMath.h>
 #include <visp3/core/vpThetaUVector.h>
 
+#include "../../vision_sim/test/tagViewSupport.h"
+
 namespace
 {
 struct Errors {
@@ -27,18 +29,6 @@ struct Errors {
     ++n;
   }
 };
-
-// Pose of a tag at depth z whose centre projects on the image centre (the principal point is 122 px above it, and
-// a near tag centred there would leave the image), tilted by (rx, ry, rz) in degrees.
-vpHomogeneousMatrix viewFromImageCentre(const vpSimulatedTagCamera &camera, double z, double rx, double ry, double rz)
-{
-  const vpCameraParameters &cam = camera.getCameraParameters();
-  const double x = (0.5 * (camera.getWidth() - 1) - cam.get_u0()) / cam.get_px();
-  const double y = (0.5 * (camera.getHeight() - 1) - cam.get_v0()) / cam.get_py();
-  return vpHomogeneousMatrix(vpTranslationVector(x * z, y * z, z),
-                             vpRotationMatrix(vpRxyzVector(vpMath::rad(rx), vpMath::rad(ry), vpMath::rad(rz))));
-}
-
 const double distances[] = {0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8};
 const double tilts[][2] = {{0, 0}, {40, 0}, {0, 40}, {-40, 0}, {20, 20}, {-30, 15}, {25, -35}};
 const double spins[] = {0.0, 45.0, 170.0};

@@ -37,13 +37,31 @@ void expectSame(const vpHomogeneousMatrix &a, const vpHomogeneousMatrix &b)
     }
   }
 }
+
+// f() must throw a vpException of the given code whose message contains value.
+void expectMessage(const std::function<void()> &f, int code, const std::string &value)
+{
+  try {
+    f();
+    FAIL() << "no exception, expected one naming " << value;
+  } catch (const vpException &e) {
+    EXPECT_EQ(e.getCode(), code);
+    EXPECT_NE(std::string(e.getMessage()).find(value), std::string::npos) << e.getMessage();
+  }
+}
 } // namespace
 
-TEST(vpTagPoseEstimatorGuard, LostTagKeepsLastPose)
+// The rendered Gen3 wrist camera and an estimator of its tag, with the image they share.
+class vpTagPoseEstimatorGuard : public ::testing::Test
 {
+protected:
   vpSimulatedTagCamera camera;
-  vpTagPoseEstimator estimator(camera.getTagSize(), camera.getTagId(), camera.getCameraParameters());
+  vpTagPoseEstimator estimator{camera.getTagSize(), camera.getTagId(), camera.getCameraParameters()};
   vpImage<unsigned char> I;
+};
+
+TEST_F(vpTagPoseEstimatorGuard, LostTagKeepsLastPose)
+{
   camera.acquire(I, view(10.0));
   ASSERT_EQ(estimator.track(I), vpTagPoseEstimator::TAG_DETECTED);
   const vpHomogeneousMatrix good = estimator.get_cMo();
@@ -68,11 +86,8 @@ TEST(vpTagPoseEstimatorGuard, LostTagKeepsLastPose)
   EXPECT_FALSE(fresh.hasPose());
 }
 
-TEST(vpTagPoseEstimatorGuard, SmoothMotionAcceptedFlipRejected)
+TEST_F(vpTagPoseEstimatorGuard, SmoothMotionAcceptedFlipRejected)
 {
-  vpSimulatedTagCamera camera;
-  vpTagPoseEstimator estimator(camera.getTagSize(), camera.getTagId(), camera.getCameraParameters());
-  vpImage<unsigned char> I;
   // 1 s at 20 Hz, the tilt going from 30 to 20 deg (0.5 deg per frame) and a 2 cm slide.
   double rx = 30.0;
   for (int k = 0; k < 20; ++k) {
@@ -100,11 +115,8 @@ TEST(vpTagPoseEstimatorGuard, SmoothMotionAcceptedFlipRejected)
   EXPECT_LT(rotationBetween(good, estimator.get_cMo()), vpMath::rad(1.0));
 }
 
-TEST(vpTagPoseEstimatorGuard, ThresholdsAreParameters)
+TEST_F(vpTagPoseEstimatorGuard, ThresholdsAreParameters)
 {
-  vpSimulatedTagCamera camera;
-  vpTagPoseEstimator estimator(camera.getTagSize(), camera.getTagId(), camera.getCameraParameters());
-  vpImage<unsigned char> I;
   camera.acquire(I, view(20.0));
   ASSERT_EQ(estimator.track(I), vpTagPoseEstimator::TAG_DETECTED);
 
@@ -116,11 +128,8 @@ TEST(vpTagPoseEstimatorGuard, ThresholdsAreParameters)
   EXPECT_EQ(estimator.track(I), vpTagPoseEstimator::TAG_REJECTED_JUMP);
 }
 
-TEST(vpTagPoseEstimatorGuard, LostFramesWidenTheTest)
+TEST_F(vpTagPoseEstimatorGuard, LostFramesWidenTheTest)
 {
-  vpSimulatedTagCamera camera;
-  vpTagPoseEstimator estimator(camera.getTagSize(), camera.getTagId(), camera.getCameraParameters());
-  vpImage<unsigned char> I;
   camera.acquire(I, view(30.0));
   ASSERT_EQ(estimator.track(I), vpTagPoseEstimator::TAG_DETECTED);
   // Out of sight for 3 frames while the camera turns 25 deg: the allowance is 4 x 10 deg.
@@ -133,12 +142,9 @@ TEST(vpTagPoseEstimatorGuard, LostFramesWidenTheTest)
   EXPECT_EQ(estimator.track(I), vpTagPoseEstimator::TAG_DETECTED);
 }
 
-TEST(vpTagPoseEstimatorGuard, RelocksAfterConsecutiveRejections)
+TEST_F(vpTagPoseEstimatorGuard, RelocksAfterConsecutiveRejections)
 {
-  vpSimulatedTagCamera camera;
-  vpTagPoseEstimator estimator(camera.getTagSize(), camera.getTagId(), camera.getCameraParameters());
   estimator.setMaxConsecutiveRejections(3);
-  vpImage<unsigned char> I;
   camera.acquire(I, view(25.0));
   ASSERT_EQ(estimator.track(I), vpTagPoseEstimator::TAG_DETECTED);
   camera.acquire(I, view(-25.0));
@@ -149,13 +155,10 @@ TEST(vpTagPoseEstimatorGuard, RelocksAfterConsecutiveRejections)
   EXPECT_LT(rotationBetween(estimator.get_cMo(), view(-25.0)), vpMath::rad(0.5));
 }
 
-TEST(vpTagPoseEstimatorGuard, NoisyBlurredImageStaysAccurate)
+TEST_F(vpTagPoseEstimatorGuard, NoisyBlurredImageStaysAccurate)
 {
-  vpSimulatedTagCamera camera;
   camera.setBlur(0.8);
   camera.setNoise(3.0, 42);
-  vpTagPoseEstimator estimator(camera.getTagSize(), camera.getTagId(), camera.getCameraParameters());
-  vpImage<unsigned char> I;
   for (double rx : {0.0, 15.0, 30.0}) {
     const vpHomogeneousMatrix cMo = view(rx);
     camera.acquire(I, cMo);
@@ -166,25 +169,15 @@ TEST(vpTagPoseEstimatorGuard, NoisyBlurredImageStaysAccurate)
   }
 }
 
-TEST(vpTagPoseEstimatorGuard, BadInputsThrowWithTheValue)
+TEST_F(vpTagPoseEstimatorGuard, BadInputsThrowWithTheValue)
 {
   const vpCameraParameters cam = vpSimulatedTagCamera::getGen3ColorCamera720p();
-  auto expectMessage = [](const std::function<void()> &f, int code, const std::string &value) {
-    try {
-      f();
-      FAIL() << "no exception, expected one naming " << value;
-    } catch (const vpException &e) {
-      EXPECT_EQ(e.getCode(), code);
-      EXPECT_NE(std::string(e.getMessage()).find(value), std::string::npos) << e.getMessage();
-    }
-  };
   expectMessage([&] { vpTagPoseEstimator(0.0, 0, cam); }, vpException::badValue, "0 m");
   expectMessage([&] { vpTagPoseEstimator(-0.1, 0, cam); }, vpException::badValue, "-0.1");
   expectMessage([&] { vpTagPoseEstimator(std::numeric_limits<double>::quiet_NaN(), 0, cam); }, vpException::badValue,
                 "nan");
   expectMessage([&] { vpTagPoseEstimator(0.06, -2, cam); }, vpException::badValue, "-2");
 
-  vpTagPoseEstimator estimator(0.06, 0, cam);
   expectMessage([&] { estimator.track(vpImage<unsigned char>()); }, vpException::dimensionError, "0x0");
   expectMessage([&] { estimator.setJumpThresholds(0.0, 0.05); }, vpException::badValue, "0 rad");
   expectMessage([&] { estimator.setJumpThresholds(0.1, std::numeric_limits<double>::quiet_NaN()); },
@@ -195,19 +188,9 @@ TEST(vpTagPoseEstimatorGuard, BadInputsThrowWithTheValue)
 
 // apriltag reads past its buffers on an image without one 4x4 tile after decimation (a SEGV on 1x1 and 3x3 images),
 // asserts on a NaN focal length and mirrors the pose for a negative one: all are refused before detection.
-TEST(vpTagPoseEstimatorGuard, ImageSizeAndIntrinsicsCheckedBeforeDetection)
+TEST_F(vpTagPoseEstimatorGuard, ImageSizeAndIntrinsicsCheckedBeforeDetection)
 {
   const vpCameraParameters cam = vpSimulatedTagCamera::getGen3ColorCamera720p();
-  auto expectMessage = [](const std::function<void()> &f, int code, const std::string &value) {
-    try {
-      f();
-      FAIL() << "no exception, expected one naming " << value;
-    } catch (const vpException &e) {
-      EXPECT_EQ(e.getCode(), code);
-      EXPECT_NE(std::string(e.getMessage()).find(value), std::string::npos) << e.getMessage();
-    }
-  };
-  vpTagPoseEstimator estimator(0.06, 0, cam);
   EXPECT_EQ(estimator.getMinImageSide(), 8u);
   for (const unsigned int side : {1u, 3u, 7u}) {
     const std::string size = std::to_string(side) + "x" + std::to_string(side);
@@ -251,11 +234,8 @@ TEST(vpTagPoseEstimatorGuard, ImageSizeAndIntrinsicsCheckedBeforeDetection)
                 "factor of 4");
 }
 
-TEST(vpTagPoseEstimatorGuard, NewIntrinsicsOrTagSizeAreCheckedAndForgetThePose)
+TEST_F(vpTagPoseEstimatorGuard, NewIntrinsicsOrTagSizeAreCheckedAndForgetThePose)
 {
-  vpSimulatedTagCamera camera;
-  vpTagPoseEstimator estimator(camera.getTagSize(), camera.getTagId(), camera.getCameraParameters());
-  vpImage<unsigned char> I;
   camera.acquire(I, view(10.0));
   ASSERT_EQ(estimator.track(I), vpTagPoseEstimator::TAG_DETECTED);
   EXPECT_THROW(estimator.setCameraParameters(vpCameraParameters(-1297., 1298., 620., 238.)), vpException);

@@ -23,8 +23,19 @@ vpHomogeneousMatrix viewAt(double z, int k)
   return vpHomogeneousMatrix(-0.02, 0.04, z, vpMath::rad(12.0), vpMath::rad(-8.0), rz);
 }
 
-void reportPerStep(benchmark::State &state, std::vector<double> &ms)
+// Times step(cMo) once per iteration along the swinging view at depth z, until it returns false, and reports the
+// per-step median and worst case.
+template <typename Step> void timePerStep(benchmark::State &state, double z, Step step)
 {
+  std::vector<double> ms;
+  int k = 0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    const bool go_on = step(viewAt(z, k++));
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    if (!go_on)
+      break;
+  }
   std::sort(ms.begin(), ms.end());
   state.counters["median_ms"] = ms[ms.size() / 2];
   state.counters["worst_ms"] = ms.back();
@@ -33,42 +44,31 @@ void reportPerStep(benchmark::State &state, std::vector<double> &ms)
 // Arguments: depth in mm, quad decimate, threads.
 void BM_VisionStep(benchmark::State &state)
 {
-  const double z = 1e-3 * static_cast<double>(state.range(0));
   vpSimulatedTagCamera camera;
   vpTagPoseEstimator estimator(camera.getTagSize(), camera.getTagId(), camera.getCameraParameters());
   estimator.setQuadDecimate(static_cast<float>(state.range(1)));
   estimator.setNbThreads(static_cast<int>(state.range(2)));
   vpImage<unsigned char> I;
-  std::vector<double> ms;
-  int k = 0;
-  for (auto _ : state) {
-    const auto start = std::chrono::steady_clock::now();
-    camera.acquire(I, viewAt(z, k++));
+  timePerStep(state, 1e-3 * static_cast<double>(state.range(0)), [&](const vpHomogeneousMatrix &cMo) {
+    camera.acquire(I, cMo);
     const vpTagPoseEstimator::vpTagStatus status = estimator.track(I);
     benchmark::DoNotOptimize(status);
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-    if (status != vpTagPoseEstimator::TAG_DETECTED) {
-      state.SkipWithError("tag not detected");
-      break;
-    }
-  }
-  reportPerStep(state, ms);
+    if (status == vpTagPoseEstimator::TAG_DETECTED)
+      return true;
+    state.SkipWithError("tag not detected");
+    return false;
+  });
 }
 
 void BM_RenderOnly(benchmark::State &state)
 {
-  const double z = 1e-3 * static_cast<double>(state.range(0));
   vpSimulatedTagCamera camera;
   vpImage<unsigned char> I;
-  std::vector<double> ms;
-  int k = 0;
-  for (auto _ : state) {
-    const auto start = std::chrono::steady_clock::now();
-    camera.acquire(I, viewAt(z, k++));
+  timePerStep(state, 1e-3 * static_cast<double>(state.range(0)), [&](const vpHomogeneousMatrix &cMo) {
+    camera.acquire(I, cMo);
     benchmark::DoNotOptimize(I.bitmap);
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-  }
-  reportPerStep(state, ms);
+    return true;
+  });
 }
 } // namespace
 

@@ -17,18 +17,10 @@
 #include <visp3/detection/vpDetectorAprilTag.h>
 #include <visp3/robot/vpImageSimulator.h>
 
+#include "tagViewSupport.h"
+
 namespace
 {
-// Pose of a tag at depth z whose centre projects on the image centre, tilted by (rx, ry, rz) in degrees.
-vpHomogeneousMatrix viewFromImageCentre(const vpSimulatedTagCamera &camera, double z, double rx, double ry, double rz)
-{
-  const vpCameraParameters &cam = camera.getCameraParameters();
-  const double x = (0.5 * (camera.getWidth() - 1) - cam.get_u0()) / cam.get_px();
-  const double y = (0.5 * (camera.getHeight() - 1) - cam.get_v0()) / cam.get_py();
-  return vpHomogeneousMatrix(vpTranslationVector(x * z, y * z, z),
-                             vpRotationMatrix(vpRxyzVector(vpMath::rad(rx), vpMath::rad(ry), vpMath::rad(rz))));
-}
-
 // Largest distance from a detected corner to the projected corner it is closest to (order independent).
 double maxCornerError(const std::vector<vpImagePoint> &detected, const std::vector<vpImagePoint> &projected)
 {

@@ -36,8 +36,8 @@
   \f[ \theta\left({}^c\mathbf{R}_{o,\mathrm{last}}^{\top}\, {}^c\mathbf{R}_o\right) > n\,\theta_{\max}
       \quad\text{or}\quad \|{}^ct_o - {}^ct_{o,\mathrm{last}}\| > n\, t_{\max}. \f]
   Defaults: \f$ \theta_{\max} = 10^\circ \f$ and \f$ t_{\max} = 0.05 \f$ m per frame, i.e. 200 deg/s and 1 m/s at
-  the paper's 20 Hz, several times what the Gen3 reaches in the Table II motions, while a tilt flip of a 20 deg tilted
-  tag already moves the rotation by about 40 deg. After setMaxConsecutiveRejections() rejections in a row (default
+  the paper's 20 Hz, while a tilt flip of a 20 deg tilted tag moves the rotation by about 40 deg, twice the tilt, in
+  one frame. After setMaxConsecutiveRejections() rejections in a row (default
   10, 0.5 s at 20 Hz; 0 never gives in) the next measurement is accepted anyway: a stable pose that the guard keeps
   refusing means the reference itself was wrong, and holding it forever would be worse.
 
@@ -48,14 +48,14 @@
   (vpPose::VIRTUAL_VS) from the detector's HOMOGRAPHY_VIRTUAL_VS estimate. Each step addresses the weak point of
   planar tags, the fronto-parallel view: there a tilt is a second-order effect on the image (at 0.8 m a 0.5 deg tilt
   of a 0.06 m tag moves its corners by 0.03 px, below apriltag's 0.1 to 0.3 px corner error), and the bare
-  homography or the orthogonal iteration can be several degrees off. testTagPoseAccuracy measures every method over
-  0.2 to 0.8 m and tilts of 0 to 40 deg and asserts the bounds of the default; setPoseEstimationMethod(),
-  setHalfPixelCorrection() and setEdgeRefinement() select the others.
+  homography or the orthogonal iteration can be several degrees off. testTagPoseAccuracy checks every method over
+  0.2 to 0.8 m and tilts of 0 to 40 deg; setPoseEstimationMethod(), setHalfPixelCorrection() and setEdgeRefinement()
+  select the others.
 
   <b>Detector settings.</b> Quads are searched on an image decimated by 2 (setQuadDecimate()); decoding and the edges
-  use the full image, so decimation 2 or 3 keeps the accuracy of 1 at a lower cost (benchmarkVisionStep times them).
-  The detector runs on one thread by default (setNbThreads()): in a control loop that shares the processor with a
-  simulator or a robot driver, a second thread saves little time per image and makes the worst steps longer.
+  use the full image, so the decimation shortens the search without coarsening the corners the pose is computed
+  from. The detector runs on one thread by default (setNbThreads()), so that in a control loop that shares the
+  processor with a simulator or a robot driver it does not compete with them for a second core.
 
   \code
   #include <iostream>

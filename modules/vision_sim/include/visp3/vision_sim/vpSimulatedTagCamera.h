@@ -40,11 +40,10 @@
   - at the initial pose, \f$ {}^{c}t_o = (0.092, 0.101, 0.317) \f$ m, the tag centre projects 63 px above the
     bottom edge of the image, so no tag larger than 0.028 m is entirely in view there, whatever the size chosen
     above it (at 640x480 tags up to 0.033 m are);
-  - a smaller tag loses accuracy at range: from 0.2 to 0.8 m and with tilts up to 40 deg, the worst rotation error
-    of vpTagPoseEstimator is 9.7 deg for 0.028 m, 3.8 deg for 0.04 m and 0.074 deg for 0.06 m, while a 0.08 m tag
-    leaves the 720 px high image at 0.2 m and 40 deg of tilt.
-  0.06 m meets 3 mm / 0.5 deg up to 0.8 m and stays in view from 0.2 m. Pass another size to the constructor when a
-  scenario needs it.
+  - a smaller tag spans fewer pixels, so the same corner error in pixels tilts its pose more at range, while a
+    0.08 m tag leaves the 720 px high image at 0.2 m and 40 deg of tilt.
+  0.06 m stays in view from 0.2 m; testTagPoseAccuracy checks the pose it gives up to 0.8 m. Pass another size to the
+  constructor when a scenario needs it.
 
   <b>Rendering.</b> The image is vpImageSimulator's, bilinear texture interpolation included, drawn over the pixels
   the tag can cover only, so that a tag close to the camera costs in proportion to its projected area and not to
@@ -52,13 +51,12 @@
   maps the 3D corners it is given to the centres of the texture's corner pixels, so an \f$ N \f$-pixel texture
   spread over the physical square would show its \f$ N \f$ pixels on \f$ N-1 \f$ pixel pitches. The corners used
   are therefore those of the centres of the corner texels, the physical square shrunk by \f$ (N-1)/N \f$ about its
-  centre; the rendered black border then lands on the projection of getTagCorners(), and the detected corners are
-  within 0.02 px of it (3.5 px at 0.2 m without the correction). Bilinear interpolation spreads each texture edge
-  over one texel, which plays the part of the lens blur and carries the sub-pixel edge position; with the default 8
-  pixels per bit that ramp is 1.5 to 6 px wide over 0.2 to 0.8 m, and coarser (4) or finer (16) textures give a
-  frontal rotation error 6 times larger. setSupersampling() averages f x f sub-pixels instead (area sampling); it
-  does not improve the pose and costs f^2 render time, so it is off by default. Optional Gaussian blur and seeded
-  Gaussian grey-level noise approximate a real sensor.
+  centre; the rendered black border then lands on the projection of getTagCorners() (testSimulatedTagCamera checks
+  the detected corners against it). Bilinear interpolation spreads each texture edge over one texel, which plays the
+  part of the lens blur and carries the sub-pixel edge position; with the default 8 pixels per bit that ramp is 1.5
+  to 6 px wide over 0.2 to 0.8 m. setSupersampling() averages f x f sub-pixels instead (area sampling), at f^2 times
+  the render time; it is off by default. Optional Gaussian blur and seeded Gaussian grey-level noise approximate a
+  real sensor.
 
   \code
   #include <visp3/vision_sim/vpSimulatedTagCamera.h>
