@@ -58,9 +58,8 @@
   \f$\sqrt{\rm s}\f$ (0.5 mm/\f$\sqrt{\rm s}\f$, 0.05 deg/\f$\sqrt{\rm s}\f$): at 20 Hz \f$\lambda = 5 \cdot
   10^{-4}\f$, \f$k_\infty = 0.022\f$, a steady error 0.11 times the measurement's and a lag of 2.3 s times \f$b\f$. A
   small gain costs no lag as long as the prediction is right, which it is for a robot that realises the commanded
-  acceleration; it was chosen with vpServoSecondOrder::ERROR_DERIVATIVE_OBSERVER on a free-flying camera tracking the
-  paper's trajectory at 20 Hz, where \f$q = \sigma\f$ (\f$k_\infty = 0.2\f$) gives the command nearly five times the
-  total variation for a slightly larger error, and a twist 5 % off still tracks better than the finite difference.
+  acceleration; a larger \f$q\f$ (\f$q = \sigma\f$ gives \f$k_\infty = 0.2\f$) follows an imperfect prediction
+  more closely and passes more of the measurement noise to the command.
 setMeasurementNoise() and setProcessNoise() change them.
 
   \b Constant-velocity \b object (CONSTANT_VELOCITY_OBJECT). For a moving target the drift is estimated as well,
