@@ -9,18 +9,6 @@ function(sovs_add_refusal_test name target expected)
   set_tests_properties(${name} PROPERTIES LABELS app)
 endfunction()
 
-# Every program that starts another (gnuplot, ffmpeg), and the tests that do, start it through this one helper.
-add_library(sovs-child-process STATIC childProcess.cpp)
-target_include_directories(sovs-child-process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sovs-child-process PUBLIC visp_core)
-target_compile_options(sovs-child-process PRIVATE -Wall -Wextra)
-if(BUILD_TESTS)
-  # Real children: exit statuses, a time limit, stdin through a pipe, a child that never reads, a missing program,
-  # an argument passed literally.
-  sovs_add_gtest(testChildProcess testChildProcess.cpp LIBS sovs-child-process LABELS app)
-  target_compile_definitions(testChildProcess PRIVATE SOVS_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/child-process-test")
-endif()
-
 if(BUILD_ROBOT_MUJOCO AND BUILD_VISION_SIM)
   add_subdirectory(sovs-experiments)
   add_subdirectory(servo-pbvs-apriltag)

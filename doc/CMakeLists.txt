@@ -5,7 +5,7 @@ set(SOVS_SOURCE_DIR ${PROJECT_SOURCE_DIR})
 set(SOVS_DOC_OUTPUT ${CMAKE_CURRENT_BINARY_DIR})
 set(SOVS_DOC_IMAGES ${CMAKE_CURRENT_BINARY_DIR}/images)
 set(SOVS_DOC_MODULE_INPUTS "")
-foreach(module sovs tag_pose robot_mujoco vision_sim)
+foreach(module sovs tag_pose robot_mujoco arm_render vision_sim)
   if(TARGET visp_${module})
     string(APPEND SOVS_DOC_MODULE_INPUTS
            " ${PROJECT_SOURCE_DIR}/modules/${module}/include ${PROJECT_SOURCE_DIR}/modules/${module}/src")

@@ -1,4 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
+# The standalone build's helper that starts other programs (gnuplot, ffmpeg); the contrib build has none to start.
+add_subdirectory(child_process)
 add_subdirectory(sovs)
 add_subdirectory(tag_pose)
 if(BUILD_ROBOT_MUJOCO)
@@ -6,4 +8,8 @@ if(BUILD_ROBOT_MUJOCO)
 endif()
 if(BUILD_VISION_SIM)
   add_subdirectory(vision_sim)
+endif()
+# The arm renderer and the videos' frames and encoder, when EGL was found (top-level CMakeLists.txt).
+if(SOVS_HAVE_ARM_RENDERER)
+  add_subdirectory(arm_render)
 endif()

@@ -7,7 +7,7 @@
 
 #include <visp3/io/vpVideoWriter.h>
 #include <visp3/robot_mujoco/vpMujocoArmModel.h>
-#include <visp3/robot_mujoco/vpMujocoArmRenderer.h>
+#include <visp3/arm_render/vpMujocoArmRenderer.h>
 #include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
 #include <visp3/sovs/vpComputedTorque.h>
 #include <visp3/sovs/vpFeatureQuaternion.h>

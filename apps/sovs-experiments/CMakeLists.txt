@@ -29,7 +29,7 @@ target_compile_options(sovs-run-log PRIVATE -Wall -Wextra)
 if(SOVS_HAVE_ARM_RENDERER)
   # video.cpp compiled once for the two programs, the test and the benchmark.
   add_library(sovs-video-frames OBJECT video.cpp)
-  target_link_libraries(sovs-video-frames PUBLIC visp_robot_mujoco visp_vision_sim visp_io sovs-child-process
+  target_link_libraries(sovs-video-frames PUBLIC visp_arm_render visp_sovs visp_vision_sim visp_io sovs-child-process
                                                   sovs-run-log)
   target_compile_options(sovs-video-frames PRIVATE -Wall -Wextra)
   target_link_libraries(sovs-experiments PRIVATE sovs-video-frames)

@@ -12,9 +12,9 @@
 #include <visp3/core/vpMath.h>
 #include <visp3/core/vpRxyzVector.h>
 #include <visp3/robot_mujoco/vpMujocoArmModel.h>
-#include <visp3/robot_mujoco/vpMujocoArmRenderer.h>
+#include <visp3/arm_render/vpMujocoArmRenderer.h>
 
-#include "../robot/gen3TestSupport.h"
+#include "../../robot_mujoco/test/robot/gen3TestSupport.h"
 
 namespace
 {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include <visp3/robot_mujoco/vpMujocoArmRenderer.h>
+#include <visp3/arm_render/vpMujocoArmRenderer.h>
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +13,7 @@
 #include <visp3/core/vpException.h>
 #include <visp3/core/vpMath.h>
 
-#include "../robot/vpMujocoErrorHandler.h"
+#include "vpMujocoErrorHandler.h"
 
 namespace
 {

@@ -20,7 +20,7 @@
 
 /*!
   \class vpMujocoArmRenderer
-  \ingroup group_robot_mujoco
+  \ingroup group_arm_render
 
   \brief Renders an arm at given joint positions, seen from a fixed viewpoint, with decorations (coordinate frames,
   lines, squares) drawn in the base frame: the picture of a run, without a display.
@@ -48,7 +48,7 @@
 
   \code
   #include <visp3/io/vpImageIo.h>
-  #include <visp3/robot_mujoco/vpMujocoArmRenderer.h>
+  #include <visp3/arm_render/vpMujocoArmRenderer.h>
 
   int main()
   {

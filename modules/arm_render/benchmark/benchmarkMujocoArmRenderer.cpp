@@ -13,7 +13,7 @@
 
 #include <visp3/core/vpMath.h>
 #include <visp3/robot_mujoco/vpMujocoArmModel.h>
-#include <visp3/robot_mujoco/vpMujocoArmRenderer.h>
+#include <visp3/arm_render/vpMujocoArmRenderer.h>
 
 namespace
 {
