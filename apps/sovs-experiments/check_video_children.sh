@@ -6,11 +6,8 @@
 # without writing fails the study.
 # Usage: check_video_children.sh <sovs-video> <sovs-experiments> <work dir of make_video_inputs.sh>
 set -u
+. "$(dirname "$0")/check_helpers.sh"
 exe=$1 study=$2 dir=$3
-fail() {
-  echo "FAIL: $*"
-  exit 1
-}
 csv="$dir/run/fixed-L1_SO_L1_Lv_noise0_seed1.csv"
 
 # Runs "$@" with the ffmpeg that never reads, sends SIGTERM once that ffmpeg runs, and checks that both stop.
@@ -20,12 +17,7 @@ stopped() {
   rm -f "$dir/ffmpeg.pid"
   PATH="$dir/bin-never-reads:$PATH" "$@" 2>"$dir/sigterm.err" >/dev/null &
   pid=$!
-  waited=0
-  until [ -s "$dir/ffmpeg.pid" ]; do
-    [ $waited -lt 600 ] || { kill $pid; fail "$what: ffmpeg was not started within 60 s"; }
-    sleep 0.1
-    waited=$((waited + 1))
-  done
+  wait_for_file "$dir/ffmpeg.pid" $pid "$what: ffmpeg"
   child=$(cat "$dir/ffmpeg.pid")
   kill -s TERM $pid
   wait $pid

@@ -104,6 +104,25 @@ double armChange(const std::vector<unsigned char> &a, const std::vector<unsigned
   return n / (640. * 540.);
 }
 
+// The comma-separated fields of a CSV line, and back.
+std::vector<std::string> fields(const std::string &line)
+{
+  std::vector<std::string> f;
+  std::stringstream ss(line);
+  std::string x;
+  while (std::getline(ss, x, ','))
+    f.push_back(x);
+  return f;
+}
+
+std::string joined(const std::vector<std::string> &f)
+{
+  std::string out;
+  for (const std::string &v : f)
+    out += (out.empty() ? "" : ",") + v;
+  return out;
+}
+
 // Copy of a CSV with its lines passed through a filter.
 template <typename F> void rewrite(const std::string &from, const std::string &to, F filter)
 {
@@ -164,7 +183,17 @@ protected:
     // SO-PBVS from Table I: t_conv 1.7 s; at 4 s the error is 1e-5 of its start (critically damped, kp 11.56).
     makeRun("fixed-L1", {"--duration", "4"}, work + "/fixed");
   }
+  RunVideo() { options.model_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml"; }
+  // An empty folder of the test's.
+  static std::string freshDir(const std::string &name)
+  {
+    const std::string dir = work + "/" + name;
+    vpIoTools::remove(dir);
+    vpIoTools::makeDirectory(dir);
+    return dir;
+  }
   const std::string csv = work + "/fixed/" + fixed_run + ".csv", mp4 = work + "/fixed/" + fixed_run + ".mp4";
+  study::VideoOptions options;
 };
 } // namespace
 
@@ -200,8 +229,6 @@ TEST_F(RunVideo, TheArmMovesThenSettles)
 TEST_F(RunVideo, OneFrameAsAnImage)
 {
   const study::RunLog log(csv);
-  study::VideoOptions options;
-  options.model_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
   study::FrameComposer composer("fixed-L1", log, options);
   EXPECT_EQ(composer.frames(), 101u);
   EXPECT_EQ(composer.frameAt(1.0), 25u);
@@ -233,11 +260,7 @@ TEST(RunVideoSectionIV, TheCameraViewShowsTheRenderedTag)
 
 TEST_F(RunVideo, ClearErrors)
 {
-  const std::string dir = work + "/input";
-  vpIoTools::remove(dir);
-  vpIoTools::makeDirectory(dir);
-  study::VideoOptions options;
-  options.model_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
+  const std::string dir = freshDir("input");
   const std::string good = csv;
   const study::RunLog full(good);
 
@@ -247,18 +270,12 @@ TEST_F(RunVideo, ClearErrors)
   const std::string no_err_r = dir + "/no-err_r.csv";
   size_t drop = 0;
   rewrite(good, no_err_r, [&](size_t i, const std::string &line) {
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    std::string x;
-    while (std::getline(ss, x, ','))
-      f.push_back(x);
+    std::vector<std::string> f = fields(line);
     if (i == 0)
       drop = static_cast<size_t>(std::find(f.begin(), f.end(), "err_r") - f.begin());
-    std::string out;
-    for (size_t c = 0; c < f.size(); ++c)
-      if (c != drop)
-        out += (out.empty() ? "" : ",") + f[c];
-    return out;
+    if (drop < f.size())
+      f.erase(f.begin() + static_cast<std::ptrdiff_t>(drop));
+    return joined(f);
   });
   const study::RunLog log(no_err_r);
   try {
@@ -304,11 +321,7 @@ TEST_F(RunVideo, ClearErrors)
 
 TEST_F(RunVideo, AnFfmpegThatMisbehavesIsAnError)
 {
-  const std::string dir = work + "/fake-ffmpeg", out = dir + "/video.mp4";
-  vpIoTools::remove(dir);
-  vpIoTools::makeDirectory(dir);
-  study::VideoOptions options;
-  options.model_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
+  const std::string dir = freshDir("fake-ffmpeg"), out = dir + "/video.mp4";
   {
     // Its own words come back with its exit status.
     FakeFfmpeg fake(dir + "/bin-fails", "cat > /dev/null; echo 'Unknown encoder libx264' >&2; exit 3");
@@ -340,11 +353,7 @@ TEST_F(RunVideo, AnFfmpegThatMisbehavesIsAnError)
 
 TEST_F(RunVideo, BadInputIsRefusedWithTheFileLineAndColumn)
 {
-  const std::string dir = work + "/bad-input";
-  vpIoTools::remove(dir);
-  vpIoTools::makeDirectory(dir);
-  study::VideoOptions options;
-  options.model_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
+  const std::string dir = freshDir("bad-input");
 
   // Not finite where the video reads: refused with the line and the column. Elsewhere it does not matter.
   std::ifstream in(csv);
@@ -352,24 +361,11 @@ TEST_F(RunVideo, BadInputIsRefusedWithTheFileLineAndColumn)
   std::getline(in, header);
   std::getline(in, row1);
   std::getline(in, row2);
-  std::vector<std::string> names;
-  {
-    std::stringstream ss(header);
-    std::string n;
-    while (std::getline(ss, n, ','))
-      names.push_back(n);
-  }
+  const std::vector<std::string> names = fields(header);
   auto withValue = [&](const std::string &row, const std::string &column, const std::string &value) {
-    std::vector<std::string> f;
-    std::stringstream ss(row);
-    std::string x;
-    while (std::getline(ss, x, ','))
-      f.push_back(x);
+    std::vector<std::string> f = fields(row);
     f[static_cast<size_t>(std::find(names.begin(), names.end(), column) - names.begin())] = value;
-    std::string out;
-    for (const std::string &v : f)
-      out += (out.empty() ? "" : ",") + v;
-    return out;
+    return joined(f);
   };
   for (const char *value : {"nan", "inf", "-inf"}) {
     const std::string bad = writeCsv(dir + "/err_t-" + value + ".csv",

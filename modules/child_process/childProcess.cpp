@@ -66,6 +66,15 @@ bool drain(int &fd, std::string *to)
   }
 }
 
+// What the child wrote on its standard output and error so far.
+void drainOutputs(int &out_fd, int &err_fd, ChildResult &result)
+{
+  if (out_fd >= 0)
+    drain(out_fd, &result.out);
+  if (err_fd >= 0)
+    drain(err_fd, &result.err);
+}
+
 // An executable regular file (not a folder, which access() also passes).
 bool executable(const std::string &path)
 {
@@ -225,10 +234,7 @@ void ChildProcess::pump(int timeout_ms)
   }
   if (poll(fds, n, timeout_ms) <= 0)
     return;
-  if (out_fd >= 0)
-    drain(out_fd, &result.out);
-  if (err_fd >= 0)
-    drain(err_fd, &result.err);
+  drainOutputs(out_fd, err_fd, result);
 }
 
 bool ChildProcess::reap(bool block)
@@ -291,10 +297,7 @@ bool ChildProcess::write(const char *data, size_t size)
         fds[n++] = {fd, POLLIN, 0};
     if (poll(fds, n, poll_period_ms) <= 0)
       continue;
-    if (out_fd >= 0)
-      drain(out_fd, &result.out);
-    if (err_fd >= 0)
-      drain(err_fd, &result.err);
+    drainOutputs(out_fd, err_fd, result);
     if (!(fds[0].revents & (POLLOUT | POLLERR | POLLHUP)))
       continue;
     const ssize_t k = send(in_fd, data + sent, size - sent, MSG_NOSIGNAL | MSG_DONTWAIT);

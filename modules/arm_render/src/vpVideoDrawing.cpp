@@ -10,6 +10,8 @@
 #include <visp3/core/vpImagePoint.h>
 #include <visp3/core/vpIoTools.h>
 
+// Internal to arm_render: left out of the documentation.
+//! \cond
 namespace sovs_video
 {
 bool clip(double &u1, double &v1, double &u2, double &v2, const Rect &r)
@@ -99,3 +101,4 @@ std::unique_ptr<vpFont> makeFont(unsigned int height)
 
 Fonts::Fonts() : title(makeFont(22)), text(makeFont(16)), small(makeFont(14)) {}
 } // namespace sovs_video
+//! \endcond

@@ -64,12 +64,12 @@ public:
     if (!(timeout > 0.))
       throw vpException(vpException::badValue, "vpVideoEncoder::vpVideoEncoder: a time limit of %g s, expected > 0",
                         timeout);
-    checkWritable(mp4);
     const std::string ffmpeg = sovs::findProgram("ffmpeg");
     if (ffmpeg.empty())
       throw vpException(vpException::ioError,
                         "cannot write '%s': the ffmpeg program is not in the PATH (Debian: apt-get install ffmpeg)",
                         mp4.c_str());
+    checkWritable(mp4);
     std::ostringstream size, rate;
     size << width << "x" << height;
     rate << std::setprecision(10) << fps;

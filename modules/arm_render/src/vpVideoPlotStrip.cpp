@@ -7,6 +7,8 @@
 
 #include <visp3/core/vpImagePoint.h>
 
+// Internal to arm_render: left out of the documentation.
+//! \cond
 namespace sovs_video
 {
 namespace
@@ -105,3 +107,4 @@ void PlotStrip::draw(unsigned int p, size_t row, vpImage<vpRGBa> &F) const
   fonts.text->drawText(F, value, vpImagePoint(strip_top + 8, x0 + frame_width / 3. - 16 - w), text_color);
 }
 } // namespace sovs_video
+//! \endcond

@@ -15,6 +15,7 @@
 #include <visp3/arm_render/vpMujocoArmRenderer.h>
 
 #include "../../robot_mujoco/test/robot/gen3TestSupport.h"
+#include "../../sovs/test/sovsTestSupport.h"
 
 namespace
 {
@@ -136,13 +137,8 @@ TEST(MujocoArmRenderer, BadInputThrows)
   EXPECT_THROW(vpMujocoArmRenderer("no-such-file.xml", width, height), vpException);
   EXPECT_THROW(vpMujocoArmRenderer(arm_file, 8, height), vpException);
   vpMujocoArmRenderer renderer(arm_file, width, height);
-  try {
-    renderer.setJointPositions(vpColVector(6, 0.));
-    FAIL() << "a 6-vector for a 7-joint arm was accepted";
-  } catch (const vpException &e) {
-    EXPECT_EQ(e.getCode(), vpException::dimensionError);
-    EXPECT_NE(std::string(e.getMessage()).find("6 joint positions, expected 7"), std::string::npos) << e.getMessage();
-  }
+  EXPECT_TRUE(sovs_test::throwsWith<vpException>([&]() { renderer.setJointPositions(vpColVector(6, 0.)); },
+                                                 vpException::dimensionError, {"6 joint positions, expected 7"}));
   vpColVector q = gen3_test::homePosture();
   q[3] = std::nan("");
   EXPECT_THROW(renderer.setJointPositions(q), vpException);

@@ -46,6 +46,16 @@ std::string decode(const std::string &mp4)
   return r.out;
 }
 
+// A video of frames 0 to n - 1 at 25 frames per second.
+std::string writeVideo(const std::string &mp4, unsigned int n)
+{
+  vpVideoEncoder encoder(mp4, width, height, 25., 30.);
+  for (unsigned int i = 0; i < n; ++i)
+    encoder.write(frame(i));
+  encoder.finish();
+  return mp4;
+}
+
 std::string writeBytes(const std::string &path, const std::vector<unsigned char> &bytes)
 {
   std::ofstream(path, std::ios::binary)
@@ -88,11 +98,7 @@ protected:
 
 TEST_F(VideoEncoder, TheFramesWrittenComeBack)
 {
-  const std::string mp4 = work + "/frames.mp4";
-  vpVideoEncoder encoder(mp4, width, height, 25., 30.);
-  for (unsigned int i = 0; i < 5; ++i)
-    encoder.write(frame(i));
-  encoder.finish();
+  const std::string mp4 = writeVideo(work + "/frames.mp4", 5);
   EXPECT_TRUE(vpVideoEncoder::isCompleteMp4(mp4));
   const std::string rgb = decode(mp4);
   ASSERT_EQ(rgb.size(), 5u * width * height * 3);
@@ -127,6 +133,7 @@ TEST_F(VideoEncoder, AWrongFrameOrALateCallIsRefusedAndTheVideoGoesOn)
 TEST_F(VideoEncoder, BadArgumentsAreRefusedBeforeFfmpegStarts)
 {
   const std::string mp4 = work + "/bad.mp4";
+  vpIoTools::remove(mp4);
   EXPECT_TRUE(throwsWith<vpException>([&]() { vpVideoEncoder(work + "/bad.avi", width, height, 25., 30.); },
                                       vpException::badValue,
                                       {"vpVideoEncoder::vpVideoEncoder", "'" + work + "/bad.avi' is not a .mp4 file"}));
@@ -153,6 +160,7 @@ TEST_F(VideoEncoder, BadArgumentsAreRefusedBeforeFfmpegStarts)
   setenv("PATH", path.c_str(), 1);
   EXPECT_FALSE(available);
   EXPECT_TRUE(refused);
+  EXPECT_FALSE(vpIoTools::checkFilename(mp4));
 }
 
 TEST(CompleteMp4, BoxesThatCoverTheFileExactly)
@@ -187,11 +195,7 @@ TEST(CompleteMp4, BoxesThatCoverTheFileExactly)
 
 TEST_F(VideoEncoder, AVideoCutShortIsNotComplete)
 {
-  const std::string mp4 = work + "/whole.mp4";
-  vpVideoEncoder encoder(mp4, width, height, 25., 30.);
-  for (unsigned int i = 0; i < 3; ++i)
-    encoder.write(frame(i));
-  encoder.finish();
+  const std::string mp4 = writeVideo(work + "/whole.mp4", 3);
   std::ifstream in(mp4, std::ios::binary);
   const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   ASSERT_GT(bytes.size(), 100u);

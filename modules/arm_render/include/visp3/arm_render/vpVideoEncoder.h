@@ -37,8 +37,8 @@ public:
     \exception vpException::badValue : A path that does not end in .mp4 (any case), \e fps or \e timeout out of
     bounds (the message names the value).
     \exception vpException::dimensionError : \e width or \e height odd or below 2.
-    \exception vpException::ioError : A folder that is missing or a file that cannot be written (the reason), ffmpeg
-    not in the PATH.
+    \exception vpException::ioError : ffmpeg not in the PATH (the file is then left as it was), a folder that is
+    missing or a file that cannot be written (the reason).
   */
   vpVideoEncoder(const std::string &mp4_path, unsigned int width, unsigned int height, double fps, double timeout);
   //! Stops ffmpeg if finish() was not called.
