@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Fails, naming the file and the line, when a C or C++ source of modules, apps, test or tutorial calls system() or
-# popen(), which start a program through a shell. Programs are started by sovs::ChildProcess (modules/child_process/childProcess.h).
+# popen(), which start a program through a shell. Programs are started by sovs::ChildProcess
+# (modules/child_process/childProcess.h).
 # Usage: cmake -DROOT=<source dir> -P check_no_shell.cmake
 file(GLOB_RECURSE files RELATIVE ${ROOT} ${ROOT}/modules/* ${ROOT}/apps/* ${ROOT}/test/* ${ROOT}/tutorial/*)
 set(found "")

@@ -40,7 +40,7 @@ if(SOVS_HAVE_ARM_RENDERER)
   install(TARGETS sovs-video RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   if(BUILD_TESTS)
     # Videos of a short section III run and a short section IV run, checked with ffprobe and on decoded frames.
-    sovs_add_gtest(testRunVideo testRunVideo.cpp LIBS sovs-video-frames LABELS app)
+    sovs_add_gtest(testRunVideo test/testRunVideo.cpp LIBS sovs-video-frames LABELS app)
     target_sources(testRunVideo PRIVATE study.cpp scenarios.cpp)
     target_compile_definitions(testRunVideo PRIVATE SOVS_EXPERIMENTS_EXE="$<TARGET_FILE:sovs-experiments>"
                                                     SOVS_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/video-test")
@@ -49,7 +49,7 @@ if(SOVS_HAVE_ARM_RENDERER)
     # sovs-video refuses bad options and inputs with the value or the file in the message, exit status 1.
     set(video_dir ${CMAKE_CURRENT_BINARY_DIR}/video-cli)
     set(video_csv ${video_dir}/run/fixed-L1_SO_L1_Lv_noise0_seed1.csv)
-    add_test(NAME sovs-video-inputs COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/make_video_inputs.sh
+    add_test(NAME sovs-video-inputs COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test/make_video_inputs.sh
                                             $<TARGET_FILE:sovs-experiments> ${video_dir})
     set_tests_properties(sovs-video-inputs PROPERTIES LABELS app FIXTURES_SETUP video-inputs)
     function(sovs_video_refuses name expected)
@@ -94,7 +94,7 @@ if(SOVS_HAVE_ARM_RENDERER)
                        PATH ${video_dir}/bin-never-reads --timeout 1 ${video_csv})
     # SIGTERM stops sovs-video and its ffmpeg, and sovs-experiments --video with its; a read-only folder is named as
     # such; an ffmpeg that writes nothing fails the study.
-    add_test(NAME sovs-video-children COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_video_children.sh
+    add_test(NAME sovs-video-children COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test/check_video_children.sh
                                               $<TARGET_FILE:sovs-video> $<TARGET_FILE:sovs-experiments> ${video_dir})
     set_tests_properties(sovs-video-children PROPERTIES LABELS app FIXTURES_REQUIRED video-inputs TIMEOUT 120
                          FAIL_REGULAR_EXPRESSION "FAIL")

@@ -25,12 +25,11 @@ struct VideoOptions {
 };
 
 /*!
-  The frames of a run's video: 1280x720, frame k showing the run at time t_first + k / fps, from its first row to
-  its last, floor((t_last - t_first) fps) + 1 frames. Left, the arm rendered by vpMujocoArmRenderer from the joint
-  positions q0.. with the desired and current camera frames (columns xd..tzd, x..tz), the camera's path and its
-  lines of sight to the marker; right, the camera's view: the logged marker corners px_u0..px_v3 and their
-  projections from the desired pose, over the rendered tag for the section IV scenarios; below, err_t, err_r and
-  tau_norm up to the current time.
+  The frames of a run's video, composed by vpArmVideoComposer from the run's time series: 1280x720, frame k showing
+  the run at time t_first + k / fps, from its first row to its last, floor((t_last - t_first) fps) + 1 frames. The
+  arm is drawn from the joint positions q0.. with the desired and current camera frames (columns xd..tzd, x..tz);
+  the camera's view shows the logged marker corners px_u0..px_v3 and their projections from the desired pose, over
+  the tag rendered by vpSimulatedTagCamera for the section IV scenarios; the plots are err_t, err_r and tau_norm.
 */
 class FrameComposer
 {
@@ -66,8 +65,7 @@ private:
 void checkVideoSupport();
 
 /*!
-  Writes the video of a run, the frames of FrameComposer in H.264 (by the ffmpeg program, started by
-  sovs::ChildProcess), at \e options.fps. When \e stop becomes true the frames written so far stay a valid, shorter
+  Writes the video of a run, the frames of FrameComposer encoded by vpVideoEncoder, at \e options.fps. When \e stop becomes true the frames written so far stay a valid, shorter
   video. The file written is checked: an MP4 whose boxes do not cover it exactly, or no file, is an error.
   \param scenario [in] : The run's scenario (makeScene()).
   \param mp4_path [in] : The video, a .mp4 file.

@@ -24,7 +24,7 @@
 #include <visp3/io/vpImageIo.h>
 
 #include "childProcess.h"
-#include "video.h"
+#include "../video.h"
 
 namespace
 {
