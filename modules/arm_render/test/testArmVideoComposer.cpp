@@ -22,6 +22,8 @@ namespace
 {
 using sovs_test::throwsWith;
 
+const double not_finite = std::numeric_limits<double>::quiet_NaN();
+
 const vpRGBa current_point(60, 220, 90, 255), position_plot(255, 160, 40, 255), torque_plot(220, 120, 255, 255);
 
 vpArmVideoScene scene(bool rendered_tag)
@@ -196,8 +198,6 @@ TEST_F(ArmVideoComposer, BadTracksAreRefusedAndTheTrackKept)
     change(t);
     return throwsWith<vpException>([&]() { composer.setTrack(t); }, code, parts);
   };
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  static double bad = nan;
   EXPECT_TRUE(refused([](vpArmVideoTrack &t) { t = vpArmVideoTrack(); }, vpException::badValue,
                       {"vpArmVideoComposer::setTrack", "0 rows and 0 frames"}));
   EXPECT_TRUE(refused([](vpArmVideoTrack &t) { t.torque_norm.pop_back(); }, vpException::dimensionError,
@@ -211,11 +211,12 @@ TEST_F(ArmVideoComposer, BadTracksAreRefusedAndTheTrackKept)
   EXPECT_TRUE(refused([](vpArmVideoTrack &t) { t.frame_rows[2] = 1; }, vpException::badValue, {"frame_rows[2] = 1"}));
   EXPECT_TRUE(refused([](vpArmVideoTrack &t) { t.time[4] = 0.; }, vpException::badValue,
                       {"time[4] = 0 is before time[3] = 0.3"}));
-  EXPECT_TRUE(refused([](vpArmVideoTrack &t) { t.torque_norm[7] = bad; }, vpException::badValue,
+  EXPECT_TRUE(refused([](vpArmVideoTrack &t) { t.torque_norm[7] = not_finite; }, vpException::badValue,
                       {"torque_norm[7] = nan is not finite"}));
-  EXPECT_TRUE(refused([](vpArmVideoTrack &t) { t.q[2][1] = bad; }, vpException::badValue, {"q[2] holds nan"}));
-  EXPECT_TRUE(refused([](vpArmVideoTrack &t) { t.bMc[1][0][3] = bad; }, vpException::badValue, {"bMc[1] holds nan"}));
-  EXPECT_TRUE(refused([](vpArmVideoTrack &t) { t.points[0][2].set_u(bad); }, vpException::badValue,
+  EXPECT_TRUE(refused([](vpArmVideoTrack &t) { t.q[2][1] = not_finite; }, vpException::badValue, {"q[2] holds nan"}));
+  EXPECT_TRUE(
+      refused([](vpArmVideoTrack &t) { t.bMc[1][0][3] = not_finite; }, vpException::badValue, {"bMc[1] holds nan"}));
+  EXPECT_TRUE(refused([](vpArmVideoTrack &t) { t.points[0][2].set_u(not_finite); }, vpException::badValue,
                       {"points[0] holds (nan, "}));
 
   EXPECT_EQ(composer.frames(), 6u);
