@@ -9,8 +9,10 @@ add_library(sovs-child-process STATIC childProcess.cpp)
 target_include_directories(sovs-child-process PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(sovs-child-process PUBLIC visp_core)
 target_compile_options(sovs-child-process PRIVATE -Wall -Wextra)
-# In the export set for a static visp_arm_render, which links it.
-install(TARGETS sovs-child-process EXPORT sovsTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# A static visp_arm_render links it into its users: then it is installed and exported with it.
+if(NOT BUILD_SHARED_LIBS)
+  install(TARGETS sovs-child-process EXPORT sovsTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endif()
 if(BUILD_TESTS)
   # Real children: exit statuses, a time limit, stdin through a pipe, a child that never reads, a missing program,
   # an argument passed literally.
