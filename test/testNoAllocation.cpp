@@ -7,6 +7,7 @@
 #include <new>
 
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
 
 #include <visp3/core/vpExponentialMap.h>
 #include <visp3/core/vpMath.h>
@@ -185,10 +186,10 @@ TEST(NoAllocation, IBVSStep)
 // vpComputedTorque, with and without the limits-aware mapping.
 TEST(NoAllocation, TorqueStep)
 {
-  const std::string arm_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
-  vpMujocoArmModel model(arm_file, "camera_color_optical");
-  vpSimulatorMujocoArm plant(arm_file, "camera_color_optical");
-  const vpColVector home = model.getKeyframe("home");
+  const std::string arm_file = vpArmDescription::gen3().model_file;
+  vpMujocoArmModel model(arm_file, vpArmDescription::gen3CameraSite());
+  vpSimulatorMujocoArm plant(arm_file, vpArmDescription::gen3CameraSite());
+  const vpColVector home = model.getKeyframe(vpArmDescription::gen3().home_keyframe);
   for (bool limits_aware : {false, true}) {
     vpComputedTorque ct(model);
     ct.setNullSpaceDamping(10.);

@@ -17,6 +17,8 @@ if(COMMAND vp_add_module)
   vp_set_module_sources(HEADERS ${headers} SOURCES ${sources})
   vp_module_include_directories(${EIGEN3_INCLUDE_DIR})
   vp_create_module(mujoco::mujoco)
+  # sovs::dataPath()'s default.
+  target_compile_definitions(visp_robot_mujoco PRIVATE SOVS_DATA_DIR="${SOVS_CONTRIB_DATA_DIR}")
   sovs_contrib_add_tests(SOURCES_EXCLUDE render/*.cpp)
   return()
 endif()
@@ -32,6 +34,8 @@ if(NOT SOVS_HAVE_ARM_RENDERER)
 endif()
 sovs_add_module(robot_mujoco SOURCES ${ROBOT_MUJOCO_SOURCES} DEPENDS visp_sovs visp_core visp_robot mujoco::mujoco
                                                                     Eigen3::Eigen EXCLUDE "${no_renderer}")
+# sovs::dataPath()'s default.
+target_compile_definitions(visp_robot_mujoco PRIVATE SOVS_DATA_DIR="${SOVS_DATA_DIR}")
 if(SOVS_HAVE_ARM_RENDERER)
   target_link_libraries(visp_robot_mujoco PRIVATE OpenGL::EGL)
   target_compile_definitions(visp_robot_mujoco PUBLIC SOVS_HAVE_ARM_RENDERER)

@@ -17,11 +17,12 @@
 
 namespace
 {
-const std::string arm_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
+const std::string arm_file = vpArmDescription::gen3().model_file;
 // The model's "home" keyframe.
 vpColVector homePosture()
 {
-  return vpMujocoArmModel(arm_file, "camera_color_optical").getKeyframe("home");
+  return vpMujocoArmModel(arm_file, vpArmDescription::gen3CameraSite())
+      .getKeyframe(vpArmDescription::gen3().home_keyframe);
 }
 
 void renderFrames(benchmark::State &state, bool decorated)

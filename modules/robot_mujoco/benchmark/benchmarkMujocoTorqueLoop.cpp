@@ -25,10 +25,10 @@
 
 namespace
 {
-const std::string arm_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
-const char *camera_site = "camera_color_optical";
-// The model's "home" keyframe, where inverse kinematics starts.
-const vpColVector home = vpMujocoArmModel(arm_file, camera_site).getKeyframe("home");
+const std::string arm_file = vpArmDescription::gen3().model_file;
+const char *camera_site = vpArmDescription::gen3CameraSite();
+// The model's home keyframe, where inverse kinematics starts.
+const vpColVector home = vpMujocoArmModel(arm_file, camera_site).getKeyframe(vpArmDescription::gen3().home_keyframe);
 
 typedef std::chrono::steady_clock Clock;
 
@@ -254,7 +254,8 @@ void BM_ClosedLoop10s(benchmark::State &state)
   for (auto _ : state) {
     state.PauseTiming();
     vpSimulatorMujocoArm plant(arm_file, camera_site);
-    plant.setVelocityLimits(plant.getModel().getNumeric("sovs_velocity_limit_hard")); // as sovs-experiments
+    plant.setVelocityLimits(
+        plant.getModel().getNumeric(vpArmDescription::gen3().hard_velocity_limits)); // as sovs-experiments
     const vpColVector q0 = plant.setCameraPose(vpPaperScene::tableI_bMc0(), home);
     TorqueLoop loop(Eigen::Map<const Eigen::VectorXd>(q0.data, 7), Eigen::VectorXd::Zero(7));
     loop.setDesiredPose(vpPaperScene::tableI_bMcd());

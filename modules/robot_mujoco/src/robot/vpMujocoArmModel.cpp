@@ -10,6 +10,7 @@
 #include <limits>
 #include <random>
 #include <sstream>
+#include <type_traits>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -19,6 +20,9 @@
 #include <visp3/core/vpThetaUVector.h>
 
 #include "vpMujocoErrorHandler.h"
+
+// The header stores MuJoCo's numbers in double matrices (mjtNum without the MuJoCo headers).
+static_assert(std::is_same<mjtNum, double>::value, "sovs needs MuJoCo built with double precision");
 
 namespace
 {
@@ -85,28 +89,20 @@ double smallestSingularValue(const vpArmModel::Matrix6X &J)
 } // namespace
 
 vpMujocoArmModel::vpMujocoArmModel(const std::string &mjcf_file, const std::string &camera_site)
-    : m(nullptr), d(nullptr), d_fk(nullptr), n(0), site_id(-1)
+    : m(), d(), d_fk(), n(0), site_id(-1)
 {
   sovs_mujoco::installHandlers();
-  char error[1024] = "";
-  m = sovs_mujoco::loadXML(mjcf_file, error, sizeof(error));
-  if (m == nullptr) {
-    throw vpException(vpException::ioError, "vpMujocoArmModel: cannot load MJCF file \"%s\": %s", mjcf_file.c_str(),
-                      error);
-  }
+  m = sovs_mujoco::loadModel("vpMujocoArmModel", mjcf_file);
   if (m->njnt == 0) {
-    mj_deleteModel(m);
     throw vpException(vpException::badValue, "vpMujocoArmModel: \"%s\" has no joint: it is not an arm",
                       mjcf_file.c_str());
   }
-  site_id = mj_name2id(m, mjOBJ_SITE, camera_site.c_str());
+  site_id = mj_name2id(m.get(), mjOBJ_SITE, camera_site.c_str());
   if (site_id < 0) {
-    mj_deleteModel(m);
     throw vpException(vpException::badValue, "vpMujocoArmModel: no site \"%s\" in \"%s\"", camera_site.c_str(),
                       mjcf_file.c_str());
   }
   if (m->body_weldid[m->site_bodyid[site_id]] == 0) {
-    mj_deleteModel(m);
     throw vpException(vpException::badValue,
                       "vpMujocoArmModel: the camera site \"%s\" of \"%s\" is fixed to the world body: no joint "
                       "moves it",
@@ -115,16 +111,15 @@ vpMujocoArmModel::vpMujocoArmModel(const std::string &mjcf_file, const std::stri
   // One DoF per joint keeps q, dq and the columns of the Jacobian in the same order as the joints.
   for (int j = 0; j < m->njnt; ++j) {
     if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE) {
-      const char *name = mj_id2name(m, mjOBJ_JOINT, j);
+      const char *name = mj_id2name(m.get(), mjOBJ_JOINT, j);
       const std::string jname = name ? name : std::to_string(j);
-      mj_deleteModel(m);
       throw vpException(vpException::badValue, "vpMujocoArmModel: joint \"%s\" of \"%s\" is not a hinge or slide",
                         jname.c_str(), mjcf_file.c_str());
     }
   }
   n = static_cast<unsigned int>(m->njnt);
-  d = mj_makeData(m);
-  d_fk = mj_makeData(m);
+  d = sovs_mujoco::makeData("vpMujocoArmModel", m.get());
+  d_fk = sovs_mujoco::makeData("vpMujocoArmModel", m.get());
 
   const Eigen::Index ne = static_cast<Eigen::Index>(n);
   qpos_adr.resize(n);
@@ -145,13 +140,10 @@ vpMujocoArmModel::vpMujocoArmModel(const std::string &mjcf_file, const std::stri
     damping0(i) = m->dof_damping[dof_adr[i]];
     frictionloss0(i) = m->dof_frictionloss[dof_adr[i]];
   }
-  const int vel_id = mj_name2id(m, mjOBJ_NUMERIC, "sovs_velocity_limit");
+  const int vel_id = mj_name2id(m.get(), mjOBJ_NUMERIC, "sovs_velocity_limit");
   if (vel_id >= 0) {
     if (m->numeric_size[vel_id] != static_cast<int>(n)) {
       const int size = m->numeric_size[vel_id];
-      mj_deleteData(d);
-      mj_deleteData(d_fk);
-      mj_deleteModel(m);
       throw vpException(vpException::dimensionError,
                         "vpMujocoArmModel: numeric sovs_velocity_limit of \"%s\" has %d values, the arm has %u joints",
                         mjcf_file.c_str(), size, n);
@@ -186,7 +178,7 @@ vpMujocoArmModel::vpMujocoArmModel(const std::string &mjcf_file, const std::stri
 
 vpColVector vpMujocoArmModel::getKeyframe(const std::string &name) const
 {
-  const int k = mj_name2id(m, mjOBJ_KEY, name.c_str());
+  const int k = mj_name2id(m.get(), mjOBJ_KEY, name.c_str());
   if (k < 0) {
     throw vpException(vpException::badValue, "vpMujocoArmModel::getKeyframe: no keyframe \"%s\" in the model",
                       name.c_str());
@@ -200,7 +192,7 @@ vpColVector vpMujocoArmModel::getKeyframe(const std::string &name) const
 
 vpColVector vpMujocoArmModel::getNumeric(const std::string &name) const
 {
-  const int id = mj_name2id(m, mjOBJ_NUMERIC, name.c_str());
+  const int id = mj_name2id(m.get(), mjOBJ_NUMERIC, name.c_str());
   if (id < 0) {
     throw vpException(vpException::badValue, "vpMujocoArmModel::getNumeric: no custom numeric \"%s\" in the model",
                       name.c_str());
@@ -212,19 +204,14 @@ vpColVector vpMujocoArmModel::getNumeric(const std::string &name) const
   return x;
 }
 
-vpMujocoArmModel::~vpMujocoArmModel()
-{
-  mj_deleteData(d_fk);
-  mj_deleteData(d);
-  mj_deleteModel(m);
-}
+vpMujocoArmModel::~vpMujocoArmModel() = default;
 
 std::string vpMujocoArmModel::getJointName(unsigned int i) const
 {
   if (i >= n) {
     throw vpException(vpException::badValue, "vpMujocoArmModel::getJointName: joint index %u >= %u", i, n);
   }
-  const char *name = mj_id2name(m, mjOBJ_JOINT, static_cast<int>(i));
+  const char *name = mj_id2name(m.get(), mjOBJ_JOINT, static_cast<int>(i));
   return name ? std::string(name) : std::to_string(i);
 }
 
@@ -244,17 +231,17 @@ void vpMujocoArmModel::update(const ConstVectorRef &q, const ConstVectorRef &dq)
     d->qvel[dof_adr[i]] = dq(i);
   }
 
-  mj_kinematics(m, d);
-  mj_comPos(m, d);
-  mj_crb(m, d);
-  mj_comVel(m, d);
-  mj_rne(m, d, 0, d->qfrc_bias);
-  velocityProductAccelerations(m, d);
+  mj_kinematics(m.get(), d.get());
+  mj_comPos(m.get(), d.get());
+  mj_crb(m.get(), d.get());
+  mj_comVel(m.get(), d.get());
+  mj_rne(m.get(), d.get(), 0, d->qfrc_bias);
+  velocityProductAccelerations(m.get(), d.get());
 
-  mj_fullM(m, M_rowmajor.data(), d->qM);
-  mj_jacSite(m, d, jacp.data(), jacr.data(), site_id);
+  mj_fullM(m.get(), M_rowmajor.data(), d->qM);
+  mj_jacSite(m.get(), d.get(), jacp.data(), jacr.data(), site_id);
   mjtNum acc[6];
-  mj_objectAcceleration(m, d, mjOBJ_SITE, site_id, acc, 1);
+  mj_objectAcceleration(m.get(), d.get(), mjOBJ_SITE, site_id, acc, 1);
 
   const mjtNum *xpos = d->site_xpos + 3 * site_id;
   const mjtNum *xmat = d->site_xmat + 9 * site_id;
@@ -292,14 +279,13 @@ void vpMujocoArmModel::update(const vpColVector &q, const vpColVector &dq)
   update(Eigen::Map<const Eigen::VectorXd>(q.data, n), Eigen::Map<const Eigen::VectorXd>(dq.data, n));
 }
 
-void vpMujocoArmModel::evaluateKinematics(mjData *data, const ConstVectorRef &q, vpHomogeneousMatrix &pose,
-                                          Matrix6X &J)
+void vpMujocoArmModel::evaluateKinematics(mjData *data, const ConstVectorRef &q, vpHomogeneousMatrix &pose, Matrix6X &J)
 {
   for (unsigned int i = 0; i < n; ++i) {
     data->qpos[qpos_adr[i]] = q(i);
   }
-  mj_kinematics(m, data);
-  mj_comPos(m, data);
+  mj_kinematics(m.get(), data);
+  mj_comPos(m.get(), data);
   const mjtNum *xpos = data->site_xpos + 3 * site_id;
   const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> fRc(data->site_xmat + 9 * site_id);
   for (unsigned int r = 0; r < 3; ++r) {
@@ -308,7 +294,7 @@ void vpMujocoArmModel::evaluateKinematics(mjData *data, const ConstVectorRef &q,
     }
     pose[r][3] = xpos[r];
   }
-  mj_jacSite(m, data, jacp.data(), jacr.data(), site_id);
+  mj_jacSite(m.get(), data, jacp.data(), jacr.data(), site_id);
   for (unsigned int i = 0; i < n; ++i) {
     J.block<3, 1>(0, i).noalias() = fRc.transpose() * jacp.col(dof_adr[i]);
     J.block<3, 1>(3, i).noalias() = fRc.transpose() * jacr.col(dof_adr[i]);
@@ -321,7 +307,7 @@ vpHomogeneousMatrix vpMujocoArmModel::computeCameraPose(const ConstVectorRef &q,
   checkFinite("vpMujocoArmModel::computeCameraPose", "q", q);
   vpHomogeneousMatrix pose;
   Matrix6X J(6, n);
-  evaluateKinematics(d_fk, q, pose, J);
+  evaluateKinematics(d_fk.get(), q, pose, J);
   if (cJc_out) {
     *cJc_out = J;
   }
@@ -347,8 +333,8 @@ vpColVector vpMujocoArmModel::inverseKinematics(const vpHomogeneousMatrix &fMc_d
 }
 
 std::vector<vpColVector> vpMujocoArmModel::inverseKinematicsSolutions(const vpHomogeneousMatrix &fMc_des,
-                                                                     const vpColVector &q_guess,
-                                                                     const IkParameters &params)
+                                                                      const vpColVector &q_guess,
+                                                                      const IkParameters &params)
 {
   const char *where = "vpMujocoArmModel::inverseKinematics";
   checkSize(where, "q_guess", q_guess.size(), n);
@@ -382,7 +368,7 @@ std::vector<vpColVector> vpMujocoArmModel::inverseKinematicsSolutions(const vpHo
       }
     }
     for (unsigned int it = 0; it <= params.max_iterations; ++it) {
-      evaluateKinematics(d_fk, q, pose, J);
+      evaluateKinematics(d_fk.get(), q, pose, J);
       const vpHomogeneousMatrix cMcd = pose.inverse() * fMc_des;
       const vpColVector e_v = vpExponentialMap::inverse(cMcd);
       const double err_t = cMcd.getTranslationVector().frobeniusNorm();
@@ -450,7 +436,7 @@ void vpMujocoArmModel::setMassScale(double scale)
 void vpMujocoArmModel::setBodyMassScale(const std::string &body, double scale)
 {
   checkBodyScale("vpMujocoArmModel::setBodyMassScale", scale);
-  const int b = mj_name2id(m, mjOBJ_BODY, body.c_str());
+  const int b = mj_name2id(m.get(), mjOBJ_BODY, body.c_str());
   if (b < 0) {
     throw vpException(vpException::badValue, "vpMujocoArmModel::setBodyMassScale: no body \"%s\"", body.c_str());
   }

@@ -45,6 +45,25 @@ mjModel *loadXML(const std::string &file, char *error, int error_size)
   return mj_loadXML(file.c_str(), nullptr, error, error_size);
 }
 
+vpMujocoModelPtr loadModel(const char *who, const std::string &file)
+{
+  char error[1024] = "";
+  vpMujocoModelPtr m(loadXML(file, error, sizeof(error)));
+  if (!m) {
+    throw vpException(vpException::ioError, "%s: cannot load MJCF file \"%s\": %s", who, file.c_str(), error);
+  }
+  return m;
+}
+
+vpMujocoDataPtr makeData(const char *who, const mjModel *m)
+{
+  vpMujocoDataPtr d(mj_makeData(m));
+  if (!d) {
+    throw vpException(vpException::fatalError, "%s: MuJoCo could not allocate the simulation data", who);
+  }
+  return d;
+}
+
 std::string takeLastWarning()
 {
   std::string w;
@@ -52,3 +71,13 @@ std::string takeLastWarning()
   return w;
 }
 } // namespace sovs_mujoco
+
+void vpMujocoModelDeleter::operator()(mjModel *m) const
+{
+  mj_deleteModel(m);
+}
+
+void vpMujocoDataDeleter::operator()(mjData *d) const
+{
+  mj_deleteData(d);
+}

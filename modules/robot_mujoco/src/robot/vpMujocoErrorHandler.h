@@ -7,6 +7,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include <visp3/robot_mujoco/vpMujocoPtr.h>
+
 namespace sovs_mujoco
 {
 /*
@@ -24,6 +26,13 @@ void installHandlers();
 //! thread-safe (MuJoCo 2.x keeps the last loaded XML in a global), and sovs-experiments --jobs loads models from
 //! several threads.
 mjModel *loadXML(const std::string &file, char *error, int error_size);
+
+//! loadXML() into an owning pointer, or vpException::ioError "<who>: cannot load MJCF file "<file>": <MuJoCo's
+//! message>".
+vpMujocoModelPtr loadModel(const char *who, const std::string &file);
+
+//! mj_makeData(), owned; vpException::fatalError naming \e who when MuJoCo cannot allocate it.
+vpMujocoDataPtr makeData(const char *who, const mjModel *m);
 
 //! The text of the last MuJoCo warning issued on this thread ("" if none), and forgets it.
 std::string takeLastWarning();

@@ -10,15 +10,13 @@
 #include <limits>
 #include <sstream>
 
-#include <Eigen/Cholesky>
-#include <Eigen/LU>
-
 #include <visp3/core/vpException.h>
 #include <visp3/core/vpExponentialMap.h>
 #include <visp3/core/vpPoseVector.h>
 #include <visp3/core/vpQuaternionVector.h>
 #include <visp3/core/vpRxyzVector.h>
 
+#include "vpMujocoArmPlant.h"
 #include "vpMujocoErrorHandler.h"
 
 namespace
@@ -30,12 +28,14 @@ vpColVector toVisp(const Eigen::VectorXd &x)
   return out;
 }
 
-// MuJoCo resets a simulation whose state holds a value it calls bad (mju_isBad: not finite or beyond mjMAXVAL); the
-// plant checks the same bound first and throws instead.
-const double bad_value = 1e10;
-bool isBad(double x)
+// A limit vector's values must be > 0.
+void checkPositive(const char *where, const char *name, const char *unit, const vpColVector &x)
 {
-  return !std::isfinite(x) || std::abs(x) > bad_value;
+  for (unsigned int i = 0; i < x.size(); ++i) {
+    if (x[i] <= 0.0) {
+      throw vpException(vpException::badValue, "%s: %s[%u] = %g %s must be > 0", where, name, i, x[i], unit);
+    }
+  }
 }
 
 // Physics steps in a sampling time T > 0 of physics step dt: a whole number, to a relative 1e-9 (what the rounding of
@@ -60,56 +60,13 @@ unsigned long long samplingSteps(const char *where, double T, double dt, unsigne
 
 vpSimulatorMujocoArm::vpSimulatorMujocoArm(const std::string &mjcf_file, const std::string &camera_site,
                                            const std::string &effector_site)
-    : vpRobotSimulator(), model(mjcf_file, camera_site), m(nullptr), d(nullptr), n(model.nq()), qpos_adr(), dof_adr(),
-      mode(TORQUE_CONTROL), friction_mode(FRICTION_EXPLICIT), kv(100.0), lambda_cam(1e-3), status()
+    : vpRobotSimulator(), model(mjcf_file, camera_site), plant(), loop(model), n(model.nq()), mode(TORQUE_CONTROL)
 {
   sovs_mujoco::installHandlers();
-  char error[1024] = "";
-  m = sovs_mujoco::loadXML(mjcf_file, error, sizeof(error));
-  if (m == nullptr) {
-    throw vpException(vpException::ioError, "vpSimulatorMujocoArm: cannot load MJCF file \"%s\": %s", mjcf_file.c_str(),
-                      error);
-  }
-  // The plant enforces the joint ranges itself, exactly (see enforceMotionLimits()).
-  m->opt.disableflags |= mjDSBL_LIMIT;
-  d = mj_makeData(m);
-  const Eigen::Index ne = static_cast<Eigen::Index>(n);
-  for (unsigned int i = 0; i < n; ++i) {
-    qpos_adr.push_back(m->jnt_qposadr[i]);
-    dof_adr.push_back(m->jnt_dofadr[i]);
-  }
-  q = Eigen::VectorXd::Zero(ne);
-  dq = Eigen::VectorXd::Zero(ne);
-  tau_cmd = Eigen::VectorXd::Zero(ne);
-  tau_applied = Eigen::VectorXd::Zero(ne);
-  tau_stop = Eigen::VectorXd::Zero(ne);
-  dq_des = Eigen::VectorXd::Zero(ne);
-  dq_ref = Eigen::VectorXd::Zero(ne);
-  v_cam_des.setZero();
-  Fv = model.getViscousFriction();
-  Fc = model.getCoulombFriction();
-  tau_max = model.getTorqueLimits();
-  dq_max = model.getVelocityLimits();
-  q_min = model.getJointLowerLimits();
-  q_max = model.getJointUpperLimits();
-  if (n > static_cast<unsigned int>(max_joints)) {
-    const unsigned int joints = n;
-    mj_deleteData(d);
-    mj_deleteModel(m);
-    throw vpException(vpException::dimensionError,
-                      "vpSimulatorMujocoArm: the arm has %u joints, at most %u are supported", joints, max_joints);
-  }
-  v_next = v_new = v_lo = v_hi = qacc = q_before = ddq_loop = tau_loop = lambda_stop = unit_force =
-      Eigen::VectorXd::Zero(ne);
-  force_nv = response_nv = Eigen::VectorXd::Zero(m->nv);
-  M_full = A_damped = W = SmallMatrix::Zero(ne, ne);
-  M_rowmajor.setZero(m->nv, m->nv);
-  bound.assign(n, 0);
-  active.assign(n, 0);
-  W_known.assign(n, false);
-  resetLimitStatus();
-  applyFrictionMode();
-  mj_forward(m, d);
+  plant.reset(new vpMujocoArmPlant(mjcf_file, model));
+  loop.setTorqueLimits(plant->torqueLimits());
+  loop.setVelocityLimits(plant->velocityLimits());
+  tau_cmd = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
 
   // vpRobot: no Cartesian saturation unless asked for, no sampling-time stepping unless asked for, the joint ranges.
   delta_t_ = 0.0;
@@ -118,12 +75,11 @@ vpSimulatorMujocoArm::vpSimulatorMujocoArm(const std::string &mjcf_file, const s
   maxRotationVelocity = std::numeric_limits<double>::infinity();
   verbose_ = false;
   if (!effector_site.empty()) {
+    const mjModel *m = plant->mj_model();
     const int e = mj_name2id(m, mjOBJ_SITE, effector_site.c_str());
     const int c = model.getCameraSiteId();
     if (e < 0 || m->site_bodyid[e] != m->site_bodyid[c]) {
       const std::string what = e < 0 ? "does not exist" : "is not on the camera's body";
-      mj_deleteData(d);
-      mj_deleteModel(m);
       throw vpException(vpException::badValue, "vpSimulatorMujocoArm: the effector site \"%s\" %s",
                         effector_site.c_str(), what.c_str());
     }
@@ -140,10 +96,31 @@ vpSimulatorMujocoArm::vpSimulatorMujocoArm(const std::string &mjcf_file, const s
   fMc_last_displacement = get_fMc();
 }
 
-vpSimulatorMujocoArm::~vpSimulatorMujocoArm()
+vpSimulatorMujocoArm::~vpSimulatorMujocoArm() = default;
+
+double vpSimulatorMujocoArm::getTimeStep() const
 {
-  mj_deleteData(d);
-  mj_deleteModel(m);
+  return plant->timeStep();
+}
+
+double vpSimulatorMujocoArm::getTime() const
+{
+  return plant->time();
+}
+
+const vpSimulatorMujocoArm::vpLimitStatus &vpSimulatorMujocoArm::getLimitStatus() const
+{
+  return plant->status();
+}
+
+const mjModel *vpSimulatorMujocoArm::getMjModel() const
+{
+  return plant->mj_model();
+}
+
+const mjData *vpSimulatorMujocoArm::getMjData() const
+{
+  return plant->mj_data();
 }
 
 void vpSimulatorMujocoArm::checkVector(const char *where, const char *name, const vpColVector &x,
@@ -161,31 +138,12 @@ void vpSimulatorMujocoArm::checkVector(const char *where, const char *name, cons
   }
 }
 
-void vpSimulatorMujocoArm::applyFrictionMode()
-{
-  // In explicit mode MuJoCo's own damping and frictionloss are switched off so that friction is counted once.
-  const bool native = friction_mode == FRICTION_MUJOCO;
-  for (unsigned int i = 0; i < n; ++i) {
-    m->dof_damping[dof_adr[i]] = native ? Fv(i) : 0.0;
-    m->dof_frictionloss[dof_adr[i]] = native ? Fc(i) : 0.0;
-  }
-  // The passive forces and the frictionloss constraints of the current state change with them.
-  mj_step1(m, d);
-}
-
-void vpSimulatorMujocoArm::readState()
-{
-  for (unsigned int i = 0; i < n; ++i) {
-    q(i) = d->qpos[qpos_adr[i]];
-    dq(i) = d->qvel[dof_adr[i]];
-  }
-}
-
 void vpSimulatorMujocoArm::setTimeStep(double dt)
 {
   if (!std::isfinite(dt) || dt <= 0.0) {
     throw vpException(vpException::badValue, "vpSimulatorMujocoArm::setTimeStep: dt = %g s must be finite and > 0", dt);
   }
+  const double kv = loop.getGain();
   if (kv * dt >= 1.0) {
     throw vpException(vpException::badValue,
                       "vpSimulatorMujocoArm::setTimeStep: dt = %g s with the velocity-loop gain kv = %g 1/s gives "
@@ -194,16 +152,15 @@ void vpSimulatorMujocoArm::setTimeStep(double dt)
   }
   const unsigned long long steps =
       delta_t_ > 0.0 ? samplingSteps("vpSimulatorMujocoArm::setTimeStep", delta_t_, dt, max_sampling_steps) : 0;
-  m->opt.timestep = dt;
+  plant->setTimeStep(dt);
   sampling_steps = steps;
-  // The constraints' impedance depends on the time step.
-  mj_step1(m, d);
 }
 
 void vpSimulatorMujocoArm::setState(const vpColVector &q_, const vpColVector &dq_)
 {
   checkVector("setState", "q", q_, n);
   checkVector("setState", "dq", dq_, n);
+  const Eigen::VectorXd &q_min = plant->lowerLimits(), &q_max = plant->upperLimits();
   for (unsigned int i = 0; i < n; ++i) {
     if (q_[i] < q_min(i) || q_[i] > q_max(i)) {
       throw vpException(vpException::badValue,
@@ -211,17 +168,9 @@ void vpSimulatorMujocoArm::setState(const vpColVector &q_, const vpColVector &dq
                         q_[i], q_min(i), q_max(i), i + 1);
     }
   }
-  mj_resetData(m, d);
-  for (unsigned int i = 0; i < n; ++i) {
-    d->qpos[qpos_adr[i]] = q_[i];
-    d->qvel[dof_adr[i]] = dq_[i];
-  }
-  mj_forward(m, d);
-  readState();
+  plant->setState(Eigen::Map<const Eigen::VectorXd>(q_.data, n), Eigen::Map<const Eigen::VectorXd>(dq_.data, n));
   mode = TORQUE_CONTROL;
   tau_cmd.setZero();
-  tau_applied.setZero();
-  tau_stop.setZero();
 }
 
 void vpSimulatorMujocoArm::setJointPositions(const vpColVector &q_)
@@ -232,62 +181,45 @@ void vpSimulatorMujocoArm::setJointPositions(const vpColVector &q_)
 void vpSimulatorMujocoArm::setJointVelocities(const vpColVector &dq_)
 {
   checkVector("setJointVelocities", "dq", dq_, n);
-  for (unsigned int i = 0; i < n; ++i) {
-    d->qvel[dof_adr[i]] = dq_[i];
-  }
-  mj_forward(m, d);
-  readState();
+  plant->setVelocities(Eigen::Map<const Eigen::VectorXd>(dq_.data, n));
 }
 
 vpColVector vpSimulatorMujocoArm::getJointPositions() const
 {
-  return toVisp(q);
+  return toVisp(plant->q());
 }
 
 vpColVector vpSimulatorMujocoArm::getJointVelocities() const
 {
-  return toVisp(dq);
+  return toVisp(plant->dq());
 }
 
 vpColVector vpSimulatorMujocoArm::getJointAccelerations() const
 {
-  vpColVector out(n);
-  for (unsigned int i = 0; i < n; ++i) {
-    out[i] = d->qacc[dof_adr[i]];
-  }
-  return out;
+  return toVisp(plant->accelerations());
 }
 
 vpColVector vpSimulatorMujocoArm::getAppliedTorques() const
 {
-  return toVisp(tau_applied);
+  return toVisp(plant->appliedTorques());
 }
 
 vpColVector vpSimulatorMujocoArm::getLimitTorques() const
 {
-  return toVisp(tau_stop);
+  return toVisp(plant->limitTorques());
 }
 
 vpHomogeneousMatrix vpSimulatorMujocoArm::get_fMc() const
 {
-  const int c = model.getCameraSiteId();
-  const mjtNum *xpos = d->site_xpos + 3 * c, *xmat = d->site_xmat + 9 * c;
-  vpHomogeneousMatrix fMc;
-  for (unsigned int r = 0; r < 3; ++r) {
-    for (unsigned int k = 0; k < 3; ++k) {
-      fMc[r][k] = xmat[3 * r + k];
-    }
-    fMc[r][3] = xpos[r];
-  }
-  return fMc;
+  return plant->sitePose(model.getCameraSiteId());
 }
 
 vpColVector vpSimulatorMujocoArm::getCameraVelocity()
 {
   vpArmModel::Matrix6X cJc(6, n);
-  model.computeCameraPose(q, &cJc);
+  model.computeCameraPose(plant->q(), &cJc);
   vpColVector v(6);
-  Eigen::Map<vpArmModel::Vector6>(v.data) = cJc * dq;
+  Eigen::Map<vpArmModel::Vector6>(v.data) = cJc * plant->dq();
   return v;
 }
 
@@ -305,7 +237,7 @@ void vpSimulatorMujocoArm::setVelocity(const vpRobot::vpControlFrameType frame, 
 {
   if (frame == vpRobot::JOINT_STATE) {
     checkVector("setVelocity", "joint velocity", vel, n);
-    dq_des = Eigen::Map<const Eigen::VectorXd>(vel.data, n);
+    loop.setJointVelocity(Eigen::Map<const Eigen::VectorXd>(vel.data, n));
     mode = JOINT_VELOCITY_CONTROL;
   } else if (frame == vpRobot::CAMERA_FRAME || frame == vpRobot::END_EFFECTOR_FRAME ||
              frame == vpRobot::REFERENCE_FRAME) {
@@ -326,7 +258,7 @@ void vpSimulatorMujocoArm::setVelocity(const vpRobot::vpControlFrameType frame, 
     if (std::isfinite(getMaxTranslationVelocity()) || std::isfinite(getMaxRotationVelocity())) {
       v_c = vpRobot::saturateVelocities(v_c, v_max, verbose_);
     }
-    v_cam_des = Eigen::Map<const vpArmModel::Vector6>(v_c.data);
+    loop.setCameraVelocity(Eigen::Map<const vpArmModel::Vector6>(v_c.data));
     mode = CAMERA_VELOCITY_CONTROL;
   } else {
     throw vpException(vpException::badValue,
@@ -437,7 +369,7 @@ void vpSimulatorMujocoArm::getDisplacement(const vpRobot::vpControlFrameType fra
 void vpSimulatorMujocoArm::get_eJe(vpMatrix &eJe_out)
 {
   vpArmModel::Matrix6X cJc(6, n);
-  model.computeCameraPose(q, &cJc);
+  model.computeCameraPose(plant->q(), &cJc);
   vpMatrix cJc_v(6, n);
   for (unsigned int r = 0; r < 6; ++r) {
     for (unsigned int c = 0; c < n; ++c) {
@@ -466,7 +398,7 @@ void vpSimulatorMujocoArm::setSamplingTime(const double &T)
   if (!std::isfinite(T) || T < 0.0) {
     throw vpException(vpException::badValue, "%s: T = %g s must be finite and >= 0", where, T);
   }
-  const unsigned long long steps = T > 0.0 ? samplingSteps(where, T, m->opt.timestep, max_sampling_steps) : 0;
+  const unsigned long long steps = T > 0.0 ? samplingSteps(where, T, plant->timeStep(), max_sampling_steps) : 0;
   delta_t_ = T;
   sampling_steps = steps;
 }
@@ -478,13 +410,13 @@ vpRobot::vpRobotStateType vpSimulatorMujocoArm::setRobotState(const vpRobot::vpR
   case vpRobot::STATE_STOP:
   case vpRobot::STATE_POSITION_CONTROL:
     // Both hold the arm where it is: the velocity loop with a zero joint velocity command.
-    dq_des.setZero();
+    loop.setJointVelocity(Eigen::VectorXd::Zero(n));
     mode = JOINT_VELOCITY_CONTROL;
     break;
   case vpRobot::STATE_VELOCITY_CONTROL:
     if (now != vpRobot::STATE_VELOCITY_CONTROL) {
       // Entered from another state, the velocity loop holds the arm until the first setVelocity().
-      dq_des.setZero();
+      loop.setJointVelocity(Eigen::VectorXd::Zero(n));
       mode = JOINT_VELOCITY_CONTROL;
     }
     break;
@@ -509,353 +441,68 @@ vpRobot::vpRobotStateType vpSimulatorMujocoArm::setRobotState(const vpRobot::vpR
 
 void vpSimulatorMujocoArm::computeVelocityLoopTorque()
 {
-  model.update(q, dq);
-  if (mode == JOINT_VELOCITY_CONTROL) {
-    dq_ref = dq_des;
-  } else {
-    const vpArmModel::Matrix6X &cJc = model.get_cJc();
-    Eigen::Matrix<double, 6, 6> A = cJc * cJc.transpose();
-    A.diagonal().array() += lambda_cam * lambda_cam;
-    dq_ref.noalias() = cJc.transpose() * A.ldlt().solve(v_cam_des);
-  }
-  // A uniform scale keeps the commanded direction (the camera path) while respecting every speed limit.
-  double scale = 1.0;
+  vpLimitStatus &status = plant->status();
+  loop.computeTorque(plant->q(), plant->dq(), tau_cmd);
+  const Eigen::VectorXd &dq_d = loop.getDesiredVelocity(), &dq_max = loop.getVelocityLimits();
   for (unsigned int i = 0; i < n; ++i) {
-    const double ratio = std::abs(dq_ref(i)) / dq_max(i);
-    if (ratio > 1.0) {
-      status.max_velocity_excess(i) = std::max(status.max_velocity_excess(i), std::abs(dq_ref(i)) - dq_max(i));
-      scale = std::min(scale, 1.0 / ratio);
+    if (std::abs(dq_d(i)) / dq_max(i) > 1.0) {
+      status.max_velocity_excess(i) = std::max(status.max_velocity_excess(i), std::abs(dq_d(i)) - dq_max(i));
     }
   }
-  if (scale < 1.0) {
+  if (loop.getVelocityScale() < 1.0) {
     status.velocity_active = true;
-    dq_ref *= scale;
   }
-  // tau = alpha M kv (dq_ref - dq) + h + friction, with the largest alpha in [0, 1] that keeps every torque within
-  // its limit: the saturated drive accelerates every joint towards its command, more slowly.
-  ddq_loop.noalias() = kv * (dq_ref - dq);
-  tau_loop.noalias() = model.get_M() * ddq_loop;
-  tau_cmd = model.get_h() + model.get_friction();
-  double alpha = 1.0;
-  for (unsigned int i = 0; i < n; ++i) {
-    if (tau_loop(i) > 0.0) {
-      alpha = std::min(alpha, (tau_max(i) - tau_cmd(i)) / tau_loop(i));
-    } else if (tau_loop(i) < 0.0) {
-      alpha = std::min(alpha, (-tau_max(i) - tau_cmd(i)) / tau_loop(i));
-    }
-  }
-  alpha = std::max(alpha, 0.0);
-  if (alpha < 1.0) {
+  if (loop.getTorqueScale() < 1.0) {
     status.torque_active = true;
-  }
-  tau_cmd.noalias() += alpha * tau_loop;
-}
-
-void vpSimulatorMujocoArm::checkState(const char *quantity, const mjtNum *x, const std::vector<int> &adr) const
-{
-  for (unsigned int i = 0; i < n; ++i) {
-    if (isBad(x[adr[i]])) {
-      std::ostringstream os;
-      os << "vpSimulatorMujocoArm::step: unstable simulation at t = " << d->time << " s: joint " << i + 1 << " "
-         << quantity << " = " << x[adr[i]] << " (not finite or beyond " << bad_value << ")";
-      throw vpException(vpException::fatalError, os.str());
-    }
-  }
-}
-
-void vpSimulatorMujocoArm::factorizeResponse()
-{
-  // With joint damping (FRICTION_MUJOCO) MuJoCo integrates the damping implicitly, so the end-of-step velocity
-  // responds through (M + dt D); otherwise through M, whose factor mj_step1 has already computed.
-  implicit_damping = friction_mode == FRICTION_MUJOCO && Fv.maxCoeff() > 0.0;
-  if (implicit_damping) {
-    mj_fullM(m, M_rowmajor.data(), d->qM);
-    for (unsigned int i = 0; i < n; ++i) {
-      for (unsigned int k = 0; k < n; ++k) {
-        M_full(i, k) = M_rowmajor(dof_adr[i], dof_adr[k]);
-      }
-    }
-    A_damped = M_full;
-    A_damped.diagonal() += m->opt.timestep * Fv;
-    A_ldlt.compute(A_damped);
-  }
-  W_known.assign(n, false);
-}
-
-void vpSimulatorMujocoArm::predictVelocity()
-{
-  // Semi-implicit Euler ends the step with v+ = v + dt qacc, or v + dt (M + dt D)^-1 M qacc with implicit damping.
-  const double dt = m->opt.timestep;
-  for (unsigned int i = 0; i < n; ++i) {
-    qacc(i) = d->qacc[dof_adr[i]];
-  }
-  if (implicit_damping) {
-    v_next = dq + dt * A_ldlt.solve(M_full * qacc);
-  } else {
-    v_next = dq + dt * qacc;
-  }
-}
-
-void vpSimulatorMujocoArm::responseColumn(unsigned int j)
-{
-  // W(:, j) = dt A^-1 e_j: the change of the end-of-step velocities per unit generalized force on joint j.
-  if (W_known[j]) {
-    return;
-  }
-  const double dt = m->opt.timestep;
-  if (implicit_damping) {
-    unit_force.setZero();
-    unit_force(j) = 1.0;
-    W.col(j) = dt * A_ldlt.solve(unit_force);
-  } else {
-    mju_zero(force_nv.data(), m->nv);
-    force_nv(dof_adr[j]) = 1.0;
-    mj_solveM(m, d, response_nv.data(), force_nv.data(), 1);
-    for (unsigned int i = 0; i < n; ++i) {
-      W(i, j) = dt * response_nv(dof_adr[i]);
-    }
-  }
-  W_known[j] = true;
-}
-
-void vpSimulatorMujocoArm::enforceMotionLimits()
-{
-  const double dt = m->opt.timestep;
-  for (unsigned int i = 0; i < n; ++i) {
-    v_hi(i) = std::min(dq_max(i), (q_max(i) - q(i)) / dt);
-    v_lo(i) = std::max(-dq_max(i), (q_min(i) - q(i)) / dt);
-  }
-  tau_stop.setZero();
-  factorizeResponse();
-  // One round is exact when the dynamics are linear in the applied force (FRICTION_EXPLICIT); MuJoCo's frictionloss
-  // constraint makes the response only nearly linear, hence up to three rounds in FRICTION_MUJOCO.
-  const int rounds = friction_mode == FRICTION_MUJOCO ? 3 : 1;
-  for (int round = 0; round < rounds; ++round) {
-    predictVelocity();
-    bool violated = false;
-    for (unsigned int i = 0; i < n; ++i) {
-      if (round == 0) {
-        status.peak_velocity_ratio(i) = std::max(status.peak_velocity_ratio(i), std::abs(v_next(i)) / dq_max(i));
-      }
-      violated = violated || v_next(i) > v_hi(i) || v_next(i) < v_lo(i);
-    }
-    if (!violated) {
-      return;
-    }
-    if (round == 0) {
-      for (unsigned int i = 0; i < n; ++i) {
-        const double speed_excess = std::abs(v_next(i)) - dq_max(i);
-        if (speed_excess > 0.0) {
-          status.velocity_active = true;
-          status.max_velocity_excess(i) = std::max(status.max_velocity_excess(i), speed_excess);
-        }
-        const double q_next = q(i) + dt * v_next(i);
-        const double range_excess = std::max(q_next - q_max(i), q_min(i) - q_next);
-        if (range_excess > 0.0) {
-          status.joint_limit_active = true;
-          status.max_joint_excess(i) = std::max(status.max_joint_excess(i), range_excess);
-        }
-      }
-    }
-
-    // Active set of the box complementarity problem: the joints in the set end on their bound, each force acts
-    // against its excess only (negative on an upper bound, positive on a lower one), the others end inside the box.
-    std::fill(bound.begin(), bound.end(), 0);
-    lambda_stop.setZero();
-    for (unsigned int iteration = 0; iteration < 4 * n; ++iteration) {
-      Eigen::Index ns = 0;
-      for (unsigned int i = 0; i < n; ++i) {
-        if (bound[i] != 0) {
-          active[static_cast<size_t>(ns++)] = i;
-        }
-      }
-      lambda_stop.setZero();
-      if (ns > 0) {
-        Wss.resize(ns, ns);
-        rhs_s.resize(ns);
-        for (Eigen::Index a = 0; a < ns; ++a) {
-          const unsigned int ia = active[static_cast<size_t>(a)];
-          responseColumn(ia);
-          rhs_s(a) = (bound[ia] > 0 ? v_hi(ia) : v_lo(ia)) - v_next(ia);
-        }
-        for (Eigen::Index a = 0; a < ns; ++a) {
-          for (Eigen::Index b = 0; b < ns; ++b) {
-            Wss(a, b) = W(active[static_cast<size_t>(a)], active[static_cast<size_t>(b)]);
-          }
-        }
-        Wss_ldlt.compute(Wss);
-        lambda_s = Wss_ldlt.solve(rhs_s);
-        for (Eigen::Index a = 0; a < ns; ++a) {
-          lambda_stop(active[static_cast<size_t>(a)]) = lambda_s(a);
-        }
-      }
-      v_new = v_next;
-      for (Eigen::Index a = 0; a < ns; ++a) {
-        const unsigned int ia = active[static_cast<size_t>(a)];
-        v_new += W.col(ia) * lambda_stop(ia);
-      }
-      // A force that pulls towards its bound means the joint is kept inside by the others: release it.
-      int release = -1;
-      double worst = 0.0;
-      for (Eigen::Index a = 0; a < ns; ++a) {
-        const unsigned int ia = active[static_cast<size_t>(a)];
-        const double wrong = bound[ia] > 0 ? lambda_stop(ia) : -lambda_stop(ia);
-        if (wrong > worst) {
-          worst = wrong;
-          release = static_cast<int>(ia);
-        }
-      }
-      if (release >= 0) {
-        bound[static_cast<unsigned int>(release)] = 0;
-        continue;
-      }
-      int add = -1;
-      worst = 0.0;
-      for (unsigned int i = 0; i < n; ++i) {
-        if (bound[i] != 0) {
-          continue;
-        }
-        const double excess = std::max(v_new(i) - v_hi(i), v_lo(i) - v_new(i));
-        if (excess > worst) {
-          worst = excess;
-          add = static_cast<int>(i);
-        }
-      }
-      if (add < 0) {
-        break;
-      }
-      bound[static_cast<unsigned int>(add)] = v_new(add) > v_hi(add) ? 1 : -1;
-    }
-    for (unsigned int i = 0; i < n; ++i) {
-      d->qfrc_applied[dof_adr[i]] += lambda_stop(i);
-    }
-    tau_stop += lambda_stop;
-    mj_fwdAcceleration(m, d);
-    mj_fwdConstraint(m, d);
   }
 }
 
 void vpSimulatorMujocoArm::step(unsigned int steps)
 {
-  const double dt = m->opt.timestep;
   for (unsigned int s = 0; s < steps; ++s) {
+    vpLimitStatus &status = plant->status();
     status.torque_active = status.velocity_active = status.joint_limit_active = false;
     if (mode != TORQUE_CONTROL) {
       computeVelocityLoopTorque();
     }
-    for (unsigned int i = 0; i < n; ++i) {
-      const double ratio = std::abs(tau_cmd(i)) / tau_max(i);
-      status.peak_torque_ratio(i) = std::max(status.peak_torque_ratio(i), ratio);
-      const double excess = std::abs(tau_cmd(i)) - tau_max(i);
-      if (excess >= 0.0 && std::isfinite(tau_max(i))) {
-        status.torque_active = true;
-        status.max_torque_excess(i) = std::max(status.max_torque_excess(i), excess);
-      }
-      tau_applied(i) = std::clamp(tau_cmd(i), -tau_max(i), tau_max(i));
-      double f = 0.0;
-      if (friction_mode == FRICTION_EXPLICIT) {
-        const double sgn = dq(i) > 0.0 ? 1.0 : (dq(i) < 0.0 ? -1.0 : 0.0);
-        f = Fv(i) * dq(i) + Fc(i) * sgn;
-      }
-      d->qfrc_applied[dof_adr[i]] = tau_applied(i) - f;
-    }
-
-    // mj_step split so that the end-of-step velocity is known, and bounded, before the integration; MuJoCo's own
-    // checks (which would reset the simulation) never see a bad value because the plant checks first. Its first
-    // half, mj_step1 (kinematics, inertia, bias and passive forces), was computed for this state when the state was
-    // set or at the end of the previous step.
-    sovs_mujoco::takeLastWarning();
-    int warnings[mjNWARNING];
-    for (int w = 0; w < mjNWARNING; ++w) {
-      warnings[w] = d->warning[w].number;
-    }
-    q_before = q;
-    mj_fwdActuation(m, d);
-    mj_fwdAcceleration(m, d);
-    mj_fwdConstraint(m, d);
-    checkState("acceleration (rad/s²)", d->qacc, dof_adr);
-    enforceMotionLimits();
-    mj_Euler(m, d);
-    checkWarnings(warnings);
-    checkState("position (rad)", d->qpos, qpos_adr);
-    checkState("velocity (rad/s)", d->qvel, dof_adr);
-    // The bounds hold to rounding in FRICTION_EXPLICIT; the projection removes what the nearly linear response of
-    // MuJoCo's frictionloss constraint leaves, so that theta+ = theta + dt v+ stays within the box in every mode.
-    for (unsigned int i = 0; i < n; ++i) {
-      double &v = d->qvel[dof_adr[i]];
-      const double v_clamped = std::clamp(v, v_lo(i), v_hi(i));
-      if (v_clamped != v) {
-        v = v_clamped;
-        d->qpos[qpos_adr[i]] = q_before(i) + dt * v;
-      }
-    }
-    // The first half of the next step, at the new state: get_fMc() reads its kinematics.
-    mj_step1(m, d);
-    checkWarnings(warnings);
-    status.torque_clamp_steps += status.torque_active ? 1 : 0;
-    status.velocity_clamp_steps += status.velocity_active ? 1 : 0;
-    status.joint_limit_steps += status.joint_limit_active ? 1 : 0;
-    readState();
-  }
-}
-
-void vpSimulatorMujocoArm::checkWarnings(const int *warnings) const
-{
-  for (int w = 0; w < mjNWARNING; ++w) {
-    if (d->warning[w].number != warnings[w]) {
-      const std::string text = sovs_mujoco::takeLastWarning();
-      std::ostringstream os;
-      os << "vpSimulatorMujocoArm::step: MuJoCo warning " << w << " at t = " << d->time << " s";
-      if (!text.empty()) {
-        os << ": " << text;
-      }
-      throw vpException(vpException::fatalError, os.str());
-    }
+    plant->step(tau_cmd);
   }
 }
 
 void vpSimulatorMujocoArm::setTorqueLimits(const vpColVector &tau_max_)
 {
   checkVector("setTorqueLimits", "tau_max", tau_max_, n);
-  for (unsigned int i = 0; i < n; ++i) {
-    if (tau_max_[i] <= 0.0) {
-      throw vpException(vpException::badValue,
-                        "vpSimulatorMujocoArm::setTorqueLimits: tau_max[%u] = %g N·m must be > 0", i, tau_max_[i]);
-    }
-  }
-  tau_max = Eigen::Map<const Eigen::VectorXd>(tau_max_.data, n);
+  checkPositive("vpSimulatorMujocoArm::setTorqueLimits", "tau_max", "N·m", tau_max_);
+  loop.setTorqueLimits(Eigen::Map<const Eigen::VectorXd>(tau_max_.data, n));
+  plant->setTorqueLimits(loop.getTorqueLimits());
 }
 
 void vpSimulatorMujocoArm::setVelocityLimits(const vpColVector &dq_max_)
 {
   checkVector("setVelocityLimits", "dq_max", dq_max_, n);
-  for (unsigned int i = 0; i < n; ++i) {
-    if (dq_max_[i] <= 0.0) {
-      throw vpException(vpException::badValue,
-                        "vpSimulatorMujocoArm::setVelocityLimits: dq_max[%u] = %g rad/s must be > 0", i, dq_max_[i]);
-    }
-  }
-  dq_max = Eigen::Map<const Eigen::VectorXd>(dq_max_.data, n);
+  checkPositive("vpSimulatorMujocoArm::setVelocityLimits", "dq_max", "rad/s", dq_max_);
+  loop.setVelocityLimits(Eigen::Map<const Eigen::VectorXd>(dq_max_.data, n));
+  plant->setVelocityLimits(loop.getVelocityLimits());
 }
 
 vpColVector vpSimulatorMujocoArm::getTorqueLimits() const
 {
-  return toVisp(tau_max);
+  return toVisp(plant->torqueLimits());
 }
 
 vpColVector vpSimulatorMujocoArm::getVelocityLimits() const
 {
-  return toVisp(dq_max);
+  return toVisp(plant->velocityLimits());
 }
 
 void vpSimulatorMujocoArm::setVelocityLoopGain(double kv_)
 {
-  if (!std::isfinite(kv_) || kv_ <= 0.0 || kv_ * m->opt.timestep >= 1.0) {
+  if (!std::isfinite(kv_) || kv_ <= 0.0 || kv_ * plant->timeStep() >= 1.0) {
     throw vpException(vpException::badValue,
                       "vpSimulatorMujocoArm::setVelocityLoopGain: kv = %g 1/s must be > 0 with kv dt < 1 (dt = %g s)",
-                      kv_, m->opt.timestep);
+                      kv_, plant->timeStep());
   }
-  kv = kv_;
+  loop.setGain(kv_);
 }
 
 void vpSimulatorMujocoArm::setCameraVelocityDamping(double lambda)
@@ -864,13 +511,12 @@ void vpSimulatorMujocoArm::setCameraVelocityDamping(double lambda)
     throw vpException(vpException::badValue,
                       "vpSimulatorMujocoArm::setCameraVelocityDamping: lambda = %g must be finite and >= 0", lambda);
   }
-  lambda_cam = lambda;
+  loop.setCameraVelocityDamping(lambda);
 }
 
 void vpSimulatorMujocoArm::setFrictionMode(vpFrictionMode friction_mode_)
 {
-  friction_mode = friction_mode_;
-  applyFrictionMode();
+  plant->setFrictionMode(friction_mode_);
 }
 
 void vpSimulatorMujocoArm::setFriction(const vpColVector &Fv_, const vpColVector &Fc_)
@@ -884,21 +530,16 @@ void vpSimulatorMujocoArm::setFriction(const vpColVector &Fv_, const vpColVector
                         Fv_[i], Fc_[i]);
     }
   }
-  Fv = Eigen::Map<const Eigen::VectorXd>(Fv_.data, n);
-  Fc = Eigen::Map<const Eigen::VectorXd>(Fc_.data, n);
+  const Eigen::VectorXd Fv = Eigen::Map<const Eigen::VectorXd>(Fv_.data, n);
+  const Eigen::VectorXd Fc = Eigen::Map<const Eigen::VectorXd>(Fc_.data, n);
   // The internal velocity loop compensates the plant's real friction, as a tuned robot controller would.
   model.setFriction(Fv, Fc);
-  applyFrictionMode();
+  plant->setFriction(Fv, Fc);
 }
 
 void vpSimulatorMujocoArm::resetLimitStatus()
 {
-  status = vpLimitStatus();
-  status.max_torque_excess = Eigen::VectorXd::Zero(n);
-  status.max_velocity_excess = Eigen::VectorXd::Zero(n);
-  status.max_joint_excess = Eigen::VectorXd::Zero(n);
-  status.peak_torque_ratio = Eigen::VectorXd::Zero(n);
-  status.peak_velocity_ratio = Eigen::VectorXd::Zero(n);
+  plant->resetStatus();
 }
 
 vpColVector vpSimulatorMujocoArm::setCameraPose(const vpHomogeneousMatrix &fMc, const vpColVector &q_guess,

@@ -18,7 +18,7 @@
 
 namespace
 {
-const std::string arm_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
+const std::string arm_file = vpArmDescription::gen3().model_file;
 const unsigned int width = 320, height = 270;
 
 // Pixels whose colour differs by more than 30 grey levels in a channel: a change of what is drawn, not of shading.
@@ -94,7 +94,7 @@ TEST(MujocoArmRenderer, ProjectLandsOnADecoration)
 TEST(MujocoArmRenderer, FitViewpointKeepsEveryBodyInView)
 {
   vpMujocoArmRenderer renderer(arm_file, width, height);
-  vpMujocoArmModel model(arm_file, "camera_color_optical");
+  vpMujocoArmModel model(arm_file, vpArmDescription::gen3CameraSite());
   const vpColVector q0 = gen3_test::homePosture();
   const std::vector<vpColVector> motion = {q0, turned(q0, 0, 1.2), turned(turned(q0, 1, 0.8), 3, 0.5)};
   const vpTranslationVector far_point(0.8, -0.6, 1.5);

@@ -8,15 +8,19 @@
 
 #include <gtest/gtest.h>
 
+#include <mujoco/mujoco.h>
+
 #include <visp3/core/vpException.h>
 #include <visp3/core/vpExponentialMap.h>
 #include <visp3/core/vpThetaUVector.h>
 #include <visp3/robot_mujoco/vpMujocoArmModel.h>
 
+#include "../../../sovs/test/sovsTestSupport.h"
+
 namespace
 {
-const std::string arm_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
-const char *camera_site = "camera_color_optical";
+const std::string arm_file = vpArmDescription::gen3().model_file;
+const char *camera_site = vpArmDescription::gen3CameraSite();
 const int n_states = 60;
 
 struct RandomState {
@@ -150,13 +154,15 @@ TEST(vpMujocoArmModel, DynamicsMatchInverseDynamics)
 {
   vpMujocoArmModel model(arm_file, camera_site);
   char error[1000];
-  mjModel *m = mj_loadXML(arm_file.c_str(), nullptr, error, sizeof(error));
-  ASSERT_NE(m, nullptr) << error;
+  const vpMujocoModelPtr m_owner(mj_loadXML(arm_file.c_str(), nullptr, error, sizeof(error)));
+  ASSERT_NE(m_owner, nullptr) << error;
+  mjModel *m = m_owner.get();
   for (int i = 0; i < m->nv; ++i) {
     m->dof_damping[i] = 0.0;
     m->dof_frictionloss[i] = 0.0;
   }
-  mjData *d = mj_makeData(m);
+  const vpMujocoDataPtr d_owner(mj_makeData(m));
+  mjData *d = d_owner.get();
   std::mt19937 rng(3);
   double worst = 0.0;
   for (int k = 0; k < n_states; ++k) {
@@ -179,8 +185,6 @@ TEST(vpMujocoArmModel, DynamicsMatchInverseDynamics)
     EXPECT_NEAR(model.get_friction()(0), f0, 1e-15);
   }
   std::cout << "M ddq + h: worst |.- mj_inverse| = " << worst << " N·m" << std::endl;
-  mj_deleteData(d);
-  mj_deleteModel(m);
 }
 
 // A perturbed controller model: mass and friction scales act on M, h and the friction, and 1 restores the file.
@@ -215,22 +219,13 @@ TEST(vpMujocoArmModel, BadInputsThrow)
     EXPECT_EQ(e.getCode(), vpException::badValue);
   }
   vpMujocoArmModel model(arm_file, camera_site);
-  try {
-    model.update(Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(7));
-    FAIL() << "a wrong size must throw";
-  } catch (const vpException &e) {
-    EXPECT_EQ(e.getCode(), vpException::dimensionError);
-    EXPECT_NE(std::string(e.getMessage()).find("size 6"), std::string::npos) << e.getMessage();
-  }
+  EXPECT_TRUE(
+      sovs_test::throwsWith<vpException>([&] { model.update(Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(7)); },
+                                         vpException::dimensionError, {"size 6"}));
   Eigen::VectorXd q = Eigen::VectorXd::Zero(7);
   q(3) = std::nan("");
-  try {
-    model.update(q, Eigen::VectorXd::Zero(7));
-    FAIL() << "NaN must throw";
-  } catch (const vpException &e) {
-    EXPECT_EQ(e.getCode(), vpException::badValue);
-    EXPECT_NE(std::string(e.getMessage()).find("q[3] = nan"), std::string::npos) << e.getMessage();
-  }
+  EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { model.update(q, Eigen::VectorXd::Zero(7)); },
+                                                 vpException::badValue, {"q[3] = nan"}));
   EXPECT_THROW(model.setMassScale(-1.0), vpException);
   EXPECT_THROW(model.setBodyMassScale("no_such_body", 1.0), vpException);
   EXPECT_THROW(model.setFriction(Eigen::VectorXd::Zero(7), -Eigen::VectorXd::Ones(7)), vpException);

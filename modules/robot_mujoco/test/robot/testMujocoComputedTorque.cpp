@@ -12,6 +12,8 @@
 #include <Eigen/SVD>
 #include <gtest/gtest.h>
 
+#include <mujoco/mujoco.h>
+
 #include <visp3/core/vpException.h>
 #include <visp3/core/vpThetaUVector.h>
 #include <visp3/robot_mujoco/vpMujocoArmModel.h>
@@ -22,8 +24,8 @@
 
 namespace
 {
-const std::string arm_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
-const char *camera_site = "camera_color_optical";
+const std::string arm_file = vpArmDescription::gen3().model_file;
+const char *camera_site = vpArmDescription::gen3CameraSite();
 const int n_states = 60;
 
 void drawState(const vpMujocoArmModel &model, std::mt19937 &rng, Eigen::VectorXd &q, Eigen::VectorXd &dq)
@@ -87,7 +89,8 @@ TEST(vpComputedTorque, IdealModelRealisesTheCommandedAcceleration)
   plant.setTorqueLimits(vpColVector(7, 1e6));
   vpComputedTorque ct(model);
   ct.setDamping(0.0);
-  mjData *d_inv = mj_makeData(plant.getMjModel());
+  const vpMujocoDataPtr d_owner(mj_makeData(plant.getMjModel()));
+  mjData *d_inv = d_owner.get();
 
   std::mt19937 rng(2024);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -140,7 +143,6 @@ TEST(vpComputedTorque, IdealModelRealisesTheCommandedAcceleration)
   std::cout << "CT: worst |a_plant - a| = " << worst_a << " (model drift), " << worst_fd
             << " (finite differences); worst |tau - mj_inverse| = " << worst_tau << " N·m over " << checked << " states"
             << std::endl;
-  mj_deleteData(d_inv);
 }
 
 // The null-space term damps the self-motion without touching the camera: with a = drift-compensated zero, the
@@ -172,21 +174,13 @@ TEST(vpComputedTorque, BadInputsThrow)
   vpComputedTorque ct(model);
   Eigen::VectorXd tau;
   vpArmModel::Vector6 a = vpArmModel::Vector6::Zero();
-  try {
-    ct.compute(Eigen::VectorXd::Zero(5), Eigen::VectorXd::Zero(7), a, tau);
-    FAIL() << "a wrong size must throw";
-  } catch (const vpException &e) {
-    EXPECT_EQ(e.getCode(), vpException::dimensionError);
-    EXPECT_NE(std::string(e.getMessage()).find("size 5"), std::string::npos) << e.getMessage();
-  }
+  EXPECT_TRUE(sovs_test::throwsWith<vpException>(
+      [&] { ct.compute(Eigen::VectorXd::Zero(5), Eigen::VectorXd::Zero(7), a, tau); }, vpException::dimensionError,
+      {"size 5"}));
   a(4) = std::numeric_limits<double>::infinity();
-  try {
-    ct.compute(Eigen::VectorXd::Zero(7), Eigen::VectorXd::Zero(7), a, tau);
-    FAIL() << "a non-finite acceleration must throw";
-  } catch (const vpException &e) {
-    EXPECT_EQ(e.getCode(), vpException::badValue);
-    EXPECT_NE(std::string(e.getMessage()).find("a[4] = inf"), std::string::npos) << e.getMessage();
-  }
+  EXPECT_TRUE(sovs_test::throwsWith<vpException>(
+      [&] { ct.compute(Eigen::VectorXd::Zero(7), Eigen::VectorXd::Zero(7), a, tau); }, vpException::badValue,
+      {"a[4] = inf"}));
   EXPECT_THROW(ct.compute(vpColVector(7), vpColVector(7), vpColVector(5)), vpException);
   EXPECT_THROW(ct.setDamping(-1.0), vpException);
   EXPECT_THROW(ct.setNullSpaceDamping(std::nan("")), vpException);
@@ -296,7 +290,8 @@ TEST(vpComputedTorque, LimitsAwareMappingScalesOnlyNearTheLimits)
 {
   vpMujocoArmModel model(arm_file, camera_site);
   vpComputedTorque ct(model);
-  const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(model.getKeyframe("home").data, 7);
+  const Eigen::VectorXd q =
+      Eigen::Map<const Eigen::VectorXd>(model.getKeyframe(vpArmDescription::gen3().home_keyframe).data, 7);
   const Eigen::VectorXd dq = Eigen::VectorXd::Constant(7, 0.5);
   const Eigen::VectorXd dq_max = Eigen::VectorXd::Constant(7, 1.0), tau_max = Eigen::VectorXd::Constant(7, 40.0);
   const double dt = 1e-3;
@@ -373,32 +368,17 @@ TEST(vpComputedTorque, WrongModelOutputsThrow)
   Eigen::VectorXd tau;
   ct.compute(z, z, vpArmModel::Vector6::Zero(), tau);
   arm.M = Eigen::MatrixXd::Identity(5, 5);
-  try {
-    ct.compute(z, z, vpArmModel::Vector6::Zero(), tau);
-    FAIL() << "a 5 x 5 M for 7 joints must throw";
-  } catch (const vpException &e) {
-    EXPECT_EQ(e.getCode(), vpException::dimensionError);
-    EXPECT_NE(std::string(e.getMessage()).find("M 5 x 5"), std::string::npos) << e.getMessage();
-  }
+  EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { ct.compute(z, z, vpArmModel::Vector6::Zero(), tau); },
+                                                 vpException::dimensionError, {"M 5 x 5"}));
   arm.M = Eigen::MatrixXd::Identity(7, 7);
   arm.M(2, 3) = std::nan("");
-  try {
-    ct.compute(z, z, vpArmModel::Vector6::Zero(), tau);
-    FAIL() << "a NaN in M must throw";
-  } catch (const vpException &e) {
-    EXPECT_EQ(e.getCode(), vpException::fatalError);
-    EXPECT_NE(std::string(e.getMessage()).find("model M(2, 3) = nan"), std::string::npos) << e.getMessage();
-  }
+  EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { ct.compute(z, z, vpArmModel::Vector6::Zero(), tau); },
+                                                 vpException::fatalError, {"model M(2, 3) = nan"}));
   arm.M = Eigen::MatrixXd::Identity(7, 7);
   arm.h(1) = 1e308;
   arm.f(1) = 1e308;
-  try {
-    ct.compute(z, z, vpArmModel::Vector6::Zero(), tau);
-    FAIL() << "an overflowing torque must throw";
-  } catch (const vpException &e) {
-    EXPECT_EQ(e.getCode(), vpException::fatalError);
-    EXPECT_NE(std::string(e.getMessage()).find("tau[1] = inf"), std::string::npos) << e.getMessage();
-  }
+  EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { ct.compute(z, z, vpArmModel::Vector6::Zero(), tau); },
+                                                 vpException::fatalError, {"tau[1] = inf"}));
 }
 
 // The Gen3 model at dq = 1e200 rad/s: the Coriolis terms overflow; the call throws instead of returning inf.
@@ -412,9 +392,9 @@ TEST(vpComputedTorque, HugeJointVelocityThrows)
       vpException);
 }
 
-// A finite acceleration so large (1e308) that the torque overflows is refused (fatalError naming tau), and leaves the caller's
-// torque and every getter as they were: the next call then gives exactly what an untouched twin gives. Both the plain
-// and the limits-aware mappings, whose scaled-step counter must not count the refused call.
+// A finite acceleration so large (1e308) that the torque overflows is refused (fatalError naming tau), and leaves the
+// caller's torque and every getter as they were: the next call then gives exactly what an untouched twin gives. Both
+// the plain and the limits-aware mappings, whose scaled-step counter must not count the refused call.
 TEST(vpComputedTorque, OverflowingTorqueLeavesTheControllerUnchanged)
 {
   std::mt19937 rng(90);

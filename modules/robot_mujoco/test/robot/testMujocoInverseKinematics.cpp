@@ -14,12 +14,13 @@
 #include <visp3/robot_mujoco/vpMujocoArmModel.h>
 #include <visp3/sovs/vpPaperScene.h>
 
+#include "../../../sovs/test/sovsTestSupport.h"
 #include "gen3TestSupport.h"
 
 namespace
 {
-const std::string arm_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
-const char *camera_site = "camera_color_optical";
+const std::string arm_file = vpArmDescription::gen3().model_file;
+const char *camera_site = vpArmDescription::gen3CameraSite();
 
 struct PaperPose {
   const char *name;
@@ -89,13 +90,13 @@ TEST_P(PaperPoseIk, CandidatesGiveTheBestConditionedPosture)
   vpMujocoArmModel::IkParameters params;
   params.candidates = 20;
   const vpColVector q_best = model.inverseKinematics(fMc_des, gen3_test::homePosture(), params);
-  const vpHomogeneousMatrix cMcd = model.computeCameraPose(Eigen::Map<const Eigen::VectorXd>(q_best.data, 7)).inverse() *
-                                   fMc_des;
+  const vpHomogeneousMatrix cMcd =
+      model.computeCameraPose(Eigen::Map<const Eigen::VectorXd>(q_best.data, 7)).inverse() * fMc_des;
   EXPECT_LT(cMcd.getTranslationVector().frobeniusNorm(), 1e-6);
   EXPECT_LT(vpThetaUVector(cMcd.getRotationMatrix()).getTheta(), 1e-6);
   const double s_first = smallestSingularValue(model, q_first), s_best = smallestSingularValue(model, q_best);
-  std::cout << p.name << ": smallest singular value " << s_first << " (first solution), " << s_best
-            << " (best of 20)" << std::endl;
+  std::cout << p.name << ": smallest singular value " << s_first << " (first solution), " << s_best << " (best of 20)"
+            << std::endl;
   EXPECT_GE(s_best, s_first - 1e-12);
   // The same parameters give the same posture.
   const vpColVector q_again = model.inverseKinematics(fMc_des, gen3_test::homePosture(), params);
@@ -108,12 +109,8 @@ TEST(vpMujocoArmModelIk, UnreachablePoseThrowsWithTheResidual)
   vpMujocoArmModel::IkParameters params;
   params.restarts = 5;
   const vpHomogeneousMatrix far_away(vpTranslationVector(2.0, 0.0, 0.5), vpRotationMatrix());
-  try {
-    model.inverseKinematics(far_away, gen3_test::homePosture(), params);
-    FAIL() << "a pose 2 m away must not be reached";
-  } catch (const vpException &e) {
-    EXPECT_EQ(e.getCode(), vpException::fatalError);
-    EXPECT_NE(std::string(e.getMessage()).find("best residual"), std::string::npos) << e.getMessage();
-  }
+  EXPECT_TRUE(
+      sovs_test::throwsWith<vpException>([&] { model.inverseKinematics(far_away, gen3_test::homePosture(), params); },
+                                         vpException::fatalError, {"best residual"}));
   EXPECT_THROW(model.inverseKinematics(far_away, vpColVector(6, 0.0)), vpException);
 }

@@ -24,8 +24,8 @@
 
 namespace
 {
-const std::string arm_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
-const char *camera_site = "camera_color_optical";
+const std::string arm_file = vpArmDescription::gen3().model_file;
+const char *camera_site = vpArmDescription::gen3CameraSite();
 
 // Positions and velocities after each of `steps` physics steps, checked against the speed limit and the ranges:
 // |q(t+h) - q(t)| <= h dq_max and q_min <= q <= q_max at every step. Returns the largest speed ratio seen.
@@ -72,9 +72,7 @@ TEST(vpSimulatorMujocoArm, TorqueAboveTheLimitIsClampedAndReported)
 {
   vpSimulatorMujocoArm robot(arm_file, camera_site);
   robot.setJointPositions(gen3_test::homePosture());
-  vpColVector tau(7, 0.0);
-  tau[0] = 150.0;
-  tau[6] = -60.0;
+  const vpColVector tau = gen3_test::joints({{0, 150.0}, {6, -60.0}});
   robot.setTorque(tau);
   robot.step(3);
   const vpSimulatorMujocoArm::vpLimitStatus &status = robot.getLimitStatus();
@@ -255,9 +253,7 @@ TEST(vpSimulatorMujocoArm, JointVelocityMode)
 {
   vpSimulatorMujocoArm robot(arm_file, camera_site);
   robot.setJointPositions(gen3_test::homePosture());
-  vpColVector dq_des(7, 0.0);
-  dq_des[0] = 0.2;
-  dq_des[5] = -0.3;
+  vpColVector dq_des = gen3_test::joints({{0, 0.2}, {5, -0.3}});
   robot.setVelocity(vpRobot::JOINT_STATE, dq_des);
   robot.step(200);
   EXPECT_EQ(robot.getControlMode(), vpSimulatorMujocoArm::JOINT_VELOCITY_CONTROL);
@@ -308,20 +304,10 @@ TEST(vpSimulatorMujocoArm, BadInputsThrow)
   vpSimulatorMujocoArm robot(arm_file, camera_site);
   vpColVector tau(7, 0.0);
   tau[2] = std::numeric_limits<double>::quiet_NaN();
-  try {
-    robot.setTorque(tau);
-    FAIL() << "NaN torque must throw";
-  } catch (const vpException &e) {
-    EXPECT_EQ(e.getCode(), vpException::badValue);
-    EXPECT_NE(std::string(e.getMessage()).find("tau[2] = nan"), std::string::npos) << e.getMessage();
-  }
-  try {
-    robot.setTorque(vpColVector(6, 0.0));
-    FAIL() << "a wrong size must throw";
-  } catch (const vpException &e) {
-    EXPECT_EQ(e.getCode(), vpException::dimensionError);
-    EXPECT_NE(std::string(e.getMessage()).find("size 6"), std::string::npos) << e.getMessage();
-  }
+  EXPECT_TRUE(
+      sovs_test::throwsWith<vpException>([&] { robot.setTorque(tau); }, vpException::badValue, {"tau[2] = nan"}));
+  EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { robot.setTorque(vpColVector(6, 0.0)); },
+                                                 vpException::dimensionError, {"size 6"}));
   EXPECT_THROW(robot.setVelocity(vpRobot::CAMERA_FRAME, vpColVector(7, 0.0)), vpException);
   EXPECT_THROW(robot.setVelocity(vpRobot::MIXT_FRAME, vpColVector(6, 0.0)), vpException);
   vpColVector v(6, 0.0);

@@ -10,10 +10,11 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <mujoco/mujoco.h>
 
 #include <visp3/core/vpColVector.h>
 #include <visp3/core/vpHomogeneousMatrix.h>
+#include <visp3/robot_mujoco/vpArmDescription.h>
+#include <visp3/robot_mujoco/vpMujocoPtr.h>
 #include <visp3/sovs/vpArmModel.h>
 
 /*!
@@ -58,7 +59,7 @@
 
   int main()
   {
-    vpMujocoArmModel model("data/kinova_gen3.xml", "camera_color_optical");
+    vpMujocoArmModel model(vpArmDescription::gen3());
     model.setMassScale(1.05); // the controller believes the arm 5 % heavier than it is
     vpComputedTorque ct(model);
     Eigen::VectorXd q = Eigen::VectorXd::Zero(7), dq = Eigen::VectorXd::Zero(7), tau;
@@ -81,8 +82,8 @@ public:
     //! Solutions to collect before choosing: 1 returns the first one found; more keeps, among the first
     //! \e candidates solutions, the best conditioned one (largest smallest singular value of \f${^c}{\bf J}_c\f$).
     unsigned int candidates = 1;
-    double damping = 0.05;               //!< Levenberg damping factor, \f$\lambda^2 = \mu^2\|{\bf e}\|^2\f$
-    double max_step = 0.5;               //!< in [rad], largest joint step per iteration
+    double damping = 0.05; //!< Levenberg damping factor, \f$\lambda^2 = \mu^2\|{\bf e}\|^2\f$
+    double max_step = 0.5; //!< in [rad], largest joint step per iteration
   };
 
   /*!
@@ -94,6 +95,8 @@ public:
     would not move with the arm), or a joint is not a hinge or slide.
   */
   vpMujocoArmModel(const std::string &mjcf_file, const std::string &camera_site);
+  //! Loads the arm that \e arm describes (its model file and camera site), as the constructor above.
+  explicit vpMujocoArmModel(const vpArmDescription &arm) : vpMujocoArmModel(arm.model_file, arm.camera_site) {}
   ~vpMujocoArmModel() override;
   vpMujocoArmModel(const vpMujocoArmModel &) = delete;
   vpMujocoArmModel &operator=(const vpMujocoArmModel &) = delete;
@@ -207,7 +210,7 @@ public:
   vpColVector getNumeric(const std::string &name) const;
 
   //! MuJoCo model (read-only: use the setters to perturb it).
-  const mjModel *getMjModel() const { return m; }
+  const mjModel *getMjModel() const { return m.get(); }
   //! Index of the camera site in the MuJoCo model.
   int getCameraSiteId() const { return site_id; }
 
@@ -216,13 +219,13 @@ private:
   void checkBodyScale(const char *where, double scale) const;
   void evaluateKinematics(mjData *data, const ConstVectorRef &q, vpHomogeneousMatrix &pose, Matrix6X &J);
 
-  mjModel *m;
-  mjData *d;    // state of update()
-  mjData *d_fk; // scratch for computeCameraPose() and inverseKinematics()
+  vpMujocoModelPtr m;
+  vpMujocoDataPtr d;    // state of update()
+  vpMujocoDataPtr d_fk; // scratch for computeCameraPose() and inverseKinematics()
   unsigned int n;
   int site_id;
   std::vector<int> qpos_adr, dof_adr;
-  std::vector<mjtNum> body_mass0, body_inertia0;
+  std::vector<double> body_mass0, body_inertia0;
   Eigen::VectorXd damping0, frictionloss0;
 
   vpHomogeneousMatrix fMc;
@@ -231,7 +234,7 @@ private:
   Eigen::MatrixXd M;
   Eigen::VectorXd h, friction, Fv, Fc;
   Eigen::VectorXd q_min, q_max, dq_max, tau_max;
-  Eigen::Matrix<mjtNum, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> M_rowmajor, jacp, jacr;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> M_rowmajor, jacp, jacr;
 };
 
 #endif

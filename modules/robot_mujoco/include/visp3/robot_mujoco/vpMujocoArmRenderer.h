@@ -52,7 +52,7 @@
 
   int main()
   {
-    vpMujocoArmRenderer renderer("data/kinova_gen3.xml", 640, 540);
+    vpMujocoArmRenderer renderer(vpArmDescription::gen3().model_file, 640, 540);
     vpColVector q(7, 0.);
     q[1] = 0.26, q[3] = -2.27, q[5] = 0.96; // rad
     renderer.setJointPositions(q);

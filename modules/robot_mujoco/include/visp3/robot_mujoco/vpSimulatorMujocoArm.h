@@ -6,12 +6,10 @@
 #ifndef vpSimulatorMujocoArm_h
 #define vpSimulatorMujocoArm_h
 
+#include <memory>
 #include <string>
-#include <vector>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <mujoco/mujoco.h>
 
 #include <visp3/core/vpColVector.h>
 #include <visp3/core/vpHomogeneousMatrix.h>
@@ -19,6 +17,10 @@
 #include <visp3/robot/vpRobot.h>
 #include <visp3/robot/vpRobotSimulator.h>
 #include <visp3/robot_mujoco/vpMujocoArmModel.h>
+#include <visp3/robot_mujoco/vpMujocoPtr.h>
+#include <visp3/sovs/vpJointVelocityLoop.h>
+
+class vpMujocoArmPlant;
 
 /*!
   \class vpSimulatorMujocoArm
@@ -46,14 +48,14 @@
     \f$\overline{v}_i = \min(\dot\theta_{max,i}, (\theta_{max,i} - \theta_i)/\Delta t)\f$ and
     \f$\underline{v}_i = \max(-\dot\theta_{max,i}, (\theta_{min,i} - \theta_i)/\Delta t)\f$. Where the dynamics
     would leave that box, generalized forces \f$\tau_{stop}\f$ on the offending joints are solved for (a small
-    complementarity problem: each acts only against the excess, through the coupled inertia), so that the joints
-    end exactly on their bound. Since the scheme integrates \f$\theta^+ = \theta + \Delta t\,\dot\theta^+\f$,
-    \f$|\theta^+ - \theta| \le \Delta t\,\dot\theta_{max}\f$ and the range is never left: a joint reaching
-    its range stops there inelastically. MuJoCo's own soft joint-limit constraint is disabled, so the range is
-    enforced once, exactly.
+    complementarity problem solved by vpJointLimitSolver: each acts only against the excess, through the coupled
+    inertia), so that the joints end exactly on their bound. Since the scheme integrates
+    \f$\theta^+ = \theta + \Delta t\,\dot\theta^+\f$, \f$|\theta^+ - \theta| \le \Delta t\,\dot\theta_{max}\f$ and
+    the range is never left: a joint reaching its range stops there inelastically. MuJoCo's own soft joint-limit
+    constraint is disabled, so the range is enforced once, exactly.
 
   \b Velocity modes stand for the robot's internal velocity controller (as in the real Gen3 through the Kortex API).
-  At every physics step a computed-torque velocity loop with the plant's exact model runs:
+  At every physics step a computed-torque velocity loop (vpJointVelocityLoop) with the plant's exact model runs:
   \f[ \tau = \alpha\,{\bf M}\,k_v(\dot\theta_d - \dot\theta) + {\bf h} + {\bf F}_v\dot\theta + {\bf F}_c\,
       \mathrm{sign}(\dot\theta), \f]
   i.e. a first-order velocity response of time constant \f$1/k_v\f$ (default \f$k_v\f$ = 100 1/s). The scale
@@ -82,8 +84,9 @@
   MJCF site on the camera's body (constructor), or the camera frame itself.
 
   \code
-  vpSimulatorMujocoArm robot(std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml", "camera_color_optical");
-  robot.setCameraPose(fMc_init, robot.getModel().getKeyframe("home")); // inverse kinematics, zero velocity
+  const vpArmDescription gen3 = vpArmDescription::gen3();
+  vpSimulatorMujocoArm robot(gen3);
+  robot.setCameraPose(fMc_init, robot.getModel().getKeyframe(gen3.home_keyframe)); // inverse kinematics
   robot.setSamplingTime(0.05);                      // each setVelocity() advances 50 ms
   vpColVector v(6, 0.0);
   v[2] = 0.05;                                      // 5 cm/s along the optical axis
@@ -134,6 +137,15 @@ public:
   */
   vpSimulatorMujocoArm(const std::string &mjcf_file, const std::string &camera_site,
                        const std::string &effector_site = "");
+  /*!
+    The arm that \e arm describes (its model file and camera site), as the constructor above.
+    \param arm [in] : The arm, e.g. vpArmDescription::gen3().
+    \param effector_site [in] : Site of the end-effector frame, on the camera's body; empty: the camera frame.
+  */
+  explicit vpSimulatorMujocoArm(const vpArmDescription &arm, const std::string &effector_site = "")
+      : vpSimulatorMujocoArm(arm.model_file, arm.camera_site, effector_site)
+  {
+  }
   ~vpSimulatorMujocoArm() override;
   vpSimulatorMujocoArm(const vpSimulatorMujocoArm &) = delete;
   vpSimulatorMujocoArm &operator=(const vpSimulatorMujocoArm &) = delete;
@@ -145,9 +157,9 @@ public:
   //! divide it into a whole number of steps; badValue otherwise, naming both, the step unchanged.
   void setTimeStep(double dt);
   //! Physics time step (s).
-  double getTimeStep() const { return m->opt.timestep; }
+  double getTimeStep() const;
   //! Simulated time since construction or the last setState() (s).
-  double getTime() const { return d->time; }
+  double getTime() const;
 
   /*!
     Sets joint positions (rad) and velocities (rad/s), resets the time and the command (zero torque).
@@ -276,7 +288,7 @@ public:
   void setFriction(const vpColVector &Fv, const vpColVector &Fc);
 
   //! Counters and flags of the limits since construction or resetLimitStatus().
-  const vpLimitStatus &getLimitStatus() const { return status; }
+  const vpLimitStatus &getLimitStatus() const;
   //! Zeroes the counters and peaks of getLimitStatus().
   void resetLimitStatus();
 
@@ -293,54 +305,23 @@ public:
   //! The plant's exact model, read-only.
   const vpMujocoArmModel &getModel() const { return model; }
   //! MuJoCo's model of the plant, read-only.
-  const mjModel *getMjModel() const { return m; }
+  const mjModel *getMjModel() const;
   //! MuJoCo's state of the plant, read-only.
-  const mjData *getMjData() const { return d; }
+  const mjData *getMjData() const;
 
 private:
   void checkVector(const char *where, const char *name, const vpColVector &x, unsigned int size) const;
-  void applyFrictionMode();
-  void readState();
   void computeVelocityLoopTorque();
-  void factorizeResponse();
-  void predictVelocity();
-  void responseColumn(unsigned int j);
-  void enforceMotionLimits();
-  void checkState(const char *quantity, const mjtNum *x, const std::vector<int> &adr) const;
-  void checkWarnings(const int *warnings) const;
   vpHomogeneousMatrix poseFromVector(const vpColVector &p) const;
   vpColVector vectorFromPose(const vpHomogeneousMatrix &M) const;
 
-  vpMujocoArmModel model;
-  mjModel *m;
-  mjData *d;
+  vpMujocoArmModel model;                  // the plant's exact model: velocity loop, inverse kinematics, Jacobians
+  std::unique_ptr<vpMujocoArmPlant> plant; // MuJoCo's model and data, the physics step and its limits
+  vpJointVelocityLoop loop;                // the drive's velocity loop of the velocity modes
   unsigned int n;
-  std::vector<int> qpos_adr, dof_adr;
   vpControlMode mode;
-  vpFrictionMode friction_mode;
   unsigned long long sampling_steps = 0; // physics steps of the sampling time
-  double kv, lambda_cam;
-  vpLimitStatus status;
-
-  Eigen::VectorXd q, dq, tau_cmd, tau_applied, tau_stop, dq_des, dq_ref, Fv, Fc, tau_max, dq_max, q_min, q_max;
-  // Scratch of the limit enforcement, allocated once (fixed capacity, so that the step never allocates): predicted
-  // end-of-step velocity, its bounds, the velocity response W = dt (M + dt D)^-1 to a generalized force, computed
-  // column by column for the joints that need it, and the small complementarity problem on those joints.
-  static const int max_joints = 16;
-  typedef Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, max_joints, max_joints> SmallMatrix;
-  typedef Eigen::Matrix<double, Eigen::Dynamic, 1, 0, max_joints, 1> SmallVector;
-  Eigen::VectorXd v_next, v_new, v_lo, v_hi, qacc, q_before, lambda_stop, unit_force, force_nv, response_nv;
-  SmallMatrix M_full, A_damped, W, Wss;
-  SmallVector rhs_s, lambda_s;
-  Eigen::LDLT<SmallMatrix> A_ldlt, Wss_ldlt;
-  bool implicit_damping = false;
-  std::vector<int> bound;
-  std::vector<unsigned int> active;
-  std::vector<bool> W_known;
-  // Scratch of the velocity loop: its joint acceleration and the torque that gives it.
-  Eigen::VectorXd ddq_loop, tau_loop;
-  Eigen::Matrix<mjtNum, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> M_rowmajor;
-  vpArmModel::Vector6 v_cam_des;
+  Eigen::VectorXd tau_cmd;
   vpHomogeneousMatrix eMc;
   vpVelocityTwistMatrix cVe_, eVc_;
   vpColVector q_last_displacement;
