@@ -13,8 +13,8 @@
 
 namespace gen3_paper
 {
-const std::string arm_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
-const char *const camera_site = "camera_color_optical";
+const std::string arm_file = vpArmDescription::gen3().model_file;
+const char *const camera_site = vpArmDescription::gen3CameraSite();
 
 // Table I: the object, the camera start and the desired camera pose.
 inline vpHomogeneousMatrix bMo()
@@ -35,13 +35,13 @@ inline vpHomogeneousMatrix bMcd()
 // measure the clamp, not the law.
 inline vpColVector hardSpeedLimits()
 {
-  return vpMujocoArmModel(arm_file, camera_site).getNumeric("sovs_velocity_limit_hard");
+  return vpMujocoArmModel(arm_file, camera_site).getNumeric(vpArmDescription::gen3().hard_velocity_limits);
 }
 
 // The model file's "home" keyframe, where inverse kinematics starts.
 inline vpColVector ikGuess()
 {
-  return vpMujocoArmModel(arm_file, camera_site).getKeyframe("home");
+  return vpMujocoArmModel(arm_file, camera_site).getKeyframe(vpArmDescription::gen3().home_keyframe);
 }
 } // namespace gen3_paper
 

@@ -82,11 +82,10 @@ vpHomogeneousMatrix get_fMc(vpRobot &robot)
 // The Gen3 behind its velocity controller at the Table II start, each setVelocity() advancing one servo period.
 std::unique_ptr<vpSimulatorMujocoArm> makeGen3()
 {
-  std::unique_ptr<vpSimulatorMujocoArm> arm(
-      new vpSimulatorMujocoArm(std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml", "camera_color_optical"));
+  std::unique_ptr<vpSimulatorMujocoArm> arm(new vpSimulatorMujocoArm(vpArmDescription::gen3()));
   arm->setTimeStep(physicsPeriod);
-  arm->setVelocityLimits(arm->getModel().getNumeric("sovs_velocity_limit_hard"));
-  arm->setCameraPose(bMc0, arm->getModel().getKeyframe("home"));
+  arm->setVelocityLimits(arm->getModel().getNumeric(vpArmDescription::gen3().hard_velocity_limits));
+  arm->setCameraPose(bMc0, arm->getModel().getKeyframe(vpArmDescription::gen3().home_keyframe));
   arm->setSamplingTime(servoPeriod);
   return arm;
 }

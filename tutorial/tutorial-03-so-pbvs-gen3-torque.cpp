@@ -17,14 +17,14 @@
 int main()
 {
   try {
-    const std::string gen3 = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
-    vpSimulatorMujocoArm robot(gen3, "camera_color_optical"); // the plant, stepped at 1 kHz
-    vpMujocoArmModel model(gen3, "camera_color_optical");     // the controller's model of it
+    const vpArmDescription gen3 = vpArmDescription::gen3(); // model file, camera site, home posture
+    vpSimulatorMujocoArm robot(gen3);                       // the plant, stepped at 1 kHz
+    vpMujocoArmModel model(gen3);                           // the controller's model of it
     vpComputedTorque torque(model);
 
     // Table I: camera start and goal in the base frame; inverse kinematics starts from the model's home posture.
     const vpHomogeneousMatrix bMc0 = vpPaperScene::tableI_bMc0(), bMcd = vpPaperScene::tableI_bMcd();
-    robot.setCameraPose(bMc0, model.getKeyframe("home"));
+    robot.setCameraPose(bMc0, model.getKeyframe(gen3.home_keyframe));
 
     vpFeatureTranslationSecondOrder t(vpFeatureTranslationSecondOrder::cdMc);
     vpFeatureQuaternion q(vpFeatureQuaternion::cdRc);

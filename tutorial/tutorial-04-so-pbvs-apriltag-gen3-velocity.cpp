@@ -16,8 +16,10 @@
 int main()
 {
   try {
-    vpSimulatorMujocoArm robot(std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml", "camera_color_optical");
-    robot.setCameraPose(vpPaperScene::tableII_bMc0(), robot.getModel().getKeyframe("home")); // Table II start
+    const vpArmDescription gen3 = vpArmDescription::gen3();
+    vpSimulatorMujocoArm robot(gen3);
+    robot.setCameraPose(vpPaperScene::tableII_bMc0(),
+                        robot.getModel().getKeyframe(gen3.home_keyframe)); // Table II start
 
     // The tag on the table; its rendered frame has z into the marker face, hence the half turn about x.
     const vpHomogeneousMatrix bMo = vpPaperScene::tableII_bMo() * vpHomogeneousMatrix(0, 0, 0, M_PI, 0, 0);

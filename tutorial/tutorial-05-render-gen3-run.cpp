@@ -18,12 +18,12 @@
 int main()
 {
   try {
-    const std::string gen3 = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
-    vpSimulatorMujocoArm robot(gen3, "camera_color_optical");
-    vpMujocoArmModel model(gen3, "camera_color_optical");
+    const vpArmDescription gen3 = vpArmDescription::gen3(); // model file, camera site, home posture
+    vpSimulatorMujocoArm robot(gen3);
+    vpMujocoArmModel model(gen3);
     vpComputedTorque torque(model);
     const vpHomogeneousMatrix bMc0 = vpPaperScene::tableI_bMc0(), bMcd = vpPaperScene::tableI_bMcd(); // Table I
-    robot.setCameraPose(bMc0, model.getKeyframe("home"));
+    robot.setCameraPose(bMc0, model.getKeyframe(gen3.home_keyframe));
 
     vpFeatureTranslationSecondOrder t(vpFeatureTranslationSecondOrder::cdMc);
     vpFeatureQuaternion q(vpFeatureQuaternion::cdRc);
@@ -33,7 +33,7 @@ int main()
     task.setGains(11.56, 6.8);
 
     // A fixed viewpoint from behind the robot that sees the arm at the start and at the goal.
-    vpMujocoArmRenderer renderer(gen3, 640, 540);
+    vpMujocoArmRenderer renderer(gen3.model_file, 640, 540);
     const vpColVector q_goal = model.inverseKinematics(bMcd, robot.getJointPositions());
     renderer.fitViewpoint({robot.getJointPositions(), q_goal}, {vpTranslationVector(0., 0., 0.)}, vpMath::rad(300),
                           vpMath::rad(-18));

@@ -49,7 +49,7 @@ const vpHomogeneousMatrix bMcd = vpPaperScene::tableII_bMcd();
 
 struct Options {
   std::string source = "sim", robot = "gen3-sim", intrinsics, camera_name = "Camera", law = "SO-Lv", feature = "L1";
-  std::string csv = "servo-pbvs-apriltag.csv", model = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
+  std::string csv = "servo-pbvs-apriltag.csv", model = vpArmDescription::gen3().model_file;
   double tag_size = 0.025; // in [m]: black border; the Table II start keeps a 0.025 m tag in view
   int tag_id = 0;
   double kp = -1., kd = -1.; // negative: the paper's gains
@@ -197,11 +197,11 @@ vpHomogeneousMatrix get_fMc(vpRobot &robot)
 std::unique_ptr<vpRobot> makeSimulatedRobot(const Options &o)
 {
   if (o.robot == "gen3-sim") {
-    std::unique_ptr<vpSimulatorMujocoArm> arm(new vpSimulatorMujocoArm(o.model, "camera_color_optical"));
+    std::unique_ptr<vpSimulatorMujocoArm> arm(new vpSimulatorMujocoArm(o.model, vpArmDescription::gen3CameraSite()));
     // The Gen3's hard joint speed limits, which the arm's velocity controller keeps by scaling a command beyond them
     // along its own direction (the limits-aware mapping at velocity level); the steps it scaled are reported.
-    arm->setVelocityLimits(arm->getModel().getNumeric("sovs_velocity_limit_hard"));
-    arm->setCameraPose(bMc0, arm->getModel().getKeyframe("home"));
+    arm->setVelocityLimits(arm->getModel().getNumeric(vpArmDescription::gen3().hard_velocity_limits));
+    arm->setCameraPose(bMc0, arm->getModel().getKeyframe(vpArmDescription::gen3().home_keyframe));
     arm->setSamplingTime(1. / o.rate);
     return std::unique_ptr<vpRobot>(arm.release());
   }

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The option parser on its own, so that test/fuzz can drive it.
 add_library(sovs-experiments-options STATIC options.cpp study.cpp)
-target_link_libraries(sovs-experiments-options PUBLIC visp_core)
+target_link_libraries(sovs-experiments-options PUBLIC visp_core visp_robot_mujoco)
 target_compile_definitions(sovs-experiments-options PRIVATE SOVS_DATA_DIR="${SOVS_DATA_DIR}")
 target_compile_options(sovs-experiments-options PRIVATE -Wall -Wextra)
 

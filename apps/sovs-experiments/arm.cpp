@@ -23,7 +23,7 @@ void applyVelocityLimits(vpSimulatorMujocoArm &plant, const Options &opt)
   if (opt.velocity_limits == "nominal")
     return;
   if (opt.velocity_limits == "hard") {
-    plant.setVelocityLimits(plant.getModel().getNumeric("sovs_velocity_limit_hard"));
+    plant.setVelocityLimits(plant.getModel().getNumeric(vpArmDescription::gen3().hard_velocity_limits));
     return;
   }
   plant.setVelocityLimits(vpColVector(plant.nq(), 1e6));
@@ -33,7 +33,7 @@ vpColVector placeArm(vpSimulatorMujocoArm &plant, const Scene &scene, const Opti
 {
   vpMujocoArmModel::IkParameters params;
   params.candidates = opt.ik_candidates;
-  return plant.setCameraPose(scene.bMc0, plant.getModel().getKeyframe("home"), params);
+  return plant.setCameraPose(scene.bMc0, plant.getModel().getKeyframe(vpArmDescription::gen3().home_keyframe), params);
 }
 
 void configureNullSpace(vpComputedTorque &ct, const vpMujocoArmModel &model, const Options &opt)

@@ -12,6 +12,7 @@
 #include <benchmark/benchmark.h>
 
 #include <visp3/core/vpIoTools.h>
+#include <visp3/robot_mujoco/vpArmDescription.h>
 
 #include "childProcess.h"
 #include "video.h"
@@ -43,7 +44,7 @@ void composeFrames(benchmark::State &state, const std::string &scenario, const s
   }
   const study::RunLog log(csv);
   study::VideoOptions options;
-  options.model_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
+  options.model_file = vpArmDescription::gen3().model_file;
   study::FrameComposer composer(scenario, log, options);
   vpImage<vpRGBa> F;
   unsigned int k = 0;

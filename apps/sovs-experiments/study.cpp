@@ -7,6 +7,7 @@
 
 #include <visp3/core/vpException.h>
 #include <visp3/core/vpIoTools.h>
+#include <visp3/robot_mujoco/vpArmDescription.h>
 
 namespace study
 {
@@ -14,10 +15,10 @@ std::string defaultModelFile(const char *argv0)
 {
   const std::string exe_dir = vpIoTools::getParent(vpIoTools::getAbsolutePathname(argv0));
   for (const std::string &candidate :
-       {exe_dir + "/../share/sovs/kinova_gen3.xml", std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml"})
+       {exe_dir + "/../share/sovs/" + vpArmDescription::gen3ModelName(), vpArmDescription::gen3().model_file})
     if (vpIoTools::checkFilename(candidate))
       return candidate;
-  return std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
+  return vpArmDescription::gen3().model_file;
 }
 
 const char *name(Controller c)

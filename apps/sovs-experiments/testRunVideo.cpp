@@ -20,6 +20,7 @@
 #include <gtest/gtest.h>
 
 #include <visp3/core/vpException.h>
+#include <visp3/robot_mujoco/vpArmDescription.h>
 #include <visp3/core/vpIoTools.h>
 #include <visp3/io/vpImageIo.h>
 
@@ -201,7 +202,7 @@ TEST_F(RunVideo, OneFrameAsAnImage)
 {
   const study::RunLog log(csv);
   study::VideoOptions options;
-  options.model_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
+  options.model_file = vpArmDescription::gen3().model_file;
   study::FrameComposer composer("fixed-L1", log, options);
   EXPECT_EQ(composer.frames(), 101u);
   EXPECT_EQ(composer.frameAt(1.0), 25u);
@@ -237,7 +238,7 @@ TEST_F(RunVideo, ClearErrors)
   vpIoTools::remove(dir);
   vpIoTools::makeDirectory(dir);
   study::VideoOptions options;
-  options.model_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
+  options.model_file = vpArmDescription::gen3().model_file;
   const std::string good = csv;
   const study::RunLog full(good);
 
@@ -308,7 +309,7 @@ TEST_F(RunVideo, AnFfmpegThatMisbehavesIsAnError)
   vpIoTools::remove(dir);
   vpIoTools::makeDirectory(dir);
   study::VideoOptions options;
-  options.model_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
+  options.model_file = vpArmDescription::gen3().model_file;
   {
     // Its own words come back with its exit status.
     FakeFfmpeg fake(dir + "/bin-fails", "cat > /dev/null; echo 'Unknown encoder libx264' >&2; exit 3");
@@ -344,7 +345,7 @@ TEST_F(RunVideo, BadInputIsRefusedWithTheFileLineAndColumn)
   vpIoTools::remove(dir);
   vpIoTools::makeDirectory(dir);
   study::VideoOptions options;
-  options.model_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
+  options.model_file = vpArmDescription::gen3().model_file;
 
   // Not finite where the video reads: refused with the line and the column. Elsewhere it does not matter.
   std::ifstream in(csv);

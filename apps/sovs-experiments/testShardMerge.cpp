@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <visp3/core/vpException.h>
+#include <visp3/robot_mujoco/vpArmDescription.h>
 
 #include "manifest.h"
 #include "merge.h"
@@ -27,7 +28,7 @@ namespace fs = std::filesystem;
 namespace
 {
 const std::string work = SOVS_TEST_DIR;
-const std::string model = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
+const std::string model = vpArmDescription::gen3().model_file;
 // Three runs (FO, FOFF and SO on fixed-L1) for each of two gains.
 const std::vector<std::string> study_args = {"--scenario", "fixed-L1",   "--edot", "Lv",      "--noise",
                                              "0",          "--duration", "2",      "--sweep", "so-kp=4,8"};

@@ -30,7 +30,7 @@ namespace study
 {
 namespace
 {
-const char *camera_site = "camera_color_optical";
+const char *camera_site = vpArmDescription::gen3CameraSite();
 
 unsigned int stepsPer(double slow_rate, const char *slow, double fast_rate, const char *fast)
 {

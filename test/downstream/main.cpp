@@ -104,8 +104,8 @@ int main()
 
   // The installed model file, found from the package's data folder.
   static_assert(std::is_base_of<vpRobot, vpSimulatorMujocoArm>::value, "vpSimulatorMujocoArm must be a vpRobot");
-  vpSimulatorMujocoArm arm(std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml", "camera_color_optical");
-  arm.setPosition(vpRobot::JOINT_STATE, arm.getModel().getKeyframe("home"));
+  vpSimulatorMujocoArm arm(vpArmDescription::gen3());
+  arm.setPosition(vpRobot::JOINT_STATE, arm.getModel().getKeyframe(vpArmDescription::gen3().home_keyframe));
   vpRobot &robot = arm;
   arm.setSamplingTime(0.1);
   vpColVector v(6, 0.);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <visp3/core/vpException.h>
+#include <visp3/robot_mujoco/vpArmDescription.h>
 
 #include "../../apps/sovs-experiments/options.h"
 #include "fuzzInput.h"
@@ -60,8 +61,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     argv.push_back(a.c_str());
 
   try {
-    const study::CommandLine c = study::parseCommandLine(static_cast<int>(argv.size()), argv.data(),
-                                                         std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml");
+    const study::CommandLine c =
+        study::parseCommandLine(static_cast<int>(argv.size()), argv.data(), vpArmDescription::gen3().model_file);
     if (c.help)
       return 0;
     requireUsable(c);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include <visp3/core/vpException.h>
+#include <visp3/robot_mujoco/vpArmDescription.h>
 
 #include "../../apps/sovs-experiments/manifest.h"
 #include "../../apps/sovs-experiments/merge.h"
@@ -120,7 +121,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
   cl.options.plots = false;
   cl.options.quiet = true;
   try {
-    const size_t n = study::mergeShards(cl, std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml");
+    const size_t n = study::mergeShards(cl, vpArmDescription::gen3().model_file);
     if (n == 0)
       fuzzDefect("merged a study of no run");
     if (readAll(out / "metrics.csv") != readAll(shard / "metrics.csv"))

@@ -13,6 +13,7 @@
 
 #include <visp3/core/vpIoTools.h>
 #include <visp3/core/vpMath.h>
+#include <visp3/robot_mujoco/vpArmDescription.h>
 #include <visp3/tag_pose/vpTagPoseEstimator.h>
 #include <visp3/vision_sim/vpSimulatedTagCamera.h>
 
@@ -373,7 +374,7 @@ std::string shardFolder(std::vector<std::string> args, const std::function<std::
   std::vector<const char *> argv;
   for (const std::string &a : args)
     argv.push_back(a.c_str());
-  const std::string model = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
+  const std::string model = vpArmDescription::gen3().model_file;
   const study::CommandLine cl = study::parseCommandLine(static_cast<int>(argv.size()), argv.data(), model);
   const study::Plan plan = study::makePlan(cl);
   study::ShardManifest m;

@@ -36,10 +36,10 @@ void BM_VisionLoopGen3(benchmark::State &state)
   const vpHomogeneousMatrix bMcd = vpPaperScene::tableII_bMcd();
   const vpHomogeneousMatrix oMtag(0., 0., 0., M_PI, 0., 0.); // paper marker z out of the face, rendered tag z in
 
-  vpSimulatorMujocoArm arm(std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml", "camera_color_optical");
+  vpSimulatorMujocoArm arm(vpArmDescription::gen3());
   arm.setTimeStep(servoPeriod / physicsPerFrame);
-  arm.setVelocityLimits(arm.getModel().getNumeric("sovs_velocity_limit_hard"));
-  const vpColVector q_guess = arm.getModel().getKeyframe("home");
+  arm.setVelocityLimits(arm.getModel().getNumeric(vpArmDescription::gen3().hard_velocity_limits));
+  const vpColVector q_guess = arm.getModel().getKeyframe(vpArmDescription::gen3().home_keyframe);
   vpSimulatedTagCamera camera(vpSimulatedTagCamera::getGen3ColorCamera720p(), vpSimulatedTagCamera::gen3Width,
                               vpSimulatedTagCamera::gen3Height, tagSize);
   vpImage<unsigned char> I;
