@@ -222,6 +222,15 @@ double logDetJJt(vpMujocoArmModel &model, const Eigen::VectorXd &q)
   const Eigen::Matrix<double, 6, 6> A = J * J.transpose();
   return std::log(A.determinant());
 }
+
+// The Gen3's model and a computed-torque controller over it, with the state and torque of a test.
+class ComputedTorqueOnGen3 : public ::testing::Test
+{
+protected:
+  vpMujocoArmModel model{arm_file, camera_site};
+  vpComputedTorque ct{model};
+  Eigen::VectorXd q, dq, tau;
+};
 } // namespace
 
 // The analytic manipulability gradient (Lie brackets of the camera-frame Jacobian columns) against five-point finite
@@ -229,15 +238,12 @@ double logDetJJt(vpMujocoArmModel &model, const Eigen::VectorXd &q)
 // (gradients up to ~90 per rad): with h = 1e-4 the truncation (~h^4 |f^(5)|) and the rounding (~eps |f| / h) stay
 // below 2e-8 relative to the state's largest gradient component (measured: 1.6e-8); the tolerance is 1e-7 of
 // (1 + that component). A wrong bracket sign or index gives errors of the order of the gradient itself.
-TEST(vpComputedTorque, ManipulabilityGradientMatchesFiniteDifferences)
+TEST_F(ComputedTorqueOnGen3, ManipulabilityGradientMatchesFiniteDifferences)
 {
-  vpMujocoArmModel model(arm_file, camera_site);
-  vpComputedTorque ct(model);
   ct.setManipulabilityGain(1.0);
   ct.setDamping(0.0);
   std::mt19937 rng(11);
   double worst = 0.0;
-  Eigen::VectorXd q, dq, tau;
   for (int k = 0; k < n_states; ++k) {
     drawState(model, rng, q, dq);
     ct.compute(q, dq, vpArmModel::Vector6::Zero(), tau);
@@ -260,14 +266,11 @@ TEST(vpComputedTorque, ManipulabilityGradientMatchesFiniteDifferences)
 
 // The null-space objectives move the self-motion only: the camera acceleration is the commanded one whatever the
 // gains, and the manipulability term does increase log det(J J^T) along the joint acceleration it adds.
-TEST(vpComputedTorque, NullSpaceObjectivesKeepTheCameraAndClimbTheManipulability)
+TEST_F(ComputedTorqueOnGen3, NullSpaceObjectivesKeepTheCameraAndClimbTheManipulability)
 {
-  vpMujocoArmModel model(arm_file, camera_site);
-  vpComputedTorque ct(model);
   ct.setDamping(0.0);
   ct.setNullSpaceDamping(0.0);
   std::mt19937 rng(5);
-  Eigen::VectorXd q, dq, tau;
   drawState(model, rng, q, dq);
   vpArmModel::Vector6 a;
   a << 0.1, -0.2, 0.05, 0.3, 0.0, -0.1;
