@@ -10,6 +10,8 @@
 
 #include "vpMujocoErrorHandler.h"
 
+//! \cond INTERNAL (vpMujocoArmPlant is internal to robot_mujoco: its header is not documented)
+
 namespace
 {
 // MuJoCo resets a simulation whose state holds a value it calls bad (mju_isBad: not finite or beyond mjMAXVAL); the
@@ -338,3 +340,4 @@ void vpMujocoArmPlant::step(const Eigen::VectorXd &tau_cmd)
   status_.joint_limit_steps += status_.joint_limit_active ? 1 : 0;
   readState();
 }
+//! \endcond

@@ -14,7 +14,9 @@
 // without including MuJoCo.
 struct mjModel_;
 struct mjData_;
+//! MuJoCo's compiled model (mujoco/mjmodel.h).
 typedef struct mjModel_ mjModel;
+//! MuJoCo's simulation state (mujoco/mjdata.h).
 typedef struct mjData_ mjData;
 
 //! Frees an mjModel with mj_deleteModel().
