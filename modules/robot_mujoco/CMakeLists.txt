@@ -14,6 +14,8 @@ if(COMMAND vp_add_module)
   vp_set_module_sources(HEADERS ${headers} SOURCES ${sources})
   vp_module_include_directories(${EIGEN3_INCLUDE_DIR})
   vp_create_module(mujoco::mujoco)
+  # sovs::dataPath()'s default.
+  target_compile_definitions(visp_robot_mujoco PRIVATE SOVS_DATA_DIR="${SOVS_CONTRIB_DATA_DIR}")
   sovs_contrib_add_tests()
   return()
 endif()
@@ -23,5 +25,7 @@ find_package(mujoco REQUIRED)
 file(GLOB_RECURSE ROBOT_MUJOCO_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 sovs_add_module(robot_mujoco SOURCES ${ROBOT_MUJOCO_SOURCES} DEPENDS visp_sovs visp_core visp_robot mujoco::mujoco
                                                                     Eigen3::Eigen)
+# sovs::dataPath()'s default.
+target_compile_definitions(visp_robot_mujoco PRIVATE SOVS_DATA_DIR="${SOVS_DATA_DIR}")
 sovs_add_module_tests(robot_mujoco LIBS visp_robot_mujoco)
 sovs_add_module_benchmarks(LIBS visp_robot_mujoco)

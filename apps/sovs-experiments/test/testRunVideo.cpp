@@ -20,6 +20,7 @@
 #include <gtest/gtest.h>
 
 #include <visp3/core/vpException.h>
+#include <visp3/robot_mujoco/vpArmDescription.h>
 #include <visp3/core/vpIoTools.h>
 #include <visp3/io/vpImageIo.h>
 
@@ -183,7 +184,7 @@ protected:
     // SO-PBVS from Table I: t_conv 1.7 s; at 4 s the error is 1e-5 of its start (critically damped, kp 11.56).
     makeRun("fixed-L1", {"--duration", "4"}, work + "/fixed");
   }
-  RunVideo() { options.model_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml"; }
+  RunVideo() { options.model_file = vpArmDescription::gen3().model_file; }
   // An empty folder of the test's.
   static std::string freshDir(const std::string &name)
   {

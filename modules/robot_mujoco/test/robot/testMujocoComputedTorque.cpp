@@ -12,6 +12,8 @@
 #include <Eigen/SVD>
 #include <gtest/gtest.h>
 
+#include <mujoco/mujoco.h>
+
 #include <visp3/core/vpException.h>
 #include <visp3/core/vpThetaUVector.h>
 #include <visp3/robot_mujoco/vpMujocoArmModel.h>
@@ -22,8 +24,8 @@
 
 namespace
 {
-const std::string arm_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
-const char *camera_site = "camera_color_optical";
+const std::string arm_file = vpArmDescription::gen3().model_file;
+const char *camera_site = vpArmDescription::gen3CameraSite();
 const int n_states = 60;
 
 void drawState(const vpMujocoArmModel &model, std::mt19937 &rng, Eigen::VectorXd &q, Eigen::VectorXd &dq)
@@ -82,7 +84,8 @@ TEST(vpComputedTorque, IdealModelRealisesTheCommandedAcceleration)
   plant.setTorqueLimits(vpColVector(7, 1e6));
   vpComputedTorque ct(model);
   ct.setDamping(0.0);
-  mjData *d_inv = mj_makeData(plant.getMjModel());
+  const vpMujocoDataPtr d_owner(mj_makeData(plant.getMjModel()));
+  mjData *d_inv = d_owner.get();
 
   std::mt19937 rng(2024);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -135,7 +138,6 @@ TEST(vpComputedTorque, IdealModelRealisesTheCommandedAcceleration)
   std::cout << "CT: worst |a_plant - a| = " << worst_a << " (model drift), " << worst_fd
             << " (finite differences); worst |tau - mj_inverse| = " << worst_tau << " N·m over " << checked << " states"
             << std::endl;
-  mj_deleteData(d_inv);
 }
 
 // The null-space term damps the self-motion without touching the camera: with a = drift-compensated zero, the
@@ -167,21 +169,13 @@ TEST(vpComputedTorque, BadInputsThrow)
   vpComputedTorque ct(model);
   Eigen::VectorXd tau;
   vpArmModel::Vector6 a = vpArmModel::Vector6::Zero();
-  try {
-    ct.compute(Eigen::VectorXd::Zero(5), Eigen::VectorXd::Zero(7), a, tau);
-    FAIL() << "a wrong size must throw";
-  } catch (const vpException &e) {
-    EXPECT_EQ(e.getCode(), vpException::dimensionError);
-    EXPECT_NE(std::string(e.getMessage()).find("size 5"), std::string::npos) << e.getMessage();
-  }
+  EXPECT_TRUE(sovs_test::throwsWith<vpException>(
+      [&] { ct.compute(Eigen::VectorXd::Zero(5), Eigen::VectorXd::Zero(7), a, tau); }, vpException::dimensionError,
+      {"size 5"}));
   a(4) = std::numeric_limits<double>::infinity();
-  try {
-    ct.compute(Eigen::VectorXd::Zero(7), Eigen::VectorXd::Zero(7), a, tau);
-    FAIL() << "a non-finite acceleration must throw";
-  } catch (const vpException &e) {
-    EXPECT_EQ(e.getCode(), vpException::badValue);
-    EXPECT_NE(std::string(e.getMessage()).find("a[4] = inf"), std::string::npos) << e.getMessage();
-  }
+  EXPECT_TRUE(sovs_test::throwsWith<vpException>(
+      [&] { ct.compute(Eigen::VectorXd::Zero(7), Eigen::VectorXd::Zero(7), a, tau); }, vpException::badValue,
+      {"a[4] = inf"}));
   EXPECT_THROW(ct.compute(vpColVector(7), vpColVector(7), vpColVector(5)), vpException);
   EXPECT_THROW(ct.setDamping(-1.0), vpException);
   EXPECT_THROW(ct.setNullSpaceDamping(std::nan("")), vpException);
@@ -223,6 +217,15 @@ double logDetJJt(vpMujocoArmModel &model, const Eigen::VectorXd &q)
   const Eigen::Matrix<double, 6, 6> A = J * J.transpose();
   return std::log(A.determinant());
 }
+
+// The Gen3's model and a computed-torque controller over it, with the state and torque of a test.
+class ComputedTorqueOnGen3 : public ::testing::Test
+{
+protected:
+  vpMujocoArmModel model{arm_file, camera_site};
+  vpComputedTorque ct{model};
+  Eigen::VectorXd q, dq, tau;
+};
 } // namespace
 
 // The analytic manipulability gradient (Lie brackets of the camera-frame Jacobian columns) against five-point finite
@@ -230,15 +233,12 @@ double logDetJJt(vpMujocoArmModel &model, const Eigen::VectorXd &q)
 // (gradients up to ~90 per rad): with h = 1e-4 the truncation (~h^4 |f^(5)|) and the rounding (~eps |f| / h) stay
 // below 2e-8 relative to the state's largest gradient component (measured: 1.6e-8); the tolerance is 1e-7 of
 // (1 + that component). A wrong bracket sign or index gives errors of the order of the gradient itself.
-TEST(vpComputedTorque, ManipulabilityGradientMatchesFiniteDifferences)
+TEST_F(ComputedTorqueOnGen3, ManipulabilityGradientMatchesFiniteDifferences)
 {
-  vpMujocoArmModel model(arm_file, camera_site);
-  vpComputedTorque ct(model);
   ct.setManipulabilityGain(1.0);
   ct.setDamping(0.0);
   std::mt19937 rng(11);
   double worst = 0.0;
-  Eigen::VectorXd q, dq, tau;
   for (int k = 0; k < n_states; ++k) {
     drawState(model, rng, q, dq);
     ct.compute(q, dq, vpArmModel::Vector6::Zero(), tau);
@@ -261,14 +261,11 @@ TEST(vpComputedTorque, ManipulabilityGradientMatchesFiniteDifferences)
 
 // The null-space objectives move the self-motion only: the camera acceleration is the commanded one whatever the
 // gains, and the manipulability term does increase log det(J J^T) along the joint acceleration it adds.
-TEST(vpComputedTorque, NullSpaceObjectivesKeepTheCameraAndClimbTheManipulability)
+TEST_F(ComputedTorqueOnGen3, NullSpaceObjectivesKeepTheCameraAndClimbTheManipulability)
 {
-  vpMujocoArmModel model(arm_file, camera_site);
-  vpComputedTorque ct(model);
   ct.setDamping(0.0);
   ct.setNullSpaceDamping(0.0);
   std::mt19937 rng(5);
-  Eigen::VectorXd q, dq, tau;
   drawState(model, rng, q, dq);
   vpArmModel::Vector6 a;
   a << 0.1, -0.2, 0.05, 0.3, 0.0, -0.1;
@@ -291,7 +288,8 @@ TEST(vpComputedTorque, LimitsAwareMappingScalesOnlyNearTheLimits)
 {
   vpMujocoArmModel model(arm_file, camera_site);
   vpComputedTorque ct(model);
-  const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(model.getKeyframe("home").data, 7);
+  const Eigen::VectorXd q =
+      Eigen::Map<const Eigen::VectorXd>(model.getKeyframe(vpArmDescription::gen3().home_keyframe).data, 7);
   const Eigen::VectorXd dq = Eigen::VectorXd::Constant(7, 0.5);
   const Eigen::VectorXd dq_max = Eigen::VectorXd::Constant(7, 1.0), tau_max = Eigen::VectorXd::Constant(7, 40.0);
   const double dt = 1e-3;
@@ -368,32 +366,17 @@ TEST(vpComputedTorque, WrongModelOutputsThrow)
   Eigen::VectorXd tau;
   ct.compute(z, z, vpArmModel::Vector6::Zero(), tau);
   arm.M = Eigen::MatrixXd::Identity(5, 5);
-  try {
-    ct.compute(z, z, vpArmModel::Vector6::Zero(), tau);
-    FAIL() << "a 5 x 5 M for 7 joints must throw";
-  } catch (const vpException &e) {
-    EXPECT_EQ(e.getCode(), vpException::dimensionError);
-    EXPECT_NE(std::string(e.getMessage()).find("M 5 x 5"), std::string::npos) << e.getMessage();
-  }
+  EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { ct.compute(z, z, vpArmModel::Vector6::Zero(), tau); },
+                                                 vpException::dimensionError, {"M 5 x 5"}));
   arm.M = Eigen::MatrixXd::Identity(7, 7);
   arm.M(2, 3) = std::nan("");
-  try {
-    ct.compute(z, z, vpArmModel::Vector6::Zero(), tau);
-    FAIL() << "a NaN in M must throw";
-  } catch (const vpException &e) {
-    EXPECT_EQ(e.getCode(), vpException::fatalError);
-    EXPECT_NE(std::string(e.getMessage()).find("model M(2, 3) = nan"), std::string::npos) << e.getMessage();
-  }
+  EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { ct.compute(z, z, vpArmModel::Vector6::Zero(), tau); },
+                                                 vpException::fatalError, {"model M(2, 3) = nan"}));
   arm.M = Eigen::MatrixXd::Identity(7, 7);
   arm.h(1) = 1e308;
   arm.f(1) = 1e308;
-  try {
-    ct.compute(z, z, vpArmModel::Vector6::Zero(), tau);
-    FAIL() << "an overflowing torque must throw";
-  } catch (const vpException &e) {
-    EXPECT_EQ(e.getCode(), vpException::fatalError);
-    EXPECT_NE(std::string(e.getMessage()).find("tau[1] = inf"), std::string::npos) << e.getMessage();
-  }
+  EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { ct.compute(z, z, vpArmModel::Vector6::Zero(), tau); },
+                                                 vpException::fatalError, {"tau[1] = inf"}));
 }
 
 // The Gen3 model at dq = 1e200 rad/s: the Coriolis terms overflow; the call throws instead of returning inf.
@@ -407,9 +390,9 @@ TEST(vpComputedTorque, HugeJointVelocityThrows)
       vpException);
 }
 
-// A finite acceleration so large (1e308) that the torque overflows is refused (fatalError naming tau), and leaves the caller's
-// torque and every getter as they were: the next call then gives exactly what an untouched twin gives. Both the plain
-// and the limits-aware mappings, whose scaled-step counter must not count the refused call.
+// A finite acceleration so large (1e308) that the torque overflows is refused (fatalError naming tau), and leaves the
+// caller's torque and every getter as they were: the next call then gives exactly what an untouched twin gives. Both
+// the plain and the limits-aware mappings, whose scaled-step counter must not count the refused call.
 TEST(vpComputedTorque, OverflowingTorqueLeavesTheControllerUnchanged)
 {
   std::mt19937 rng(90);
