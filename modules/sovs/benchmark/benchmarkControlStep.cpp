@@ -3,9 +3,14 @@
 // (vpFeatureTranslation + vpFeatureThetaU through vpServo::computeControlLaw()) runs beside the second-order laws, in
 // the same binary, on the same poses. Each benchmark also reports the worst step seen. The L_s^2 step is timed with
 // each e-dot estimator that needs more than L v: the desired camera motion (FROM_MOTION, its twist and acceleration
-// given at each step) and the observer, with and without vpPoseFilter in front.
+// given at each step) and the observer, with and without vpPoseFilter in front. At the end it prints each step's time
+// over ViSP's FO-PBVS step, from the fastest repetition of each (run with --benchmark_repetitions=5 on a busy
+// machine).
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <map>
+#include <string>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -49,25 +54,34 @@ template <typename Step> void timeSteps(benchmark::State &state, Step step)
   state.counters["worst_us"] = worst;
 }
 
-void BM_ViSP_FO_PBVS(benchmark::State &state)
+// Times a PBVS step on the cycle of poses: the translation and rotation features built from c*Mc, then law().
+template <typename Translation, typename Rotation, typename Law>
+void timePBVS(benchmark::State &state, Translation &t, Rotation &r, Law law)
 {
   const std::vector<vpHomogeneousMatrix> M = poses();
+  size_t k = 0;
+  timeSteps(state, [&] {
+    const vpHomogeneousMatrix &cdMc = M[k++ % M.size()];
+    t.buildFrom(cdMc);
+    r.buildFrom(cdMc);
+    law();
+  });
+}
+
+void BM_ViSP_FO_PBVS(benchmark::State &state)
+{
   vpFeatureTranslation t(vpFeatureTranslation::cdMc);
   vpFeatureThetaU tu(vpFeatureThetaU::cdRc);
-  t.buildFrom(M[0]);
-  tu.buildFrom(M[0]);
+  t.buildFrom(poses()[0]);
+  tu.buildFrom(poses()[0]);
   vpServo task;
   task.setServo(vpServo::EYEINHAND_CAMERA);
   task.setInteractionMatrixType(vpServo::CURRENT);
   task.setLambda(2.35);
   task.addFeature(t);
   task.addFeature(tu);
-  size_t k = 0;
   vpColVector v;
-  timeSteps(state, [&] {
-    const vpHomogeneousMatrix &cdMc = M[k++ % M.size()];
-    t.buildFrom(cdMc);
-    tu.buildFrom(cdMc);
+  timePBVS(state, t, tu, [&] {
     v = task.computeControlLaw();
     benchmark::DoNotOptimize(v.data);
   });
@@ -75,11 +89,10 @@ void BM_ViSP_FO_PBVS(benchmark::State &state)
 
 void BM_SO_PBVS_L1(benchmark::State &state)
 {
-  const std::vector<vpHomogeneousMatrix> M = poses();
   vpFeatureTranslationSecondOrder t(vpFeatureTranslationSecondOrder::cdMc);
   vpFeatureQuaternion q(vpFeatureQuaternion::cdRc);
-  t.buildFrom(M[0]);
-  q.buildFrom(M[0]);
+  t.buildFrom(poses()[0]);
+  q.buildFrom(poses()[0]);
   vpServoSecondOrder task;
   task.addFeature(t);
   task.addFeature(q);
@@ -87,11 +100,7 @@ void BM_SO_PBVS_L1(benchmark::State &state)
   vpColVector v(6, 0.), a(6);
   v[0] = 0.05;
   v[4] = 0.1;
-  size_t k = 0;
-  timeSteps(state, [&] {
-    const vpHomogeneousMatrix &cdMc = M[k++ % M.size()];
-    t.buildFrom(cdMc);
-    q.buildFrom(cdMc);
+  timePBVS(state, t, q, [&] {
     task.computeControlLaw(v, a);
     benchmark::DoNotOptimize(a.data);
   });
@@ -200,4 +209,56 @@ BENCHMARK(BM_SO_PBVS_L2)
     ->Args({vpServoSecondOrder::ERROR_DERIVATIVE_OBSERVER, 0})
     ->Args({vpServoSecondOrder::ERROR_DERIVATIVE_OBSERVER, 1});
 BENCHMARK(BM_SO_IBVS_4points);
-BENCHMARK_MAIN();
+
+namespace
+{
+// The console output, and the fastest repetition of each benchmark (CPU and wall-clock time per step).
+class RatioReporter : public benchmark::ConsoleReporter
+{
+public:
+  void ReportRuns(const std::vector<Run> &runs) override
+  {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run &r : runs) {
+      if (r.run_type != Run::RT_Iteration || r.error_occurred)
+        continue;
+      const std::string name = r.run_name.str();
+      auto it = best.find(name);
+      if (it == best.end()) {
+        order.push_back(name);
+        best[name] = {r.GetAdjustedCPUTime(), r.GetAdjustedRealTime()};
+      } else {
+        it->second.first = std::min(it->second.first, r.GetAdjustedCPUTime());
+        it->second.second = std::min(it->second.second, r.GetAdjustedRealTime());
+      }
+    }
+  }
+  void printRatios() const
+  {
+    const auto fo = best.find("BM_ViSP_FO_PBVS");
+    if (fo == best.end())
+      return;
+    std::printf("\nStep time over ViSP's FO-PBVS step (fastest repetition of each): CPU, wall clock\n");
+    for (const std::string &name : order)
+      if (name != fo->first)
+        std::printf("  %-45s %.3f  %.3f\n", name.c_str(), best.at(name).first / fo->second.first,
+                    best.at(name).second / fo->second.second);
+  }
+
+private:
+  std::vector<std::string> order;
+  std::map<std::string, std::pair<double, double>> best;
+};
+} // namespace
+
+int main(int argc, char **argv)
+{
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv))
+    return 1;
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  reporter.printRatios();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -11,10 +11,13 @@
 #include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
 #include <visp3/sovs/vpServoSecondOrder.h>
 
-#include "vpErrorObserver.h"
+#include "vpErrorDerivativeEstimator.h"
+#include "vpNormalPseudoInverse.h"
 
 namespace
 {
+typedef Eigen::Matrix<double, Eigen::Dynamic, 6> MatrixX6;
+
 vpMatrix toVisp(const Eigen::MatrixXd &M)
 {
   vpMatrix out(static_cast<unsigned int>(M.rows()), static_cast<unsigned int>(M.cols()));
@@ -77,11 +80,31 @@ const char *edotName(vpServoSecondOrder::vpErrorDerivativeType type)
 }
 } // namespace
 
+// What one call computes. A call writes into next and, once it has succeeded, swaps it with cur, which the getters
+// and the next call read: a call that throws leaves the task as it was, without copying or allocating.
+struct vpServoSecondOrder::Workspace {
+  struct Step {
+    Eigen::VectorXd e, e_dot;
+    Eigen::VectorXd r_star, d_star; // desired-motion parts of e_dot and e_ddot
+    MatrixX6 L, L_dot, L_star, L_star_dot, L_hat, L_hat_dot, L_cd, L_cd_dot;
+    Eigen::Matrix<double, 6, Eigen::Dynamic> Lp;
+    unsigned int rank = 0;
+    void resize(Eigen::Index n);
+    void swap(Step &other);
+  };
+  Step cur, next;
+  Eigen::VectorXd sd_dot, sd_ddot;     // the user's s*_dot and s*_ddot
+  Eigen::VectorXd rhs, u;              // right-hand side of (20), commanded part of e_ddot
+  Eigen::VectorXd values, values_star; // s and s* of the features whose error is computed in place
+  std::unique_ptr<sovs_detail::ErrorDerivativeEstimator> estimator;
+};
+
 vpServoSecondOrder::vpServoSecondOrder()
-    : dim(0), lType(vpServo::CURRENT), edotType(ERROR_DERIVATIVE_LV), kp(0.), kd(0.), dt_fd(0.), threshold(1e-6),
+    : dim(0), lType(vpServo::CURRENT), edotType(ERROR_DERIVATIVE_LV), kp(0.), kd(0.), period(0.), threshold(1e-6),
       omega_o(15.), gainsSet(false), motionSet(false), hasPrevious(false), v_cd(Vector6::Zero()),
-      v_cd_dot(Vector6::Zero()), obs_gain(Eigen::Vector3d::Zero())
+      v_cd_dot(Vector6::Zero()), ws(new Workspace)
 {
+  ws->estimator = sovs_detail::makeErrorDerivativeEstimator(edotType, omega_o, period, dim);
 }
 
 vpServoSecondOrder::~vpServoSecondOrder()
@@ -162,9 +185,9 @@ void vpServoSecondOrder::checkEntry(const Entry &f, unsigned int index, const ch
                       where, index, typeid(*f.s_star).name(), typeid(*f.s).name());
 }
 
-void vpServoSecondOrder::Step::resize(Eigen::Index n)
+void vpServoSecondOrder::Workspace::Step::resize(Eigen::Index n)
 {
-  for (Eigen::VectorXd *x : {&e, &e_dot, &r_star, &d_star, &u, &obs_e, &obs_e_dot, &obs_d, &obs_nu})
+  for (Eigen::VectorXd *x : {&e, &e_dot, &r_star, &d_star})
     x->setZero(n);
   for (MatrixX6 *M : {&L, &L_dot, &L_star, &L_star_dot, &L_hat, &L_hat_dot, &L_cd, &L_cd_dot})
     M->setZero(n, 6);
@@ -172,12 +195,10 @@ void vpServoSecondOrder::Step::resize(Eigen::Index n)
   rank = 0;
 }
 
-void vpServoSecondOrder::Step::swap(Step &o)
+void vpServoSecondOrder::Workspace::Step::swap(Step &o)
 {
-  for (auto x :
-       {std::make_pair(&e, &o.e), std::make_pair(&e_dot, &o.e_dot), std::make_pair(&r_star, &o.r_star),
-        std::make_pair(&d_star, &o.d_star), std::make_pair(&u, &o.u), std::make_pair(&obs_e, &o.obs_e),
-        std::make_pair(&obs_e_dot, &o.obs_e_dot), std::make_pair(&obs_d, &o.obs_d), std::make_pair(&obs_nu, &o.obs_nu)})
+  for (auto x : {std::make_pair(&e, &o.e), std::make_pair(&e_dot, &o.e_dot), std::make_pair(&r_star, &o.r_star),
+                 std::make_pair(&d_star, &o.d_star)})
     x.first->swap(*x.second);
   for (auto M : {std::make_pair(&L, &o.L), std::make_pair(&L_dot, &o.L_dot), std::make_pair(&L_star, &o.L_star),
                  std::make_pair(&L_star_dot, &o.L_star_dot), std::make_pair(&L_hat, &o.L_hat),
@@ -191,10 +212,12 @@ void vpServoSecondOrder::Step::swap(Step &o)
 void vpServoSecondOrder::resize()
 {
   const Eigen::Index n = dim;
-  for (Eigen::VectorXd *x : {&sd_dot, &sd_ddot, &rhs, &values, &values_star})
+  for (Eigen::VectorXd *x : {&ws->sd_dot, &ws->sd_ddot, &ws->rhs, &ws->u, &ws->values, &ws->values_star})
     x->setZero(n);
-  cur.resize(n);
-  next.resize(n);
+  ws->cur.resize(n);
+  ws->next.resize(n);
+  // The observer's state has the task's dimension: it restarts.
+  ws->estimator = sovs_detail::makeErrorDerivativeEstimator(edotType, omega_o, period, dim);
   hasPrevious = false;
 }
 
@@ -230,10 +253,13 @@ void vpServoSecondOrder::setErrorDerivative(vpErrorDerivativeType type, double d
   if (needs_dt && !(std::isfinite(dt) && dt > 0.))
     throw vpException(vpException::badValue, "vpServoSecondOrder::setErrorDerivative: the period dt = %g s must be > 0",
                       dt);
+  if (type == ERROR_DERIVATIVE_OBSERVER && edotType == ERROR_DERIVATIVE_OBSERVER)
+    ws->estimator->configure(omega_o, dt);
+  else
+    ws->estimator = sovs_detail::makeErrorDerivativeEstimator(type, omega_o, dt, dim);
   edotType = type;
-  dt_fd = dt;
+  period = dt;
   hasPrevious = false;
-  updateObserverGains();
 }
 
 void vpServoSecondOrder::setObserverBandwidth(double omega)
@@ -241,19 +267,10 @@ void vpServoSecondOrder::setObserverBandwidth(double omega)
   if (!std::isfinite(omega) || omega <= 0.)
     throw vpException(vpException::badValue,
                       "vpServoSecondOrder::setObserverBandwidth: omega_o = %g rad/s must be finite and > 0", omega);
+  if (edotType == ERROR_DERIVATIVE_OBSERVER)
+    ws->estimator->configure(omega, period);
   omega_o = omega;
   hasPrevious = false;
-  updateObserverGains();
-}
-
-void vpServoSecondOrder::updateObserverGains()
-{
-  if (dt_fd <= 0.)
-    return;
-  // Eigenvalues of (I - K C) A at the discrete images of a third-order Butterworth pattern of radius omega_o, the
-  // pole pattern of the steady-state Kalman filter of this chain of integrators driven by white noise on d_dot; in a
-  // form accurate at any omega_o T (sovs_detail::observerGain()).
-  obs_gain = sovs_detail::observerGain(omega_o, dt_fd);
 }
 
 void vpServoSecondOrder::setDesiredCameraMotion(const vpColVector &v_star, const vpColVector &a_star)
@@ -283,7 +300,7 @@ void vpServoSecondOrder::setDesiredFeatureRate(const vpColVector &s_star_dot)
                       s_star_dot.size(), dim);
   checkFiniteVector(s_star_dot, "vpServoSecondOrder::setDesiredFeatureRate", "s*_dot");
   for (unsigned int i = 0; i < dim; ++i)
-    sd_dot[i] = s_star_dot[i];
+    ws->sd_dot[i] = s_star_dot[i];
 }
 
 void vpServoSecondOrder::setDesiredFeatureAcceleration(const vpColVector &s_star_ddot)
@@ -295,7 +312,7 @@ void vpServoSecondOrder::setDesiredFeatureAcceleration(const vpColVector &s_star
                       s_star_ddot.size(), dim);
   checkFiniteVector(s_star_ddot, "vpServoSecondOrder::setDesiredFeatureAcceleration", "s*_ddot");
   for (unsigned int i = 0; i < dim; ++i)
-    sd_ddot[i] = s_star_ddot[i];
+    ws->sd_ddot[i] = s_star_ddot[i];
 }
 
 void vpServoSecondOrder::setPseudoInverseThreshold(double t)
@@ -321,9 +338,9 @@ vpColVector vpServoSecondOrder::computeControlLaw(const vpColVector &v)
 void vpServoSecondOrder::computeError(const Entry &f, Eigen::Index row)
 {
   if (f.own_error) {
-    f.s->selectedValues(f.select, values.data() + row);
-    f.s_star->selectedValues(f.select, values_star.data() + row);
-    next.e.segment(row, f.dim) = values.segment(row, f.dim) - values_star.segment(row, f.dim);
+    f.s->selectedValues(f.select, ws->values.data() + row);
+    f.s_star->selectedValues(f.select, ws->values_star.data() + row);
+    ws->next.e.segment(row, f.dim) = ws->values.segment(row, f.dim) - ws->values_star.segment(row, f.dim);
     return;
   }
   const vpColVector ek = f.s->error(*f.s_star, f.select);
@@ -333,32 +350,12 @@ void vpServoSecondOrder::computeError(const Entry &f, Eigen::Index row)
                       "selected components",
                       static_cast<int>(row), ek.size(), f.dim);
   for (unsigned int i = 0; i < f.dim; ++i)
-    next.e[row + i] = ek[i];
+    ws->next.e[row + i] = ek[i];
 }
 
-void vpServoSecondOrder::computeControlLaw(const vpColVector &v, vpColVector &a)
+void vpServoSecondOrder::computeFeatures(const Vector6 &tw, const char *where)
 {
-  const char *where = "vpServoSecondOrder::computeControlLaw";
-  if (features.empty())
-    throw vpException(vpException::notInitialized, "%s: no feature was added to the task; call addFeature() first",
-                      where);
-  if (!gainsSet)
-    throw vpException(vpException::notInitialized, "%s: the gains were never set; call setGains(kp, kd) first", where);
-  if (edotType == ERROR_DERIVATIVE_FROM_MOTION && !motionSet)
-    throw vpException(vpException::notInitialized,
-                      "%s: ERROR_DERIVATIVE_FROM_MOTION needs the desired camera motion; call "
-                      "setDesiredCameraMotion() first",
-                      where);
-  if (v.size() != 6)
-    throw vpException(vpException::dimensionError, "%s: the camera twist must have 6 values, got %u", where, v.size());
-  checkFiniteVector(v, where, "v");
-  Vector6 tw;
-  for (unsigned int i = 0; i < 6; ++i)
-    tw[i] = v[i];
-
-  // Every result goes to next and is committed by one swap at the end: a call that throws leaves the task as it
-  // was (the previous error, e-dot estimator and observer state, and what the getters return).
-  Step &s = next;
+  Workspace::Step &s = ws->next;
   const Vector6 zero = Vector6::Zero();
   Eigen::Index row = 0;
   for (unsigned int k = 0; k < features.size(); ++k) {
@@ -396,9 +393,38 @@ void vpServoSecondOrder::computeControlLaw(const vpColVector &v, vpColVector &a)
     }
     row += f.dim;
   }
+}
+
+void vpServoSecondOrder::computeControlLaw(const vpColVector &v, vpColVector &a)
+{
+  const char *where = "vpServoSecondOrder::computeControlLaw";
+  if (features.empty())
+    throw vpException(vpException::notInitialized, "%s: no feature was added to the task; call addFeature() first",
+                      where);
+  if (!gainsSet)
+    throw vpException(vpException::notInitialized, "%s: the gains were never set; call setGains(kp, kd) first", where);
+  if (edotType == ERROR_DERIVATIVE_FROM_MOTION && !motionSet)
+    throw vpException(vpException::notInitialized,
+                      "%s: ERROR_DERIVATIVE_FROM_MOTION needs the desired camera motion; call "
+                      "setDesiredCameraMotion() first",
+                      where);
+  if (v.size() != 6)
+    throw vpException(vpException::dimensionError, "%s: the camera twist must have 6 values, got %u", where, v.size());
+  checkFiniteVector(v, where, "v");
+  Vector6 tw;
+  for (unsigned int i = 0; i < 6; ++i)
+    tw[i] = v[i];
+
+  // Every result goes to next and is committed at the end (one swap, and the estimator's commit()): a call that
+  // throws leaves the task as it was (the previous error, e-dot estimator and observer state, and what the getters
+  // return).
+  Workspace &w = *ws;
+  Workspace::Step &s = w.next;
+  computeFeatures(tw, where);
   checkFiniteResult(s.e, "e");
 
-  estimateErrorDerivative(tw);
+  const sovs_detail::ErrorDerivativeInput in{s.L, tw, s.e, w.cur.e, w.sd_dot, s.r_star, motionSet, hasPrevious};
+  w.estimator->estimate(in, s.e_dot);
   checkFiniteResult(s.e_dot, "e_dot");
 
   switch (lType) {
@@ -421,28 +447,28 @@ void vpServoSecondOrder::computeControlLaw(const vpColVector &v, vpColVector &a)
   Vector6 coriolis;
   coriolis.head<3>() = tw.head<3>().cross(tw.tail<3>());
   coriolis.tail<3>().setZero();
-  rhs = sd_ddot - kd * s.e_dot - kp * s.e;
+  w.rhs = w.sd_ddot - kd * s.e_dot - kp * s.e;
   if (motionSet)
-    rhs -= s.d_star;
-  if (edotType == ERROR_DERIVATIVE_OBSERVER)
-    rhs -= s.obs_d;
-  rhs.noalias() -= s.L.lazyProduct(coriolis);
-  rhs.noalias() -= s.L_hat_dot.lazyProduct(tw);
-  pseudoInverse();
+    w.rhs -= s.d_star;
+  if (const Eigen::VectorXd *d_hat = w.estimator->pendingDisturbance())
+    w.rhs -= *d_hat;
+  w.rhs.noalias() -= s.L.lazyProduct(coriolis);
+  w.rhs.noalias() -= s.L_hat_dot.lazyProduct(tw);
+  s.rank = sovs_detail::normalPseudoInverse(s.L_hat, threshold, s.Lp, where);
 
-  const Vector6 acc = s.Lp.lazyProduct(rhs);
+  const Vector6 acc = s.Lp.lazyProduct(w.rhs);
   for (unsigned int i = 0; i < 6; ++i)
     if (!std::isfinite(acc[i]))
       throw vpException(vpException::fatalError, "%s: acceleration component %u is not finite (%g): check the features",
                         where, i, acc[i]);
 
-  if (edotType == ERROR_DERIVATIVE_OBSERVER) {
+  if (w.estimator->needsInput()) {
     // What the commanded acceleration makes of e_ddot until the next call: the observer's input.
-    s.u.noalias() = s.L.lazyProduct(acc + coriolis);
-    s.u.noalias() += s.L_dot.lazyProduct(tw);
-    s.u -= sd_ddot;
+    w.u.noalias() = s.L.lazyProduct(acc + coriolis);
+    w.u.noalias() += s.L_dot.lazyProduct(tw);
+    w.u -= w.sd_ddot;
     if (motionSet)
-      s.u += s.d_star;
+      w.u += s.d_star;
   }
 
   // Commit: nothing below throws.
@@ -450,132 +476,47 @@ void vpServoSecondOrder::computeControlLaw(const vpColVector &v, vpColVector &a)
     a.resize(6, false);
   for (unsigned int i = 0; i < 6; ++i)
     a[i] = acc[i];
-  cur.swap(next);
+  w.estimator->commit(w.u);
+  w.cur.swap(w.next);
   hasPrevious = true;
 }
 
-void vpServoSecondOrder::estimateErrorDerivative(const Vector6 &tw)
+unsigned int vpServoSecondOrder::getRank() const
 {
-  // Into next, from the previous call's results in cur.
-  Step &s = next;
-  // e_dot from the twists alone: exact for a fixed s* (LV) or a known motion of it.
-  auto fromTwists = [&] {
-    s.e_dot.noalias() = s.L.lazyProduct(tw);
-    s.e_dot -= sd_dot;
-    if (motionSet)
-      s.e_dot += s.r_star;
-  };
-  switch (edotType) {
-  case ERROR_DERIVATIVE_LV:
-    s.e_dot.noalias() = s.L.lazyProduct(tw);
-    break;
-  case ERROR_DERIVATIVE_LV_MINUS_SDOT:
-    s.e_dot.noalias() = s.L.lazyProduct(tw);
-    s.e_dot -= sd_dot;
-    break;
-  case ERROR_DERIVATIVE_FINITE_DIFFERENCE:
-    if (hasPrevious)
-      s.e_dot = (s.e - cur.e) / dt_fd;
-    else
-      fromTwists();
-    break;
-  case ERROR_DERIVATIVE_FROM_MOTION:
-    fromTwists();
-    break;
-  case ERROR_DERIVATIVE_OBSERVER:
-    if (hasPrevious) {
-      s.obs_e = cur.obs_e;
-      s.obs_e_dot = cur.obs_e_dot;
-      s.obs_d = cur.obs_d;
-      sovs_detail::observerUpdate(s.obs_e, s.obs_e_dot, s.obs_d, s.obs_nu, obs_gain, dt_fd, s.e, cur.u);
-    } else {
-      fromTwists();
-      s.obs_e = s.e;
-      s.obs_e_dot = s.e_dot;
-      s.obs_d.setZero();
-    }
-    s.e_dot = s.obs_e_dot;
-    break;
-  }
+  return ws->cur.rank;
 }
-
-void vpServoSecondOrder::pseudoInverse()
-{
-  Step &s = next;
-  // L^+ = (L^T L)^+ L^T through the 6x6 normal matrix: fixed size, no allocation. Lazy products keep Eigen's
-  // blocked GEMM, made for large matrices, out of these 6 x n ones.
-  const Matrix6 A = s.L_hat.transpose().lazyProduct(s.L_hat);
-  if (!A.allFinite())
-    throw vpException(vpException::fatalError,
-                      "vpServoSecondOrder::computeControlLaw: L^T L is not finite (the interaction matrix reaches %g): "
-                      "check the features",
-                      s.L_hat.cwiseAbs().maxCoeff());
-
-  // Well-conditioned case (all PBVS and IBVS tasks away from singularities): invert by Cholesky. The 1-norm
-  // condition number is within a factor 6 of lambda_max / lambda_min; below 1e10 every singular value is far above
-  // the truncation threshold, so the eigen route below would keep them all and give the same result.
-  llt.compute(A);
-  if (llt.info() == Eigen::Success) {
-    const Matrix6 Ainv = llt.solve(Matrix6::Identity());
-    const double cond = A.cwiseAbs().colwise().sum().maxCoeff() * Ainv.cwiseAbs().colwise().sum().maxCoeff();
-    if (std::isfinite(cond) && cond < 1e10) {
-      s.Lp.noalias() = Ainv.lazyProduct(s.L_hat.transpose());
-      s.rank = 6;
-      return;
-    }
-  }
-
-  // Near a singularity: drop the singular values sigma_i <= threshold * sigma_max, i.e. the eigenvalues of L^T L
-  // below threshold^2 * lambda_max, so that the command stays finite.
-  eig.compute(A);
-  const Vector6 &lambda = eig.eigenvalues(); // increasing order
-  const double lambda_max = lambda[5];
-  Vector6 inv = Vector6::Zero();
-  s.rank = 0;
-  if (lambda_max > 0.) {
-    const double cut = threshold * threshold * lambda_max;
-    for (int i = 0; i < 6; ++i)
-      if (lambda[i] > cut) {
-        inv[i] = 1. / lambda[i];
-        ++s.rank;
-      }
-  }
-  const Matrix6 &V = eig.eigenvectors();
-  const Matrix6 Ainv = V * inv.asDiagonal() * V.transpose();
-  s.Lp.noalias() = Ainv.lazyProduct(s.L_hat.transpose());
-}
-
 vpColVector vpServoSecondOrder::getError() const
 {
-  return toVisp(cur.e);
+  return toVisp(ws->cur.e);
 }
 vpColVector vpServoSecondOrder::getErrorDerivative() const
 {
-  return toVisp(cur.e_dot);
+  return toVisp(ws->cur.e_dot);
 }
 vpColVector vpServoSecondOrder::getObserverDisturbance() const
 {
-  return toVisp(edotType == ERROR_DERIVATIVE_OBSERVER ? cur.obs_d : Eigen::VectorXd(Eigen::VectorXd::Zero(dim)));
+  const Eigen::VectorXd *d_hat = ws->estimator->disturbance();
+  return toVisp(d_hat ? *d_hat : Eigen::VectorXd(Eigen::VectorXd::Zero(dim)));
 }
 vpColVector vpServoSecondOrder::getDesiredMotionFeedForward() const
 {
-  return toVisp(motionSet ? Eigen::VectorXd(-cur.d_star) : Eigen::VectorXd(Eigen::VectorXd::Zero(dim)));
+  return toVisp(motionSet ? Eigen::VectorXd(-ws->cur.d_star) : Eigen::VectorXd(Eigen::VectorXd::Zero(dim)));
 }
 vpMatrix vpServoSecondOrder::getInteractionMatrix() const
 {
-  return toVisp(Eigen::MatrixXd(cur.L));
+  return toVisp(Eigen::MatrixXd(ws->cur.L));
 }
 vpMatrix vpServoSecondOrder::getInteractionMatrixEstimate() const
 {
-  return toVisp(Eigen::MatrixXd(cur.L_hat));
+  return toVisp(Eigen::MatrixXd(ws->cur.L_hat));
 }
 vpMatrix vpServoSecondOrder::getInteractionMatrixDerivative() const
 {
-  return toVisp(Eigen::MatrixXd(cur.L_hat_dot));
+  return toVisp(Eigen::MatrixXd(ws->cur.L_hat_dot));
 }
 vpMatrix vpServoSecondOrder::getPseudoInverse() const
 {
-  return toVisp(Eigen::MatrixXd(cur.Lp));
+  return toVisp(Eigen::MatrixXd(ws->cur.Lp));
 }
 
 void vpServoSecondOrder::print(std::ostream &os) const
@@ -586,11 +527,11 @@ void vpServoSecondOrder::print(std::ostream &os) const
      << types[lType == vpServo::DESIRED ? 1 : (lType == vpServo::MEAN ? 2 : 0)] << ", e_dot from "
      << edotName(edotType);
   if (edotType == ERROR_DERIVATIVE_FINITE_DIFFERENCE || edotType == ERROR_DERIVATIVE_OBSERVER)
-    os << " (dt = " << dt_fd << " s)";
+    os << " (dt = " << period << " s)";
   if (edotType == ERROR_DERIVATIVE_OBSERVER)
     os << ", observer bandwidth " << omega_o << " rad/s";
   if (motionSet)
     os << "\n  desired camera twist " << v_cd.transpose();
-  os << "\n  e = " << cur.e.transpose() << "\n  e_dot = " << cur.e_dot.transpose() << "\n  rank = " << cur.rank
-     << std::endl;
+  os << "\n  e = " << ws->cur.e.transpose() << "\n  e_dot = " << ws->cur.e_dot.transpose()
+     << "\n  rank = " << ws->cur.rank << std::endl;
 }

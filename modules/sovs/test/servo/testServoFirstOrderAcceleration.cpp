@@ -23,16 +23,22 @@ const double dt = 1e-3;        // control period (s)
 const double paperGain = 2.35; // lambda = mu of the FO-PBVS (section III)
 const TableIScene scene;
 
-// FO-PBVS with L_s^1 as the paper sets it up in ViSP: eye-in-hand, current L, lambda = mu = 2.35.
+// FO-PBVS as the paper sets it up in ViSP: eye-in-hand, current L, lambda = mu = 2.35, a translation then a rotation.
+void setUpPaperTask(vpServo &task, vpBasicFeature &translation, vpBasicFeature &rotation)
+{
+  task.setServo(vpServo::EYEINHAND_CAMERA);
+  task.setInteractionMatrixType(vpServo::CURRENT);
+  task.setLambda(paperGain);
+  task.setMu(paperGain);
+  task.addFeature(translation);
+  task.addFeature(rotation);
+}
+
+// FO-PBVS with L_s^1.
 struct FirstOrderTask {
   FirstOrderTask() : t(vpFeatureTranslationSecondOrder::cdMc), q(vpFeatureQuaternion::cdRc)
   {
-    task.setServo(vpServo::EYEINHAND_CAMERA);
-    task.setInteractionMatrixType(vpServo::CURRENT);
-    task.setLambda(paperGain);
-    task.setMu(paperGain);
-    task.addFeature(t);
-    task.addFeature(q);
+    setUpPaperTask(task, t, q);
   }
   void update(const vpHomogeneousMatrix &bMc)
   {
@@ -221,15 +227,7 @@ namespace
 {
 // FO-PBVS on ViSP's own features, which take a NaN or infinite pose as it is.
 struct VispFeatureTask {
-  VispFeatureTask() : t(vpFeatureTranslation::cdMc), tu(vpFeatureThetaU::cdRc)
-  {
-    task.setServo(vpServo::EYEINHAND_CAMERA);
-    task.setInteractionMatrixType(vpServo::CURRENT);
-    task.setLambda(paperGain);
-    task.setMu(paperGain);
-    task.addFeature(t);
-    task.addFeature(tu);
-  }
+  VispFeatureTask() : t(vpFeatureTranslation::cdMc), tu(vpFeatureThetaU::cdRc) { setUpPaperTask(task, t, tu); }
   void update(const vpHomogeneousMatrix &cdMc)
   {
     t.buildFrom(cdMc);

@@ -10,8 +10,6 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
 
 #include <visp3/sovs/vpBasicFeatureSecondOrder.h>
 #include <visp3/vs/vpServo.h>
@@ -259,7 +257,7 @@ public:
   //! \f$\widehat{\bf L}_s^+\f$ of the last call.
   vpMatrix getPseudoInverse() const;
   //! Rank of \f$\widehat{\bf L}_s\f$ at the last call.
-  unsigned int getRank() const { return cur.rank; }
+  unsigned int getRank() const;
   //! Proportional gain \f$k_p\f$ (1/s²).
   double getKp() const { return kp; }
   //! Derivative gain \f$k_d\f$ (1/s).
@@ -273,8 +271,6 @@ public:
   void print(std::ostream &os = std::cout) const;
 
 private:
-  typedef Eigen::Matrix<double, Eigen::Dynamic, 6> MatrixX6;
-  typedef Eigen::Matrix<double, 6, 6> Matrix6;
   typedef Eigen::Matrix<double, 6, 1> Vector6;
 
   struct Entry {
@@ -287,43 +283,28 @@ private:
     bool s_alive = true;    // cleared when s is destroyed
     bool star_alive = true; // cleared when s_star is destroyed
   };
+  // What the calls compute and the e-dot estimator (vpServoSecondOrder.cpp).
+  struct Workspace;
 
   friend class vpBasicFeatureSecondOrder;
   void forgetFeature(const vpBasicFeatureSecondOrder *f); // called by a feature's destructor
   void addEntry(vpBasicFeatureSecondOrder &s, vpBasicFeatureSecondOrder *s_star, unsigned int select);
   void checkEntry(const Entry &f, unsigned int index, const char *where) const;
   void computeError(const Entry &f, Eigen::Index row);
-  void estimateErrorDerivative(const Vector6 &tw);
-  void updateObserverGains();
+  void computeFeatures(const Vector6 &tw, const char *where);
   void resize();
-  void pseudoInverse(); // fills next.Lp and next.rank from next.L_hat
-
-  // What one call computes. A call writes into next and, once it has succeeded, swaps it with cur, which the getters
-  // and the next call read: a call that throws leaves the task as it was, without copying or allocating.
-  struct Step {
-    Eigen::VectorXd e, e_dot;
-    Eigen::VectorXd r_star, d_star;                     // desired-motion parts of e_dot and e_ddot
-    Eigen::VectorXd obs_e, obs_e_dot, obs_d, obs_nu, u; // observer state, innovation, commanded part of e_ddot
-    MatrixX6 L, L_dot, L_star, L_star_dot, L_hat, L_hat_dot, L_cd, L_cd_dot;
-    Eigen::Matrix<double, 6, Eigen::Dynamic> Lp;
-    unsigned int rank = 0;
-    void resize(Eigen::Index n);
-    void swap(Step &other);
-  };
 
   std::vector<Entry> features;
   std::vector<std::unique_ptr<vpBasicFeatureSecondOrder>> ownedDesired;
   unsigned int dim;
   vpServo::vpServoIteractionMatrixType lType;
   vpErrorDerivativeType edotType;
-  double kp, kd, dt_fd, threshold, omega_o;
+  double kp, kd;
+  double period; // of the finite difference and the observer (s)
+  double threshold, omega_o;
   bool gainsSet, motionSet, hasPrevious;
-  Vector6 v_cd, v_cd_dot;   // twist of c* and its rate, in c*
-  Eigen::Vector3d obs_gain; // observer gain K
-  Eigen::VectorXd sd_dot, sd_ddot, rhs, values, values_star;
-  Step cur, next;
-  Eigen::LLT<Matrix6> llt;
-  Eigen::SelfAdjointEigenSolver<Matrix6> eig;
+  Vector6 v_cd, v_cd_dot; // twist of c* and its rate, in c*
+  std::unique_ptr<Workspace> ws;
 };
 
 #endif
