@@ -54,7 +54,8 @@ template <typename Step> void timeSteps(benchmark::State &state, Step step)
   state.counters["worst_us"] = worst;
 }
 
-// Times a PBVS step on the cycle of poses: the translation and rotation features built from c*Mc, then law().
+// Times a PBVS step on the cycle of poses: the translation and rotation features built from c*Mc, then law(). The
+// tasks read the features only in law(), so they need not be built before.
 template <typename Translation, typename Rotation, typename Law>
 void timePBVS(benchmark::State &state, Translation &t, Rotation &r, Law law)
 {
@@ -72,8 +73,6 @@ void BM_ViSP_FO_PBVS(benchmark::State &state)
 {
   vpFeatureTranslation t(vpFeatureTranslation::cdMc);
   vpFeatureThetaU tu(vpFeatureThetaU::cdRc);
-  t.buildFrom(poses()[0]);
-  tu.buildFrom(poses()[0]);
   vpServo task;
   task.setServo(vpServo::EYEINHAND_CAMERA);
   task.setInteractionMatrixType(vpServo::CURRENT);
@@ -91,8 +90,6 @@ void BM_SO_PBVS_L1(benchmark::State &state)
 {
   vpFeatureTranslationSecondOrder t(vpFeatureTranslationSecondOrder::cdMc);
   vpFeatureQuaternion q(vpFeatureQuaternion::cdRc);
-  t.buildFrom(poses()[0]);
-  q.buildFrom(poses()[0]);
   vpServoSecondOrder task;
   task.addFeature(t);
   task.addFeature(q);
@@ -216,6 +213,7 @@ namespace
 class RatioReporter : public benchmark::ConsoleReporter
 {
 public:
+  RatioReporter() : ConsoleReporter(OO_Tabular) {}
   void ReportRuns(const std::vector<Run> &runs) override
   {
     ConsoleReporter::ReportRuns(runs);
@@ -238,11 +236,12 @@ public:
     const auto fo = best.find("BM_ViSP_FO_PBVS");
     if (fo == best.end())
       return;
-    std::printf("\nStep time over ViSP's FO-PBVS step (fastest repetition of each): CPU, wall clock\n");
-    for (const std::string &name : order)
-      if (name != fo->first)
-        std::printf("  %-45s %.3f  %.3f\n", name.c_str(), best.at(name).first / fo->second.first,
-                    best.at(name).second / fo->second.second);
+    std::printf("\nFastest repetition of each step (CPU ns, wall-clock ns), over ViSP's FO-PBVS step\n");
+    for (const std::string &name : order) {
+      const std::pair<double, double> &t = best.at(name);
+      std::printf("  %-40s %9.0f %9.0f   %.3f  %.3f\n", name.c_str(), t.first, t.second, t.first / fo->second.first,
+                  t.second / fo->second.second);
+    }
   }
 
 private:

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Helpers shared by the sovs tests: seeded random poses and twists, the paper's pose convention, exact rigid motions
+// Helpers shared by the sovs tests: seeded random poses and twists, the Table I scene, exact rigid motions
 // and a free-flying camera that realises a commanded classical acceleration.
 #ifndef sovsTestSupport_h
 #define sovsTestSupport_h
@@ -89,12 +89,6 @@ inline vpHomogeneousMatrix makePose(const Eigen::Matrix3d &R, const Eigen::Vecto
 inline Eigen::Matrix3d rotationAbout(const Eigen::Vector3d &axis, double angle)
 {
   return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
-}
-
-//! The paper's pose convention (Tables I and II): position in m, angles in degrees, R = Rz(tz) Ry(ty) Rx(tx).
-inline vpHomogeneousMatrix paperPose(double x, double y, double z, double tx_deg, double ty_deg, double tz_deg)
-{
-  return vpPaperScene::pose(x, y, z, tx_deg, ty_deg, tz_deg);
 }
 
 //! Seeded generator of poses and twists, so that every failure is reproducible.

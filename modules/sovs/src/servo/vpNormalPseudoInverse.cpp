@@ -14,6 +14,38 @@ typedef Eigen::Matrix<double, 6, 6> Matrix6;
 typedef Eigen::Matrix<double, 6, 1> Vector6;
 
 /*
+  The dot product of two columns of n values as Eigen 3.4 reduces it with SSE2 packets of two (the lazy product
+  L^T L): lanes 0 and 1 summed apart, over two packets at a time, then together, then the odd last value. Written out,
+  the normal matrix costs its 21 distinct entries instead of 36 evaluations, to the bit the same. n >= 1.
+*/
+double columnDot(const double *a, const double *b, Eigen::Index n)
+{
+  if (n < 2)
+    return a[0] * b[0];
+  const Eigen::Index end = (n / 2) * 2, end2 = (n / 4) * 4;
+  double r0 = a[0] * b[0], r0b = a[1] * b[1];
+  if (end > 2) {
+    double r1 = a[2] * b[2], r1b = a[3] * b[3];
+    for (Eigen::Index k = 4; k < end2; k += 4) {
+      r0 += a[k] * b[k];
+      r0b += a[k + 1] * b[k + 1];
+      r1 += a[k + 2] * b[k + 2];
+      r1b += a[k + 3] * b[k + 3];
+    }
+    r0 += r1;
+    r0b += r1b;
+    if (end > end2) {
+      r0 += a[end2] * b[end2];
+      r0b += a[end2 + 1] * b[end2 + 1];
+    }
+  }
+  double res = r0 + r0b;
+  for (Eigen::Index k = end; k < n; ++k)
+    res += a[k] * b[k];
+  return res;
+}
+
+/*
   X = (L L^T)^-1 from the lower Cholesky factor L (the lower triangle of LLT), column by column: forward then back
   substitution against the identity. The operations are those of Eigen 3.4's triangular solve of a 6 x 6 right-hand
   side (LLT::solve(Identity)), in its order: panels of four rows solved in place with the reciprocal of the diagonal,
@@ -58,8 +90,10 @@ void choleskyInverse(const Matrix6 &L, Matrix6 &X)
 unsigned int sovs_detail::normalPseudoInverse(const Eigen::Matrix<double, Eigen::Dynamic, 6> &L, double threshold,
                                               Eigen::Matrix<double, 6, Eigen::Dynamic> &Lp, const char *where)
 {
-  // Lazy products keep Eigen's blocked GEMM, made for large matrices, out of these 6 x n ones.
-  const Matrix6 A = L.transpose().lazyProduct(L);
+  Matrix6 A;
+  for (int j = 0; j < 6; ++j)
+    for (int i = j; i < 6; ++i)
+      A(i, j) = A(j, i) = columnDot(L.col(i).data(), L.col(j).data(), L.rows());
   if (!A.allFinite())
     throw vpException(vpException::fatalError,
                       "%s: L^T L is not finite (the interaction matrix reaches %g): check the features", where,
@@ -74,6 +108,7 @@ unsigned int sovs_detail::normalPseudoInverse(const Eigen::Matrix<double, Eigen:
     choleskyInverse(llt.matrixLLT(), Ainv);
     const double cond = A.cwiseAbs().colwise().sum().maxCoeff() * Ainv.cwiseAbs().colwise().sum().maxCoeff();
     if (std::isfinite(cond) && cond < 1e10) {
+      // Lazy products keep Eigen's blocked GEMM, made for large matrices, out of these 6 x n ones.
       Lp.noalias() = Ainv.lazyProduct(L.transpose());
       return 6;
     }

@@ -61,8 +61,8 @@
 class VISP_EXPORT vpComputedTorque
 {
 public:
-  //! A read-only joint vector, bound without a copy (as vpArmModel::ConstVectorRef).
-  typedef Eigen::Ref<const Eigen::VectorXd> ConstVectorRef;
+  //! A read-only joint vector, bound without a copy: vpArmModel::ConstVectorRef.
+  typedef vpArmModel::ConstVectorRef ConstVectorRef;
 
   //! \param model [in] : The controller's model of the arm; kept by reference.
   explicit vpComputedTorque(vpArmModel &model);

@@ -78,29 +78,16 @@
   \b Observer. Per component, the error obeys \f$\ddot e = u + d\f$, where
   \f$u = [{\bf L}_s({\bf a} + [v \times \omega; 0]) + \dot{\bf L}_s{\bf v}]_i\f$ (plus any known
   \f${\bf d}^* - \ddot{\bf s}^*_u\f$) is what the commanded acceleration explains and \f$d\f$ what it does not: the
-  motion of the desired frame, modelled as constant between two calls. A steady-state observer on
-  \f$(e, \dot e, d)\f$, driven by the \f$u\f$ of the previous call and corrected by the measured error,
-  \f[ \hat x^-_k = A \hat x_{k-1} + B u_{k-1}, \quad \hat x_k = \hat x^-_k + K (e_k - \hat e^-_k), \quad
-      A = \begin{bmatrix} 1 & T & T^2/2 \\ 0 & 1 & T \\ 0 & 0 & 1 \end{bmatrix},\ \
-      B = \begin{bmatrix} T^2/2 \\ T \\ 0 \end{bmatrix}, \f]
-  gives \f$\dot e\f$ for the damping and \f$\hat d\f$, fed forward in (20) in place of \f${\bf d}^*\f$. The gain
-  places the eigenvalues of the estimation error dynamics \f$(I - KC)A\f$, \f$C = [1\ 0\ 0]\f$, at the roots of
-  \f$z^3 + c_2 z^2 + c_1 z + c_0\f$:
-  \f[ K = \left(1 + c_0,\ \ \frac{3 - 3c_0 - c_1 + c_2}{2T},\ \ \frac{1 + c_0 + c_1 + c_2}{T^2}\right), \f]
-  evaluated, for a small \f$\omega_o T\f$ where these differences cancel, through \f$\epsilon_i = z_i - 1\f$ (with
-  expm1): \f$K = (-(s_1 + s_2 + s_3),\ (s_2 + \frac32 s_3)/T,\ -s_3/T^2)\f$ for the elementary symmetric functions
-  \f$s_j\f$ of the \f$\epsilon_i\f$, accurate to rounding at any \f$\omega_o T\f$.
-  with the roots \f$e^{sT}\f$ of the third-order Butterworth pattern \f$s \in \omega_o\{-1,\ e^{\pm 2i\pi/3}\}\f$,
-  the pole pattern of the steady-state Kalman filter of this chain of integrators with white noise on \f$\dot d\f$.
-  A ramp of \f$d\f$ is then followed with the lag \f$\tilde d \approx 2\dot d/\omega_o\f$, against the measurement
-  noise amplified by \f$K_3 \approx \omega_o^3 T\f$. The default \f$\omega_o\f$ = 15 rad/s (setObserverBandwidth())
-  is chosen for a 20 Hz law behind vpPoseFilter, on the paper's tracking trajectory (30)-(31) with the paper's gains
-  and pose noise: it tracks better than the finite difference, with a commanded acceleration smoother than that of
-  \f${\bf L}_s{\bf v} - \dot{\bf s}^*\f$; 20 rad/s tracks closer but about as roughly, 8 rad/s lags more than the
-  finite difference. Without the pose filter the observer passes the pose noise to the command. The first call after
-  a reset starts from \f$\hat e = e\f$, \f$\hat{\dot e} = {\bf L}_s{\bf v} + {\bf r}^* - \dot{\bf s}^*_u\f$,
-  \f$\hat d = 0\f$. The observer assumes a period of exactly \f$T\f$ between calls and a robot that realises the
-  commanded acceleration; it is told nothing about the trajectory.
+  motion of the desired frame, modelled as constant between two calls. ERROR_DERIVATIVE_OBSERVER runs a
+  vpErrorObserver on \f$(e, \dot e, d)\f$ with the period given to setErrorDerivative() and the bandwidth
+  \f$\omega_o\f$ of setObserverBandwidth() (default 15 rad/s), driven by the \f$u\f$ of the previous call and
+  corrected by the measured error; its \f$\hat{\dot e}\f$ goes to the damping and its \f$\hat d\f$ is fed forward in
+  (20) in place of \f${\bf d}^*\f$. A larger \f$\omega_o\f$ follows a moving desired frame more closely and passes
+  more measurement noise to the command (see vpErrorObserver), so a pose filter such as vpPoseFilter belongs in front
+  of it. The first call after a reset starts from \f$\hat e = e\f$,
+  \f$\hat{\dot e} = {\bf L}_s{\bf v} + {\bf r}^* - \dot{\bf s}^*_u\f$, \f$\hat d = 0\f$. The observer assumes a
+  period of exactly \f$T\f$ between calls and a robot that realises the commanded acceleration; it is told nothing
+  about the trajectory.
 
   The pseudo-inverse goes through the 6x6 normal matrix \f$\widehat{\bf L}_s^\top\widehat{\bf L}_s\f$: a
   Cholesky solve when it is well conditioned, otherwise its eigen decomposition, dropping the singular values below
@@ -211,8 +198,8 @@ public:
   void setDesiredCameraMotion(const vpColVector &v_star, const vpColVector &a_star);
   /*!
     Bandwidth of ERROR_DERIVATIVE_OBSERVER: the eigenvalues of its estimation error dynamics are the discrete images
-    of a Butterworth pattern of radius \f$\omega_o\f$ (see the class documentation), \f$T\f$ the period given to
-    setErrorDerivative().
+    of a Butterworth pattern of radius \f$\omega_o\f$ (see vpErrorObserver), \f$T\f$ the period given to
+    setErrorDerivative(). The observer keeps its state and restarts at the next call.
     \param omega_o [in] : Bandwidth \f$\omega_o > 0\f$ (rad/s), default 15 rad/s.
   */
   void setObserverBandwidth(double omega_o);
