@@ -107,9 +107,10 @@ private:
 };
 } // namespace
 
-std::unique_ptr<ErrorDerivativeEstimator>
-sovs_detail::makeErrorDerivativeEstimator(vpServoSecondOrder::vpErrorDerivativeType type, double omega_o, double dt,
-                                          Eigen::Index n)
+namespace sovs_detail
+{
+std::unique_ptr<ErrorDerivativeEstimator> makeErrorDerivativeEstimator(vpServoSecondOrder::vpErrorDerivativeType type,
+                                                                       double omega_o, double dt, Eigen::Index n)
 {
   switch (type) {
   case vpServoSecondOrder::ERROR_DERIVATIVE_LV_MINUS_SDOT:
@@ -125,3 +126,4 @@ sovs_detail::makeErrorDerivativeEstimator(vpServoSecondOrder::vpErrorDerivativeT
   }
   return std::unique_ptr<ErrorDerivativeEstimator>(new LV);
 }
+} // namespace sovs_detail

@@ -87,8 +87,10 @@ void choleskyInverse(const Matrix6 &L, Matrix6 &X)
 }
 } // namespace
 
-unsigned int sovs_detail::normalPseudoInverse(const Eigen::Matrix<double, Eigen::Dynamic, 6> &L, double threshold,
-                                              Eigen::Matrix<double, 6, Eigen::Dynamic> &Lp, const char *where)
+namespace sovs_detail
+{
+unsigned int normalPseudoInverse(const Eigen::Matrix<double, Eigen::Dynamic, 6> &L, double threshold,
+                                 Eigen::Matrix<double, 6, Eigen::Dynamic> &Lp, const char *where)
 {
   Matrix6 A;
   for (int j = 0; j < 6; ++j)
@@ -134,3 +136,4 @@ unsigned int sovs_detail::normalPseudoInverse(const Eigen::Matrix<double, Eigen:
   Lp.noalias() = Ainv.lazyProduct(L.transpose());
   return rank;
 }
+} // namespace sovs_detail

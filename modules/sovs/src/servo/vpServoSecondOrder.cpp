@@ -82,7 +82,7 @@ const char *edotName(vpServoSecondOrder::vpErrorDerivativeType type)
 
 // What one call computes. A call writes into next and, once it has succeeded, swaps it with cur, which the getters
 // and the next call read: a call that throws leaves the task as it was, without copying or allocating.
-struct vpServoSecondOrder::Workspace {
+struct vpServoSecondOrder::Impl {
   struct Step {
     Eigen::VectorXd e, e_dot;
     Eigen::VectorXd r_star, d_star; // desired-motion parts of e_dot and e_ddot
@@ -102,7 +102,7 @@ struct vpServoSecondOrder::Workspace {
 vpServoSecondOrder::vpServoSecondOrder()
     : dim(0), lType(vpServo::CURRENT), edotType(ERROR_DERIVATIVE_LV), kp(0.), kd(0.), period(0.), threshold(1e-6),
       omega_o(15.), gainsSet(false), motionSet(false), hasPrevious(false), v_cd(Vector6::Zero()),
-      v_cd_dot(Vector6::Zero()), ws(new Workspace)
+      v_cd_dot(Vector6::Zero()), ws(new Impl)
 {
   ws->estimator = sovs_detail::makeErrorDerivativeEstimator(edotType, omega_o, period, dim);
 }
@@ -185,7 +185,7 @@ void vpServoSecondOrder::checkEntry(const Entry &f, unsigned int index, const ch
                       where, index, typeid(*f.s_star).name(), typeid(*f.s).name());
 }
 
-void vpServoSecondOrder::Workspace::Step::resize(Eigen::Index n)
+void vpServoSecondOrder::Impl::Step::resize(Eigen::Index n)
 {
   for (Eigen::VectorXd *x : {&e, &e_dot, &r_star, &d_star})
     x->setZero(n);
@@ -195,7 +195,7 @@ void vpServoSecondOrder::Workspace::Step::resize(Eigen::Index n)
   rank = 0;
 }
 
-void vpServoSecondOrder::Workspace::Step::swap(Step &o)
+void vpServoSecondOrder::Impl::Step::swap(Step &o)
 {
   for (auto x : {std::make_pair(&e, &o.e), std::make_pair(&e_dot, &o.e_dot), std::make_pair(&r_star, &o.r_star),
                  std::make_pair(&d_star, &o.d_star)})
@@ -355,7 +355,7 @@ void vpServoSecondOrder::computeError(const Entry &f, Eigen::Index row)
 
 void vpServoSecondOrder::computeFeatures(const Vector6 &tw, const char *where)
 {
-  Workspace::Step &s = ws->next;
+  Impl::Step &s = ws->next;
   const Vector6 zero = Vector6::Zero();
   Eigen::Index row = 0;
   for (unsigned int k = 0; k < features.size(); ++k) {
@@ -418,8 +418,8 @@ void vpServoSecondOrder::computeControlLaw(const vpColVector &v, vpColVector &a)
   // Every result goes to next and is committed at the end (one swap, and the estimator's commit()): a call that
   // throws leaves the task as it was (the previous error, e-dot estimator and observer state, and what the getters
   // return).
-  Workspace &w = *ws;
-  Workspace::Step &s = w.next;
+  Impl &w = *ws;
+  Impl::Step &s = w.next;
   computeFeatures(tw, where);
   checkFiniteResult(s.e, "e");
 

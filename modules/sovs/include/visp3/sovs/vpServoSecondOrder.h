@@ -271,7 +271,7 @@ private:
     bool star_alive = true; // cleared when s_star is destroyed
   };
   // What the calls compute and the e-dot estimator (vpServoSecondOrder.cpp).
-  struct Workspace;
+  struct Impl;
 
   friend class vpBasicFeatureSecondOrder;
   void forgetFeature(const vpBasicFeatureSecondOrder *f); // called by a feature's destructor
@@ -291,7 +291,7 @@ private:
   double threshold, omega_o;
   bool gainsSet, motionSet, hasPrevious;
   Vector6 v_cd, v_cd_dot; // twist of c* and its rate, in c*
-  std::unique_ptr<Workspace> ws;
+  std::unique_ptr<Impl> ws;
 };
 
 #endif
