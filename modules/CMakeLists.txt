@@ -7,3 +7,7 @@ endif()
 if(BUILD_VISION_SIM)
   add_subdirectory(vision_sim)
 endif()
+# The study of the paper runs the simulated arm and the rendered camera.
+if(BUILD_ROBOT_MUJOCO AND BUILD_VISION_SIM)
+  add_subdirectory(study)
+endif()

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 add_executable(servo-pbvs-apriltag main.cpp)
-target_link_libraries(servo-pbvs-apriltag PRIVATE visp_sovs visp_robot_mujoco visp_tag_pose visp_vision_sim visp_gui visp_io)
+target_link_libraries(servo-pbvs-apriltag PRIVATE visp_sovs visp_robot_mujoco visp_tag_pose visp_vision_sim visp_study visp_gui
+                                                  visp_io)
 if(TARGET visp_sensor)
   target_link_libraries(servo-pbvs-apriltag PRIVATE visp_sensor)
 endif()

@@ -30,7 +30,7 @@
 #include <visp3/sovs/vpPaperScene.h>
 #include <visp3/tag_pose/vpTagPoseEstimator.h>
 #include <visp3/vision_sim/vpSimulatedTagCamera.h>
-#include "../option_values.h"
+#include <visp3/study/optionValues.h>
 #ifdef VISP_HAVE_V4L2
 #include <visp3/sensor/vpV4l2Grabber.h>
 #endif

@@ -1,39 +1,25 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# The option parser on its own, so that test/fuzz can drive it.
-add_library(sovs-experiments-options STATIC options.cpp study.cpp)
-target_link_libraries(sovs-experiments-options PUBLIC visp_core)
-target_compile_definitions(sovs-experiments-options PRIVATE SOVS_DATA_DIR="${SOVS_DATA_DIR}")
-target_compile_options(sovs-experiments-options PRIVATE -Wall -Wextra)
+# sovs-experiments: the command line over the study library (visp_study), and what it writes from the runs made,
+# the report and the figures, which the app's tests also drive.
+add_library(sovs-experiments-report STATIC report.cpp rotation_report.cpp sweep_report.cpp plots.cpp)
+target_include_directories(sovs-experiments-report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sovs-experiments-report PUBLIC visp_study sovs-child-process)
+target_compile_options(sovs-experiments-report PRIVATE -Wall -Wextra)
 
-# The plan, metrics.csv, report.md, the figures and the shards' manifest and merge, which make no run, so that
-# test/fuzz can drive the merge.
-add_library(sovs-experiments-merge STATIC sweep.cpp output.cpp report.cpp rotation_report.cpp scenarios.cpp plots.cpp
-                                          manifest.cpp merge.cpp)
-target_link_libraries(sovs-experiments-merge PUBLIC sovs-experiments-options visp_sovs visp_vision_sim sovs-child-process)
-target_compile_options(sovs-experiments-merge PRIVATE -Wall -Wextra)
-
-add_executable(sovs-experiments main.cpp recorder.cpp torque_run.cpp vision_run.cpp arm.cpp scheduler.cpp)
-find_package(Threads REQUIRED)
-target_link_libraries(sovs-experiments PRIVATE sovs-experiments-merge visp_sovs visp_robot_mujoco visp_tag_pose
-                                               visp_vision_sim visp_vs visp_io sovs-child-process Threads::Threads)
+add_executable(sovs-experiments main.cpp)
+target_link_libraries(sovs-experiments PRIVATE sovs-experiments-report visp_study sovs-child-process)
 target_compile_options(sovs-experiments PRIVATE -Wall -Wextra)
-target_compile_definitions(sovs-experiments PRIVATE SOVS_DATA_DIR="${SOVS_DATA_DIR}")
 install(TARGETS sovs-experiments RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-
-# A run's time series read back, on its own so that test/fuzz can drive it.
-add_library(sovs-run-log STATIC runLog.cpp)
-target_link_libraries(sovs-run-log PUBLIC visp_core)
-target_compile_options(sovs-run-log PRIVATE -Wall -Wextra)
 
 # Videos of the runs (--video, sovs-video) when the arm renderer was built; otherwise --video says why it is missing.
 if(SOVS_HAVE_ARM_RENDERER)
   # video.cpp compiled once for the two programs, the test and the benchmark.
   add_library(sovs-video-frames OBJECT video.cpp)
-  target_link_libraries(sovs-video-frames PUBLIC visp_robot_mujoco visp_vision_sim visp_io sovs-child-process
-                                                  sovs-run-log)
+  target_link_libraries(sovs-video-frames PUBLIC visp_study visp_robot_mujoco visp_vision_sim visp_io
+                                                  sovs-child-process)
   target_compile_options(sovs-video-frames PRIVATE -Wall -Wextra)
   target_link_libraries(sovs-experiments PRIVATE sovs-video-frames)
-  add_executable(sovs-video video_main.cpp study.cpp scenarios.cpp)
+  add_executable(sovs-video video_main.cpp)
   target_link_libraries(sovs-video PRIVATE sovs-video-frames)
   target_compile_options(sovs-video PRIVATE -Wall -Wextra)
   target_compile_definitions(sovs-video PRIVATE SOVS_DATA_DIR="${SOVS_DATA_DIR}")
@@ -41,7 +27,6 @@ if(SOVS_HAVE_ARM_RENDERER)
   if(BUILD_TESTS)
     # Videos of a short section III run and a short section IV run, checked with ffprobe and on decoded frames.
     sovs_add_gtest(testRunVideo testRunVideo.cpp LIBS sovs-video-frames LABELS app)
-    target_sources(testRunVideo PRIVATE study.cpp scenarios.cpp)
     target_compile_definitions(testRunVideo PRIVATE SOVS_EXPERIMENTS_EXE="$<TARGET_FILE:sovs-experiments>"
                                                     SOVS_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/video-test")
     add_dependencies(testRunVideo sovs-experiments)
@@ -103,7 +88,6 @@ if(SOVS_HAVE_ARM_RENDERER)
   endif()
   if(BUILD_BENCHMARKS)
     sovs_add_benchmark(benchmarkVideoFrame benchmarkVideoFrame.cpp LIBS sovs-video-frames)
-    target_sources(benchmarkVideoFrame PRIVATE study.cpp scenarios.cpp)
     target_compile_definitions(benchmarkVideoFrame PRIVATE SOVS_EXPERIMENTS_EXE="$<TARGET_FILE:sovs-experiments>"
                                                            SOVS_BENCHMARK_DIR="${CMAKE_CURRENT_BINARY_DIR}/video-benchmark")
     add_dependencies(benchmarkVideoFrame sovs-experiments)
@@ -184,7 +168,7 @@ if(BUILD_TESTS)
                        "^fixed-L1_FO_L1_noise0_seed1\nfixed-L1_FOFF_L1_noise0_seed1\nfixed-L1_SO_L1_observer_noise0_seed1\ntracking-L2_FO_L2_noise0_seed1\ntracking-L2_FOFF_L2_noise0_seed1\ntracking-L2_SO_L2_motion_noise0_seed1\ntracking-L2_SO_L2_observer_noise0_seed1\ntracking-L1_SO_L1_motion_noise0_seed1\ntracking-L1_SO_L1_observer_noise0_seed1\nreal-L2_FO_L2_noise0_seed1\nreal-L2_SO_L2_observer_noise0_seed1\n$")
   # --pose-filter in front of FO and SO on the noisy tracking run: less torque variation, no added lag.
   add_test(NAME sovs-experiments-pose-filter
-           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_pose_filter.sh $<TARGET_FILE:sovs-experiments>
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test/check_pose_filter.sh $<TARGET_FILE:sovs-experiments>
                    ${CMAKE_CURRENT_BINARY_DIR}/pose-filter)
   set_tests_properties(sovs-experiments-pose-filter PROPERTIES LABELS app TIMEOUT 300)
 
@@ -198,7 +182,7 @@ if(BUILD_TESTS)
     endif()
     add_test(NAME sovs-experiments-full-disk-${full}
              COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:sovs-experiments> "-DARGS=${one_run};--out;${dir}" -DDIR=${dir}
-                     -DFULL=${full} "-DEXPECT=${expected}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_write_error.cmake)
+                     -DFULL=${full} "-DEXPECT=${expected}" -P ${CMAKE_CURRENT_SOURCE_DIR}/test/check_write_error.cmake)
     set_tests_properties(sovs-experiments-full-disk-${full} PROPERTIES LABELS app)
   endforeach()
 
@@ -209,12 +193,12 @@ if(BUILD_TESTS)
       set(status 143)
     endif()
     add_test(NAME sovs-experiments-interrupted-${signal}
-             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_interrupt.sh $<TARGET_FILE:sovs-experiments>
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test/check_interrupt.sh $<TARGET_FILE:sovs-experiments>
                      ${CMAKE_CURRENT_BINARY_DIR}/interrupted-${signal} ${signal} ${status} 1)
     set_tests_properties(sovs-experiments-interrupted-${signal} PROPERTIES LABELS app TIMEOUT 900)
     # The same with two runs at a time: the completed ones kept in plan order, the one stopped midway named.
     add_test(NAME sovs-experiments-interrupted-${signal}-jobs2
-             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_interrupt.sh $<TARGET_FILE:sovs-experiments>
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test/check_interrupt.sh $<TARGET_FILE:sovs-experiments>
                      ${CMAKE_CURRENT_BINARY_DIR}/interrupted-${signal}-jobs2 ${signal} ${status} 2)
     set_tests_properties(sovs-experiments-interrupted-${signal}-jobs2 PROPERTIES LABELS app TIMEOUT 900)
   endforeach()
@@ -223,7 +207,7 @@ if(BUILD_TESTS)
   # and table.
   foreach(mode jobs shard sweep)
     add_test(NAME sovs-experiments-scaling-${mode}
-             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_scaling.sh $<TARGET_FILE:sovs-experiments>
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test/check_scaling.sh $<TARGET_FILE:sovs-experiments>
                      ${CMAKE_CURRENT_BINARY_DIR}/scaling-${mode} ${mode})
     set_tests_properties(sovs-experiments-scaling-${mode} PROPERTIES LABELS app TIMEOUT 900 PASS_REGULAR_EXPRESSION
                          "byte-identical|sweep of so-kp" FAIL_REGULAR_EXPRESSION "FAIL")
@@ -278,10 +262,10 @@ if(BUILD_TESTS)
                        "^fixed-L1_SO_L1_Lv_noise0_seed1_so-kp4\nfixed-L1_SO_L1_Lv_noise0_seed1_so-kp4.00000000001\n$")
 
   # The shards' manifest and --merge on shards made without a simulation, and each way they can be damaged or mixed.
-  sovs_add_gtest(testShardMerge testShardMerge.cpp LIBS sovs-experiments-merge LABELS app)
+  sovs_add_gtest(testShardMerge test/testShardMerge.cpp LIBS sovs-experiments-report LABELS app)
   target_compile_definitions(testShardMerge PRIVATE SOVS_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/shard-merge")
   # A value that is not finite in a plotted column of a time series: refused, naming the file, line and column.
-  sovs_add_gtest(testFigures testFigures.cpp LIBS sovs-experiments-merge LABELS app)
+  sovs_add_gtest(testFigures test/testFigures.cpp LIBS sovs-experiments-report LABELS app)
   target_compile_definitions(testFigures PRIVATE SOVS_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/figures")
 
   # The rotation feature: large-rotation plans L1 against T1, FO and SO with L v, by default; the Table I/II
@@ -305,7 +289,7 @@ if(BUILD_TESTS)
   sovs_experiments_refuses(theta-u-ibvs "the selection leaves no run" --scenario fixed-ibvs --feature T1)
   # The starts of large-rotation are reached, and the peak angular acceleration is the closed form at rest.
   add_test(NAME sovs-experiments-large-rotation
-           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_large_rotation.sh $<TARGET_FILE:sovs-experiments>
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test/check_large_rotation.sh $<TARGET_FILE:sovs-experiments>
                    ${CMAKE_CURRENT_BINARY_DIR}/large-rotation)
   set_tests_properties(sovs-experiments-large-rotation PROPERTIES LABELS app TIMEOUT 300 PASS_REGULAR_EXPRESSION
                        "every start reached" FAIL_REGULAR_EXPRESSION "FAIL")
@@ -313,14 +297,14 @@ if(BUILD_TESTS)
   # An output folder named with quotes, semicolons and commands: figures drawn, nothing run; a NaN in a plotted column
   # is refused with the file, line and column.
   add_test(NAME sovs-experiments-quoted-out
-           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_quoted_out.sh $<TARGET_FILE:sovs-experiments>
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test/check_quoted_out.sh $<TARGET_FILE:sovs-experiments>
                    ${CMAKE_CURRENT_BINARY_DIR}/quoted-out)
   set_tests_properties(sovs-experiments-quoted-out PROPERTIES LABELS app TIMEOUT 300 FAIL_REGULAR_EXPRESSION "FAIL")
 
   # SIGTERM while the figures are drawn stops every gnuplot, and the study says so; a gnuplot that draws nothing is an
   # error, whatever an earlier study left in the folder.
   add_test(NAME sovs-experiments-gnuplot-stopped
-           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_gnuplot_stopped.sh $<TARGET_FILE:sovs-experiments>
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test/check_gnuplot_stopped.sh $<TARGET_FILE:sovs-experiments>
                    ${CMAKE_CURRENT_BINARY_DIR}/gnuplot-stopped)
   set_tests_properties(sovs-experiments-gnuplot-stopped PROPERTIES LABELS app TIMEOUT 120 FAIL_REGULAR_EXPRESSION
                        "FAIL")
@@ -329,6 +313,6 @@ if(BUILD_TESTS)
   # values, and the same numbers both times.
   add_test(NAME sovs-experiments-quick-run
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:sovs-experiments> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/quick-run
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_quick_run.cmake)
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/test/check_quick_run.cmake)
   set_tests_properties(sovs-experiments-quick-run PROPERTIES LABELS app TIMEOUT 600)
 endif()

@@ -41,10 +41,10 @@ void composeFrames(benchmark::State &state, const std::string &scenario, const s
     state.SkipWithError("sovs-experiments could not make the run");
     return;
   }
-  const study::RunLog log(csv);
-  study::VideoOptions options;
+  const sovs::study::RunLog log(csv);
+  sovs::study::VideoOptions options;
   options.model_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
-  study::FrameComposer composer(scenario, log, options);
+  sovs::study::FrameComposer composer(scenario, log, options);
   vpImage<vpRGBa> F;
   unsigned int k = 0;
   for (auto _ : state) {

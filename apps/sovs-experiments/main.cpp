@@ -15,13 +15,14 @@
 #include <visp3/core/vpIoTools.h>
 
 #include "childProcess.h"
-#include "merge.h"
-#include "options.h"
-#include "output.h"
-#include "runs.h"
-#include "scheduler.h"
-#include "study.h"
-#include "sweep.h"
+#include <visp3/study/merge.h>
+#include <visp3/study/options.h>
+#include <visp3/study/output.h>
+#include "report.h"
+#include <visp3/study/runs.h>
+#include <visp3/study/scheduler.h>
+#include <visp3/study/study.h>
+#include <visp3/study/sweep.h>
 #include "video.h"
 
 namespace
@@ -38,7 +39,7 @@ extern "C" void onSignal(int sig)
 }
 
 // The line of a finished run.
-std::string summary(const study::RunResult &res)
+std::string summary(const sovs::study::RunResult &res)
 {
   std::ostringstream s;
   s << res.spec.id() << "  t_conv " << (res.metrics.t_conv >= 0 ? std::to_string(res.metrics.t_conv) + " s" : "-")
@@ -54,15 +55,15 @@ std::string counter(size_t done, size_t total)
   return s.str();
 }
 
-std::string timeLeft(const study::ScheduleProgress &p)
+std::string timeLeft(const sovs::study::ScheduleProgress &p)
 {
-  return p.remaining < 0. ? std::string() : ", about " + study::formatDuration(p.remaining) + " left";
+  return p.remaining < 0. ? std::string() : ", about " + sovs::study::formatDuration(p.remaining) + " left";
 }
 } // namespace
 
 int main(int argc, char **argv)
 {
-  using namespace study;
+  using namespace sovs::study;
   try {
     const std::string default_model = defaultModelFile(argv[0]);
     const CommandLine cl = parseCommandLine(argc, argv, default_model);
@@ -76,7 +77,8 @@ int main(int argc, char **argv)
       if (cl.shard_count || cl.list || cl.video)
         throw vpException(vpException::badValue, "%s does not go with --merge, which makes no run",
                           cl.shard_count ? "--shard" : (cl.list ? "--list" : "--video"));
-      const size_t n = mergeShards(cl, default_model);
+      const size_t n = mergeShards(cl, default_model,
+                                   [](const std::vector<RunResult> &runs, const Options &o) { writeOutputs(runs, o); });
       if (!opt.quiet)
         std::cout << "merged " << n << " runs from " << cl.merge_dirs.size() << " shards into " << opt.out_dir
                   << std::endl;
@@ -144,9 +146,7 @@ int main(int argc, char **argv)
       writeShardManifest(cl, default_model, whole.runs.size(), done);
     if (!missing.empty())
       std::cout << "\ninterrupted: " << done.size() << " of " << total << " runs kept" << std::endl;
-    writeReport(done, opt, missing);
-    if (opt.plots)
-      writeFigures(done, opt);
+    writeOutputs(done, opt, missing);
     if (!opt.quiet)
       std::cout << "wrote " << opt.out_dir << "/metrics.csv and " << opt.out_dir << "/report.md" << std::endl;
     return missing.empty() ? EXIT_SUCCESS : 128 + stop_signal;

@@ -19,9 +19,11 @@
 #include <visp3/core/vpIoTools.h>
 
 #include "childProcess.h"
-#include "output.h"
+#include <visp3/study/output.h>
 
-namespace study
+#include "report.h"
+
+namespace sovs::study
 {
 namespace
 {
@@ -416,4 +418,4 @@ void writeFigures(const std::vector<RunResult> &runs, const Options &opt)
   for (std::future<void> &d : drawings.futures)
     d.get(); // the first failure, once every gnuplot has ended
 }
-} // namespace study
+} // namespace sovs::study

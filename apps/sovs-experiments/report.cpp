@@ -11,11 +11,13 @@
 
 #include <visp3/core/vpException.h>
 
-#include "output.h"
-#include "scenarios.h"
-#include "sweep.h"
+#include <visp3/study/output.h>
+#include <visp3/study/scenarios.h>
+#include <visp3/study/sweep.h>
 
-namespace study
+#include "report.h"
+
+namespace sovs::study
 {
 std::string fmt(double x, int p)
 {
@@ -118,20 +120,21 @@ std::vector<Claim> beyondChecks(Lookup &L)
                 *sdn = L.get(sc, SO, f, LvSd, true), *fon = L.get(sc, FO, f, None, true),
                 *ffn = L.get(sc, FOFF, f, None, true);
   std::vector<Claim> c;
-  c.push_back(claim("a", "SO motion, noise-free: RMS error at most 2 mm and 0.2 deg", {mo}, [&](std::ostringstream &ev) {
-    ev << fmt(1000 * mo->rms_err_t) << " mm, " << fmt(mo->rms_err_r) << " deg";
-    return mo->rms_err_t <= 0.002 && mo->rms_err_r <= 0.2;
-  }));
+  c.push_back(
+      claim("a", "SO motion, noise-free: RMS error at most 2 mm and 0.2 deg", {mo}, [&](std::ostringstream &ev) {
+        ev << fmt(1000 * mo->rms_err_t) << " mm, " << fmt(mo->rms_err_r) << " deg";
+        return mo->rms_err_t <= 0.002 && mo->rms_err_r <= 0.2;
+      }));
   c.push_back(claim("a", "SO motion, noisy: RMS error at most 4 mm and 0.4 deg", {mon}, [&](std::ostringstream &ev) {
     ev << fmt(1000 * mon->rms_err_t) << " mm, " << fmt(mon->rms_err_r) << " deg";
     return mon->rms_err_t <= 0.004 && mon->rms_err_r <= 0.4;
   }));
-  c.push_back(claim("a", "SO motion, noisy: tau_tv at most 1.2 times SO Lv-sd's", {mon, sdn},
-                    [&](std::ostringstream &ev) {
-                      ev << "tau_tv motion " << fmt(mon->tau_tv) << ", Lv-sd " << fmt(sdn->tau_tv) << " N m/s (ratio "
-                         << fmt(mon->tau_tv / sdn->tau_tv) << ")";
-                      return mon->tau_tv <= 1.2 * sdn->tau_tv;
-                    }));
+  c.push_back(
+      claim("a", "SO motion, noisy: tau_tv at most 1.2 times SO Lv-sd's", {mon, sdn}, [&](std::ostringstream &ev) {
+        ev << "tau_tv motion " << fmt(mon->tau_tv) << ", Lv-sd " << fmt(sdn->tau_tv) << " N m/s (ratio "
+           << fmt(mon->tau_tv / sdn->tau_tv) << ")";
+        return mon->tau_tv <= 1.2 * sdn->tau_tv;
+      }));
   c.push_back(claim("b", "SO observer, noisy: RMS position error below SO fd's and every noisy FO/FOFF row's",
                     {obn, fdn, fon, ffn}, [&](std::ostringstream &ev) {
                       ev << "observer " << fmt(1000 * obn->rms_err_t) << " mm; fd " << fmt(1000 * fdn->rms_err_t)
@@ -142,12 +145,12 @@ std::vector<Claim> beyondChecks(Lookup &L)
     ev << "tau_tv observer " << fmt(obn->tau_tv) << ", Lv-sd " << fmt(sdn->tau_tv) << " N m/s";
     return obn->tau_tv <= sdn->tau_tv;
   }));
-  c.push_back(claim("b", "SO observer, noise-free: RMS position error at most SO fd's", {ob, fd},
-                    [&](std::ostringstream &ev) {
-                      ev << "observer " << fmt(1000 * ob->rms_err_t) << " mm / " << fmt(ob->rms_err_r) << " deg, fd "
-                         << fmt(1000 * fd->rms_err_t) << " mm / " << fmt(fd->rms_err_r) << " deg";
-                      return ob->rms_err_t <= fd->rms_err_t;
-                    }));
+  c.push_back(
+      claim("b", "SO observer, noise-free: RMS position error at most SO fd's", {ob, fd}, [&](std::ostringstream &ev) {
+        ev << "observer " << fmt(1000 * ob->rms_err_t) << " mm / " << fmt(ob->rms_err_r) << " deg, fd "
+           << fmt(1000 * fd->rms_err_t) << " mm / " << fmt(fd->rms_err_r) << " deg";
+        return ob->rms_err_t <= fd->rms_err_t;
+      }));
   return c;
 }
 
@@ -162,10 +165,10 @@ void writeBeyond(std::ostream &md, Lookup &L, const Options &opt)
     EDot e;
   };
   const std::vector<Row> tracking = {
-      {"tracking-L2", FO, Feature::L2, None},      {"tracking-L2", FOFF, Feature::L2, None},
-      {"tracking-L2", SO, Feature::L2, Lv},        {"tracking-L2", SO, Feature::L2, LvSd},
-      {"tracking-L2", SO, Feature::L2, Fd},        {"tracking-L2", SO, Feature::L2, Motion},
-      {"tracking-L2", SO, Feature::L2, Observer},  {"tracking-L1", SO, Feature::L1, Motion},
+      {"tracking-L2", FO, Feature::L2, None},     {"tracking-L2", FOFF, Feature::L2, None},
+      {"tracking-L2", SO, Feature::L2, Lv},       {"tracking-L2", SO, Feature::L2, LvSd},
+      {"tracking-L2", SO, Feature::L2, Fd},       {"tracking-L2", SO, Feature::L2, Motion},
+      {"tracking-L2", SO, Feature::L2, Observer}, {"tracking-L1", SO, Feature::L1, Motion},
       {"tracking-L1", SO, Feature::L1, Observer}};
   md << "\n## Beyond the paper\n\n"
      << "Two estimates of e-dot that the paper does not have. *motion*: the desired frame's twist and acceleration "
@@ -454,12 +457,13 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt, const s
      << "/" << opt.fo_mu << ", gamma = " << opt.fo_gamma << " 1/s; finite-difference step " << opt.fd_dt
      << " s; noise sigma_t = " << opt.sigma_t << " m, sigma_r = " << opt.sigma_r_deg << " deg, " << opt.sigma_px
      << " px (IBVS). Controller model: mass x" << opt.mass_scale << ", friction x" << opt.friction_scale
-     << ". First-order law (26) in the " << (opt.fo_form == "visp" ? "ViSP" : "paper's") << " form. Plant speed limits: "
-     << opt.velocity_limits << "; initial posture: best conditioned of " << opt.ik_candidates
-     << " inverse-kinematics solutions; null space: damping " << opt.null_damping << " 1/s, manipulability gradient "
-     << opt.null_manipulability << " 1/s², joint centring " << opt.null_centring << " 1/s²; limits-aware mapping "
-     << (opt.limits_aware ? "on" : "off") << "; pose filter in front of every controller "
-     << (opt.pose_filter ? "on" : "off (the observer always has one)") << ". Noisy runs are made once per seed; the claims use their mean over the "
+     << ". First-order law (26) in the " << (opt.fo_form == "visp" ? "ViSP" : "paper's")
+     << " form. Plant speed limits: " << opt.velocity_limits << "; initial posture: best conditioned of "
+     << opt.ik_candidates << " inverse-kinematics solutions; null space: damping " << opt.null_damping
+     << " 1/s, manipulability gradient " << opt.null_manipulability << " 1/s², joint centring " << opt.null_centring
+     << " 1/s²; limits-aware mapping " << (opt.limits_aware ? "on" : "off")
+     << "; pose filter in front of every controller " << (opt.pose_filter ? "on" : "off (the observer always has one)")
+     << ". Noisy runs are made once per seed; the claims use their mean over the "
      << "seeds.\n\n";
   if (!runs.empty() && !runs.front().spec.sweep_name.empty())
     md << "--" << runs.front().spec.sweep_name << " is swept: each run used the value in its id and in the first "
@@ -479,8 +483,8 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt, const s
      << reproduced << " reproduced, " << refuted << " not reproduced, " << missing << " not run.\n\n"
      << "| section | claim | verdict | measured |\n|---|---|---|---|\n";
   for (const Claim &c : claims)
-    md << "| " << c.where << " | " << c.text << " | "
-       << verdictText(c.verdict, "reproduced", "**not reproduced**") << " | " << c.evidence << " |\n";
+    md << "| " << c.where << " | " << c.text << " | " << verdictText(c.verdict, "reproduced", "**not reproduced**")
+       << " | " << c.evidence << " |\n";
   writeBeyond(md, L, opt);
 
   md << "\n";
@@ -494,7 +498,8 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt, const s
         "when that distance is below 1 mm). image path: the same for the marker corners in the image. tau_tv: sum over "
         "joints of "
         "|tau_k - tau_(k-1)| per second. margin: smallest distance of a corner to the image border (negative: "
-        "outside; the simulated camera of section III has no field-of-view limit). dq peak and tau peak: largest joint speed "
+        "outside; the simulated camera of section III has no field-of-view limit). dq peak and tau peak: largest joint "
+        "speed "
         "the dynamics asked for and largest commanded torque, over the plant's limit (above 1: the limit acted). "
         "sigma min: smallest singular value of the 6 x 7 camera Jacobian over the run (m/rad).\n\n"
      << "| scenario | controller | feature | edot | noise | seed | t_conv (s) | final (mm) | final (deg) | RMS (mm) | "
@@ -527,8 +532,7 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt, const s
   int not_ok = 0;
   for (const RunResult &r : runs)
     if (!r.metrics.ok) {
-      md << "- " << r.spec.id() << ": " << r.metrics.note << "Peak camera speed " << fmt(r.metrics.v_peak)
-         << " m/s.\n";
+      md << "- " << r.spec.id() << ": " << r.metrics.note << "Peak camera speed " << fmt(r.metrics.v_peak) << " m/s.\n";
       ++not_ok;
     }
   if (not_ok == 0)
@@ -540,4 +544,11 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt, const s
   md.close();
   checkWritten(md, path);
 }
-} // namespace study
+
+void writeOutputs(const std::vector<RunResult> &runs, const Options &options, const std::vector<RunSpec> &missing)
+{
+  writeReport(runs, options, missing);
+  if (options.plots)
+    writeFigures(runs, options);
+}
+} // namespace sovs::study

@@ -8,10 +8,12 @@
 #include <map>
 #include <sstream>
 
-#include "output.h"
-#include "scenarios.h"
+#include <visp3/study/output.h>
 
-namespace study
+#include "report.h"
+#include <visp3/study/scenarios.h>
+
+namespace sovs::study
 {
 namespace
 {
@@ -245,4 +247,4 @@ void writeRotationFeature(std::ostream &md, const std::vector<RunResult> &runs, 
      << "; theta u is better " << (tu_helps ? "where its column lists one" : "under no condition and by no criterion")
      << ".\n\n";
 }
-} // namespace study
+} // namespace sovs::study

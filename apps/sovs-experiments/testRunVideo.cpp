@@ -126,10 +126,10 @@ template <typename F> void expectError(F f, int code, const std::string &text)
   }
 }
 
-unsigned int writeVideo(const std::string &csv, const std::string &mp4, const study::VideoOptions &options)
+unsigned int writeVideo(const std::string &csv, const std::string &mp4, const sovs::study::VideoOptions &options)
 {
   std::atomic<bool> stop{false};
-  return study::writeVideo("fixed-L1", csv, mp4, options, stop);
+  return sovs::study::writeVideo("fixed-L1", csv, mp4, options, stop);
 }
 
 // A CSV of a header and rows given as text.
@@ -199,10 +199,10 @@ TEST_F(RunVideo, TheArmMovesThenSettles)
 
 TEST_F(RunVideo, OneFrameAsAnImage)
 {
-  const study::RunLog log(csv);
-  study::VideoOptions options;
+  const sovs::study::RunLog log(csv);
+  sovs::study::VideoOptions options;
   options.model_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
-  study::FrameComposer composer("fixed-L1", log, options);
+  sovs::study::FrameComposer composer("fixed-L1", log, options);
   EXPECT_EQ(composer.frames(), 101u);
   EXPECT_EQ(composer.frameAt(1.0), 25u);
   EXPECT_EQ(composer.frameAt(99.), 100u);
@@ -236,12 +236,12 @@ TEST_F(RunVideo, ClearErrors)
   const std::string dir = work + "/input";
   vpIoTools::remove(dir);
   vpIoTools::makeDirectory(dir);
-  study::VideoOptions options;
+  sovs::study::VideoOptions options;
   options.model_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
   const std::string good = csv;
-  const study::RunLog full(good);
+  const sovs::study::RunLog full(good);
 
-  EXPECT_THROW(study::RunLog(dir + "/missing.csv"), vpException);
+  EXPECT_THROW(sovs::study::RunLog(dir + "/missing.csv"), vpException);
 
   // Without the err_r column: the composer names it.
   const std::string no_err_r = dir + "/no-err_r.csv";
@@ -260,9 +260,9 @@ TEST_F(RunVideo, ClearErrors)
         out += (out.empty() ? "" : ",") + f[c];
     return out;
   });
-  const study::RunLog log(no_err_r);
+  const sovs::study::RunLog log(no_err_r);
   try {
-    study::FrameComposer composer("fixed-L1", log, options);
+    sovs::study::FrameComposer composer("fixed-L1", log, options);
     FAIL() << "a run without err_r was accepted";
   } catch (const vpException &e) {
     EXPECT_EQ(e.getCode(), vpException::badValue);
@@ -276,7 +276,7 @@ TEST_F(RunVideo, ClearErrors)
     return i == 5 ? line.substr(0, second) + "x" + line.substr(third) : line;
   });
   try {
-    study::RunLog bad(bad_number);
+    sovs::study::RunLog bad(bad_number);
     FAIL() << "a field 'x' was read as a number";
   } catch (const vpException &e) {
     EXPECT_NE(std::string(e.getMessage()).find("line 6"), std::string::npos) << e.getMessage();
@@ -287,7 +287,7 @@ TEST_F(RunVideo, ClearErrors)
   const std::string cut = dir + "/cut.csv";
   rewrite(good, cut, [](size_t, const std::string &line) { return line; });
   std::ofstream(cut, std::ios::app) << "4.01,0.1,0.2";
-  EXPECT_EQ(study::RunLog(cut).rows(), full.rows());
+  EXPECT_EQ(sovs::study::RunLog(cut).rows(), full.rows());
 
   // A video is an MP4 file.
   expectError([&]() { writeVideo(good, dir + "/out.not-a-video-format", options); }, vpException::badValue,
@@ -307,7 +307,7 @@ TEST_F(RunVideo, AnFfmpegThatMisbehavesIsAnError)
   const std::string dir = work + "/fake-ffmpeg", out = dir + "/video.mp4";
   vpIoTools::remove(dir);
   vpIoTools::makeDirectory(dir);
-  study::VideoOptions options;
+  sovs::study::VideoOptions options;
   options.model_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
   {
     // Its own words come back with its exit status.
@@ -343,7 +343,7 @@ TEST_F(RunVideo, BadInputIsRefusedWithTheFileLineAndColumn)
   const std::string dir = work + "/bad-input";
   vpIoTools::remove(dir);
   vpIoTools::makeDirectory(dir);
-  study::VideoOptions options;
+  sovs::study::VideoOptions options;
   options.model_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
 
   // Not finite where the video reads: refused with the line and the column. Elsewhere it does not matter.
@@ -374,57 +374,58 @@ TEST_F(RunVideo, BadInputIsRefusedWithTheFileLineAndColumn)
   for (const char *value : {"nan", "inf", "-inf"}) {
     const std::string bad = writeCsv(dir + "/err_t-" + value + ".csv",
                                      header + "\n" + row1 + "\n" + withValue(row2, "err_t", value) + "\n");
-    const study::RunLog log(bad);
-    expectError([&]() { study::FrameComposer composer("fixed-L1", log, options); }, vpException::badValue,
+    const sovs::study::RunLog log(bad);
+    expectError([&]() { sovs::study::FrameComposer composer("fixed-L1", log, options); }, vpException::badValue,
                 "'" + bad + "' line 3, column 'err_t': ");
-    expectError([&]() { study::FrameComposer composer("fixed-L1", log, options); }, vpException::badValue,
+    expectError([&]() { sovs::study::FrameComposer composer("fixed-L1", log, options); }, vpException::badValue,
                 "is not finite");
   }
   const std::string unread =
       writeCsv(dir + "/edot-nan.csv", header + "\n" + row1 + "\n" + withValue(row2, "edot0", "nan") + "\n");
-  const study::RunLog unread_log(unread);
-  EXPECT_NO_THROW(study::FrameComposer("fixed-L1", unread_log, options));
+  const sovs::study::RunLog unread_log(unread);
+  EXPECT_NO_THROW(sovs::study::FrameComposer("fixed-L1", unread_log, options));
 
   // Times 0 and 1e8, or 0 and 1e300: billions of frames, refused before any is made.
   for (const char *t : {"1e8", "1e300"}) {
     const std::string far = writeCsv(dir + "/far-" + std::string(t) + ".csv",
                                      header + "\n" + row1 + "\n" + withValue(row2, "time", t) + "\n");
-    const study::RunLog log(far);
-    expectError([&]() { study::FrameComposer composer("fixed-L1", log, options); }, vpException::badValue,
+    const sovs::study::RunLog log(far);
+    expectError([&]() { sovs::study::FrameComposer composer("fixed-L1", log, options); }, vpException::badValue,
                 "more than the 100000 a video may have");
   }
   // A time that does not follow, a repeated or nameless column.
-  expectError([&]() { study::RunLog(writeCsv(dir + "/back.csv", header + "\n" + row2 + "\n" + row1 + "\n")); },
+  expectError([&]() { sovs::study::RunLog(writeCsv(dir + "/back.csv", header + "\n" + row2 + "\n" + row1 + "\n")); },
               vpException::badValue, "line 3: time 0 does not follow");
-  expectError([&]() { study::RunLog(writeCsv(dir + "/twice.csv", "time,x,x\n0,1,2\n")); }, vpException::badValue,
+  expectError([&]() { sovs::study::RunLog(writeCsv(dir + "/twice.csv", "time,x,x\n0,1,2\n")); }, vpException::badValue,
               "column 'x' appears twice");
-  expectError([&]() { study::RunLog(writeCsv(dir + "/nameless.csv", "time,,x\n0,1,2\n")); }, vpException::badValue,
-              "column 2 has no name");
+  expectError([&]() { sovs::study::RunLog(writeCsv(dir + "/nameless.csv", "time,,x\n0,1,2\n")); },
+              vpException::badValue, "column 2 has no name");
 
   // Frames per second out of bounds.
-  const study::RunLog log(csv);
+  const sovs::study::RunLog log(csv);
   for (double fps : {1e12, 0., -1., std::nan("")}) {
     options.fps = fps;
-    expectError([&]() { study::FrameComposer composer("fixed-L1", log, options); }, vpException::badValue,
+    expectError([&]() { sovs::study::FrameComposer composer("fixed-L1", log, options); }, vpException::badValue,
                 "frames per second is out of bounds: 0.1 <= F <= 1000");
   }
   options.fps = 25.;
 
   // One frame as an image: a time outside the run, another extension, a folder that is missing, a full disk.
   for (double t : {-1., 1e9, -0.03, 4.03})
-    expectError([&]() { study::writeVideoFrame("fixed-L1", csv, t, dir + "/frame.png", options); },
+    expectError([&]() { sovs::study::writeVideoFrame("fixed-L1", csv, t, dir + "/frame.png", options); },
                 vpException::badValue, "s is outside the run '" + csv + "' (0 to 4 s)");
-  EXPECT_NO_THROW(study::writeVideoFrame("fixed-L1", csv, 4.01, dir + "/last.png", options)) << "within half a frame";
-  expectError([&]() { study::writeVideoFrame("fixed-L1", csv, 1., dir + "/frame.tif", options); },
+  EXPECT_NO_THROW(sovs::study::writeVideoFrame("fixed-L1", csv, 4.01, dir + "/last.png", options))
+      << "within half a frame";
+  expectError([&]() { sovs::study::writeVideoFrame("fixed-L1", csv, 1., dir + "/frame.tif", options); },
               vpException::badValue, "'" + dir + "/frame.tif' is not a .png, .jpg or .jpeg file");
-  expectError([&]() { study::writeVideoFrame("fixed-L1", csv, 1., dir + "/missing/frame.png", options); },
+  expectError([&]() { sovs::study::writeVideoFrame("fixed-L1", csv, 1., dir + "/missing/frame.png", options); },
               vpException::ioError, "cannot write '" + dir + "/missing/frame.png' (No such file or directory)");
   const std::string full = dir + "/full.png";
   ASSERT_EQ(symlink("/dev/full", full.c_str()), 0);
-  expectError([&]() { study::writeVideoFrame("fixed-L1", csv, 1., full, options); }, vpException::ioError,
+  expectError([&]() { sovs::study::writeVideoFrame("fixed-L1", csv, 1., full, options); }, vpException::ioError,
               "cannot write '" + full + "' (No space left on device)");
   // What is written is the frame: a PNG of 1280x720.
-  study::writeVideoFrame("fixed-L1", csv, 1., dir + "/frame.png", options);
+  sovs::study::writeVideoFrame("fixed-L1", csv, 1., dir + "/frame.png", options);
   vpImage<vpRGBa> I;
   vpImageIo::read(I, dir + "/frame.png");
   EXPECT_EQ(I.getWidth(), width);

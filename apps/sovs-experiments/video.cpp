@@ -40,9 +40,9 @@
 #include <visp3/vision_sim/vpSimulatedTagCamera.h>
 
 #include "childProcess.h"
-#include "scenarios.h"
+#include <visp3/study/scenarios.h>
 
-namespace study
+namespace sovs::study
 {
 namespace
 {
@@ -760,4 +760,4 @@ void writeRunVideo(const RunSpec &spec, const Options &options, const std::atomi
     std::cout << "      video " << stem << ".mp4: " << n << " frames in " << format(wall, 1) << " s"
               << (stop ? " (interrupted)" : "") << std::endl;
 }
-} // namespace study
+} // namespace sovs::study

@@ -12,10 +12,10 @@
 #include <visp3/core/vpImage.h>
 #include <visp3/core/vpRGBa.h>
 
-#include "runLog.h"
-#include "study.h"
+#include <visp3/study/runLog.h>
+#include <visp3/study/study.h>
 
-namespace study
+namespace sovs::study
 {
 //! How a video is made.
 struct VideoOptions {
@@ -93,6 +93,6 @@ void writeVideoFrame(const std::string &scenario, const std::string &csv_path, d
 
 //! sovs-experiments --video: DIR/<run>.mp4 from the run's DIR/<run>.csv, with a line of progress unless quiet.
 void writeRunVideo(const RunSpec &spec, const Options &options, const std::atomic<bool> &stop);
-} // namespace study
+} // namespace sovs::study
 
 #endif

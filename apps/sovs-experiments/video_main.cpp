@@ -67,8 +67,8 @@ double bounded(const std::string &option, const std::string &value, double low, 
 
 int run(int argc, char **argv)
 {
-  study::VideoOptions options;
-  options.model_file = study::defaultModelFile(argv[0]);
+  sovs::study::VideoOptions options;
+  options.model_file = sovs::study::defaultModelFile(argv[0]);
   std::vector<std::string> runs;
   double frame_time = 0.;
   std::string frame_file;
@@ -88,7 +88,7 @@ int run(int argc, char **argv)
     if (option && !given.insert(a).second)
       throw vpException(vpException::badValue, "option %s is given twice", a.c_str());
     if (a == "--fps") {
-      options.fps = bounded(a, value(), study::min_video_fps, study::max_video_fps, "F");
+      options.fps = bounded(a, value(), sovs::study::min_video_fps, sovs::study::max_video_fps, "F");
     } else if (a == "--frame") {
       frame_time = toNumber(a, value());
       frame_file = value();
@@ -111,7 +111,7 @@ int run(int argc, char **argv)
   if (!frame_file.empty() && runs.size() != 1)
     throw vpException(vpException::badValue, "--frame writes one image: give one run, not %zu", runs.size());
   if (frame_file.empty())
-    study::checkVideoSupport();
+    sovs::study::checkVideoSupport();
 
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
@@ -119,13 +119,13 @@ int run(int argc, char **argv)
     const std::string name = vpIoTools::getNameWE(csv);
     const std::string scenario = name.substr(0, name.find('_'));
     if (!frame_file.empty()) {
-      study::writeVideoFrame(scenario, csv, frame_time, frame_file, options);
+      sovs::study::writeVideoFrame(scenario, csv, frame_time, frame_file, options);
       std::cout << "wrote " << frame_file << std::endl;
       continue;
     }
     const bool has_csv = csv.size() > 4 && csv.compare(csv.size() - 4, 4, ".csv") == 0;
     const std::string mp4 = (has_csv ? csv.substr(0, csv.size() - 4) : csv) + ".mp4";
-    const unsigned int n = study::writeVideo(scenario, csv, mp4, options, stop_requested);
+    const unsigned int n = sovs::study::writeVideo(scenario, csv, mp4, options, stop_requested);
     std::cout << (stop_requested ? "interrupted: " : "") << "wrote " << mp4 << " (" << n << " frames)" << std::endl;
     if (stop_requested)
       return 128 + stop_signal;

@@ -4,7 +4,7 @@
 
 #include <visp3/core/vpException.h>
 
-namespace study
+namespace sovs::study
 {
 void checkVideoSupport()
 {
@@ -15,4 +15,4 @@ void writeRunVideo(const RunSpec &, const Options &, const std::atomic<bool> &)
 {
   checkVideoSupport();
 }
-} // namespace study
+} // namespace sovs::study

@@ -9,7 +9,7 @@
 
 #include <visp3/core/vpException.h>
 
-#include "../../apps/sovs-experiments/options.h"
+#include <visp3/study/options.h>
 #include "fuzzInput.h"
 
 namespace
@@ -23,9 +23,9 @@ void requireMultiple(double slow, double fast, const char *what)
     fuzzDefect(std::string("accepted rates that do not divide: ") + what);
 }
 
-void requireUsable(const study::CommandLine &c)
+void requireUsable(const sovs::study::CommandLine &c)
 {
-  const study::Options &o = c.options;
+  const sovs::study::Options &o = c.options;
   for (double x :
        {o.servo_rate,  o.torque_rate,    o.physics_rate, o.log_rate,   o.fd_dt,           o.sigma_t,
         o.sigma_r_deg, o.sigma_px,       o.so_kp,        o.so_kd,      o.fo_kp,           o.fo_mu,
@@ -60,8 +60,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     argv.push_back(a.c_str());
 
   try {
-    const study::CommandLine c = study::parseCommandLine(static_cast<int>(argv.size()), argv.data(),
-                                                         std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml");
+    const sovs::study::CommandLine c = sovs::study::parseCommandLine(static_cast<int>(argv.size()), argv.data(),
+                                                                     std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml");
     if (c.help)
       return 0;
     requireUsable(c);

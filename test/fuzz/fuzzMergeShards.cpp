@@ -15,8 +15,8 @@
 
 #include <visp3/core/vpException.h>
 
-#include "../../apps/sovs-experiments/manifest.h"
-#include "../../apps/sovs-experiments/merge.h"
+#include <visp3/study/manifest.h>
+#include <visp3/study/merge.h>
 #include "fuzzInput.h"
 
 namespace fs = std::filesystem;
@@ -56,13 +56,14 @@ std::string fill(std::string manifest, const std::vector<File> &files)
 {
   for (const File &f : files) {
     replaceAll(manifest, "@SIZE:" + f.name + "@", std::to_string(f.bytes.size()));
-    replaceAll(manifest, "@HASH:" + f.name + "@", study::hexHash(study::fnv1a64(f.bytes.data(), f.bytes.size())));
+    replaceAll(manifest, "@HASH:" + f.name + "@",
+               sovs::study::hexHash(sovs::study::fnv1a64(f.bytes.data(), f.bytes.size())));
   }
   const size_t at = manifest.find("@CHECKSUM@");
   if (at != std::string::npos) {
     const size_t line = manifest.rfind('\n', at);
     const size_t start = line == std::string::npos ? 0 : line + 1;
-    manifest.replace(at, 10, study::hexHash(study::fnv1a64(manifest.data(), start)));
+    manifest.replace(at, 10, sovs::study::hexHash(sovs::study::fnv1a64(manifest.data(), start)));
   }
   return manifest;
 }
@@ -101,7 +102,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     const std::string name = parts[k].substr(0, eol);
     // A name the folder cannot hold is left out: the manifest then names a file that is not there.
     if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos || name.size() > 200 ||
-        name == study::manifest_name)
+        name == sovs::study::manifest_name)
       continue;
     files.push_back({name, eol == std::string::npos ? std::string() : parts[k].substr(eol + 1)});
   }
@@ -110,17 +111,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
   std::error_code ec;
   fs::remove_all(workDir(), ec);
   fs::create_directories(shard);
-  writeAll(shard / study::manifest_name, fill(parts[0], files));
+  writeAll(shard / sovs::study::manifest_name, fill(parts[0], files));
   for (const File &f : files)
     writeAll(shard / f.name, f.bytes);
 
-  study::CommandLine cl;
+  sovs::study::CommandLine cl;
   cl.merge_dirs = {shard.string()};
   cl.options.out_dir = out.string();
   cl.options.plots = false;
   cl.options.quiet = true;
   try {
-    const size_t n = study::mergeShards(cl, std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml");
+    const size_t n = sovs::study::mergeShards(cl, std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml", {});
     if (n == 0)
       fuzzDefect("merged a study of no run");
     if (readAll(out / "metrics.csv") != readAll(shard / "metrics.csv"))

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Fuzz target: the CSV reader of sovs-video (study::RunLog) on arbitrary bytes, then the frame count of its video.
-// A vpException is an accepted outcome. A crash, a sanitizer report, another exception, or a time series accepted
-// with no row, a column of another length, a value that is not finite returned, times that do not increase, a row
-// index out of range or a frame count out of its bounds, is a defect.
+// Fuzz target: the CSV reader of sovs-video (sovs::study::RunLog) on arbitrary bytes, then the frame count of its
+// video. A vpException is an accepted outcome. A crash, a sanitizer report, another exception, or a time series
+// accepted with no row, a column of another length, a value that is not finite returned, times that do not increase, a
+// row index out of range or a frame count out of its bounds, is a defect.
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -11,24 +11,24 @@
 
 #include <visp3/core/vpException.h>
 
-#include "../../apps/sovs-experiments/runLog.h"
+#include <visp3/study/runLog.h>
 #include "fuzzInput.h"
 
 namespace
 {
-void checkFrames(const study::RunLog &log, double fps)
+void checkFrames(const sovs::study::RunLog &log, double fps)
 {
   try {
-    const unsigned int n = study::videoFrameCount(log, fps);
+    const unsigned int n = sovs::study::videoFrameCount(log, fps);
     const std::vector<double> &time = log.column("time");
     const double expected = std::floor((time.back() - time.front()) * fps + 1e-6) + 1.;
-    if (n < 1 || n > study::max_video_frames || static_cast<double>(n) != expected)
+    if (n < 1 || n > sovs::study::max_video_frames || static_cast<double>(n) != expected)
       fuzzDefect("a frame count of " + std::to_string(n) + " accepted for " + std::to_string(expected));
   } catch (const vpException &) {
   }
 }
 
-void checkLog(const study::RunLog &log)
+void checkLog(const sovs::study::RunLog &log)
 {
   if (log.rows() == 0)
     fuzzDefect("a time series without rows accepted");
@@ -56,7 +56,7 @@ void checkLog(const study::RunLog &log)
                    std::numeric_limits<double>::quiet_NaN()})
     if (log.rowAt(t) >= log.rows())
       fuzzDefect("rowAt() out of the rows");
-  for (double fps : {study::min_video_fps, 25., study::max_video_fps})
+  for (double fps : {sovs::study::min_video_fps, 25., sovs::study::max_video_fps})
     checkFrames(log, fps);
 }
 } // namespace
@@ -65,7 +65,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
   std::istringstream in(std::string(reinterpret_cast<const char *>(data), size));
   try {
-    const study::RunLog log(in, "fuzz.csv");
+    const sovs::study::RunLog log(in, "fuzz.csv");
     checkLog(log);
   } catch (const vpException &) {
   }

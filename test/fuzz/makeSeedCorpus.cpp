@@ -18,10 +18,10 @@
 
 #include "fuzzInput.h"
 #ifdef SOVS_HAVE_MERGE
-#include "../../apps/sovs-experiments/manifest.h"
-#include "../../apps/sovs-experiments/merge.h"
-#include "../../apps/sovs-experiments/output.h"
-#include "../../apps/sovs-experiments/sweep.h"
+#include <visp3/study/manifest.h>
+#include <visp3/study/merge.h>
+#include <visp3/study/output.h>
+#include <visp3/study/sweep.h>
 #endif
 
 namespace
@@ -374,16 +374,16 @@ std::string shardFolder(std::vector<std::string> args, const std::function<std::
   for (const std::string &a : args)
     argv.push_back(a.c_str());
   const std::string model = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
-  const study::CommandLine cl = study::parseCommandLine(static_cast<int>(argv.size()), argv.data(), model);
-  const study::Plan plan = study::makePlan(cl);
-  study::ShardManifest m;
+  const sovs::study::CommandLine cl = sovs::study::parseCommandLine(static_cast<int>(argv.size()), argv.data(), model);
+  const sovs::study::Plan plan = sovs::study::makePlan(cl);
+  sovs::study::ShardManifest m;
   m.index = m.count = 1;
   m.total = plan.runs.size();
   m.args = cl.study_args;
-  m.settings = study::studySettings(cl, model);
-  std::string metrics = study::metricsHeader(cl.sweep.name) + "\n", series;
+  m.settings = sovs::study::studySettings(cl, model);
+  std::string metrics = sovs::study::metricsHeader(cl.sweep.name) + "\n", series;
   for (size_t i = 0; i < plan.runs.size(); ++i) {
-    study::RunResult r;
+    sovs::study::RunResult r;
     r.spec = plan.runs[i];
     r.csv = r.spec.id() + ".csv";
     r.metrics.t_conv = 0.15;
@@ -395,28 +395,28 @@ std::string shardFolder(std::vector<std::string> args, const std::function<std::
     r.metrics.tau_tv = 2.;
     r.metrics.tau_max = 9.;
     r.metrics.sigma_min_J = 0.1;
-    metrics += (r.spec.sweep_name.empty() ? "" : r.spec.sweep_value + ",") + study::metricsRow(r) + "\n";
+    metrics += (r.spec.sweep_name.empty() ? "" : r.spec.sweep_value + ",") + sovs::study::metricsRow(r) + "\n";
     const std::string bytes =
         "time,err_t,err_r\n0,0.1,10\n0.1,0.05,5\n0.2," + std::to_string(0.002 * (i + 1)) + ",0.3\n";
-    study::ShardRun run;
+    sovs::study::ShardRun run;
     run.file = r.csv;
     run.digest.size = bytes.size();
-    run.digest.hash = study::fnv1a64(bytes.data(), bytes.size());
+    run.digest.hash = sovs::study::fnv1a64(bytes.data(), bytes.size());
     run.metrics = r.metrics;
     m.runs.push_back(run);
     series += std::string(1, '\0') + r.csv + "\n" + bytes;
   }
   m.metrics_csv.size = metrics.size();
-  m.metrics_csv.hash = study::fnv1a64(metrics.data(), metrics.size());
-  std::string text = study::manifestText(m);
-  auto placeholders = [&](const std::string &file, const study::FileDigest &d) {
-    const std::string from = "\t" + std::to_string(d.size) + "\t" + study::hexHash(d.hash) + "\t";
+  m.metrics_csv.hash = sovs::study::fnv1a64(metrics.data(), metrics.size());
+  std::string text = sovs::study::manifestText(m);
+  auto placeholders = [&](const std::string &file, const sovs::study::FileDigest &d) {
+    const std::string from = "\t" + std::to_string(d.size) + "\t" + sovs::study::hexHash(d.hash) + "\t";
     const size_t at = text.find(from.substr(0, from.size() - 1));
     if (at != std::string::npos)
       text.replace(at, from.size() - 1, "\t@SIZE:" + file + "@\t@HASH:" + file + "@");
   };
   placeholders("metrics.csv", m.metrics_csv);
-  for (const study::ShardRun &run : m.runs)
+  for (const sovs::study::ShardRun &run : m.runs)
     placeholders(run.file, run.digest);
   text = text.substr(0, text.rfind("checksum\t"));
   if (edit)

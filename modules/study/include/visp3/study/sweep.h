@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "study.h"
+#include <visp3/study/study.h>
 
-namespace study
+namespace sovs::study
 {
 struct CommandLine;
 struct Plan;
@@ -24,10 +24,6 @@ struct Sweep {
 //! The runs of the command line's selection, repeated for each value of its sweep (value by value), each with its
 //! options.
 Plan makePlan(const CommandLine &cl);
-
-//! The summary table of a sweep in report.md (nothing without one): per value and controller, how many runs
-//! converged, and the mean convergence time, final and RMS errors and torque variation.
-void writeSweepSection(std::ostream &md, const std::vector<RunResult> &runs);
-} // namespace study
+} // namespace sovs::study
 
 #endif

@@ -9,9 +9,9 @@
 #include <utility>
 #include <vector>
 
-#include "study.h"
+#include <visp3/study/study.h>
 
-namespace study
+namespace sovs::study
 {
 struct CommandLine;
 
@@ -106,6 +106,6 @@ FileDigest digestFile(const std::string &path, uint64_t max_bytes, bool series, 
 
 //! The 16 lower-case hexadecimal digits of \e h.
 std::string hexHash(uint64_t h);
-} // namespace study
+} // namespace sovs::study
 
 #endif

@@ -9,7 +9,7 @@
 
 #include <visp3/core/vpHomogeneousMatrix.h>
 
-namespace study
+namespace sovs::study
 {
 enum class Controller { FO, FOFF, SO };
 //! L1 = (c*t_c, q), L2 = (c t_o, q) with the quaternion q of c*Rc (the paper's); T1, T2 the same translations with
@@ -20,7 +20,8 @@ bool isPbvs(Feature f);
 //! True for the features whose rotation is theta u (T1, T2).
 bool isThetaU(Feature f);
 //! The estimators of e-dot: the paper's three, and beyond the paper the desired frame's motion given
-//! (vpServoSecondOrder::ERROR_DERIVATIVE_FROM_MOTION) or told nothing, behind a pose filter (ERROR_DERIVATIVE_OBSERVER).
+//! (vpServoSecondOrder::ERROR_DERIVATIVE_FROM_MOTION) or told nothing, behind a pose filter
+//! (ERROR_DERIVATIVE_OBSERVER).
 enum class EDot { None, Lv, LvSd, Fd, Motion, Observer };
 
 const char *name(Controller c);
@@ -29,14 +30,14 @@ const char *name(EDot e);
 
 //! One simulation run of the study.
 struct RunSpec {
-  std::string scenario; //!< fixed-L1, fixed-L2, fixed-ibvs, tracking-L2, tracking-L1, real-L1, real-L2, large-rotation-A
-                        //!< (A in deg)
+  std::string scenario; //!< fixed-L1, fixed-L2, fixed-ibvs, tracking-L2, tracking-L1, real-L1, real-L2,
+                        //!< large-rotation-A (A in deg)
   Controller controller = Controller::SO;
   Feature feature = Feature::L1;
   EDot edot = EDot::None; //!< None for first order
   bool noise = false;
   unsigned int seed = 1;
-  double duration = 10.; //!< in [s]
+  double duration = 10.;               //!< in [s]
   std::string sweep_name, sweep_value; //!< --sweep: the swept option (without "--") and its value; empty: none
 
   //! File-name stem, e.g. "fixed-L2_SO_L2_Lv_noise1_seed1", or "fixed-L2_SO_L2_Lv_noise1_seed1_so-kp8" in a sweep.
@@ -46,35 +47,35 @@ struct RunSpec {
 //! Options shared by all runs (rates, noise levels, gains, model mismatch).
 struct Options {
   std::string out_dir = "results";
-  std::string model_file;                    //!< MJCF of the plant
-  std::string controller_model_file;         //!< MJCF of the controller's model (the plant's unless set)
-  double mass_scale = 1.;                    //!< controller model mass / plant mass
-  double friction_scale = 1.;                //!< controller model friction / plant friction
-  double servo_rate = 20.;                   //!< in [Hz]: measurement and visual control law
-  double torque_rate = 1000.;                //!< in [Hz]: joint mapping and computed torque
-  double physics_rate = 1000.;               //!< in [Hz]: MuJoCo time step
-  double log_rate = 100.;                    //!< in [Hz]: rows of the per-run CSV
-  double fd_dt = 0.05;                       //!< in [s]: finite-difference step of e-dot, the servo period
-  double sigma_t = 0.005;                    //!< in [m]: pose noise, per axis
-  double sigma_r_deg = 0.5;                  //!< in [deg]: orientation noise, per axis of a rotation vector
-  double sigma_px = 2.;                      //!< in [px]: image-point noise (IBVS)
-  bool noisy_mapping = true;                 //!< the noisy pose also enters the adjoint of (21)-(23), as in the paper
-  bool pose_filter = false; //!< a vpPoseFilter in front of every PBVS controller (always for EDot::Observer)
-  double so_kp = 11.56, so_kd = 6.8;         //!< SO gains (the paper's)
-  double fo_kp = 2.35, fo_mu = 2.35;         //!< FO gain lambda and the mu of (26)
-  double fo_gamma = 8.;                      //!< in [1/s]: the gamma of (27)-(28)
-  double real_fo_kp = 0.4;                   //!< section IV FO gain (the paper's)
+  std::string model_file;            //!< MJCF of the plant
+  std::string controller_model_file; //!< MJCF of the controller's model (the plant's unless set)
+  double mass_scale = 1.;            //!< controller model mass / plant mass
+  double friction_scale = 1.;        //!< controller model friction / plant friction
+  double servo_rate = 20.;           //!< in [Hz]: measurement and visual control law
+  double torque_rate = 1000.;        //!< in [Hz]: joint mapping and computed torque
+  double physics_rate = 1000.;       //!< in [Hz]: MuJoCo time step
+  double log_rate = 100.;            //!< in [Hz]: rows of the per-run CSV
+  double fd_dt = 0.05;               //!< in [s]: finite-difference step of e-dot, the servo period
+  double sigma_t = 0.005;            //!< in [m]: pose noise, per axis
+  double sigma_r_deg = 0.5;          //!< in [deg]: orientation noise, per axis of a rotation vector
+  double sigma_px = 2.;              //!< in [px]: image-point noise (IBVS)
+  bool noisy_mapping = true;         //!< the noisy pose also enters the adjoint of (21)-(23), as in the paper
+  bool pose_filter = false;          //!< a vpPoseFilter in front of every PBVS controller (always for EDot::Observer)
+  double so_kp = 11.56, so_kd = 6.8; //!< SO gains (the paper's)
+  double fo_kp = 2.35, fo_mu = 2.35; //!< FO gain lambda and the mu of (26)
+  double fo_gamma = 8.;              //!< in [1/s]: the gamma of (27)-(28)
+  double real_fo_kp = 0.4;           //!< section IV FO gain (the paper's)
   double real_so_kp = -1., real_so_kd = -1.; //!< section IV SO gains; < 0: the paper's per run (see vision_run.cpp)
   double occlusion_start = -1.;              //!< in [s]: section IV, hide the marker from this time (< 0: never)
   double occlusion_duration = 1.;            //!< in [s]
-  bool real_free_camera = false;        //!< section IV on vpSimulatorCamera instead of the Gen3 velocity mode
-  std::string velocity_limits = "hard"; //!< plant joint speed limits: nominal (the model file's), hard, none
-  std::string fo_form = "paper";        //!< form of (26): paper (e(0) through the current L^+) or visp (ViSP's)
-  bool limits_aware = false;            //!< the joint mapping scales the acceleration to stay within the limits
-  unsigned int ik_candidates = 20;      //!< IK solutions compared for the initial posture (see placeArm())
-  double null_damping = 10.;            //!< in [1/s]: damping of the self-motion
-  double null_manipulability = 1.;      //!< in [1/s²]: gain of the manipulability gradient in the null space
-  double null_centring = 1.;            //!< in [1/s²]: gain of the joint centring in the null space
+  bool real_free_camera = false;             //!< section IV on vpSimulatorCamera instead of the Gen3 velocity mode
+  std::string velocity_limits = "hard";      //!< plant joint speed limits: nominal (the model file's), hard, none
+  std::string fo_form = "paper";             //!< form of (26): paper (e(0) through the current L^+) or visp (ViSP's)
+  bool limits_aware = false;                 //!< the joint mapping scales the acceleration to stay within the limits
+  unsigned int ik_candidates = 20;           //!< IK solutions compared for the initial posture (see placeArm())
+  double null_damping = 10.;                 //!< in [1/s]: damping of the self-motion
+  double null_manipulability = 1.;           //!< in [1/s²]: gain of the manipulability gradient in the null space
+  double null_centring = 1.;                 //!< in [1/s²]: gain of the joint centring in the null space
   bool plots = true;
   bool quiet = false;
 };
@@ -101,8 +102,8 @@ struct Metrics {
   double tau_peak_ratio = 0.;  //!< largest |tau_i| / tau_max,i commanded (> 1: the torque limit acted)
   double sigma_min_J = -1.;    //!< smallest singular value of the 6 x 7 camera Jacobian over the run (< 0: no arm)
   unsigned long scaled_steps = 0; //!< torque steps whose acceleration the limits-aware mapping scaled down
-  bool ok = true;              //!< no limit was hit and the state stayed finite and bounded
-  std::string note;            //!< why ok is false, if it is
+  bool ok = true;                 //!< no limit was hit and the state stayed finite and bounded
+  std::string note;               //!< why ok is false, if it is
 };
 
 struct RunResult {
@@ -117,6 +118,6 @@ std::string defaultModelFile(const char *argv0);
 
 //! Throws vpException::ioError naming \e path (and the system's reason) unless every write to \e f succeeded.
 void checkWritten(const std::ostream &f, const std::string &path);
-} // namespace study
+} // namespace sovs::study
 
 #endif

@@ -4,4 +4,4 @@
 file(REMOVE_RECURSE ${DIR})
 file(MAKE_DIRECTORY ${DIR})
 file(CREATE_LINK /dev/full ${DIR}/${FULL} SYMBOLIC)
-include(${CMAKE_CURRENT_LIST_DIR}/../check_refused.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/../../check_refused.cmake)

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Planning of the runs, metrics.csv, the gnuplot figures and report.md.
+// Planning of the runs, metrics.csv and the files a study writes.
 #ifndef sovs_output_h
 #define sovs_output_h
 
@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "study.h"
+#include <visp3/study/study.h>
 
-namespace study
+namespace sovs::study
 {
 //! The initial rotation errors (deg) of the scenario large-rotation, one scenario large-rotation-A each.
 const char *const largeRotationAngles[] = {"90", "150", "170", "179"};
@@ -58,16 +58,6 @@ private:
 
 //! The metrics.csv line of a run, without its newline (also used by the tests of determinism).
 std::string metricsRow(const RunResult &r);
-
-//! The gnuplot figures; a script that cannot be written or a figure gnuplot fails to draw throws vpException::ioError.
-void writeFigures(const std::vector<RunResult> &runs, const Options &options);
-//! \e x at \e p significant digits for the report, "-" when negative (not measured).
-std::string fmt(double x, int p = 3);
-//! The section "The rotation feature" of report.md (nothing if no large-rotation run was made): per angle,
-//! controller, feature and noise condition, the checks at 170 and 179 deg and the verdict, all from the runs.
-void writeRotationFeature(std::ostream &md, const std::vector<RunResult> &runs, const Options &options);
-//! report.md for the runs made; \e missing, the planned runs an interruption left out, are named at its top.
-void writeReport(const std::vector<RunResult> &runs, const Options &options, const std::vector<RunSpec> &missing);
-} // namespace study
+} // namespace sovs::study
 
 #endif

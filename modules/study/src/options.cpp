@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "options.h"
+#include <visp3/study/options.h>
 
 #include <algorithm>
 #include <cmath>
@@ -13,9 +13,9 @@
 #include <visp3/core/vpException.h>
 #include <visp3/core/vpIoTools.h>
 
-#include "../option_values.h"
+#include <visp3/study/optionValues.h>
 
-namespace study
+namespace sovs::study
 {
 namespace
 {
@@ -140,8 +140,8 @@ Option path(const char *name, const char *metavar, const char *help, std::string
           }};
 }
 
-const Names<std::string> scenario_names = {{"fixed-L1", "fixed-L1"},     {"fixed-L2", "fixed-L2"},
-                                           {"fixed-ibvs", "fixed-ibvs"}, {"tracking-L2", "tracking-L2"},
+const Names<std::string> scenario_names = {{"fixed-L1", "fixed-L1"},       {"fixed-L2", "fixed-L2"},
+                                           {"fixed-ibvs", "fixed-ibvs"},   {"tracking-L2", "tracking-L2"},
                                            {"tracking-L1", "tracking-L1"}, {"real-L1", "real-L1"},
                                            {"real-L2", "real-L2"},         {"large-rotation", "large-rotation"}};
 
@@ -187,8 +187,8 @@ void parseSweep(CommandLine &c, const std::string &v)
     std::string names;
     for (const std::string &candidate : sweepableOptions())
       names += (names.empty() ? "" : ", ") + candidate;
-    throw vpException(vpException::badValue, "--sweep: '%s' is not a numeric option (expected one of %s)",
-                      name.c_str(), names.c_str());
+    throw vpException(vpException::badValue, "--sweep: '%s' is not a numeric option (expected one of %s)", name.c_str(),
+                      names.c_str());
   }
   Sweep sweep;
   sweep.name = name;
@@ -430,7 +430,7 @@ CommandLine parseCommandLine(int argc, const char *const argv[], const std::stri
   c.options.fd_dt = -1.; // the servo period unless given
   const unsigned int cores = std::thread::hardware_concurrency();
   c.jobs = cores > 0 ? cores : 1;
-  const std::set<std::string> not_of_the_study = {"--out",   "--jobs",  "--shard", "--merge", "--quiet",
+  const std::set<std::string> not_of_the_study = {"--out",      "--jobs",  "--shard", "--merge", "--quiet",
                                                   "--no-plots", "--video", "--list",  "--help"};
   std::set<std::string> given;
   for (int i = 1; i < argc; ++i) {
@@ -517,4 +517,4 @@ std::string usage()
        "is not also given on its own.\n";
   return s.str();
 }
-} // namespace study
+} // namespace sovs::study

@@ -3,13 +3,14 @@
 #ifndef sovs_merge_h
 #define sovs_merge_h
 
+#include <functional>
 #include <string>
 #include <vector>
 
-#include "options.h"
-#include "scheduler.h"
+#include <visp3/study/options.h>
+#include <visp3/study/scheduler.h>
 
-namespace study
+namespace sovs::study
 {
 //! The runs i of \e plan with i mod \e count = \e index - 1 (round robin, so that each shard gets its share of
 //! every scenario, the slow section IV runs included).
@@ -34,8 +35,10 @@ void writeShardManifest(const CommandLine &cl, const std::string &default_model,
 
 /*!
   --merge: verifies the folders of \e cl.merge_dirs, then writes into --out metrics.csv (the shards' rows in plan
-  order, as the unsharded study writes them), a copy of each run's time series, report.md and the figures. Nothing
-  is written into --out unless every check passes:
+  order, as the unsharded study writes them) and a copy of each run's time series, and hands the runs, in plan
+  order, to \e write_outputs with the study's options (--out, --no-plots and --quiet those of \e cl), which writes
+  what the program makes of them (sovs-experiments: report.md and the figures). Nothing is written into --out
+  unless every check passes:
   - each folder holds a shard.txt that parseManifest() reads, and no folder is given twice;
   - the shards are those of one study (the same N, number of runs, arguments and settings), each once, none missing;
   - the recorded arguments parse to the recorded settings, plan the recorded number of runs, and hold nothing but
@@ -49,7 +52,8 @@ void writeShardManifest(const CommandLine &cl, const std::string &default_model,
   vpException::ioError : a file that cannot be read or written.
   \return The number of runs merged.
 */
-size_t mergeShards(const CommandLine &cl, const std::string &default_model);
-} // namespace study
+size_t mergeShards(const CommandLine &cl, const std::string &default_model,
+                   const std::function<void(const std::vector<RunResult> &, const Options &)> &write_outputs);
+} // namespace sovs::study
 
 #endif

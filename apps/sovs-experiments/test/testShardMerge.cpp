@@ -17,10 +17,12 @@
 
 #include <visp3/core/vpException.h>
 
-#include "manifest.h"
-#include "merge.h"
-#include "output.h"
-#include "sweep.h"
+#include <visp3/study/manifest.h>
+#include <visp3/study/merge.h>
+#include <visp3/study/output.h>
+
+#include "report.h"
+#include <visp3/study/sweep.h>
 
 namespace fs = std::filesystem;
 
@@ -32,12 +34,12 @@ const std::string model = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
 const std::vector<std::string> study_args = {"--scenario", "fixed-L1",   "--edot", "Lv",      "--noise",
                                              "0",          "--duration", "2",      "--sweep", "so-kp=4,8"};
 
-study::CommandLine parse(std::vector<std::string> args)
+sovs::study::CommandLine parse(std::vector<std::string> args)
 {
   std::vector<const char *> argv = {"sovs-experiments"};
   for (const std::string &a : args)
     argv.push_back(a.c_str());
-  return study::parseCommandLine(static_cast<int>(argv.size()), argv.data(), model);
+  return sovs::study::parseCommandLine(static_cast<int>(argv.size()), argv.data(), model);
 }
 
 std::string read(const std::string &path)
@@ -55,9 +57,9 @@ void write(const std::string &path, const std::string &bytes)
 }
 
 // Made-up metrics of run i, each possible for a 2 s run.
-study::Metrics metricsOf(size_t i)
+sovs::study::Metrics metricsOf(size_t i)
 {
-  study::Metrics m;
+  sovs::study::Metrics m;
   m.t_conv = i % 2 ? -1. : 1.25 + 0.01 * i;
   m.err_t_final = 0.001 * (i + 1);
   m.err_r_final = 0.1 * (i + 1);
@@ -91,15 +93,15 @@ void writeShard(const std::string &dir, std::vector<std::string> args, unsigned 
   fs::remove_all(dir);
   fs::create_directories(dir);
   args.insert(args.end(), {"--shard", std::to_string(k) + "/" + std::to_string(n), "--out", dir});
-  const study::CommandLine cl = parse(args);
-  const study::Plan whole = study::makePlan(cl);
-  std::vector<study::RunResult> done;
+  const sovs::study::CommandLine cl = parse(args);
+  const sovs::study::Plan whole = sovs::study::makePlan(cl);
+  std::vector<sovs::study::RunResult> done;
   {
-    study::MetricsFile metrics(dir + "/metrics.csv", cl.sweep.name);
+    sovs::study::MetricsFile metrics(dir + "/metrics.csv", cl.sweep.name);
     for (size_t i = 0; i < whole.runs.size(); ++i) {
       if (i % n != k - 1)
         continue;
-      study::RunResult r;
+      sovs::study::RunResult r;
       r.spec = whole.runs[i];
       r.metrics = metricsOf(i);
       r.csv = r.spec.id() + ".csv";
@@ -108,19 +110,19 @@ void writeShard(const std::string &dir, std::vector<std::string> args, unsigned 
       done.push_back(r);
     }
   }
-  study::writeShardManifest(cl, model, whole.runs.size(), done);
+  sovs::study::writeShardManifest(cl, model, whole.runs.size(), done);
 }
 
 // The whole study's metrics.csv, as one process writes it.
 std::string unshardedMetrics(const std::vector<std::string> &args)
 {
   const std::string path = work + "/unsharded-metrics.csv";
-  const study::CommandLine cl = parse(args);
-  const study::Plan plan = study::makePlan(cl);
+  const sovs::study::CommandLine cl = parse(args);
+  const sovs::study::Plan plan = sovs::study::makePlan(cl);
   {
-    study::MetricsFile metrics(path, cl.sweep.name);
+    sovs::study::MetricsFile metrics(path, cl.sweep.name);
     for (size_t i = 0; i < plan.runs.size(); ++i) {
-      study::RunResult r;
+      sovs::study::RunResult r;
       r.spec = plan.runs[i];
       r.metrics = metricsOf(i);
       r.csv = r.spec.id() + ".csv";
@@ -137,7 +139,7 @@ void editManifest(const std::string &dir, const std::function<std::string(std::s
   const std::string text = read(path);
   const size_t last = text.rfind("checksum\t");
   const std::string body = edit(text.substr(0, last));
-  write(path, body + "checksum\t" + study::hexHash(study::fnv1a64(body.data(), body.size())) + "\n");
+  write(path, body + "checksum\t" + sovs::study::hexHash(sovs::study::fnv1a64(body.data(), body.size())) + "\n");
 }
 
 std::string replaceOnce(std::string text, const std::string &from, const std::string &to)
@@ -204,12 +206,15 @@ protected:
 
   size_t merge(const std::vector<std::string> &dirs)
   {
-    study::CommandLine cl;
+    sovs::study::CommandLine cl;
     cl.merge_dirs = dirs;
     cl.options.out_dir = out;
     cl.options.plots = false;
     cl.options.quiet = true;
-    return study::mergeShards(cl, model);
+    return sovs::study::mergeShards(cl, model,
+                                    [](const std::vector<sovs::study::RunResult> &runs, const sovs::study::Options &o) {
+                                      sovs::study::writeOutputs(runs, o);
+                                    });
   }
 
   // The merge of s1 and s2 is refused with \e code and \e parts, and --out is untouched.
@@ -236,7 +241,7 @@ TEST_F(ShardMerge, MergesTheShardsIntoTheUnshardedStudy)
 {
   ASSERT_EQ(merge({s2, s1}), 6u);
   EXPECT_EQ(read(out + "/metrics.csv"), unshardedMetrics(study_args));
-  const study::Plan plan = study::makePlan(parse(study_args));
+  const sovs::study::Plan plan = sovs::study::makePlan(parse(study_args));
   for (size_t i = 0; i < plan.runs.size(); ++i) {
     const std::string file = plan.runs[i].id() + ".csv";
     EXPECT_EQ(read(out + "/" + file), seriesOf(i)) << file;
@@ -380,7 +385,7 @@ TEST_F(ShardMerge, RefusesManifestsThatDoNotFollowTheFormat)
   write(s1 + "/metrics.csv", "");
   EXPECT_TRUE(mergeRefused({"'" + s1 + "/metrics.csv' does not match its size and hash"}));
   // A manifest larger than any the study writes is refused before it is read.
-  fs::resize_file(s1 + "/shard.txt", study::max_manifest_bytes + 1);
+  fs::resize_file(s1 + "/shard.txt", sovs::study::max_manifest_bytes + 1);
   EXPECT_TRUE(mergeRefused({"'" + s1 + "/shard.txt' holds 67108865 bytes, more than the 67108864 it may"}));
   fs::remove(s1 + "/shard.txt");
   EXPECT_TRUE(mergeRefused({"'" + s1 + "' has no shard.txt"}));
@@ -456,7 +461,7 @@ TEST_F(ShardMerge, RefusesShardsThatAreNotOneStudyEachOnce)
     const size_t end = t.find('\n', at);
     return t.replace(at, end - at,
                      "file\tmetrics.csv\t" + std::to_string(csv.size()) + "\t" +
-                         study::hexHash(study::fnv1a64(csv.data(), csv.size())));
+                         sovs::study::hexHash(sovs::study::fnv1a64(csv.data(), csv.size())));
   });
   EXPECT_TRUE(mergeRefused({s1, copy}, {"1 of the 6 runs are missing (an interrupted shard?)"}));
   // --out is a shard's folder.
@@ -467,8 +472,8 @@ TEST_F(ShardMerge, RefusesShardsThatAreNotOneStudyEachOnce)
 TEST(Plan, RefusesASweepWhoseValuesWereNeverChecked)
 {
   // --help leaves the sweep's option sets unmade: the plan is refused, not read past them.
-  const study::CommandLine cl = parse({"--sweep", "so-kp=4,8", "--help"});
-  EXPECT_TRUE(refused([&] { study::makePlan(cl); }, vpException::notInitialized,
+  const sovs::study::CommandLine cl = parse({"--sweep", "so-kp=4,8", "--help"});
+  EXPECT_TRUE(refused([&] { sovs::study::makePlan(cl); }, vpException::notInitialized,
                       {"makePlan: the sweep of --so-kp has 2 values but 0 checked option sets"}));
 }
 
@@ -501,27 +506,27 @@ TEST(StudyOutputs, AStudyRemovesOnlyWhatItWrites)
     write(dir + "/" + f, "x");
   fs::create_symlink("/dev/full", dir + "/fig3-ibvs.png"); // a link of an output's name stays
   fs::create_directory_symlink(work, dir + "/linked");
-  EXPECT_EQ(study::clearStudyOutputs(dir), owned.size());
+  EXPECT_EQ(sovs::study::clearStudyOutputs(dir), owned.size());
   for (const std::string &f : owned)
     EXPECT_FALSE(fs::exists(dir + "/" + f)) << f;
   for (const std::string &f : kept)
     EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
   EXPECT_TRUE(fs::is_directory(dir + "/fig2-fixed-L1.png"));
   EXPECT_TRUE(fs::is_symlink(dir + "/fig3-ibvs.png"));
-  EXPECT_EQ(study::clearStudyOutputs(work + "/no-such-folder"), 0u);
+  EXPECT_EQ(sovs::study::clearStudyOutputs(work + "/no-such-folder"), 0u);
 }
 
 TEST(Manifest, ReadsWhatItWrites)
 {
-  study::ShardManifest m;
+  sovs::study::ShardManifest m;
   m.index = 3;
   m.count = 4;
   m.total = 9;
   m.args = {"--scenario", "fixed-L1", "--out", "it's a \"folder\""};
   m.settings = {{"so-kp", "4"}, {"model", "(default)"}};
   m.metrics_csv.size = 17;
-  m.metrics_csv.hash = study::fnv1a64("abc", 3);
-  study::ShardRun r;
+  m.metrics_csv.hash = sovs::study::fnv1a64("abc", 3);
+  sovs::study::ShardRun r;
   r.file = "fixed-L1_SO_L1_Lv_noise0_seed1.csv";
   r.metrics = metricsOf(3);
   r.metrics.note = "speed limit at 0.5 s";
@@ -530,7 +535,7 @@ TEST(Manifest, ReadsWhatItWrites)
   r.metrics.min_margin_px = std::numeric_limits<double>::denorm_min(); // read back, not refused as an underflow
   r.metrics.tau_tv = std::numeric_limits<double>::infinity();          // as a diverged run may hold
   m.runs.push_back(r);
-  const study::ShardManifest back = study::parseManifest(study::manifestText(m), "x");
+  const sovs::study::ShardManifest back = sovs::study::parseManifest(sovs::study::manifestText(m), "x");
   EXPECT_EQ(back.index, 3u);
   EXPECT_EQ(back.count, 4u);
   EXPECT_EQ(back.total, 9u);
@@ -538,15 +543,15 @@ TEST(Manifest, ReadsWhatItWrites)
   EXPECT_EQ(back.settings, m.settings);
   EXPECT_TRUE(back.metrics_csv == m.metrics_csv);
   ASSERT_EQ(back.runs.size(), 1u);
-  EXPECT_EQ(study::metricsRow({study::RunSpec(), back.runs[0].metrics, "", true}),
-            study::metricsRow({study::RunSpec(), r.metrics, "", true}));
+  EXPECT_EQ(sovs::study::metricsRow({sovs::study::RunSpec(), back.runs[0].metrics, "", true}),
+            sovs::study::metricsRow({sovs::study::RunSpec(), r.metrics, "", true}));
   EXPECT_EQ(back.runs[0].metrics.note, r.metrics.note);
   EXPECT_EQ(back.runs[0].metrics.min_margin_px, r.metrics.min_margin_px);
   EXPECT_EQ(back.runs[0].metrics.tau_tv, r.metrics.tau_tv);
   EXPECT_EQ(back.runs[0].metrics.err_t_final, r.metrics.err_t_final);
   // FNV-1a 64 of "a", the value its definition gives.
-  EXPECT_EQ(study::hexHash(study::fnv1a64("a", 1)), "af63dc4c8601ec8c");
+  EXPECT_EQ(sovs::study::hexHash(sovs::study::fnv1a64("a", 1)), "af63dc4c8601ec8c");
   // A line break in an argument cannot be recorded.
   m.args.push_back("two\nlines");
-  EXPECT_TRUE(refused([&] { study::manifestText(m); }, vpException::badValue, {"'two\nlines' holds a tab"}));
+  EXPECT_TRUE(refused([&] { sovs::study::manifestText(m); }, vpException::badValue, {"'two\nlines' holds a tab"}));
 }

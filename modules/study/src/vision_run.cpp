@@ -14,11 +14,11 @@
 #include <visp3/vision_sim/vpSimulatedTagCamera.h>
 #include <visp3/tag_pose/vpTagPoseEstimator.h>
 
-#include "recorder.h"
-#include "runs.h"
-#include "scenarios.h"
+#include <visp3/study/recorder.h>
+#include <visp3/study/runs.h>
+#include <visp3/study/scenarios.h>
 
-namespace study
+namespace sovs::study
 {
 namespace
 {
@@ -133,7 +133,7 @@ RunResult runVision(const RunSpec &spec, const Options &opt, const std::atomic<b
 
   const unsigned long total = static_cast<unsigned long>(std::lround(spec.duration * opt.servo_rate));
   for (unsigned long k = 0; k <= total && !stop; ++k) {
-    const double time = k * dt;
+    const double time = static_cast<double>(k) * dt;
     const vpHomogeneousMatrix bMc = pose();
     const vpHomogeneousMatrix cMo_true = bMc.inverse() * scene.bMo;
     const bool hidden =
@@ -205,4 +205,4 @@ RunResult runVision(const RunSpec &spec, const Options &opt, const std::atomic<b
   r.metrics.a_w_peak = a_w_peak;
   return r;
 }
-} // namespace study
+} // namespace sovs::study

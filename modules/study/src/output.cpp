@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "output.h"
+#include <visp3/study/output.h>
 
 #include <algorithm>
 #include <cmath>
@@ -13,9 +13,9 @@
 
 #include <visp3/core/vpException.h>
 
-#include "options.h"
+#include <visp3/study/options.h>
 
-namespace study
+namespace sovs::study
 {
 namespace
 {
@@ -139,7 +139,8 @@ std::string metricsHeader(const std::string &sweep_name)
 {
   return (sweep_name.empty() ? "" : sweep_name + ",") +
          "scenario,controller,feature,edot,noise,seed,t_conv,err_t_final,err_r_final,rms_err_t,rms_err_r,ss_err_t,"
-         "path_ratio,img_path_ratio,tau_tv,tau_max,v_peak,a_w_peak,min_margin_px,est_err_t,est_err_r,lost_frames,dq_peak_ratio,"
+         "path_ratio,img_path_ratio,tau_tv,tau_max,v_peak,a_w_peak,min_margin_px,est_err_t,est_err_r,lost_frames,dq_"
+         "peak_ratio,"
          "tau_peak_ratio,sigma_min_J,scaled_steps,ok,note,csv";
 }
 
@@ -210,4 +211,4 @@ size_t clearStudyOutputs(const std::string &dir)
                         ec.message().c_str());
   return owned.size();
 }
-} // namespace study
+} // namespace sovs::study

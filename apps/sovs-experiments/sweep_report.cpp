@@ -1,44 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "sweep.h"
+#include "report.h"
 
 #include <iomanip>
 #include <map>
-#include <sstream>
 #include <utility>
 
-#include <visp3/core/vpException.h>
-
-#include "options.h"
-#include "output.h"
-#include "scheduler.h"
-
-namespace study
+namespace sovs::study
 {
-Plan makePlan(const CommandLine &cl)
-{
-  const std::vector<RunSpec> runs = planRuns(cl.scenarios, cl.controllers, cl.features, cl.edots, cl.noises, cl.seeds,
-                                             cl.duration, cl.features_given, cl.controllers_given);
-  Plan plan;
-  if (cl.sweep.name.empty()) {
-    plan.runs = runs;
-    plan.options.assign(runs.size(), cl.options);
-    return plan;
-  }
-  if (cl.sweep.options.size() != cl.sweep.values.size())
-    throw vpException(vpException::notInitialized,
-                      "makePlan: the sweep of --%s has %zu values but %zu checked option sets (a command line "
-                      "parsed with --help?)",
-                      cl.sweep.name.c_str(), cl.sweep.values.size(), cl.sweep.options.size());
-  for (size_t k = 0; k < cl.sweep.values.size(); ++k)
-    for (RunSpec r : runs) {
-      r.sweep_name = cl.sweep.name;
-      r.sweep_value = cl.sweep.values[k];
-      plan.runs.push_back(r);
-      plan.options.push_back(cl.sweep.options[k]);
-    }
-  return plan;
-}
-
 void writeSweepSection(std::ostream &md, const std::vector<RunResult> &runs)
 {
   if (runs.empty() || runs.front().spec.sweep_name.empty())
@@ -78,7 +46,8 @@ void writeSweepSection(std::ostream &md, const std::vector<RunResult> &runs)
      << "The selected runs were made for each value of --" << option
      << "; the claims above pool every value. Means over the runs of each value and controller (all scenarios, "
         "features, estimators, noise conditions and seeds); t_conv over the runs that converged.\n\n"
-     << "| " << option << " | controller | runs | converged | t_conv (s) | final (mm) | final (deg) | RMS (mm) | "
+     << "| " << option
+     << " | controller | runs | converged | t_conv (s) | final (mm) | final (deg) | RMS (mm) | "
         "RMS (deg) | tau_tv (N m/s) | not ok |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto &key : order) {
@@ -91,4 +60,4 @@ void writeSweepSection(std::ostream &md, const std::vector<RunResult> &runs)
   }
   md << "\n";
 }
-} // namespace study
+} // namespace sovs::study

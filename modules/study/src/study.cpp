@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "study.h"
+#include <visp3/study/study.h>
 
 #include <cerrno>
 #include <cstring>
@@ -8,7 +8,7 @@
 #include <visp3/core/vpException.h>
 #include <visp3/core/vpIoTools.h>
 
-namespace study
+namespace sovs::study
 {
 std::string defaultModelFile(const char *argv0)
 {
@@ -94,4 +94,4 @@ std::string RunSpec::id() const
     s << "_" << sweep_name << sweep_value;
   return s.str();
 }
-} // namespace study
+} // namespace sovs::study

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "scheduler.h"
+#include <visp3/study/scheduler.h>
 
 #include <algorithm>
 #include <chrono>
@@ -11,10 +11,10 @@
 #include <sstream>
 #include <thread>
 
-#include "output.h"
-#include "runs.h"
+#include <visp3/study/output.h>
+#include <visp3/study/runs.h>
 
-namespace study
+namespace sovs::study
 {
 RunResult runOne(const RunSpec &spec, const Options &options, const std::atomic<bool> &stop, const Progress &progress)
 {
@@ -72,8 +72,7 @@ public:
         const double f = fraction[i];
         work_done += f;
         if (f > 0. && f < 1.) {
-          running << (running.tellp() > 0 ? ", " : "") << plan.runs[i].id() << " " << static_cast<int>(100 * f)
-                  << " %";
+          running << (running.tellp() > 0 ? ", " : "") << plan.runs[i].id() << " " << static_cast<int>(100 * f) << " %";
         }
       }
       p.running = running.str();
@@ -201,4 +200,4 @@ std::string formatDuration(double seconds)
     std::snprintf(text, sizeof(text), "%ld s", s);
   return text;
 }
-} // namespace study
+} // namespace sovs::study

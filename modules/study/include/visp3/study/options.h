@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "study.h"
-#include "sweep.h"
+#include <visp3/study/study.h>
+#include <visp3/study/sweep.h>
 
-namespace study
+namespace sovs::study
 {
 //! What the command line selects (the runs) and sets (the options shared by all runs).
 struct CommandLine {
@@ -26,11 +26,11 @@ struct CommandLine {
   std::vector<bool> noises = {false, true};
   //! Noisy runs are repeated over 5 seeds so that a claim does not rest on one draw of the noise.
   std::vector<unsigned int> seeds = {1, 2, 3, 4, 5};
-  double duration = -1.; //!< in [s]; < 0: each scenario's default
-  bool list = false;     //!< print the runs and exit
-  bool video = false;    //!< a video of each run after it is made
-  bool help = false;     //!< print usage() and exit
-  unsigned int jobs = 1; //!< runs made at once (--jobs; by default the number of cores)
+  double duration = -1.;                         //!< in [s]; < 0: each scenario's default
+  bool list = false;                             //!< print the runs and exit
+  bool video = false;                            //!< a video of each run after it is made
+  bool help = false;                             //!< print usage() and exit
+  unsigned int jobs = 1;                         //!< runs made at once (--jobs; by default the number of cores)
   unsigned int shard_index = 0, shard_count = 0; //!< --shard K/N: the runs i with i mod N = K - 1 (0/0: all)
   std::vector<std::string> merge_dirs;           //!< --merge DIR...: the shards' folders to merge into --out
   Sweep sweep;                                   //!< --sweep NAME=LIST
@@ -53,6 +53,6 @@ std::vector<std::string> sweepableOptions();
 
 //! The --help text, with each option's default and bounds.
 std::string usage();
-} // namespace study
+} // namespace sovs::study
 
 #endif

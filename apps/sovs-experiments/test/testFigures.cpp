@@ -9,8 +9,10 @@
 #include <visp3/core/vpException.h>
 #include <visp3/core/vpIoTools.h>
 
-#include "output.h"
-#include "study.h"
+#include <visp3/study/output.h>
+
+#include "report.h"
+#include <visp3/study/study.h>
 
 namespace
 {
@@ -35,17 +37,17 @@ std::string writeSeries(const std::string &column, const std::string &value)
 
 std::string figuresError(const std::string &column, const std::string &value)
 {
-  study::RunResult r;
+  sovs::study::RunResult r;
   r.spec.scenario = "fixed-L1";
-  r.spec.controller = study::Controller::SO;
-  r.spec.feature = study::Feature::L1;
-  r.spec.edot = study::EDot::Lv;
+  r.spec.controller = sovs::study::Controller::SO;
+  r.spec.feature = sovs::study::Feature::L1;
+  r.spec.edot = sovs::study::EDot::Lv;
   r.spec.duration = 0.25;
   r.csv = writeSeries(column, value);
-  study::Options opt;
+  sovs::study::Options opt;
   opt.out_dir = dir;
   try {
-    study::writeFigures({r}, opt);
+    sovs::study::writeFigures({r}, opt);
   } catch (const vpException &e) {
     EXPECT_EQ(e.getCode(), vpException::badValue) << e.getMessage();
     return e.getMessage();

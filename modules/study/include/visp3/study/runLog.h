@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace study
+namespace sovs::study
 {
 //! A run's time series (DIR/<run>.csv), its columns found by their header names.
 class RunLog
@@ -62,6 +62,6 @@ const double min_video_fps = 0.1, max_video_fps = 1000.;
   frames; the message names the value and the file.
 */
 unsigned int videoFrameCount(const RunLog &log, double fps);
-} // namespace study
+} // namespace sovs::study
 
 #endif

@@ -11,10 +11,10 @@
 #include <visp3/core/vpColVector.h>
 #include <visp3/core/vpHomogeneousMatrix.h>
 
-#include "scenarios.h"
-#include "study.h"
+#include <visp3/study/scenarios.h>
+#include <visp3/study/study.h>
 
-namespace study
+namespace sovs::study
 {
 //! What the controller saw and commanded at one instant.
 struct ServoState {
@@ -69,6 +69,6 @@ private:
   bool has_img;
   double min_margin, v_peak;
 };
-} // namespace study
+} // namespace sovs::study
 
 #endif

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "merge.h"
+#include <visp3/study/merge.h>
 
 #include <cfloat>
 #include <cmath>
@@ -13,11 +13,11 @@
 #include <visp3/core/vpException.h>
 #include <visp3/core/vpIoTools.h>
 
-#include "manifest.h"
-#include "output.h"
-#include "sweep.h"
+#include <visp3/study/manifest.h>
+#include <visp3/study/output.h>
+#include <visp3/study/sweep.h>
 
-namespace study
+namespace sovs::study
 {
 namespace
 {
@@ -177,12 +177,11 @@ void checkMetrics(const Metrics &m, const RunSpec &spec, const Options &o, const
   const MetricsCheck c(m, where);
   const double big = DBL_MAX;
   c.number("t_conv", m.t_conv, 0., spec.duration * (1. + 1e-9) + 1e-9, true);
-  for (const auto &f :
-       {std::make_pair("err_t_final", m.err_t_final), std::make_pair("rms_err_t", m.rms_err_t),
-        std::make_pair("ss_err_t", m.ss_err_t), std::make_pair("tau_tv", m.tau_tv),
-        std::make_pair("tau_max", m.tau_max), std::make_pair("v_peak", m.v_peak),
-        std::make_pair("a_w_peak", m.a_w_peak),
-        std::make_pair("dq_peak_ratio", m.dq_peak_ratio), std::make_pair("tau_peak_ratio", m.tau_peak_ratio)})
+  for (const auto &f : {std::make_pair("err_t_final", m.err_t_final), std::make_pair("rms_err_t", m.rms_err_t),
+                        std::make_pair("ss_err_t", m.ss_err_t), std::make_pair("tau_tv", m.tau_tv),
+                        std::make_pair("tau_max", m.tau_max), std::make_pair("v_peak", m.v_peak),
+                        std::make_pair("a_w_peak", m.a_w_peak), std::make_pair("dq_peak_ratio", m.dq_peak_ratio),
+                        std::make_pair("tau_peak_ratio", m.tau_peak_ratio)})
     c.number(f.first, f.second, 0., big);
   c.number("err_r_final", m.err_r_final, 0., 180. + 1e-9);
   c.number("rms_err_r", m.rms_err_r, 0., 180. + 1e-9);
@@ -269,7 +268,8 @@ void writeShardManifest(const CommandLine &cl, const std::string &default_model,
     throw vpException(vpException::ioError, "--shard: cannot rename '%s' to '%s'", part.c_str(), path.c_str());
 }
 
-size_t mergeShards(const CommandLine &cl, const std::string &default_model)
+size_t mergeShards(const CommandLine &cl, const std::string &default_model,
+                   const std::function<void(const std::vector<RunResult> &, const Options &)> &write_outputs)
 {
   if (!cl.study_args.empty())
     throw vpException(vpException::badValue,
@@ -407,9 +407,8 @@ size_t mergeShards(const CommandLine &cl, const std::string &default_model)
   for (size_t i = 0; i < plan.runs.size(); ++i)
     copySeries(source[i]->dir + "/" + recorded[i]->file, opt.out_dir + "/" + recorded[i]->file, recorded[i]->digest,
                manifestPath(*source[i]));
-  writeReport(results, opt, {});
-  if (opt.plots)
-    writeFigures(results, opt);
+  if (write_outputs)
+    write_outputs(results, opt);
   return results.size();
 }
-} // namespace study
+} // namespace sovs::study

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "runLog.h"
+#include <visp3/study/runLog.h>
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 
 #include <visp3/core/vpException.h>
 
-namespace study
+namespace sovs::study
 {
 namespace
 {
@@ -137,4 +137,4 @@ unsigned int videoFrameCount(const RunLog &log, double fps)
                       log.path().c_str(), time.back() - time.front(), fps, frames, max_video_frames);
   return static_cast<unsigned int>(frames);
 }
-} // namespace study
+} // namespace sovs::study

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "recorder.h"
+#include <visp3/study/recorder.h>
 
 #include <cmath>
 #include <cstdio>
@@ -10,7 +10,7 @@
 #include <visp3/core/vpMeterPixelConversion.h>
 #include <visp3/core/vpThetaUVector.h>
 
-namespace study
+namespace sovs::study
 {
 namespace
 {
@@ -184,8 +184,8 @@ Metrics Recorder::finish(bool ok, const std::string &note)
   const size_t n = time.size();
   m.err_t_final = err_t.back();
   m.err_r_final = err_r.back();
-  m.rms_err_t = std::sqrt(sum_t2 / std::max<size_t>(1, n - 1));
-  m.rms_err_r = std::sqrt(sum_r2 / std::max<size_t>(1, n - 1));
+  m.rms_err_t = std::sqrt(sum_t2 / static_cast<double>(std::max<size_t>(1, n - 1)));
+  m.rms_err_r = std::sqrt(sum_r2 / static_cast<double>(std::max<size_t>(1, n - 1)));
 
   // Convergence: the first sample after which both errors stay below 2 % of their initial values.
   const double bound_t = 0.02 * err_t.front(), bound_r = 0.02 * err_r.front();
@@ -227,4 +227,4 @@ Metrics Recorder::finish(bool ok, const std::string &note)
   m.min_margin_px = min_margin;
   return m;
 }
-} // namespace study
+} // namespace sovs::study

@@ -11,13 +11,13 @@
 #include <visp3/core/vpHomogeneousMatrix.h>
 #include <visp3/sovs/vpArmModel.h>
 
-#include "study.h"
+#include <visp3/study/study.h>
 
 class vpComputedTorque;
 class vpMujocoArmModel;
 class vpSimulatorMujocoArm;
 
-namespace study
+namespace sovs::study
 {
 //! Called with the fraction of the run done, in [0, 1].
 typedef std::function<void(double)> Progress;
@@ -84,6 +84,6 @@ RunResult runTorque(const RunSpec &spec, const Options &options, const std::atom
 //! (section IV).
 RunResult runVision(const RunSpec &spec, const Options &options, const std::atomic<bool> &stop,
                     const Progress &progress);
-} // namespace study
+} // namespace sovs::study
 
 #endif

@@ -11,7 +11,7 @@
 #include <visp3/core/vpHomogeneousMatrix.h>
 #include <visp3/sovs/vpPaperScene.h>
 
-namespace study
+namespace sovs::study
 {
 struct Scene {
   std::string name;
@@ -61,6 +61,6 @@ const double real_tag_size = 0.025;
 //! the marker face, towards the viewer (OpenCV's ArUco convention); the rendered tag's frame has z into the face
 //! (ViSP's with setZAlignedWithCameraAxis(true)): a half turn about x.
 vpHomogeneousMatrix renderedTagInMarker();
-} // namespace study
+} // namespace sovs::study
 
 #endif

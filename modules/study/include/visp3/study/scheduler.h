@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "study.h"
+#include <visp3/study/study.h>
 
-namespace study
+namespace sovs::study
 {
 //! The runs to make, each with the options it runs under (one set for all, or one per value of a sweep).
 struct Plan {
@@ -20,11 +20,11 @@ struct Plan {
 
 //! What the scheduler reports while the runs go.
 struct ScheduleProgress {
-  size_t done = 0;           //!< runs finished
-  size_t total = 0;          //!< runs planned
-  double elapsed = 0.;       //!< in [s] since the first run started
-  double remaining = -1.;    //!< in [s], estimated from the work done so far; < 0 until it can be estimated
-  std::string running;       //!< the ids of the runs in progress with their percentage
+  size_t done = 0;        //!< runs finished
+  size_t total = 0;       //!< runs planned
+  double elapsed = 0.;    //!< in [s] since the first run started
+  double remaining = -1.; //!< in [s], estimated from the work done so far; < 0 until it can be estimated
+  std::string running;    //!< the ids of the runs in progress with their percentage
 };
 
 /*!
@@ -47,6 +47,6 @@ std::vector<size_t> runPlan(const Plan &plan, unsigned int jobs, const std::atom
 
 //! "1 min 05 s", "12 s": a duration in [s] for the progress display.
 std::string formatDuration(double seconds);
-} // namespace study
+} // namespace sovs::study
 
 #endif

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "manifest.h"
+#include <visp3/study/manifest.h>
 
 #include <cerrno>
 #include <cmath>
@@ -13,10 +13,10 @@
 
 #include <visp3/core/vpException.h>
 
-#include "../option_values.h"
-#include "options.h"
+#include <visp3/study/optionValues.h>
+#include <visp3/study/options.h>
 
-namespace study
+namespace sovs::study
 {
 const char *const manifest_name = "shard.txt";
 
@@ -36,10 +36,9 @@ std::string full(double x)
 // The numbers of a run record, in order, after its file, size and hash; then lost_frames, scaled_steps, ok, note.
 std::vector<double *> numbers(Metrics &m)
 {
-  return {&m.t_conv,      &m.err_t_final,   &m.err_r_final,   &m.rms_err_t,      &m.rms_err_r,
-          &m.ss_err_t,    &m.path_ratio,    &m.img_path_ratio, &m.tau_tv,         &m.tau_max,
-          &m.v_peak,      &m.a_w_peak,      &m.min_margin_px, &m.est_err_t,      &m.est_err_r,
-          &m.dq_peak_ratio, &m.tau_peak_ratio, &m.sigma_min_J};
+  return {&m.t_conv,        &m.err_t_final,    &m.err_r_final, &m.rms_err_t,     &m.rms_err_r,      &m.ss_err_t,
+          &m.path_ratio,    &m.img_path_ratio, &m.tau_tv,      &m.tau_max,       &m.v_peak,         &m.a_w_peak,
+          &m.min_margin_px, &m.est_err_t,      &m.est_err_r,   &m.dq_peak_ratio, &m.tau_peak_ratio, &m.sigma_min_J};
 }
 const size_t run_fields = 4 + 18 + 4;
 
@@ -383,9 +382,9 @@ ShardManifest parseManifest(const std::string &text, const std::string &path)
     r.file = in.fileName(f[1]);
     r.digest = in.digest(r.file, f[2], f[3]);
     static const char *const field_names[] = {
-        "t_conv",     "err_t_final",    "err_r_final",   "rms_err_t",      "rms_err_r",  "ss_err_t",
-        "path_ratio", "img_path_ratio", "tau_tv",        "tau_max",        "v_peak",     "a_w_peak",
-        "min_margin_px", "est_err_t",   "est_err_r",     "dq_peak_ratio",  "tau_peak_ratio", "sigma_min_J"};
+        "t_conv",        "err_t_final",    "err_r_final", "rms_err_t",     "rms_err_r",      "ss_err_t",
+        "path_ratio",    "img_path_ratio", "tau_tv",      "tau_max",       "v_peak",         "a_w_peak",
+        "min_margin_px", "est_err_t",      "est_err_r",   "dq_peak_ratio", "tau_peak_ratio", "sigma_min_J"};
     size_t k = 4;
     for (double *x : numbers(r.metrics)) {
       *x = in.number(std::string(field_names[k - 4]) + " of " + r.file, f[k]);
@@ -463,4 +462,4 @@ FileDigest digestFile(const std::string &path, uint64_t max_bytes, bool series, 
                       d.size < 5 ? "it is shorter than its header" : "its last line is cut");
   return d;
 }
-} // namespace study
+} // namespace sovs::study

@@ -12,11 +12,11 @@
 #include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
 #include <visp3/sovs/vpComputedTorque.h>
 
-#include "recorder.h"
-#include "runs.h"
-#include "scenarios.h"
+#include <visp3/study/recorder.h>
+#include <visp3/study/runs.h>
+#include <visp3/study/scenarios.h>
 
-namespace study
+namespace sovs::study
 {
 void applyVelocityLimits(vpSimulatorMujocoArm &plant, const Options &opt)
 {
@@ -54,7 +54,8 @@ void LimitMonitor::sample(double t, const vpArmModel::Matrix6X &cJc, const vpCol
   const vpSimulatorMujocoArm::vpLimitStatus &s = plant.getLimitStatus();
   const vpColVector q = plant.getJointPositions(), dq = plant.getJointVelocities(), tau = plant.getAppliedTorques();
   const vpColVector dq_max = plant.getVelocityLimits(), tau_max = plant.getTorqueLimits();
-  const Eigen::VectorXd &q_min = plant.getModel().getJointLowerLimits(), &q_max = plant.getModel().getJointUpperLimits();
+  const Eigen::VectorXd &q_min = plant.getModel().getJointLowerLimits(),
+                        &q_max = plant.getModel().getJointUpperLimits();
   // The joint that is nearest to (or on) its limit when a limit is first reached.
   auto nearest = [&](int kind) {
     unsigned int best = 0;
@@ -101,8 +102,8 @@ std::string LimitMonitor::note() const
   for (int kind = 0; kind < 3; ++kind)
     if (counts[kind] > 0) {
       note << names[kind] << " on " << counts[kind] << " steps, first at t = " << first[kind].time << " s on joint "
-           << first[kind].joint + 1 << " (sigma_min(J) " << first[kind].sigma << ", camera speed "
-           << first[kind].speed << " m/s). ";
+           << first[kind].joint + 1 << " (sigma_min(J) " << first[kind].sigma << ", camera speed " << first[kind].speed
+           << " m/s). ";
     }
   return note.str();
 }
@@ -127,4 +128,4 @@ RunResult finishRun(const RunSpec &spec, Recorder &recorder, const LimitMonitor 
     recorder.commit();
   return r;
 }
-} // namespace study
+} // namespace sovs::study

@@ -22,11 +22,11 @@
 #include <visp3/sovs/vpServoSecondOrder.h>
 #include <visp3/vs/vpServo.h>
 
-#include "recorder.h"
-#include "runs.h"
-#include "scenarios.h"
+#include <visp3/study/recorder.h>
+#include <visp3/study/runs.h>
+#include <visp3/study/scenarios.h>
 
-namespace study
+namespace sovs::study
 {
 namespace
 {
@@ -173,9 +173,9 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
         q.buildFrom(cdMc);
     } else {
       std::normal_distribution<double> noise(0., 1.);
-      const vpHomogeneousMatrix cMo = bMc_true.inverse() * scene.bMo, cdMo = bMcd.inverse() * scene.bMo;
+      const vpHomogeneousMatrix cMo_true = bMc_true.inverse() * scene.bMo, cdMo = bMcd.inverse() * scene.bMo;
       for (int i = 0; i < 4; ++i) {
-        const vpColVector X = cMo * corners[i], Xd = cdMo * corners[i];
+        const vpColVector X = cMo_true * corners[i], Xd = cdMo * corners[i];
         double x = X[0] / X[2], y = X[1] / X[2];
         if (spec.noise) {
           x += opt.sigma_px / cam.get_px() * noise(rng);
@@ -249,7 +249,7 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
   vpHomogeneousMatrix bMc_meas;
 
   for (unsigned long k = 0; k <= total; ++k) {
-    const double time = k * dt_torque;
+    const double time = static_cast<double>(k) * dt_torque;
     const vpColVector qv = plant.getJointPositions(), dqv = plant.getJointVelocities();
     for (unsigned int i = 0; i < n; ++i) {
       q_e[i] = qv[i];
@@ -260,7 +260,8 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
 
     // Measurement: the pose, noisy or not, which the joint mapping also sees when the mapping is noisy.
     if (servo_step) {
-      bMc_meas = (spec.noise && pbvs) ? vpPaperScene::noisyPose(bMc, opt.sigma_t, vpMath::rad(opt.sigma_r_deg), rng) : bMc;
+      bMc_meas =
+          (spec.noise && pbvs) ? vpPaperScene::noisyPose(bMc, opt.sigma_t, vpMath::rad(opt.sigma_r_deg), rng) : bMc;
       if (filtered)
         bMc_meas = scene.bMo * filter.correct(bMc_meas.inverse() * scene.bMo).inverse();
       if (opt.noisy_mapping)
@@ -386,4 +387,4 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
   result.metrics.a_w_peak = a_w_peak;
   return result;
 }
-} // namespace study
+} // namespace sovs::study

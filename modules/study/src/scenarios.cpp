@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "scenarios.h"
+#include <visp3/study/scenarios.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -10,9 +10,9 @@
 #include <visp3/core/vpException.h>
 #include <visp3/vision_sim/vpSimulatedTagCamera.h>
 
-#include "study.h"
+#include <visp3/study/study.h>
 
-namespace study
+namespace sovs::study
 {
 vpHomogeneousMatrix renderedTagInMarker()
 {
@@ -119,4 +119,4 @@ Scene makeScene(const std::string &scenario)
   }
   return s;
 }
-} // namespace study
+} // namespace sovs::study
