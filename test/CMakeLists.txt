@@ -19,11 +19,11 @@ add_test(NAME testInstalledPackage
                  -DSANITIZE=${SOVS_SANITIZE}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/check.cmake)
 set_tests_properties(testInstalledPackage PROPERTIES LABELS integration TIMEOUT 900 RUN_SERIAL TRUE)
-if(BUILD_ROBOT_MUJOCO)
-  sovs_add_gtest(testGen3SecondOrderPD testGen3SecondOrderPD.cpp LIBS visp_sovs visp_robot_mujoco LABELS integration)
+if(TARGET visp_study)
+  sovs_add_gtest(testGen3SecondOrderPD testGen3SecondOrderPD.cpp LIBS visp_study LABELS integration)
   # One hour of simulated time at 1 kHz (about a minute in Release). Under the sanitizers, which run the same code
   # about 10 times slower, 5 minutes and no memory check: AddressSanitizer keeps freed blocks in quarantine.
-  sovs_add_gtest(testGen3Soak testGen3Soak.cpp LIBS visp_sovs visp_robot_mujoco LABELS soak)
+  sovs_add_gtest(testGen3Soak testGen3Soak.cpp LIBS visp_study LABELS soak)
   if(SOVS_SANITIZE)
     target_compile_definitions(testGen3Soak PRIVATE SOVS_SOAK_SECONDS=300. SOVS_SOAK_CHECK_MEMORY=0)
   else()

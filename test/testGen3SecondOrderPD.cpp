@@ -18,11 +18,26 @@
 #include <visp3/sovs/vpPaperScene.h>
 #include <visp3/sovs/vpServoSecondOrder.h>
 
-#include "gen3PaperScene.h"
+#include <visp3/study/scenarios.h>
 
 namespace
 {
-using namespace gen3_paper;
+using sovs::study::camera_site;
+const std::string arm_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
+// Table I: the object, the camera start and the desired camera pose.
+const sovs::study::Scene scene = sovs::study::makeScene("fixed-L1");
+// The study's plant speed limits (Options::velocity_limits "hard": the model file's sovs_velocity_limit_hard): the
+// URDF's nominal 80 / 70 deg/s would clip the Table I motion at the paper's gains, and the tests would measure the
+// clamp, not the law.
+vpColVector hardSpeedLimits()
+{
+  return vpMujocoArmModel(arm_file, camera_site).getNumeric("sovs_velocity_limit_hard");
+}
+// The model file's "home" keyframe, where inverse kinematics starts.
+vpColVector ikGuess()
+{
+  return vpMujocoArmModel(arm_file, camera_site).getKeyframe("home");
+}
 const double kp = 11.56, kd = 6.8; // the paper's gains (1/s², 1/s), critically damped: kd² = 4 kp
 const double torque_rate = 1000.;  // Hz, the torque loop and the physics step
 const double duration = 6.;        // s
@@ -46,13 +61,13 @@ struct Outcome {
 // and computed torque every 1 ms step, physics at 1 ms.
 Outcome run(bool use_cMo, unsigned int torque_per_servo)
 {
-  const vpHomogeneousMatrix bMo = gen3_paper::bMo(), bMcd = gen3_paper::bMcd();
+  const vpHomogeneousMatrix bMo = scene.bMo, bMcd = scene.bMcd0;
 
   vpSimulatorMujocoArm plant(arm_file, camera_site);
   plant.setTimeStep(1. / torque_rate);
   const vpColVector dq_max = hardSpeedLimits();
   plant.setVelocityLimits(dq_max);
-  const vpColVector q0 = plant.setCameraPose(bMc0(), ikGuess());
+  const vpColVector q0 = plant.setCameraPose(scene.bMc0, ikGuess());
 
   vpMujocoArmModel model(arm_file, camera_site);
   vpComputedTorque ct(model);

@@ -26,11 +26,26 @@
 #include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
 #include <visp3/sovs/vpServoSecondOrder.h>
 
-#include "gen3PaperScene.h"
+#include <visp3/study/scenarios.h>
 
 namespace
 {
-using namespace gen3_paper;
+using sovs::study::camera_site;
+const std::string arm_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
+// Table I: the object, the camera start and the desired camera pose.
+const sovs::study::Scene scene = sovs::study::makeScene("fixed-L1");
+// The study's plant speed limits (Options::velocity_limits "hard": the model file's sovs_velocity_limit_hard): the
+// URDF's nominal 80 / 70 deg/s would clip the Table I motion at the paper's gains, and the tests would measure the
+// clamp, not the law.
+vpColVector hardSpeedLimits()
+{
+  return vpMujocoArmModel(arm_file, camera_site).getNumeric("sovs_velocity_limit_hard");
+}
+// The model file's "home" keyframe, where inverse kinematics starts.
+vpColVector ikGuess()
+{
+  return vpMujocoArmModel(arm_file, camera_site).getKeyframe("home");
+}
 const double rate = 1000.;                     // Hz: measurement, law, computed torque and physics
 const double segment = 10.;                    // s between two jumps of the desired pose
 const double sigma_t = 0.005;                  // m, position noise per axis (the paper's)
@@ -55,7 +70,7 @@ std::vector<vpHomogeneousMatrix> desiredPoses()
                                 {-0.02, -0.02, -0.04, 0., 8., -8.}, {0.04, 0.04, 0.02, -5., -8., 0.}};
   std::vector<vpHomogeneousMatrix> poses;
   for (const auto &d : offsets)
-    poses.push_back(vpHomogeneousMatrix(d[0], d[1], d[2], 0., 0., 0.) * bMcd() *
+    poses.push_back(vpHomogeneousMatrix(d[0], d[1], d[2], 0., 0., 0.) * scene.bMcd0 *
                     vpPaperScene::pose(0., 0., 0., d[3], d[4], d[5]));
   return poses;
 }

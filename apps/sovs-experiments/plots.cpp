@@ -12,6 +12,7 @@
 #include <future>
 #include <iterator>
 #include <map>
+#include <utility>
 #include <sstream>
 #include <unistd.h>
 
@@ -132,6 +133,26 @@ std::string label(const RunSpec &s)
   return l;
 }
 
+// The line colours of the runs of a figure, in turn.
+const char *const colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf"};
+
+// A run's time series for a gnuplot command: its quoted path and its columns by name.
+std::pair<std::string, std::map<std::string, int>> series(const Options &opt, const RunResult &r)
+{
+  const std::string csv = opt.out_dir + "/" + r.csv;
+  return {quoted(csv), columns(csv)};
+}
+
+// The 3D camera paths of the runs, one line each, for after "splot ".
+void plotPaths(std::ostream &gp, const std::vector<const RunResult *> &runs, const Options &opt)
+{
+  for (size_t i = 0; i < runs.size(); ++i) {
+    auto [qcsv, c] = series(opt, *runs[i]);
+    gp << (i ? ", " : "") << qcsv << " every ::1 using " << c["x"] << ":" << c["y"] << ":" << c["z"]
+       << " with lines lw 2 lc rgb '" << colors[i % 8] << "' title '" << label(runs[i]->spec) << "'";
+  }
+}
+
 // A PNG file ends with its IEND chunk: a figure cut short by a full disk does not.
 bool completePng(const std::string &path)
 {
@@ -205,7 +226,6 @@ void writeFigure(const std::string &file, const std::string &title, const std::v
      << "set multiplot layout 3,4 title '" << title << "' font 'Sans,14'\n"
      << "set key top right font 'Sans,8'\n"
      << "set grid\n";
-  const char *colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf"};
   const std::vector<Panel> left = {{"torque norm", "t (s)", "|tau| (N m)", "", "tau_norm", ""},
                                    {"image plane", "u (px)", "v (px)", "", "", ""},
                                    {"3D camera path", "", "", "", "", ""}};
@@ -231,13 +251,7 @@ void writeFigure(const std::string &file, const std::string &title, const std::v
         }
         if (row == 2 && col == 0) {
           gp << "set xlabel 'x (m)'; set ylabel 'y (m)'; set zlabel 'z (m)'; set view 60,30\nsplot ";
-          for (size_t i = 0; i < runs.size(); ++i) {
-            const std::string csv = opt.out_dir + "/" + runs[i]->csv;
-            const std::string qcsv = quoted(csv);
-            std::map<std::string, int> c = columns(csv);
-            gp << (i ? ", " : "") << qcsv << " every ::1 using " << c["x"] << ":" << c["y"] << ":" << c["z"]
-               << " with lines lw 2 lc rgb '" << colors[i % 8] << "' title '" << label(runs[i]->spec) << "'";
-          }
+          plotPaths(gp, runs, opt);
           const std::string csv0 = opt.out_dir + "/" + runs[0]->csv;
           std::map<std::string, int> c = columns(csv0);
           gp << ", " << quoted(csv0) << " every ::1::1 using " << c["xd"] << ":" << c["yd"] << ":" << c["zd"]
@@ -249,9 +263,7 @@ void writeFigure(const std::string &file, const std::string &title, const std::v
         if (row == 1 && col == 0) {
           gp << "set yrange [720:0]; set xrange [0:1280]\nplot ";
           for (size_t i = 0; i < runs.size(); ++i) {
-            const std::string csv = opt.out_dir + "/" + runs[i]->csv;
-            const std::string qcsv = quoted(csv);
-            std::map<std::string, int> c = columns(csv);
+            auto [qcsv, c] = series(opt, *runs[i]);
             for (int k = 0; k < 4; ++k)
               gp << (i || k ? ", " : "") << qcsv << " every ::1 using " << c["px_u" + std::to_string(k)] << ":"
                  << c["px_v" + std::to_string(k)] << " with lines lc rgb '" << colors[i % 8] << "' "
@@ -277,9 +289,7 @@ void writeFigure(const std::string &file, const std::string &title, const std::v
           gp << "set y2range [0:" << 1.1 * y2max << "]\n";
         gp << "plot ";
         for (size_t i = 0; i < runs.size(); ++i) {
-          const std::string csv = opt.out_dir + "/" + runs[i]->csv;
-          const std::string qcsv = quoted(csv);
-          std::map<std::string, int> c = columns(csv);
+          auto [qcsv, c] = series(opt, *runs[i]);
           gp << (i ? ", " : "") << qcsv << " every ::1 using " << c["time"] << ":" << c[p.y]
              << " with lines lw 1.5 lc rgb '" << colors[i % 8] << "' title '" << label(runs[i]->spec)
              << (bounded(*runs[i]) ? "" : " (diverged, clipped)") << "'";
@@ -303,7 +313,6 @@ void writeRealFigures(const std::string &path_file, const std::string &image_fil
     return;
   for (const RunResult *r : runs)
     checkPlotted(opt.out_dir + "/" + r->csv);
-  const char *colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf"};
   {
     const std::string script = opt.out_dir + "/" + path_file + ".gp";
     std::ofstream gp(script);
@@ -313,13 +322,7 @@ void writeRealFigures(const std::string &path_file, const std::string &image_fil
        << "' font 'Sans,13'\nset grid\nset key top right font 'Sans,8'\n";
     gp << "set title '3D camera path'; set xlabel 'x (m)'; set ylabel 'y (m)'; set zlabel 'z (m)'; set view 60,30\n"
        << "splot ";
-    for (size_t i = 0; i < runs.size(); ++i) {
-      const std::string csv = opt.out_dir + "/" + runs[i]->csv;
-      const std::string qcsv = quoted(csv);
-      std::map<std::string, int> c = columns(csv);
-      gp << (i ? ", " : "") << qcsv << " every ::1 using " << c["x"] << ":" << c["y"] << ":" << c["z"]
-         << " with lines lw 2 lc rgb '" << colors[i % 8] << "' title '" << label(runs[i]->spec) << "'";
-    }
+    plotPaths(gp, runs, opt);
     gp << "\nset xlabel 't (s)'\n";
     const char *panels[2][5] = {{"error (solid: position, dashed: rotation)", "m", "deg", "err_t", "err_r"},
                                 {"velocity command (solid: |v|, dashed: |w|)", "m/s", "rad/s", "v_norm", "w_norm"}};
@@ -327,9 +330,7 @@ void writeRealFigures(const std::string &path_file, const std::string &image_fil
       gp << "set title '" << p[0] << "'; set ylabel '" << p[1] << "'; set y2tics; set ytics nomirror; set y2label '"
          << p[2] << "'\nplot ";
       for (size_t i = 0; i < runs.size(); ++i) {
-        const std::string csv = opt.out_dir + "/" + runs[i]->csv;
-        const std::string qcsv = quoted(csv);
-        std::map<std::string, int> c = columns(csv);
+        auto [qcsv, c] = series(opt, *runs[i]);
         gp << (i ? ", " : "") << qcsv << " every ::1 using " << c["time"] << ":" << c[p[3]]
            << " with lines lw 1.5 lc rgb '" << colors[i % 8] << "' title '" << label(runs[i]->spec) << "', " << qcsv
            << " every ::1 using " << c["time"] << ":" << c[p[4]] << " axes x1y2 with lines dt 2 lc rgb '"
@@ -350,9 +351,7 @@ void writeRealFigures(const std::string &path_file, const std::string &image_fil
        << ": tag corners in the image (grey: the tag at the start)' font 'Sans,13'\n"
        << "set xrange [0:1280]; set yrange [720:0]; set size ratio -1; set xlabel 'u (px)'; set ylabel 'v (px)'\n";
     for (const RunResult *r : runs) {
-      const std::string csv = opt.out_dir + "/" + r->csv;
-      const std::string qcsv = quoted(csv);
-      std::map<std::string, int> c = columns(csv);
+      auto [qcsv, c] = series(opt, *r);
       gp << "set title '" << label(r->spec) << "'\nplot ";
       for (int k = 0; k < 4; ++k) {
         const std::string u0 = std::to_string(c["px_u" + std::to_string(k)]);

@@ -4,25 +4,15 @@
 # with a failure exit status. A gnuplot that exits 0 without drawing fails the study, though the folder holds the
 # figure of an earlier study.
 # Usage: check_gnuplot_stopped.sh <sovs-experiments> <work dir>
-set -u
 exe=$1 dir=$2
-fail() {
-  echo "FAIL: $*"
-  exit 1
-}
-rm -rf "$dir"
+. "$(dirname "$0")/check_common.sh"
 mkdir -p "$dir/bin"
 printf '#!/bin/sh\necho $$ >>"%s/gnuplot.pid"\nexec sleep 1000\n' "$dir" >"$dir/bin/gnuplot"
 chmod +x "$dir/bin/gnuplot"
 PATH="$dir/bin:$PATH" "$exe" --scenario fixed-L1 --controller SO --edot Lv --noise 0 --duration 0.5 --quiet \
   --out "$dir/out" 2>"$dir/study.err" &
 pid=$!
-waited=0
-until [ -s "$dir/gnuplot.pid" ]; do
-  [ $waited -lt 600 ] || { kill $pid; fail "gnuplot was not started within 60 s"; }
-  sleep 0.1
-  waited=$((waited + 1))
-done
+waitForFile "$dir/gnuplot.pid" $pid gnuplot
 kill -s TERM $pid
 wait $pid
 rc=$?

@@ -4,14 +4,9 @@
 # status 128 + signal, no half-written time series (*.part), a metrics row for every time series, and a report that
 # says the study was interrupted and names every run it did not make.
 # Usage: check_interrupt.sh <sovs-experiments> <work dir> <signal name> <expected exit status> <jobs>
-set -u
 exe=$1 dir=$2 sig=$3 expected=$4 jobs=$5
-fail() {
-  echo "FAIL: $*"
-  exit 1
-}
+. "$(dirname "$0")/check_common.sh"
 args="--scenario fixed-L1,fixed-L2 --seeds 20 --no-plots --quiet --out $dir"
-rm -rf "$dir"
 mkdir -p "$dir"
 "$exe" $args --list >"$dir.planned" || fail "--list failed"
 "$exe" $args --jobs "$jobs" &

@@ -8,13 +8,8 @@
 #   give kp A to 1e-4 relative (metrics.csv prints 6 digits), the quaternion runs at least kp 2 tan(A/2);
 # - report.md has the section on the rotation feature, its checks and its verdict.
 # Usage: check_large_rotation.sh <sovs-experiments> <work dir>
-set -u
 exe=$1 dir=$2
-fail() {
-  echo "FAIL: $*"
-  exit 1
-}
-rm -rf "$dir"
+. "$(dirname "$0")/check_common.sh"
 "$exe" --scenario large-rotation --controller SO --noise 0 --duration 0.2 --no-plots --quiet --out "$dir" ||
   fail "sovs-experiments failed"
 # The value of column NAME in the data row ROW (1: the first) of a CSV file.

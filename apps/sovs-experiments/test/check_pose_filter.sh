@@ -5,13 +5,8 @@
 # 0.58); the bound 0.75 fails when the filter is not applied (ratio 1). The filter adds no lag that the tracking error
 # would show: 41.1 -> 40.9 mm and 56.6 -> 56.6 mm, bound 1.1 times.
 # Usage: check_pose_filter.sh <sovs-experiments> <work dir>
-set -u
 exe=$1 dir=$2
-fail() {
-  echo "FAIL: $*"
-  exit 1
-}
-rm -rf "$dir"
+. "$(dirname "$0")/check_common.sh"
 for run in plain filtered; do
   extra=""
   [ $run = filtered ] && extra=--pose-filter

@@ -4,13 +4,8 @@
 # reads the name, gnuplot reads it quoted) and runs nothing. (A value that is not finite in a plotted column:
 # testFigures.)
 # Usage: check_quoted_out.sh <sovs-experiments> <work dir>
-set -u
 exe=$1 dir=$2
-fail() {
-  echo "FAIL: $*"
-  exit 1
-}
-rm -rf "$dir"
+. "$(dirname "$0")/check_common.sh"
 mkdir -p "$dir/it's"
 cd "$dir" || fail "no $dir"
 out="$dir/it's/x';touch F;' \$(touch G) \"\`touch H\`\""

@@ -8,15 +8,10 @@
 #          (random bytes, a link), and a folder a plain study reused; folders named with quotes and spaces merge;
 #   sweep: --sweep so-kp=4,16 makes each run for each value, with the value in the run id, as the first metrics
 #          column and in the report's sweep table, and the value acts.
-set -u
 exe=$1 dir=$2 mode=$3
-fail() {
-  echo "FAIL: $*"
-  exit 1
-}
+. "$(dirname "$0")/check_common.sh"
 # Both sections (torque-level and vision), noise-free and noisy, two seeds: 13 runs of 1 s.
 study="--scenario fixed-L2,tracking-L2,real-L1 --controller FO,SO --edot Lv,fd --noise 0,1 --seeds 2 --duration 1"
-rm -rf "$dir"
 mkdir -p "$dir"
 
 same() { # same <dir a> <dir b> <files...>: byte-identical files

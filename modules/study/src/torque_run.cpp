@@ -30,8 +30,6 @@ namespace sovs::study
 {
 namespace
 {
-const char *camera_site = "camera_color_optical";
-
 unsigned int stepsPer(double slow_rate, const char *slow, double fast_rate, const char *fast)
 {
   const double r = fast_rate / slow_rate;

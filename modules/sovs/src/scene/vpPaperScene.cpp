@@ -128,7 +128,8 @@ vpHomogeneousMatrix vpPaperScene::noisyPose(const vpHomogeneousMatrix &bMc, doub
                                             std::mt19937 &rng)
 {
   if (!std::isfinite(sigma_t) || sigma_t < 0.)
-    throw vpException(vpException::badValue, "vpPaperScene::noisyPose: sigma_t = %g m must be finite and >= 0", sigma_t);
+    throw vpException(vpException::badValue, "vpPaperScene::noisyPose: sigma_t = %g m must be finite and >= 0",
+                      sigma_t);
   if (!std::isfinite(sigma_r) || sigma_r < 0.)
     throw vpException(vpException::badValue, "vpPaperScene::noisyPose: sigma_r = %g rad must be finite and >= 0",
                       sigma_r);
@@ -140,4 +141,79 @@ vpHomogeneousMatrix vpPaperScene::noisyPose(const vpHomogeneousMatrix &bMc, doub
   for (unsigned int i = 0; i < 3; ++i)
     M[i][3] += sigma_t * n(rng);
   return M;
+}
+
+vpPaperScene vpPaperScene::tableI(bool tracking_scene)
+{
+  vpPaperScene s;
+  s.bMo = tableI_bMo();
+  s.bMc0 = tableI_bMc0();
+  s.bMcd0 = tableI_bMcd();
+  s.marker_side = 0.2;
+  s.cam = simulationCamera();
+  if (tracking_scene) {
+    s.tracking = true;
+    s.bMc0 = s.bMcd0;
+  }
+  return s;
+}
+
+vpPaperScene vpPaperScene::tableII(const vpCameraParameters &camera, double side)
+{
+  if (!(std::isfinite(side) && side > 0.))
+    throw vpException(vpException::badValue, "vpPaperScene::tableII: the marker side %g m is not finite and positive",
+                      side);
+  vpPaperScene s;
+  s.bMo = tableII_bMo();
+  s.bMc0 = tableII_bMc0();
+  s.bMcd0 = tableII_bMcd();
+  s.marker_side = side;
+  s.cam = camera;
+  return s;
+}
+
+vpHomogeneousMatrix vpPaperScene::bMcd(double t) const
+{
+  if (!tracking)
+    return bMcd0;
+  return trackingPose(bMcd0, t, tf, lambda, alpha_deg, beta_deg);
+}
+
+void vpPaperScene::desiredCameraMotion(double t, vpColVector &v_star, vpColVector &a_star) const
+{
+  if (!tracking) {
+    v_star = vpColVector(6, 0.);
+    a_star = vpColVector(6, 0.);
+    return;
+  }
+  trackingMotion(bMcd0, t, v_star, a_star, tf, lambda, alpha_deg, beta_deg);
+}
+
+void vpPaperScene::desiredObjectTranslation(double t, vpColVector &s, vpColVector &s_dot, vpColVector &s_ddot) const
+{
+  auto at = [&](double ti) { return vpColVector((bMcd(ti).inverse() * bMo).getTranslationVector()); };
+  s = at(t);
+  if (!tracking) {
+    s_dot = vpColVector(3, 0.);
+    s_ddot = vpColVector(3, 0.);
+    return;
+  }
+  const double h = 1e-3;
+  const vpColVector m2 = at(t - 2 * h), m1 = at(t - h), p1 = at(t + h), p2 = at(t + 2 * h);
+  s_dot = (m2 - 8. * m1 + 8. * p1 - p2) / (12. * h);
+  s_ddot = (-1. * m2 + 16. * m1 - 30. * s + 16. * p1 - p2) / (12. * h * h);
+}
+
+std::array<vpColVector, 4> vpPaperScene::corners() const
+{
+  const double h = 0.5 * marker_side;
+  std::array<vpColVector, 4> P;
+  const double xy[4][2] = {{-h, -h}, {h, -h}, {h, h}, {-h, h}};
+  for (int i = 0; i < 4; ++i) {
+    P[i] = vpColVector(4, 1.);
+    P[i][0] = xy[i][0];
+    P[i][1] = xy[i][1];
+    P[i][2] = 0.;
+  }
+  return P;
 }

@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /*!
   \file vpPaperScene.h
-  \brief The scenes of Ribeiro et al.'s study: the poses of Tables I and II, the cameras, the tracking circle.
+  \brief A scene of Ribeiro et al.'s study, and the poses of Tables I and II, the cameras and the tracking circle.
 */
 #ifndef vpPaperScene_h
 #define vpPaperScene_h
 
+#include <array>
 #include <random>
+#include <string>
 
 #include <visp3/core/vpCameraParameters.h>
 #include <visp3/core/vpColVector.h>
@@ -19,6 +21,12 @@
 
   \brief The one place where the scenes of the paper live, as the paper prints them, so that the study, the tests,
   the benchmarks and the tutorials all start from the same figures.
+
+  An object of the class is one scene: where the marker is, where the camera starts and where it must go, the camera
+  that sees the marker and, for a tracking scene, the circle (30)-(31) that the desired pose follows. tableI() and
+  tableII() make the scenes of the paper's sections III and IV; the study's registry (sovs::study::makeScene())
+  names them and derives its other scenarios from them. The static members give the printed poses, the camera, the
+  circle and the pose noise on their own.
 
   \b Pose \b convention. The paper gives poses as \f$(x, y, z, \theta_x, \theta_y, \theta_z)\f$ in the robot base
   frame, metres and degrees, with \f${\bf R} = {\bf R}_z(\theta_z){\bf R}_y(\theta_y){\bf R}_x(\theta_x)\f$ (ViSP's
@@ -53,6 +61,48 @@ int main()
 class VISP_EXPORT vpPaperScene
 {
 public:
+  std::string name;          //!< Name of the scene (the study's scenario, e.g. "fixed-L1"); empty unless set.
+  vpHomogeneousMatrix bMo;   //!< Object (marker) frame in the base frame.
+  vpHomogeneousMatrix bMc0;  //!< Initial camera pose in the base frame.
+  vpHomogeneousMatrix bMcd0; //!< Desired camera pose in the base frame at \f$t = 0\f$.
+  double marker_side = 0.2;  //!< Side in [m] of the square whose corners are the four points of the marker.
+  vpCameraParameters cam;    //!< Intrinsics of the camera that sees the marker (image_width x image_height).
+  bool tracking = false;     //!< When true, the desired pose follows the circle (30)-(31) of trackingPose().
+  double tf = 5.;            //!< Duration in [s] of the circle.
+  double lambda = 0.1;       //!< Radius in [m] of the circle.
+  double alpha_deg = 5.;     //!< Swing in [deg] of the first two angles on the circle.
+  double beta_deg = 20.;     //!< Swing in [deg] of the third angle on the circle.
+
+  /*!
+    The scene of section III: the marker of side 0.2 m at tableI_bMo(), the camera from tableI_bMc0() to
+    tableI_bMcd(), simulationCamera(); fixed, or when \e tracking_scene the circle (30)-(31) from tableI_bMcd() with
+    the camera starting on it, at rest, so that the error measures tracking alone.
+  */
+  static vpPaperScene tableI(bool tracking_scene = false);
+  /*!
+    The scene of section IV: the marker at tableII_bMo(), the camera from tableII_bMc0() to tableII_bMcd().
+    \param camera [in] : The camera that sees the marker.
+    \param side [in] : Side of the marker in [m] (the paper does not give it).
+    \exception vpException::badValue : \e side not finite and positive.
+  */
+  static vpPaperScene tableII(const vpCameraParameters &camera, double side);
+
+  //! Desired camera pose in the base frame at time \e t ([s]): bMcd0, or trackingPose() for a tracking scene.
+  vpHomogeneousMatrix bMcd(double t) const;
+  /*!
+    The twist \e v_star of \f$c^*\f$ in \f$c^*\f$ at time \e t ([s]) and its classical acceleration \e a_star, for
+    vpServoSecondOrder::setDesiredCameraMotion(): trackingMotion() for a tracking scene, zero for a fixed one.
+  */
+  void desiredCameraMotion(double t, vpColVector &v_star, vpColVector &a_star) const;
+  /*!
+    The desired \f${^{c^*}}{\bf t}_o\f$ at time \e t ([s]) in \e s, with its first and second time derivatives in
+    \e s_dot and \e s_ddot: zero for a fixed scene, five-point central differences of the analytic trajectory
+    (truncation \f$O(h^4)\f$ with \f$h\f$ = 1 ms) for a tracking one.
+  */
+  void desiredObjectTranslation(double t, vpColVector &s, vpColVector &s_dot, vpColVector &s_ddot) const;
+  //! The four marker corners in the object frame, homogeneous (x, y, 0, 1), counter-clockwise from (-side/2, -side/2).
+  std::array<vpColVector, 4> corners() const;
+
   //! Pose from the paper's convention: (x, y, z) in [m], angles in [deg], R = Rz(tz) Ry(ty) Rx(tx).
   static vpHomogeneousMatrix pose(double x, double y, double z, double tx_deg, double ty_deg, double tz_deg);
   //! The inverse of pose(): \e p = (x, y, z) in [m] and (tx, ty, tz) in [deg].

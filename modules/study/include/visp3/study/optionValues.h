@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Reading one option's value for the programs of apps/: a number within its bounds or an integer, refused with a
+// Reading one option's value for the programs of sovs: a number within its bounds or an integer, refused with a
 // vpException::badValue that names the option and the value.
 #ifndef sovs_option_values_h
 #define sovs_option_values_h

@@ -11,6 +11,7 @@
 #include <visp3/core/vpHomogeneousMatrix.h>
 #include <visp3/sovs/vpArmModel.h>
 
+#include <visp3/study/scenarios.h>
 #include <visp3/study/study.h>
 
 class vpComputedTorque;
@@ -24,8 +25,6 @@ typedef std::function<void(double)> Progress;
 
 //! Sets the plant's joint speed limits as Options::velocity_limits asks.
 void applyVelocityLimits(vpSimulatorMujocoArm &plant, const Options &options);
-
-struct Scene;
 
 /*!
   Puts the arm's camera at the scene's start, at rest, in the best conditioned of its redundant postures. A 7-joint

@@ -1,40 +1,20 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The scenes of the paper's sections III and IV: where the object is, where the camera starts, where it must go.
+// The scenario registry: the scene of each scenario name of the study, built from the paper's (vpPaperScene).
 #ifndef sovs_scenarios_h
 #define sovs_scenarios_h
 
-#include <array>
 #include <string>
 
-#include <visp3/core/vpCameraParameters.h>
-#include <visp3/core/vpColVector.h>
 #include <visp3/core/vpHomogeneousMatrix.h>
 #include <visp3/sovs/vpPaperScene.h>
 
 namespace sovs::study
 {
-struct Scene {
-  std::string name;
-  vpHomogeneousMatrix bMo;   //!< object (marker) frame in the base frame
-  vpHomogeneousMatrix bMc0;  //!< initial camera pose
-  vpHomogeneousMatrix bMcd0; //!< desired camera pose at t = 0
-  double marker_side = 0.2;  //!< in [m]: side of the square whose corners are the four points
-  vpCameraParameters cam;    //!< intrinsics of the camera that sees the marker (1280 x 720)
-  bool tracking = false;     //!< the desired pose follows the circle (30)-(31)
-  double tf = 5.;            //!< in [s]: duration of the circle
-  double lambda = 0.1;       //!< in [m]: radius of the circle
-  double alpha_deg = 5., beta_deg = 20.;
+//! A scene of the study: vpPaperScene, named after its scenario by makeScene().
+typedef vpPaperScene Scene;
 
-  //! Desired camera pose at time t.
-  vpHomogeneousMatrix bMcd(double t) const;
-  //! The twist of c* in c* at time t and its classical acceleration (vpPaperScene::trackingMotion(); zero for a fixed
-  //! scene), for vpServoSecondOrder::setDesiredCameraMotion().
-  void desiredCameraMotion(double t, vpColVector &v_star, vpColVector &a_star) const;
-  //! Desired c* t_o at time t, with its first and second time derivatives.
-  void desiredObjectTranslation(double t, vpColVector &s, vpColVector &s_dot, vpColVector &s_ddot) const;
-  //! The four marker corners in the object frame.
-  std::array<vpColVector, 4> corners() const;
-};
+//! The site of the arm model where the study's camera is (the Gen3's colour camera).
+const char *const camera_site = "camera_color_optical";
 
 //! The scenarios of the rotation feature study are named large-rotation-A, A the initial rotation in degrees.
 const char *const large_rotation_prefix = "large-rotation-";
