@@ -64,7 +64,7 @@ std::string timeLeft(const sovs::study::ScheduleProgress &p)
 int main(int argc, char **argv)
 {
   using namespace sovs::study;
-  try {
+  return runProgram("sovs-experiments", [&]() -> int {
     const std::string default_model = defaultModelFile(argv[0]);
     const CommandLine cl = parseCommandLine(argc, argv, default_model);
     if (cl.help) {
@@ -150,14 +150,5 @@ int main(int argc, char **argv)
     if (!opt.quiet)
       std::cout << "wrote " << opt.out_dir << "/metrics.csv and " << opt.out_dir << "/report.md" << std::endl;
     return missing.empty() ? EXIT_SUCCESS : 128 + stop_signal;
-  } catch (const vpException &e) {
-    std::cerr << "sovs-experiments: " << e.getMessage() << std::endl;
-  } catch (const std::bad_alloc &) {
-    std::cerr << "sovs-experiments: out of memory" << std::endl;
-  } catch (const std::exception &e) {
-    std::cerr << "sovs-experiments: " << e.what() << std::endl;
-  } catch (...) {
-    std::cerr << "sovs-experiments: unexpected error" << std::endl;
-  }
-  return EXIT_FAILURE;
+  });
 }

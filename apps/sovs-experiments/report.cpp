@@ -109,6 +109,21 @@ const char *verdictText(int verdict, const char *yes, const char *no)
   return verdict == 1 ? yes : (verdict == 0 ? no : "not run");
 }
 
+// How many of \e claims hold (\e yes), how many do not and how many were not run, then their table under the header
+// row \e header.
+void writeClaimTable(std::ostream &md, const std::vector<Claim> &claims, const std::string &yes, const char *header)
+{
+  int held = 0, not_held = 0, missing = 0;
+  for (const Claim &c : claims)
+    (c.verdict == 1 ? held : (c.verdict == 0 ? not_held : missing))++;
+  md << held << " " << yes << ", " << not_held << " not " << yes << ", " << missing << " not run.\n\n"
+     << header << "\n|---|---|---|---|\n";
+  const std::string no = "**not " + yes + "**";
+  for (const Claim &c : claims)
+    md << "| " << c.where << " | " << c.text << " | " << verdictText(c.verdict, yes.c_str(), no.c_str()) << " | "
+       << c.evidence << " |\n";
+}
+
 // The checks of the issue "Tracking beyond the paper", from the means over the seeds of tracking-L2.
 std::vector<Claim> beyondChecks(Lookup &L)
 {
@@ -214,15 +229,8 @@ void writeBeyond(std::ostream &md, Lookup &L, const Options &opt)
   }
 
   const std::vector<Claim> checks = beyondChecks(L);
-  int met = 0, failed = 0, missing = 0;
-  for (const Claim &c : checks)
-    (c.verdict == 1 ? met : (c.verdict == 0 ? failed : missing))++;
-  md << "\n### Judged checks (tracking-L2, means over the seeds)\n\n"
-     << met << " met, " << failed << " not met, " << missing << " not run.\n\n"
-     << "| | check | verdict | measured |\n|---|---|---|---|\n";
-  for (const Claim &c : checks)
-    md << "| " << c.where << " | " << c.text << " | " << verdictText(c.verdict, "met", "**not met**") << " | "
-       << c.evidence << " |\n";
+  md << "\n### Judged checks (tracking-L2, means over the seeds)\n\n";
+  writeClaimTable(md, checks, "met", "| | check | verdict | measured |");
 }
 } // namespace
 
@@ -476,15 +484,8 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt, const s
     md << ".\n\n";
   }
 
-  int reproduced = 0, refuted = 0, missing = 0;
-  for (const Claim &c : claims)
-    (c.verdict == 1 ? reproduced : (c.verdict == 0 ? refuted : missing))++;
-  md << "## Claims of the paper\n\n"
-     << reproduced << " reproduced, " << refuted << " not reproduced, " << missing << " not run.\n\n"
-     << "| section | claim | verdict | measured |\n|---|---|---|---|\n";
-  for (const Claim &c : claims)
-    md << "| " << c.where << " | " << c.text << " | " << verdictText(c.verdict, "reproduced", "**not reproduced**")
-       << " | " << c.evidence << " |\n";
+  md << "## Claims of the paper\n\n";
+  writeClaimTable(md, claims, "reproduced", "| section | claim | verdict | measured |");
   writeBeyond(md, L, opt);
 
   md << "\n";

@@ -136,16 +136,5 @@ int run(int argc, char **argv)
 
 int main(int argc, char **argv)
 {
-  try {
-    return run(argc, argv);
-  } catch (const vpException &e) {
-    std::cerr << "sovs-video: " << e.getMessage() << std::endl;
-  } catch (const std::bad_alloc &) {
-    std::cerr << "sovs-video: out of memory" << std::endl;
-  } catch (const std::exception &e) {
-    std::cerr << "sovs-video: " << e.what() << std::endl;
-  } catch (...) {
-    std::cerr << "sovs-video: unexpected error" << std::endl;
-  }
-  return EXIT_FAILURE;
+  return sovs::study::runProgram("sovs-video", [&]() { return run(argc, argv); });
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <functional>
+#include <initializer_list>
 #include <iomanip>
 #include <sstream>
 #include <thread>
@@ -38,6 +39,15 @@ struct Section {
 };
 
 template <typename T> using Names = std::vector<std::pair<std::string, T>>;
+
+//! The values of an enum of study.h by their name().
+template <typename T> Names<T> namesOf(std::initializer_list<T> values)
+{
+  Names<T> names;
+  for (T v : values)
+    names.emplace_back(name(v), v);
+  return names;
+}
 
 template <typename T> std::string join(const Names<T> &names)
 {
@@ -225,32 +235,20 @@ const std::vector<Section> &table()
            c.scenarios = std::set<std::string>(s.begin(), s.end());
          }},
         given(list("--controller", " (large-rotation: FO and SO unless given)",
-                   Names<Controller>{{"FO", Controller::FO}, {"FOFF", Controller::FOFF}, {"SO", Controller::SO}},
-                   &CommandLine::controllers),
+                   namesOf({Controller::FO, Controller::FOFF, Controller::SO}), &CommandLine::controllers),
               &CommandLine::controllers_given),
         given(list("--feature",
                    " (the scenario fixes L1/L2; T1/T2, theta u instead of the\n"
                    "quaternion, beside them in section III when listed; fixed-ibvs uses G1, G2, G3; large-rotation L1\n"
                    "and T1 unless given)",
-                   Names<Feature>{{"L1", Feature::L1},
-                                  {"L2", Feature::L2},
-                                  {"G1", Feature::G1},
-                                  {"G2", Feature::G2},
-                                  {"G3", Feature::G3},
-                                  {"T1", Feature::T1},
-                                  {"T2", Feature::T2}},
+                   namesOf({Feature::L1, Feature::L2, Feature::G1, Feature::G2, Feature::G3, Feature::T1, Feature::T2}),
                    &CommandLine::features),
               &CommandLine::features_given),
         list("--edot",
              " (SO only), each where it applies: Lv all but tracking-L1,\n"
              "Lv-sd tracking-L2, fd tracking-L2 and real-*, motion tracking-*, observer all but fixed-ibvs and\n"
              "large-rotation",
-             Names<EDot>{{"Lv", EDot::Lv},
-                         {"Lv-sd", EDot::LvSd},
-                         {"fd", EDot::Fd},
-                         {"motion", EDot::Motion},
-                         {"observer", EDot::Observer}},
-             &CommandLine::edots),
+             namesOf({EDot::Lv, EDot::LvSd, EDot::Fd, EDot::Motion, EDot::Observer}), &CommandLine::edots),
         list("--noise", "", Names<bool>{{"0", false}, {"1", true}}, &CommandLine::noises),
         {"--seeds", "N",
          "seeds 1..N for the noisy runs (default 5; noise-free runs do not depend on it); integer 1 <= N <= 1000",

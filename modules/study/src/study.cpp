@@ -2,7 +2,10 @@
 #include <visp3/study/study.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
+#include <iostream>
+#include <new>
 #include <sstream>
 
 #include <visp3/core/vpException.h>
@@ -27,22 +30,10 @@ const char *name(Controller c)
 
 const char *name(Feature f)
 {
-  switch (f) {
-  case Feature::L1:
-    return "L1";
-  case Feature::L2:
-    return "L2";
-  case Feature::G1:
-    return "G1";
-  case Feature::G2:
-    return "G2";
-  case Feature::T1:
-    return "T1";
-  case Feature::T2:
-    return "T2";
-  default:
-    return "G3";
-  }
+  // In the order of the enum.
+  static const char *const names[] = {"L1", "L2", "G1", "G2", "G3", "T1", "T2"};
+  const size_t i = static_cast<size_t>(f);
+  return i < sizeof(names) / sizeof(names[0]) ? names[i] : "G3";
 }
 
 bool isPbvs(Feature f)
@@ -57,20 +48,10 @@ bool isThetaU(Feature f)
 
 const char *name(EDot e)
 {
-  switch (e) {
-  case EDot::Lv:
-    return "Lv";
-  case EDot::LvSd:
-    return "Lv-sd";
-  case EDot::Fd:
-    return "fd";
-  case EDot::Motion:
-    return "motion";
-  case EDot::Observer:
-    return "observer";
-  default:
-    return "-";
-  }
+  // In the order of the enum.
+  static const char *const names[] = {"-", "Lv", "Lv-sd", "fd", "motion", "observer"};
+  const size_t i = static_cast<size_t>(e);
+  return i < sizeof(names) / sizeof(names[0]) ? names[i] : "-";
 }
 
 void checkWritten(const std::ostream &f, const std::string &path)
@@ -93,5 +74,21 @@ std::string RunSpec::id() const
   if (!sweep_name.empty())
     s << "_" << sweep_name << sweep_value;
   return s.str();
+}
+
+int runProgram(const char *program, const std::function<int()> &body)
+{
+  try {
+    return body();
+  } catch (const vpException &e) {
+    std::cerr << program << ": " << e.getMessage() << std::endl;
+  } catch (const std::bad_alloc &) {
+    std::cerr << program << ": out of memory" << std::endl;
+  } catch (const std::exception &e) {
+    std::cerr << program << ": " << e.what() << std::endl;
+  } catch (...) {
+    std::cerr << program << ": unexpected error" << std::endl;
+  }
+  return EXIT_FAILURE;
 }
 } // namespace sovs::study

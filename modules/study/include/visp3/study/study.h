@@ -3,6 +3,7 @@
 #ifndef sovs_study_h
 #define sovs_study_h
 
+#include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -118,6 +119,11 @@ std::string defaultModelFile(const char *argv0);
 
 //! Throws vpException::ioError naming \e path (and the system's reason) unless every write to \e f succeeded.
 void checkWritten(const std::ostream &f, const std::string &path);
+
+//! Runs \e body, the work of the program \e program, and returns its exit status. An exception from it is written to
+//! the standard error as "program: message" (the vpException's message, "out of memory", ...), and the status is then
+//! EXIT_FAILURE.
+int runProgram(const char *program, const std::function<int()> &body);
 } // namespace sovs::study
 
 #endif
