@@ -13,3 +13,7 @@ endif()
 if(SOVS_HAVE_ARM_RENDERER)
   add_subdirectory(arm_render)
 endif()
+# The study of the paper runs the simulated arm and the rendered camera.
+if(BUILD_ROBOT_MUJOCO AND BUILD_VISION_SIM)
+  add_subdirectory(study)
+endif()

@@ -26,9 +26,9 @@
 #include <visp3/core/vpMath.h>
 #include <visp3/vision_sim/vpSimulatedTagCamera.h>
 
-#include "scenarios.h"
+#include <visp3/study/scenarios.h>
 
-namespace study
+namespace sovs::study
 {
 namespace
 {
@@ -284,4 +284,4 @@ void writeRunVideo(const RunSpec &spec, const Options &options, const std::atomi
               << (stop ? " (interrupted)" : "") << std::endl;
   }
 }
-} // namespace study
+} // namespace sovs::study
