@@ -13,7 +13,6 @@ endfunction()
 add_library(sovs-child-process STATIC childProcess.cpp)
 target_include_directories(sovs-child-process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sovs-child-process PUBLIC visp_core)
-target_compile_options(sovs-child-process PRIVATE -Wall -Wextra)
 if(BUILD_TESTS)
   # Real children: exit statuses, a time limit, stdin through a pipe, a child that never reads, a missing program,
   # an argument passed literally.

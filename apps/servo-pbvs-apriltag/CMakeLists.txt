@@ -9,7 +9,6 @@ if(OpenCV_FOUND)
   target_link_libraries(servo-pbvs-apriltag PRIVATE ${OpenCV_LIBS})
   target_compile_definitions(servo-pbvs-apriltag PRIVATE SOVS_HAVE_OPENCV_VIDEOIO)
 endif()
-target_compile_options(servo-pbvs-apriltag PRIVATE -Wall -Wextra)
 target_compile_definitions(servo-pbvs-apriltag PRIVATE SOVS_DATA_DIR="${SOVS_DATA_DIR}")
 install(TARGETS servo-pbvs-apriltag RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

@@ -3,27 +3,23 @@
 add_library(sovs-experiments-options STATIC options.cpp study.cpp)
 target_link_libraries(sovs-experiments-options PUBLIC visp_core)
 target_compile_definitions(sovs-experiments-options PRIVATE SOVS_DATA_DIR="${SOVS_DATA_DIR}")
-target_compile_options(sovs-experiments-options PRIVATE -Wall -Wextra)
 
 # The plan, metrics.csv, report.md, the figures and the shards' manifest and merge, which make no run, so that
 # test/fuzz can drive the merge.
 add_library(sovs-experiments-merge STATIC sweep.cpp output.cpp report.cpp rotation_report.cpp scenarios.cpp plots.cpp
                                           manifest.cpp merge.cpp)
 target_link_libraries(sovs-experiments-merge PUBLIC sovs-experiments-options visp_sovs visp_vision_sim sovs-child-process)
-target_compile_options(sovs-experiments-merge PRIVATE -Wall -Wextra)
 
 add_executable(sovs-experiments main.cpp recorder.cpp torque_run.cpp vision_run.cpp arm.cpp scheduler.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(sovs-experiments PRIVATE sovs-experiments-merge visp_sovs visp_robot_mujoco visp_tag_pose
                                                visp_vision_sim visp_vs visp_io sovs-child-process Threads::Threads)
-target_compile_options(sovs-experiments PRIVATE -Wall -Wextra)
 target_compile_definitions(sovs-experiments PRIVATE SOVS_DATA_DIR="${SOVS_DATA_DIR}")
 install(TARGETS sovs-experiments RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # A run's time series read back, on its own so that test/fuzz can drive it.
 add_library(sovs-run-log STATIC runLog.cpp)
 target_link_libraries(sovs-run-log PUBLIC visp_core)
-target_compile_options(sovs-run-log PRIVATE -Wall -Wextra)
 
 # Videos of the runs (--video, sovs-video) when the arm renderer was built; otherwise --video says why it is missing.
 if(SOVS_HAVE_ARM_RENDERER)
@@ -31,11 +27,9 @@ if(SOVS_HAVE_ARM_RENDERER)
   add_library(sovs-video-frames OBJECT video.cpp)
   target_link_libraries(sovs-video-frames PUBLIC visp_robot_mujoco visp_vision_sim visp_io sovs-child-process
                                                   sovs-run-log)
-  target_compile_options(sovs-video-frames PRIVATE -Wall -Wextra)
   target_link_libraries(sovs-experiments PRIVATE sovs-video-frames)
   add_executable(sovs-video video_main.cpp study.cpp scenarios.cpp)
   target_link_libraries(sovs-video PRIVATE sovs-video-frames)
-  target_compile_options(sovs-video PRIVATE -Wall -Wextra)
   target_compile_definitions(sovs-video PRIVATE SOVS_DATA_DIR="${SOVS_DATA_DIR}")
   install(TARGETS sovs-video RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   if(BUILD_TESTS)

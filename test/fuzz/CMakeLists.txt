@@ -18,7 +18,6 @@ function(sovs_add_fuzzer name)
     set_tests_properties(${name} PROPERTIES LABELS fuzz)
   endif()
   target_link_libraries(${name} PRIVATE ${F_LIBS})
-  target_compile_options(${name} PRIVATE -Wall -Wextra)
   target_compile_definitions(${name} PRIVATE SOVS_DATA_DIR="${SOVS_DATA_DIR}")
 endfunction()
 
