@@ -4,11 +4,9 @@
 add_library(sovs-experiments-report STATIC report.cpp rotation_report.cpp sweep_report.cpp plots.cpp)
 target_include_directories(sovs-experiments-report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sovs-experiments-report PUBLIC visp_study sovs-child-process)
-target_compile_options(sovs-experiments-report PRIVATE -Wall -Wextra)
 
 add_executable(sovs-experiments main.cpp)
 target_link_libraries(sovs-experiments PRIVATE sovs-experiments-report visp_study sovs-child-process)
-target_compile_options(sovs-experiments PRIVATE -Wall -Wextra)
 install(TARGETS sovs-experiments RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Videos of the runs (--video, sovs-video) when the arm renderer was built; otherwise --video says why it is missing.
@@ -16,11 +14,9 @@ if(SOVS_HAVE_ARM_RENDERER)
   # video.cpp compiled once for the two programs, the test and the benchmark.
   add_library(sovs-video-frames OBJECT video.cpp)
   target_link_libraries(sovs-video-frames PUBLIC visp_arm_render visp_study visp_vision_sim visp_io sovs-child-process)
-  target_compile_options(sovs-video-frames PRIVATE -Wall -Wextra)
   target_link_libraries(sovs-experiments PRIVATE sovs-video-frames)
   add_executable(sovs-video video_main.cpp)
   target_link_libraries(sovs-video PRIVATE sovs-video-frames)
-  target_compile_options(sovs-video PRIVATE -Wall -Wextra)
   target_compile_definitions(sovs-video PRIVATE SOVS_DATA_DIR="${SOVS_DATA_DIR}")
   install(TARGETS sovs-video RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   if(BUILD_TESTS)
