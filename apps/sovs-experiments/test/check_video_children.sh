@@ -5,9 +5,8 @@
 # for whom no folder is read-only). The same SIGTERM stops sovs-experiments --video, and an ffmpeg that exits 0
 # without writing fails the study.
 # Usage: check_video_children.sh <sovs-video> <sovs-experiments> <work dir of make_video_inputs.sh>
-set -u
-. "$(dirname "$0")/check_helpers.sh"
-exe=$1 study=$2 dir=$3
+exe=$1 study=$2 dir=$3 keep_dir=1
+. "$(dirname "$0")/check_common.sh"
 csv="$dir/run/fixed-L1_SO_L1_Lv_noise0_seed1.csv"
 
 # Runs "$@" with the ffmpeg that never reads, sends SIGTERM once that ffmpeg runs, and checks that both stop.
@@ -17,7 +16,7 @@ stopped() {
   rm -f "$dir/ffmpeg.pid"
   PATH="$dir/bin-never-reads:$PATH" "$@" 2>"$dir/sigterm.err" >/dev/null &
   pid=$!
-  wait_for_file "$dir/ffmpeg.pid" $pid "$what: ffmpeg"
+  waitForFile "$dir/ffmpeg.pid" $pid "$what: ffmpeg"
   child=$(cat "$dir/ffmpeg.pid")
   kill -s TERM $pid
   wait $pid
