@@ -206,6 +206,24 @@ void draw(const Options &opt, const std::string &file, Drawings &drawings)
       std::async(std::launch::async, [&opt, file, interruptions]() { drawNow(opt, file, interruptions); }));
 }
 
+// False for an empty group of runs (no figure); otherwise checks that each run's series can be plotted.
+bool checkGroup(const std::vector<const RunResult *> &runs, const Options &opt)
+{
+  for (const RunResult *r : runs)
+    checkPlotted(opt.out_dir + "/" + r->csv);
+  return !runs.empty();
+}
+
+// The first lines of a figure's gnuplot script: a PNG of the given size, comma-separated input, and a multiplot of
+// the given layout (rows,columns) under the title.
+void startMultiplot(std::ofstream &gp, const std::string &png, const char *size, const std::string &layout,
+                    const std::string &title, int title_font)
+{
+  gp << "set terminal pngcairo size " << size << " font 'Sans,10'\nset output " << quoted(png)
+     << "\nset datafile separator ','\nset multiplot layout " << layout << " title '" << title << "' font 'Sans,"
+     << title_font << "'\n";
+}
+
 struct Panel {
   std::string title, xlabel, ylabel, y2label;
   std::string y, y2; // column names; y2 dashed on the right axis
@@ -214,17 +232,12 @@ struct Panel {
 void writeFigure(const std::string &file, const std::string &title, const std::vector<const RunResult *> &group,
                  const Options &opt, Drawings &drawings)
 {
-  if (group.empty())
+  if (!checkGroup(group, opt))
     return;
-  for (const RunResult *r : group)
-    checkPlotted(opt.out_dir + "/" + r->csv);
   const std::string script = opt.out_dir + "/" + file + ".gp";
   std::ofstream gp(script);
-  gp << "set terminal pngcairo size 2000,1300 font 'Sans,10'\n"
-     << "set output " << quoted(opt.out_dir + "/" + file + ".png") << "\n"
-     << "set datafile separator ','\n"
-     << "set multiplot layout 3,4 title '" << title << "' font 'Sans,14'\n"
-     << "set key top right font 'Sans,8'\n"
+  startMultiplot(gp, opt.out_dir + "/" + file + ".png", "2000,1300", "3,4", title, 14);
+  gp << "set key top right font 'Sans,8'\n"
      << "set grid\n";
   const std::vector<Panel> left = {{"torque norm", "t (s)", "|tau| (N m)", "", "tau_norm", ""},
                                    {"image plane", "u (px)", "v (px)", "", "", ""},
@@ -309,17 +322,13 @@ void writeFigure(const std::string &file, const std::string &title, const std::v
 void writeRealFigures(const std::string &path_file, const std::string &image_file, const std::string &title,
                       const std::vector<const RunResult *> &runs, const Options &opt, Drawings &drawings)
 {
-  if (runs.empty())
+  if (!checkGroup(runs, opt))
     return;
-  for (const RunResult *r : runs)
-    checkPlotted(opt.out_dir + "/" + r->csv);
   {
     const std::string script = opt.out_dir + "/" + path_file + ".gp";
     std::ofstream gp(script);
-    gp << "set terminal pngcairo size 1800,550 font 'Sans,10'\nset output "
-       << quoted(opt.out_dir + "/" + path_file + ".png")
-       << "\nset datafile separator ','\nset multiplot layout 1,3 title '" << title
-       << "' font 'Sans,13'\nset grid\nset key top right font 'Sans,8'\n";
+    startMultiplot(gp, opt.out_dir + "/" + path_file + ".png", "1800,550", "1,3", title, 13);
+    gp << "set grid\nset key top right font 'Sans,8'\n";
     gp << "set title '3D camera path'; set xlabel 'x (m)'; set ylabel 'y (m)'; set zlabel 'z (m)'; set view 60,30\n"
        << "splot ";
     plotPaths(gp, runs, opt);
@@ -345,11 +354,9 @@ void writeRealFigures(const std::string &path_file, const std::string &image_fil
   {
     const std::string script = opt.out_dir + "/" + image_file + ".gp";
     std::ofstream gp(script);
-    gp << "set terminal pngcairo size 1800,450 font 'Sans,10'\nset output "
-       << quoted(opt.out_dir + "/" + image_file + ".png") << "\nset datafile separator ','\nset multiplot layout 1,"
-       << runs.size() << " title '" << title
-       << ": tag corners in the image (grey: the tag at the start)' font 'Sans,13'\n"
-       << "set xrange [0:1280]; set yrange [720:0]; set size ratio -1; set xlabel 'u (px)'; set ylabel 'v (px)'\n";
+    startMultiplot(gp, opt.out_dir + "/" + image_file + ".png", "1800,450", "1," + std::to_string(runs.size()),
+                   title + ": tag corners in the image (grey: the tag at the start)", 13);
+    gp << "set xrange [0:1280]; set yrange [720:0]; set size ratio -1; set xlabel 'u (px)'; set ylabel 'v (px)'\n";
     for (const RunResult *r : runs) {
       auto [qcsv, c] = series(opt, *r);
       gp << "set title '" << label(r->spec) << "'\nplot ";

@@ -100,6 +100,17 @@ Claim claim(const std::string &where, const std::string &text, const std::vector
   return c;
 }
 
+// The claim that the run named first varies its torque most of the three (largest torque total variation).
+Claim largestTorqueVariation(const std::string &where, const std::string &text, const char *const names[3],
+                             const Metrics *first, const Metrics *second, const Metrics *third)
+{
+  return claim(where, text, {second, first, third}, [&](std::ostringstream &ev) {
+    ev << "tau_tv " << names[0] << " " << fmt(first->tau_tv) << ", " << names[1] << " " << fmt(second->tau_tv)
+       << ", " << names[2] << " " << fmt(third->tau_tv) << " N m/s";
+    return first->tau_tv > second->tau_tv && first->tau_tv > third->tau_tv;
+  });
+}
+
 const Controller FO = Controller::FO, FOFF = Controller::FOFF, SO = Controller::SO;
 const EDot None = EDot::None, Lv = EDot::Lv, LvSd = EDot::LvSd, Fd = EDot::Fd, Motion = EDot::Motion,
            Observer = EDot::Observer;
@@ -286,14 +297,12 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt, const s
     const std::string sc = f == Feature::L1 ? "fixed-L1" : "fixed-L2";
     const Metrics *fo = L.get(sc, FO, f, None, true), *ff = L.get(sc, FOFF, f, None, true),
                   *so = L.get(sc, SO, f, Lv, true);
-    claims.push_back(claim("III-A-1",
-                           std::string("With noise (") + name(f) +
-                               "), FOFF suffers the most: its torque varies most (largest torque total variation)",
-                           {fo, ff, so}, [&](std::ostringstream &ev) {
-                             ev << "tau_tv FOFF " << fmt(ff->tau_tv) << ", FO " << fmt(fo->tau_tv) << ", SO "
-                                << fmt(so->tau_tv) << " N m/s";
-                             return ff->tau_tv > fo->tau_tv && ff->tau_tv > so->tau_tv;
-                           }));
+    static const char *const foff_fo_so[3] = {"FOFF", "FO", "SO"};
+    claims.push_back(largestTorqueVariation(
+        "III-A-1",
+        std::string("With noise (") + name(f) +
+            "), FOFF suffers the most: its torque varies most (largest torque total variation)",
+        foff_fo_so, ff, fo, so));
     claims.push_back(claim("III-A-1",
                            std::string("With noise (") + name(f) +
                                "), FOFF stays farthest from the goal (largest RMS position error over the last 20 % "
@@ -399,14 +408,11 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt, const s
           return s3->rms_err_t < std::min({fo->rms_err_t, ff->rms_err_t, s1->rms_err_t, s2->rms_err_t}) &&
                  s3->rms_err_r < std::min({fo->rms_err_r, ff->rms_err_r, s1->rms_err_r, s2->rms_err_r});
         }));
-    claims.push_back(claim("III-B",
-                           "With noise, e-dot by finite difference behaves worst of the SO variants (largest "
-                           "torque total variation)",
-                           {s1n, s2n, s3n}, [&](std::ostringstream &ev) {
-                             ev << "tau_tv SO fd " << fmt(s3n->tau_tv) << ", Lv " << fmt(s1n->tau_tv) << ", Lv-sd "
-                                << fmt(s2n->tau_tv) << " N m/s";
-                             return s3n->tau_tv > s1n->tau_tv && s3n->tau_tv > s2n->tau_tv;
-                           }));
+    static const char *const fd_lv_lvsd[3] = {"SO fd", "Lv", "Lv-sd"};
+    claims.push_back(largestTorqueVariation("III-B",
+                                            "With noise, e-dot by finite difference behaves worst of the SO variants "
+                                            "(largest torque total variation)",
+                                            fd_lv_lvsd, s3n, s1n, s2n));
     claims.push_back(claim("III-B",
                            "e-dot = L v - s*-dot is the best compromise: with noise it has the lowest RMS "
                            "position error of all five, with a torque variation below the finite "
