@@ -118,7 +118,8 @@ TEST(Gen3Soak, SecondOrderPbvsWithNoiseAndJumpsStaysHealthy)
     const vpColVector qv = plant.getJointPositions(), dqv = plant.getJointVelocities();
     q_j = Eigen::Map<const Eigen::VectorXd>(qv.data, 7);
     dq_j = Eigen::Map<const Eigen::VectorXd>(dqv.data, 7);
-    ASSERT_TRUE(finite(q_j) && finite(dq_j)) << "non-finite joint state at t = " << k / rate << " s";
+    ASSERT_TRUE(finite(q_j) && finite(dq_j))
+        << "non-finite joint state at t = " << static_cast<double>(k) / rate << " s";
 
     try {
       model.update(q_j, dq_j);
@@ -134,9 +135,10 @@ TEST(Gen3Soak, SecondOrderPbvsWithNoiseAndJumpsStaysHealthy)
         a_j[i] = a[i];
       ct.computeFromUpdatedModel(q_j, dq_j, a_j, tau_j);
     } catch (const vpException &e) {
-      FAIL() << "exception at t = " << k / rate << " s: " << e.getMessage();
+      FAIL() << "exception at t = " << static_cast<double>(k) / rate << " s: " << e.getMessage();
     }
-    ASSERT_TRUE(a_j.allFinite() && finite(tau_j)) << "non-finite command at t = " << k / rate << " s";
+    ASSERT_TRUE(a_j.allFinite() && finite(tau_j))
+        << "non-finite command at t = " << static_cast<double>(k) / rate << " s";
     const double norm2 =
         q.get_q0() * q.get_q0() + q.get_q1() * q.get_q1() + q.get_q2() * q.get_q2() + q.get_q3() * q.get_q3();
     worst_norm_error = std::max(worst_norm_error, std::fabs(std::sqrt(norm2) - 1.));

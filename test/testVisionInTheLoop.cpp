@@ -164,7 +164,7 @@ RunResult runLoop(vpRobot &robot, Law law, Feature feature, double duration, dou
   vpColVector v_measured(6, 0.);
   const auto start = std::chrono::steady_clock::now();
   for (unsigned long k = 0; k < nSteps; ++k) {
-    const double t = k * servoPeriod;
+    const double t = static_cast<double>(k) * servoPeriod;
     const vpHomogeneousMatrix bMc = get_fMc(robot);
     if (k > 0)
       v_measured = vpExponentialMap::inverse(bMc_prev.inverse() * bMc, servoPeriod);
@@ -189,15 +189,15 @@ RunResult runLoop(vpRobot &robot, Law law, Feature feature, double duration, dou
                      vpThetaUVector(cdMc.getRotationMatrix()).getTheta()});
     robot.setVelocity(vpRobot::CAMERA_FRAME, v);
   }
-  r.wall_ms_per_step =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / nSteps;
+  r.wall_ms_per_step = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() /
+                       static_cast<double>(nSteps);
 
   // The final pose, after the last command, closes the record of the error.
   const vpHomogeneousMatrix cdMc = bMcd.inverse() * get_fMc(robot);
   const double et = cdMc.getTranslationVector().frobeniusNorm();
   const double er = vpThetaUVector(cdMc.getRotationMatrix()).getTheta();
   if (et < maxPositionError && er < maxRotationError) {
-    r.convergence_time = nSteps * servoPeriod;
+    r.convergence_time = static_cast<double>(nSteps) * servoPeriod;
     for (auto s = r.log.rbegin();
          s != r.log.rend() && s->position_error < maxPositionError && s->rotation_error < maxRotationError; ++s)
       r.convergence_time = s->t;
@@ -298,7 +298,7 @@ TEST_P(VisionInTheLoopLostTag, BrakesSmoothlyThenResumesAndConverges)
   const size_t nSteps = static_cast<size_t>(std::lround(duration / servoPeriod));
   ASSERT_EQ(r.log.size(), nSteps);
   for (size_t k = 0; k < r.log.size(); ++k)
-    ASSERT_NEAR(r.log[k].t, k * servoPeriod, 1e-9) << "gap in the log at sample " << k;
+    ASSERT_NEAR(r.log[k].t, static_cast<double>(k) * servoPeriod, 1e-9) << "gap in the log at sample " << k;
 
   const size_t first = static_cast<size_t>(std::lround(hide_start / servoPeriod));
   const size_t last = static_cast<size_t>(std::lround((hide_start + hide_length) / servoPeriod)) - 1;
@@ -332,8 +332,8 @@ TEST_P(VisionInTheLoopLostTag, BrakesSmoothlyThenResumesAndConverges)
 }
 
 INSTANTIATE_TEST_SUITE_P(Gen3, VisionInTheLoopLostTag, ::testing::Values(Law::FO, Law::SOfd, Law::SOLv),
-                         [](const ::testing::TestParamInfo<Law> &info) {
-                           std::string s = name(info.param);
+                         [](const ::testing::TestParamInfo<Law> &law) {
+                           std::string s = name(law.param);
                            s.erase(std::remove(s.begin(), s.end(), '-'), s.end());
                            return s;
                          });

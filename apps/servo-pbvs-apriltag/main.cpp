@@ -332,7 +332,7 @@ bool servo(vpRobot &robot, const Options &o, const vpCameraParameters &cam, bool
   vpColVector v_measured(6, 0.);
   for (unsigned long k = 0;; ++k) {
     const double t_loop_ms = vpTime::measureTimeMs();
-    t = simulated ? k / o.rate : 1e-3 * (t_loop_ms - t0);
+    t = simulated ? static_cast<double>(k) / o.rate : 1e-3 * (t_loop_ms - t0);
     if (t >= o.duration || !acquire(I))
       break;
 #ifdef VISP_HAVE_X11

@@ -105,8 +105,8 @@ Claim largestTorqueVariation(const std::string &where, const std::string &text, 
                              const Metrics *first, const Metrics *second, const Metrics *third)
 {
   return claim(where, text, {second, first, third}, [&](std::ostringstream &ev) {
-    ev << "tau_tv " << names[0] << " " << fmt(first->tau_tv) << ", " << names[1] << " " << fmt(second->tau_tv)
-       << ", " << names[2] << " " << fmt(third->tau_tv) << " N m/s";
+    ev << "tau_tv " << names[0] << " " << fmt(first->tau_tv) << ", " << names[1] << " " << fmt(second->tau_tv) << ", "
+       << names[2] << " " << fmt(third->tau_tv) << " N m/s";
     return first->tau_tv > second->tau_tv && first->tau_tv > third->tau_tv;
   });
 }
@@ -298,11 +298,11 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt, const s
     const Metrics *fo = L.get(sc, FO, f, None, true), *ff = L.get(sc, FOFF, f, None, true),
                   *so = L.get(sc, SO, f, Lv, true);
     static const char *const foff_fo_so[3] = {"FOFF", "FO", "SO"};
-    claims.push_back(largestTorqueVariation(
-        "III-A-1",
-        std::string("With noise (") + name(f) +
-            "), FOFF suffers the most: its torque varies most (largest torque total variation)",
-        foff_fo_so, ff, fo, so));
+    claims.push_back(
+        largestTorqueVariation("III-A-1",
+                               std::string("With noise (") + name(f) +
+                                   "), FOFF suffers the most: its torque varies most (largest torque total variation)",
+                               foff_fo_so, ff, fo, so));
     claims.push_back(claim("III-A-1",
                            std::string("With noise (") + name(f) +
                                "), FOFF stays farthest from the goal (largest RMS position error over the last 20 % "

@@ -58,10 +58,11 @@ void write(const std::string &path, const std::string &bytes)
 }
 
 // Made-up metrics of run i, each possible for a 2 s run.
-sovs::study::Metrics metricsOf(size_t i)
+sovs::study::Metrics metricsOf(size_t run)
 {
+  const double i = static_cast<double>(run);
   sovs::study::Metrics m;
-  m.t_conv = i % 2 ? -1. : 1.25 + 0.01 * i;
+  m.t_conv = run % 2 ? -1. : 1.25 + 0.01 * i;
   m.err_t_final = 0.001 * (i + 1);
   m.err_r_final = 0.1 * (i + 1);
   m.rms_err_t = 0.1 / (i + 1);
@@ -84,7 +85,7 @@ std::string seriesOf(size_t i)
   std::ostringstream s;
   s << "time,err_t\n";
   for (int k = 0; k < 5; ++k)
-    s << 0.5 * k << "," << 0.1 * (i + 1) / (k + 1) << "\n";
+    s << 0.5 * k << "," << 0.1 * static_cast<double>(i + 1) / (k + 1) << "\n";
   return s.str();
 }
 

@@ -493,8 +493,10 @@ TEST(vpSimulatorMujocoArm, RobotStatesHoldOrAreRefused)
   EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { arm.setRobotState(vpRobot::STATE_ACCELERATION_CONTROL); },
                                                  vpException::badValue,
                                                  {"vpSimulatorMujocoArm::setRobotState", "state 3"}));
-  EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { arm.setRobotState(static_cast<vpRobot::vpRobotStateType>(42)); },
-                                                 vpException::badValue, {"state 42"}));
+  int outOfRange = 42; // not a constant: the cast of a constant out of the enumeration is a warning
+  EXPECT_TRUE(
+      sovs_test::throwsWith<vpException>([&] { arm.setRobotState(static_cast<vpRobot::vpRobotStateType>(outOfRange)); },
+                                         vpException::badValue, {"state 42"}));
   EXPECT_EQ(arm.getRobotState(), vpRobot::STATE_STOP);
   arm.setTorque(vpColVector(arm.nq(), 0.0));
   EXPECT_EQ(arm.getRobotState(), vpRobot::STATE_FORCE_TORQUE_CONTROL);

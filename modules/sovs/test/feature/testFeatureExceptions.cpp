@@ -212,7 +212,9 @@ TEST(FeatureExceptions, ThetaUBadInputsLeaveTheFeatureUnchanged)
                                       {"v_cd[3]", "nan"}));
   EXPECT_TRUE(unchanged());
 
-  const auto bad = static_cast<vpFeatureThetaUSecondOrder::vpFeatureThetaUSecondOrderRotationRepresentationType>(7);
+  int outOfRange = 7; // not a constant: the cast of a constant out of the enumeration is a warning
+  const auto bad =
+      static_cast<vpFeatureThetaUSecondOrder::vpFeatureThetaUSecondOrderRotationRepresentationType>(outOfRange);
   EXPECT_TRUE(throwsWith<vpException>([&] { tu.setFeatureThetaUType(bad); }, badValue,
                                       {"vpFeatureThetaUSecondOrder::setFeatureThetaUType", "rotation type 7"}));
   EXPECT_TRUE(unchanged());

@@ -218,9 +218,10 @@ TEST(ServoFirstOrderAcceleration, DecayFormRejectsBadValues)
   vpServoFirstOrderAcceleration fo(T.task, 8.);
   EXPECT_TRUE(throwsWith<vpException>([&] { fo.setDecayForm(vpServoFirstOrderAcceleration::PAPER_DECAY, -1.); },
                                       vpException::badValue, {"mu = -1"}));
-  EXPECT_TRUE(
-      throwsWith<vpException>([&] { fo.setDecayForm(static_cast<vpServoFirstOrderAcceleration::vpDecayForm>(7), 1.); },
-                              vpException::badValue, {"unknown form 7"}));
+  int outOfRange = 7; // not a constant: the cast of a constant out of the enumeration is a warning
+  EXPECT_TRUE(throwsWith<vpException>(
+      [&] { fo.setDecayForm(static_cast<vpServoFirstOrderAcceleration::vpDecayForm>(outOfRange), 1.); },
+      vpException::badValue, {"unknown form 7"}));
 }
 
 namespace

@@ -23,16 +23,17 @@ uint64_t fnv1a64(const char *bytes, size_t n, uint64_t h = 14695981039346656037u
 
 //! A file's size in bytes and the FNV-1a hash of its bytes.
 struct FileDigest {
-  uint64_t size = 0;
-  uint64_t hash = 14695981039346656037ull;
+  uint64_t size = 0;                       //!< in [byte]
+  uint64_t hash = 14695981039346656037ull; //!< fnv1a64() of the bytes (by default the offset basis: no byte)
+  /*! \brief Same size and same hash. */
   bool operator==(const FileDigest &o) const { return size == o.size && hash == o.hash; }
 };
 
 //! One run of a shard: its time series (file name and digest) and its metrics at full precision.
 struct ShardRun {
-  std::string file;
-  FileDigest digest;
-  Metrics metrics;
+  std::string file;  //!< file name of the time series in the shard's folder (RunSpec::id() + ".csv", no folder)
+  FileDigest digest; //!< digest of that file
+  Metrics metrics;   //!< the run's metrics
 };
 
 /*!
@@ -52,12 +53,15 @@ struct ShardRun {
   this order, none other is allowed, and each value is bounded (parseManifest()).
 */
 struct ShardManifest {
-  unsigned int index = 0, count = 0;                         //!< shard K of N
+  /*! \var sovs::study::ShardManifest::index
+    \brief K of shard K/N, from 1.
+  */
+  unsigned int index = 0, count = 0;                         //!< N of shard K/N
   size_t total = 0;                                          //!< runs of the whole study
   std::vector<std::string> args;                             //!< CommandLine::study_args
   std::vector<std::pair<std::string, std::string>> settings; //!< studySettings()
   FileDigest metrics_csv;                                    //!< of the shard's metrics.csv
-  std::vector<ShardRun> runs;
+  std::vector<ShardRun> runs;                                //!< the runs the shard made, in plan order
 };
 
 //! Largest manifest parseManifest() reads, in bytes.

@@ -16,23 +16,30 @@ namespace sovs_apps
 {
 //! min <= x <= max, or min < x <= max when min_open; text() states it with the option's metavar.
 struct Bounds {
-  double min, max;
-  bool min_open;
+  /*! \var sovs_apps::Bounds::min
+    \brief Lower bound.
+  */
+  double min, max; //!< upper bound, always included
+  bool min_open;   //!< \e min itself is excluded
 
+  //! The bounds as a sentence, e.g. "0 < K <= 100" for \e metavar "K".
   std::string text(const std::string &metavar) const
   {
     std::ostringstream s;
     s << min << (min_open ? " < " : " <= ") << metavar << " <= " << max;
     return s.str();
   }
+  //! True when \e x is within the bounds.
   bool contains(double x) const { return (min_open ? x > min : x >= min) && x <= max; }
 };
 
+//! The closed interval [\e min, \e max].
 inline Bounds closed(double min, double max)
 {
   return Bounds{min, max, false};
 }
 
+//! The interval ]0, \e max].
 inline Bounds aboveZero(double max)
 {
   return Bounds{0., max, true};

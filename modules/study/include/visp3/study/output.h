@@ -46,9 +46,14 @@ size_t clearStudyOutputs(const std::string &dir);
 class MetricsFile
 {
 public:
+  /*!
+    Creates (or truncates) \e path and writes the header, metricsHeader() of \e sweep_name (empty: no sweep).
+    \exception vpException::ioError : the file cannot be created or written.
+  */
   explicit MetricsFile(const std::string &path, const std::string &sweep_name = "");
   //! A row as metricsRow() writes it, or as read back from a shard's metrics.csv.
   void appendRow(const std::string &row);
+  //! The row of \e r, metricsRow(), preceded in a sweep by the swept value (RunSpec::sweep_value).
   void append(const RunResult &r);
 
 private:

@@ -18,11 +18,21 @@ namespace sovs::study
 {
 //! What the controller saw and commanded at one instant.
 struct ServoState {
-  vpColVector s, s_star, e, e_dot; //!< task features, desired features, error and its estimate
+  /*! \var sovs::study::ServoState::s
+    \brief Current task features.
+  */
+  /*! \var sovs::study::ServoState::s_star
+    \brief Desired task features.
+  */
+  /*! \var sovs::study::ServoState::e
+    \brief Task error.
+  */
+  vpColVector s, s_star, e, e_dot; //!< estimate of the derivative of the task error
   vpColVector v;                   //!< camera twist (m/s, rad/s), camera frame
   vpColVector a;                   //!< commanded classical camera acceleration (m/s², rad/s²), camera frame
 };
 
+//! Records one run: writes its time series (CSV) as it goes and accumulates its metrics (Metrics).
 class Recorder
 {
 public:

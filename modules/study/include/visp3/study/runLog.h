@@ -10,7 +10,7 @@
 
 namespace sovs::study
 {
-//! A run's time series (DIR/<run>.csv), its columns found by their header names.
+//! A run's time series (DIR/RUN.csv, RUN a run id), its columns found by their header names.
 class RunLog
 {
 public:
@@ -27,7 +27,9 @@ public:
   */
   RunLog(std::istream &in, const std::string &name);
 
+  //! Number of rows, the header left out.
   size_t rows() const { return n_rows; }
+  //! True when the header has a column named \e column.
   bool has(const std::string &column) const { return index.count(column) > 0; }
   /*!
     The values of a column, one per row.
@@ -39,6 +41,7 @@ public:
   std::vector<std::string> columnNames() const;
   //! The row whose time is nearest to \e t (s).
   size_t rowAt(double t) const;
+  //! The file as named in messages: \e csv_path, or the \e name given with the stream.
   const std::string &path() const { return file; }
 
 private:

@@ -47,6 +47,7 @@ void configureNullSpace(vpComputedTorque &ct, const vpMujocoArmModel &model, con
 class LimitMonitor
 {
 public:
+  //! Follows the limit status of \e plant, which must outlive the monitor.
   explicit LimitMonitor(const vpSimulatorMujocoArm &plant);
   //! After a plant step at time \e t: the camera Jacobian there and the camera twist \e v (m/s, rad/s).
   void sample(double t, const vpArmModel::Matrix6X &cJc, const vpColVector &v);

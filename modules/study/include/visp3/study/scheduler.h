@@ -14,7 +14,7 @@ namespace sovs::study
 {
 //! The runs to make, each with the options it runs under (one set for all, or one per value of a sweep).
 struct Plan {
-  std::vector<RunSpec> runs;
+  std::vector<RunSpec> runs;    //!< the runs, in plan order
   std::vector<Options> options; //!< options[i] for runs[i]
 };
 

@@ -12,6 +12,8 @@
 
 namespace sovs::study
 {
+//! The controllers: FO the first-order law, FOFF the first-order law with its feed-forward term (section III only),
+//! SO the second-order law.
 enum class Controller { FO, FOFF, SO };
 //! L1 = (c*t_c, q), L2 = (c t_o, q) with the quaternion q of c*Rc (the paper's); T1, T2 the same translations with
 //! theta u of c*Rc (vpFeatureThetaUSecondOrder); G1 to G3 the image points.
@@ -33,13 +35,16 @@ const char *name(EDot e);
 struct RunSpec {
   std::string scenario; //!< fixed-L1, fixed-L2, fixed-ibvs, tracking-L2, tracking-L1, real-L1, real-L2,
                         //!< large-rotation-A (A in deg)
-  Controller controller = Controller::SO;
-  Feature feature = Feature::L1;
-  EDot edot = EDot::None; //!< None for first order
-  bool noise = false;
-  unsigned int seed = 1;
-  double duration = 10.;               //!< in [s]
-  std::string sweep_name, sweep_value; //!< --sweep: the swept option (without "--") and its value; empty: none
+  Controller controller = Controller::SO; //!< the control law
+  Feature feature = Feature::L1;          //!< the visual features
+  EDot edot = EDot::None;                 //!< None for first order
+  bool noise = false;                     //!< noisy measurements (section III; Options::sigma_t, sigma_r_deg, sigma_px)
+  unsigned int seed = 1;                  //!< seed of the noise's random stream
+  double duration = 10.;                  //!< in [s]
+  /*! \var sovs::study::RunSpec::sweep_name
+    \brief --sweep: the swept option, without "--"; empty: no sweep.
+  */
+  std::string sweep_name, sweep_value; //!< --sweep: the value of the swept option, as the run id shows it
 
   //! File-name stem, e.g. "fixed-L2_SO_L2_Lv_noise1_seed1", or "fixed-L2_SO_L2_Lv_noise1_seed1_so-kp8" in a sweep.
   std::string id() const;
@@ -47,7 +52,7 @@ struct RunSpec {
 
 //! Options shared by all runs (rates, noise levels, gains, model mismatch).
 struct Options {
-  std::string out_dir = "results";
+  std::string out_dir = "results";   //!< output folder (--out)
   std::string model_file;            //!< MJCF of the plant
   std::string controller_model_file; //!< MJCF of the controller's model (the plant's unless set)
   double mass_scale = 1.;            //!< controller model mass / plant mass
@@ -62,11 +67,20 @@ struct Options {
   double sigma_px = 2.;              //!< in [px]: image-point noise (IBVS)
   bool noisy_mapping = true;         //!< the noisy pose also enters the adjoint of (21)-(23), as in the paper
   bool pose_filter = false;          //!< a vpPoseFilter in front of every PBVS controller (always for EDot::Observer)
-  double so_kp = 11.56, so_kd = 6.8; //!< SO gains (the paper's)
-  double fo_kp = 2.35, fo_mu = 2.35; //!< FO gain lambda and the mu of (26)
+  /*! \var sovs::study::Options::so_kp
+    \brief SO proportional gain kp, in [1/s²]; the paper's by default.
+  */
+  double so_kp = 11.56, so_kd = 6.8; //!< SO derivative gain kd, in [1/s]; the paper's by default
+  /*! \var sovs::study::Options::fo_kp
+    \brief FO gain lambda, in [1/s].
+  */
+  double fo_kp = 2.35, fo_mu = 2.35; //!< in [1/s]: the mu of (26)
   double fo_gamma = 8.;              //!< in [1/s]: the gamma of (27)-(28)
   double real_fo_kp = 0.4;           //!< section IV FO gain (the paper's)
-  double real_so_kp = -1., real_so_kd = -1.; //!< section IV SO gains; < 0: the paper's per run (see vision_run.cpp)
+  /*! \var sovs::study::Options::real_so_kp
+    \brief In [1/s²]: section IV SO gain kp; < 0: the paper's per run (6, 4.5 or 5, see vision_run.cpp).
+  */
+  double real_so_kp = -1., real_so_kd = -1.; //!< in [1/s]: section IV SO gain kd; < 0: 2 sqrt(kp)
   double occlusion_start = -1.;              //!< in [s]: section IV, hide the marker from this time (< 0: never)
   double occlusion_duration = 1.;            //!< in [s]
   bool real_free_camera = false;             //!< section IV on vpSimulatorCamera instead of the Gen3 velocity mode
@@ -77,8 +91,8 @@ struct Options {
   double null_damping = 10.;                 //!< in [1/s]: damping of the self-motion
   double null_manipulability = 1.;           //!< in [1/s²]: gain of the manipulability gradient in the null space
   double null_centring = 1.;                 //!< in [1/s²]: gain of the joint centring in the null space
-  bool plots = true;
-  bool quiet = false;
+  bool plots = true;  //!< write the gnuplot figures (false with --no-plots)
+  bool quiet = false; //!< no progress display (--quiet)
 };
 
 //! The metrics of one run (metrics.csv columns).
@@ -107,10 +121,11 @@ struct Metrics {
   std::string note;               //!< why ok is false, if it is
 };
 
+//! What a run gives: its spec, its metrics and its time series.
 struct RunResult {
-  RunSpec spec;
-  Metrics metrics;
-  std::string csv;      //!< path of the time series
+  RunSpec spec;         //!< the run
+  Metrics metrics;      //!< its metrics
+  std::string csv;      //!< file name of the time series in the output folder (RunSpec::id() + ".csv")
   bool complete = true; //!< false when the run was interrupted: its time series was discarded
 };
 
