@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # sovs_define_module(<name> VISP <ViSP modules>... [LINK <other targets>...] [USES_DATA] [TESTS_NEED <targets>...]
-#                    [BENCHMARKS_NEED <targets>...] [BENCHMARKS_EXCLUDE <regex>])
+#                    [BENCHMARKS_NEED <targets>...] [BENCHMARKS_EXCLUDE <regex>] [EXPORT_ALL])
 #
 # Defines the sovs module <name> (library visp_<name>) from the calling folder's src/, include/, test/ and benchmark/,
 # with its dependencies given once, in either of the two builds:
@@ -12,7 +12,9 @@
 # mujoco::mujoco, ...; a contrib build takes Eigen from ViSP's own configuration), TESTS_NEED what the module's tests
 # link besides the module, BENCHMARKS_NEED what its benchmarks link besides it; a sovs module among those that the
 # standalone build leaves out (BUILD_ROBOT_MUJOCO or BUILD_VISION_SIM off) leaves out the tests or benchmarks.
-# USES_DATA gives the library the data folder, the default of sovs::dataPath(). A macro, not a function: ViSP's
+# USES_DATA gives the library the data folder, the default of sovs::dataPath(). EXPORT_ALL, for a library whose
+# declarations do not carry VISP_EXPORT (the study's, written for its programs), exports every symbol in the contrib
+# build too, where ViSP compiles with -fvisibility=hidden. A macro, not a function: ViSP's
 # vp_add_module() leaves the calling file with return() in its first pass, and its variables belong to that file.
 if(COMMAND vp_add_module)
   include(${CMAKE_CURRENT_LIST_DIR}/sovsContribModule.cmake)
@@ -34,7 +36,7 @@ function(_sovs_modules_built result)
 endfunction()
 
 macro(sovs_define_module _sovs_name)
-  cmake_parse_arguments(_SOVS "USES_DATA" "BENCHMARKS_EXCLUDE" "VISP;LINK;TESTS_NEED;BENCHMARKS_NEED" ${ARGN})
+  cmake_parse_arguments(_SOVS "USES_DATA;EXPORT_ALL" "BENCHMARKS_EXCLUDE" "VISP;LINK;TESTS_NEED;BENCHMARKS_NEED" ${ARGN})
   if(COMMAND vp_add_module)
     set(_sovs_link ${_SOVS_LINK})
     set(_sovs_includes "")
@@ -50,6 +52,9 @@ macro(sovs_define_module _sovs_name)
     vp_create_module(${_sovs_link})
     if(_SOVS_USES_DATA)
       target_compile_definitions(visp_${_sovs_name} PRIVATE SOVS_DATA_DIR="${SOVS_CONTRIB_DATA_DIR}")
+    endif()
+    if(_SOVS_EXPORT_ALL)
+      target_compile_options(visp_${_sovs_name} PRIVATE -fvisibility=default)
     endif()
     sovs_contrib_add_tests(DEPENDS_ON ${_SOVS_TESTS_NEED})
   else()

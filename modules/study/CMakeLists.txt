@@ -6,4 +6,4 @@
 find_package(Threads REQUIRED)
 include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/sovsDefineModule.cmake)
 sovs_define_module(study VISP visp_sovs visp_robot_mujoco visp_tag_pose visp_vision_sim visp_core visp_vs visp_io
-                   LINK Threads::Threads Eigen3::Eigen USES_DATA)
+                   LINK Threads::Threads Eigen3::Eigen USES_DATA EXPORT_ALL)
