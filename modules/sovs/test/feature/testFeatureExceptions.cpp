@@ -212,13 +212,14 @@ TEST(FeatureExceptions, ThetaUBadInputsLeaveTheFeatureUnchanged)
                                       {"v_cd[3]", "nan"}));
   EXPECT_TRUE(unchanged());
 
-  int outOfRange = 7; // not a constant: the cast of a constant out of the enumeration is a warning
-  const auto bad =
-      static_cast<vpFeatureThetaUSecondOrder::vpFeatureThetaUSecondOrderRotationRepresentationType>(outOfRange);
-  EXPECT_TRUE(throwsWith<vpException>([&] { tu.setFeatureThetaUType(bad); }, badValue,
+  // Not a constant: the cast of a constant out of the enumeration is a warning. The cast is made where it is passed,
+  // never stored in a variable of the enumeration's type, whose load UBSan checks.
+  int outOfRange = 7;
+  typedef vpFeatureThetaUSecondOrder::vpFeatureThetaUSecondOrderRotationRepresentationType Type;
+  EXPECT_TRUE(throwsWith<vpException>([&] { tu.setFeatureThetaUType(static_cast<Type>(outOfRange)); }, badValue,
                                       {"vpFeatureThetaUSecondOrder::setFeatureThetaUType", "rotation type 7"}));
   EXPECT_TRUE(unchanged());
-  EXPECT_TRUE(throwsWith<vpException>([&] { vpFeatureThetaUSecondOrder f(bad); }, badValue,
+  EXPECT_TRUE(throwsWith<vpException>([&] { vpFeatureThetaUSecondOrder f(static_cast<Type>(outOfRange)); }, badValue,
                                       {"vpFeatureThetaUSecondOrder::vpFeatureThetaUSecondOrder", "rotation type 7"}));
   EXPECT_NO_THROW(tu.interaction());
 }
