@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <visp3/robot_mujoco/vpArmDescription.h>
 #include <visp3/robot_mujoco/vpMujocoArmModel.h>
 #include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
 #include <visp3/sovs/vpComputedTorque.h>
@@ -22,21 +23,20 @@
 
 namespace
 {
-using sovs::study::camera_site;
-const std::string arm_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
+// The Gen3: model file, camera site, hard speed limits and home keyframe.
+const vpArmDescription gen3 = vpArmDescription::gen3();
 // Table I: the object, the camera start and the desired camera pose.
 const sovs::study::Scene scene = sovs::study::makeScene("fixed-L1");
-// The study's plant speed limits (Options::velocity_limits "hard": the model file's sovs_velocity_limit_hard): the
-// URDF's nominal 80 / 70 deg/s would clip the Table I motion at the paper's gains, and the tests would measure the
-// clamp, not the law.
-vpColVector hardSpeedLimits()
+// The study's plant speed limits (Options::velocity_limits "hard": the model file's hard limits): the URDF's nominal
+// 80 / 70 deg/s would clip the Table I motion at the paper's gains, and the tests would measure the clamp, not the law.
+vpColVector hardSpeedLimits(const vpMujocoArmModel &model)
 {
-  return vpMujocoArmModel(arm_file, camera_site).getNumeric("sovs_velocity_limit_hard");
+  return model.getNumeric(gen3.hard_velocity_limits);
 }
-// The model file's "home" keyframe, where inverse kinematics starts.
-vpColVector ikGuess()
+// The model file's home keyframe, where inverse kinematics starts.
+vpColVector ikGuess(const vpMujocoArmModel &model)
 {
-  return vpMujocoArmModel(arm_file, camera_site).getKeyframe("home");
+  return model.getKeyframe(gen3.home_keyframe);
 }
 const double kp = 11.56, kd = 6.8; // the paper's gains (1/s², 1/s), critically damped: kd² = 4 kp
 const double torque_rate = 1000.;  // Hz, the torque loop and the physics step
@@ -63,13 +63,13 @@ Outcome run(bool use_cMo, unsigned int torque_per_servo)
 {
   const vpHomogeneousMatrix bMo = scene.bMo, bMcd = scene.bMcd0;
 
-  vpSimulatorMujocoArm plant(arm_file, camera_site);
+  vpSimulatorMujocoArm plant(gen3);
   plant.setTimeStep(1. / torque_rate);
-  const vpColVector dq_max = hardSpeedLimits();
+  const vpColVector dq_max = hardSpeedLimits(plant.getModel());
   plant.setVelocityLimits(dq_max);
-  const vpColVector q0 = plant.setCameraPose(scene.bMc0, ikGuess());
+  const vpColVector q0 = plant.setCameraPose(scene.bMc0, ikGuess(plant.getModel()));
 
-  vpMujocoArmModel model(arm_file, camera_site);
+  vpMujocoArmModel model(gen3);
   vpComputedTorque ct(model);
   // The seventh DoF: damped and held at the start posture in the null space of cJc, invisible to the camera.
   ct.setNullSpaceDamping(10.);

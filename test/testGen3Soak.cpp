@@ -18,6 +18,7 @@
 #include <visp3/core/vpExponentialMap.h>
 #include <visp3/core/vpThetaUVector.h>
 #include <visp3/core/vpTime.h>
+#include <visp3/robot_mujoco/vpArmDescription.h>
 #include <visp3/robot_mujoco/vpMujocoArmModel.h>
 #include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
 #include <visp3/sovs/vpPaperScene.h>
@@ -30,21 +31,20 @@
 
 namespace
 {
-using sovs::study::camera_site;
-const std::string arm_file = std::string(SOVS_DATA_DIR) + "/kinova_gen3.xml";
+// The Gen3: model file, camera site, hard speed limits and home keyframe.
+const vpArmDescription gen3 = vpArmDescription::gen3();
 // Table I: the object, the camera start and the desired camera pose.
 const sovs::study::Scene scene = sovs::study::makeScene("fixed-L1");
-// The study's plant speed limits (Options::velocity_limits "hard": the model file's sovs_velocity_limit_hard): the
-// URDF's nominal 80 / 70 deg/s would clip the Table I motion at the paper's gains, and the tests would measure the
-// clamp, not the law.
-vpColVector hardSpeedLimits()
+// The study's plant speed limits (Options::velocity_limits "hard": the model file's hard limits): the URDF's nominal
+// 80 / 70 deg/s would clip the Table I motion at the paper's gains, and the tests would measure the clamp, not the law.
+vpColVector hardSpeedLimits(const vpMujocoArmModel &model)
 {
-  return vpMujocoArmModel(arm_file, camera_site).getNumeric("sovs_velocity_limit_hard");
+  return model.getNumeric(gen3.hard_velocity_limits);
 }
-// The model file's "home" keyframe, where inverse kinematics starts.
-vpColVector ikGuess()
+// The model file's home keyframe, where inverse kinematics starts.
+vpColVector ikGuess(const vpMujocoArmModel &model)
 {
-  return vpMujocoArmModel(arm_file, camera_site).getKeyframe("home");
+  return model.getKeyframe(gen3.home_keyframe);
 }
 const double rate = 1000.;                     // Hz: measurement, law, computed torque and physics
 const double segment = 10.;                    // s between two jumps of the desired pose
@@ -87,14 +87,14 @@ TEST(Gen3Soak, SecondOrderPbvsWithNoiseAndJumpsStaysHealthy)
   const unsigned long segments = static_cast<unsigned long>(std::lround(SOVS_SOAK_SECONDS / segment));
   const unsigned long total = segments * steps_per_segment;
 
-  vpSimulatorMujocoArm plant(arm_file, camera_site);
+  vpSimulatorMujocoArm plant(gen3);
   plant.setTimeStep(1. / rate);
-  plant.setVelocityLimits(hardSpeedLimits());
-  vpMujocoArmModel model(arm_file, camera_site);
+  plant.setVelocityLimits(hardSpeedLimits(plant.getModel()));
+  vpMujocoArmModel model(gen3);
   // Every goal must be reachable inside the joint ranges (inverseKinematics() throws otherwise).
   for (const vpHomogeneousMatrix &g : goals)
-    model.inverseKinematics(g, ikGuess());
-  const vpColVector q0 = plant.setCameraPose(goals[0], ikGuess());
+    model.inverseKinematics(g, ikGuess(plant.getModel()));
+  const vpColVector q0 = plant.setCameraPose(goals[0], ikGuess(plant.getModel()));
   vpComputedTorque ct(model);
   ct.setNullSpaceDamping(10.);
   ct.setRestPosture(q0, 25.);
