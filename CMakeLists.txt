@@ -12,14 +12,14 @@ option(BUILD_ARM_RENDERER "Build vpMujocoArmRenderer (headless, EGL) and the vid
        ON)
 option(BUILD_SHARED_LIBS "Build the modules as shared libraries, as ViSP does" ON)
 option(SOVS_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(SOVS_FUZZ "Build the libFuzzer targets of test/fuzz, with AddressSanitizer and UBSan (clang only)" OFF)
 # The Python module (python/): on when Python 3 with NumPy and pybind11 are found, off by default under the
 # sanitizers, whose ASan-built extension a plain python3 cannot load.
-if(SOVS_SANITIZE)
+if(SOVS_SANITIZE OR SOVS_FUZZ)
   option(BUILD_PYTHON "Build the Python module sovs (pybind11)" OFF)
 else()
   option(BUILD_PYTHON "Build the Python module sovs (pybind11)" ON)
 endif()
-option(SOVS_FUZZ "Build the libFuzzer targets of test/fuzz, with AddressSanitizer and UBSan (clang only)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -36,15 +36,23 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 # One set of warnings for every target of the tree: libraries, tests, benchmarks, programs and tutorials.
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
+# SOVS_FUZZ implies the sanitizers: with SOVS_SANITIZE and BUILD_TESTS too, one clang build serves the sanitized
+# test suite and the fuzzers (.ci/run), and the libraries are instrumented once.
+if(SOVS_FUZZ)
+  set(SOVS_SANITIZE ON)
+endif()
 if(SOVS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
-endif()
-if(SOVS_SANITIZE OR SOVS_FUZZ)
   # The instrumented builds compile at -O1 with line tables only (-g1), whatever the build type: the sanitizers'
   # reports keep their file:line stack traces, and an Eigen-heavy file compiles in a third to a half of the time of
   # -O2 -g.
   add_compile_options(-O1 -g1)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    # The refusal tests hand the library integers that name no enumerator (a hostile caller's vpRobotStateType 42,
+    # say) to check that it refuses them; clang's -fsanitize=enum would stop at that load. GCC has no such check.
+    add_compile_options(-fno-sanitize=enum)
+  endif()
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # At -O1 GCC 12 reports maybe-uninitialized members inside libstdc++'s std::regex; the plain build keeps the
     # warning for sovs' own code.
@@ -56,9 +64,7 @@ if(SOVS_FUZZ)
     message(FATAL_ERROR "SOVS_FUZZ needs clang's libFuzzer: configure with -DCMAKE_CXX_COMPILER=clang++")
   endif()
   # Coverage for libFuzzer in every target; the fuzzers themselves link -fsanitize=fuzzer (test/fuzz).
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 include(GNUInstallDirs)

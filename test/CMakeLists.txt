@@ -16,7 +16,7 @@ endif()
 add_test(NAME testInstalledPackage
          COMMAND ${CMAKE_COMMAND} -DSOVS_BINARY_DIR=${CMAKE_BINARY_DIR} -DDOWNSTREAM_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/downstream
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream-check -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
-                 -DSANITIZE=${SOVS_SANITIZE}
+                 -DSANITIZE=${SOVS_SANITIZE} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/check.cmake)
 set_tests_properties(testInstalledPackage PROPERTIES LABELS integration TIMEOUT 900 RUN_SERIAL TRUE
                                                 FIXTURES_SETUP sovs_installed)

@@ -148,7 +148,7 @@ TEST(Gen3Soak, SecondOrderPbvsWithNoiseAndJumpsStaysHealthy)
   std::printf("soak: %.0f s simulated in %.1f s, %lu jumps; worst |q| - 1 = %.2e; worst error before a jump %.2f mm, "
               "%.3f deg; RSS %.2f MB at 1 min, %.2f MB at most, %.2f MB at the end; limits: %lu torque, %lu velocity, "
               "%lu joint-range steps\n",
-              total / rate, 1e-3 * (vpTime::measureTimeMs() - start), segments - 1, worst_norm_error,
+              static_cast<double>(total) / rate, 1e-3 * (vpTime::measureTimeMs() - start), segments - 1, worst_norm_error,
               1e3 * worst_final_t, vpMath::deg(worst_final_r), rss_minute / 1e6, rss_max / 1e6, rss_end / 1e6,
               limits.torque_clamp_steps, limits.velocity_clamp_steps, limits.joint_limit_steps);
 

@@ -31,7 +31,15 @@ namespace
 std::atomic<long> allocations{0};
 }
 
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(__SANITIZE_ADDRESS__) // GCC
+#define SOVS_ADDRESS_SANITIZER
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) // clang
+#define SOVS_ADDRESS_SANITIZER
+#endif
+#endif
+
+#if defined(SOVS_ADDRESS_SANITIZER)
 // AddressSanitizer owns malloc: count operator new only.
 void *operator new(std::size_t n)
 {

@@ -13,10 +13,11 @@ execute_process(COMMAND ${prefix}/bin/sovs-experiments --help RESULT_VARIABLE rc
 if(NOT rc EQUAL 0 OR NOT help MATCHES "Usage: sovs-experiments")
   message(FATAL_ERROR "the installed sovs-experiments --help failed (${rc}): ${err}")
 endif()
-# A library built with the sanitizers needs their runtime first in the program that loads it.
-set(flags "")
+# The downstream project is built by sovs' compiler; a library built with the sanitizers needs their runtime (that
+# compiler's) first in the program that loads it.
+set(flags -DCMAKE_CXX_COMPILER=${CXX_COMPILER})
 if(SANITIZE)
-  set(flags -DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined)
+  list(APPEND flags -DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined)
 endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${DOWNSTREAM_SOURCE_DIR} -B ${WORK_DIR}/build -DCMAKE_PREFIX_PATH=${prefix}
                         -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} ${flags} RESULT_VARIABLE rc)

@@ -390,7 +390,7 @@ std::string shardFolder(std::vector<std::string> args, const std::function<std::
     r.spec = plan.runs[i];
     r.csv = r.spec.id() + ".csv";
     r.metrics.t_conv = 0.15;
-    r.metrics.err_t_final = 0.002 * (i + 1);
+    r.metrics.err_t_final = 0.002 * static_cast<double>(i + 1);
     r.metrics.err_r_final = 0.3;
     r.metrics.rms_err_t = 0.05;
     r.metrics.rms_err_r = 4.;
@@ -400,7 +400,7 @@ std::string shardFolder(std::vector<std::string> args, const std::function<std::
     r.metrics.sigma_min_J = 0.1;
     metrics += (r.spec.sweep_name.empty() ? "" : r.spec.sweep_value + ",") + sovs::study::metricsRow(r) + "\n";
     const std::string bytes =
-        "time,err_t,err_r\n0,0.1,10\n0.1,0.05,5\n0.2," + std::to_string(0.002 * (i + 1)) + ",0.3\n";
+        "time,err_t,err_r\n0,0.1,10\n0.1,0.05,5\n0.2," + std::to_string(0.002 * static_cast<double>(i + 1)) + ",0.3\n";
     sovs::study::ShardRun run;
     run.file = r.csv;
     run.digest.size = bytes.size();

@@ -85,7 +85,7 @@ TEST(vpAprilTagTexture, MirroredTextureIsNotDecoded)
 TEST(vpAprilTagTexture, BadInputsThrow)
 {
   EXPECT_THROW(vpAprilTagTexture(-1), vpException);
-  EXPECT_THROW(vpAprilTagTexture(vpAprilTagTexture::getNbIds()), vpException);
+  EXPECT_THROW((vpAprilTagTexture(vpAprilTagTexture::getNbIds())), vpException); // an expression, not a declaration
   EXPECT_THROW(vpAprilTagTexture(0, 0), vpException);
   EXPECT_THROW(vpAprilTagTexture(0, 4, 0), vpException);
   try {
