@@ -150,10 +150,23 @@ void vpBasicFeatureSecondOrder::resetComponents(unsigned int dim, unsigned int p
 void vpBasicFeatureSecondOrder::selectRows(const ConstInteractionBlock &full, unsigned int select,
                                            InteractionBlock rows) const
 {
+  // Every component of a 3D feature kept (the common case): one fixed-size block copy, not a test per row.
+  if (full.rows() == 3 && rows.rows() == 3 && keepsAll(select)) {
+    rows.topRows<3>() = full.topRows<3>();
+    return;
+  }
   Eigen::Index row = 0;
   for (unsigned int i = 0; i < dim_s; ++i)
     if (FEATURE_LINE[i] & select)
       rows.row(row++) = full.row(i);
+}
+
+bool vpBasicFeatureSecondOrder::keepsAll(unsigned int select) const
+{
+  for (unsigned int i = 0; i < dim_s; ++i)
+    if (!(FEATURE_LINE[i] & select))
+      return false;
+  return true;
 }
 
 void vpBasicFeatureSecondOrder::printSelected(unsigned int select, const char *const names[]) const

@@ -105,13 +105,17 @@ inline void checkUnitQuaternion(double w, double x, double y, double z, const ch
 inline void checkRotation(const double R[3][3], const char *where)
 {
   checkFinite(Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(&R[0][0]), where, "R");
+  // R^T R is symmetric: its upper triangle has every entry. The entries are finite, so a comparison takes the
+  // maximum (std::fmax would be a call).
   double worst = 0.;
   for (unsigned int i = 0; i < 3; ++i)
-    for (unsigned int j = 0; j < 3; ++j) {
+    for (unsigned int j = i; j < 3; ++j) {
       double dot = 0.;
       for (unsigned int k = 0; k < 3; ++k)
         dot += R[k][i] * R[k][j];
-      worst = std::fmax(worst, std::fabs(dot - (i == j ? 1. : 0.)));
+      const double deviation = std::fabs(dot - (i == j ? 1. : 0.));
+      if (deviation > worst)
+        worst = deviation;
     }
   const double det = R[0][0] * (R[1][1] * R[2][2] - R[1][2] * R[2][1]) -
                      R[0][1] * (R[1][0] * R[2][2] - R[1][2] * R[2][0]) +

@@ -15,6 +15,18 @@ Matrix36 withZeroLinear(const Eigen::Matrix3d &Lw)
   return out;
 }
 
+// The rows of [0 Lw] that select keeps, into L: in place when it keeps all three, else through selectRows().
+template <typename SelectRows>
+void writeAngular(const Eigen::Matrix3d &Lw, bool all, vpBasicFeatureSecondOrder::InteractionBlock L,
+                  SelectRows selectRows)
+{
+  if (all && L.rows() == 3) {
+    L.topLeftCorner<3, 3>().setZero();
+    L.topRightCorner<3, 3>() = Lw;
+  } else
+    selectRows(withZeroLinear(Lw), L);
+}
+
 // The unit quaternion of the rotation block of a vpRotationMatrix or a vpHomogeneousMatrix, validated as a rotation.
 template <typename Matrix>
 void unitQuaternionOf(const Matrix &M, const char *where, double &w, double &x, double &y, double &z)
@@ -31,8 +43,10 @@ void vpFeatureRotationSecondOrder::computeInteraction(const Twist &v, unsigned i
 {
   Eigen::Matrix3d Lw, Lw_dot, Lw_cd, Lw_cd_dot;
   computeAngular(v.tail<3>(), Eigen::Vector3d::Zero(), Lw, Lw_dot, Lw_cd, Lw_cd_dot);
-  selectRows(withZeroLinear(Lw), select, L);
-  selectRows(withZeroLinear(Lw_dot), select, L_dot);
+  const bool all = keepsAll(select);
+  const auto rows = [this, select](const Matrix36 &full, InteractionBlock out) { selectRows(full, select, out); };
+  writeAngular(Lw, all, L, rows);
+  writeAngular(Lw_dot, all, L_dot, rows);
 }
 
 void vpFeatureRotationSecondOrder::computeInteractionWithDesiredMotion(const Twist &v, const Twist &v_cd,
@@ -42,10 +56,12 @@ void vpFeatureRotationSecondOrder::computeInteractionWithDesiredMotion(const Twi
 {
   Eigen::Matrix3d Lw, Lw_dot, Lw_cd, Lw_cd_dot;
   computeAngular(v.tail<3>(), v_cd.tail<3>(), Lw, Lw_dot, Lw_cd, Lw_cd_dot);
-  selectRows(withZeroLinear(Lw), select, L);
-  selectRows(withZeroLinear(Lw_dot), select, L_dot);
-  selectRows(withZeroLinear(Lw_cd), select, L_cd);
-  selectRows(withZeroLinear(Lw_cd_dot), select, L_cd_dot);
+  const bool all = keepsAll(select);
+  const auto rows = [this, select](const Matrix36 &full, InteractionBlock out) { selectRows(full, select, out); };
+  writeAngular(Lw, all, L, rows);
+  writeAngular(Lw_dot, all, L_dot, rows);
+  writeAngular(Lw_cd, all, L_cd, rows);
+  writeAngular(Lw_cd_dot, all, L_cd_dot, rows);
 }
 
 void vpFeatureRotationSecondOrder::setFromRotation(const vpRotationMatrix &R, const char *where)

@@ -167,6 +167,8 @@ protected:
     \param rows [out] : getDimension(select) rows.
   */
   void selectRows(const ConstInteractionBlock &full, unsigned int select, InteractionBlock rows) const;
+  //! True if \e select keeps every component of the feature.
+  bool keepsAll(unsigned int select) const;
   //! The end of print(): "  name = value" for each selected component, \e names[i] naming component i, then a
   //! new line, on std::cout.
   void printSelected(unsigned int select, const char *const names[]) const;
