@@ -236,7 +236,8 @@ const vpHomogeneousMatrix &vpPoseFilter::correct(const vpHomogeneousMatrix &cMo)
 void vpPoseFilter::checkState(const char *where, const Eigen::Vector3d &p, const Eigen::Quaterniond &q,
                               const Vector6 &drift_new, const Group &pos, const Group &ori)
 {
-  if (!p.allFinite() || !q.coeffs().allFinite() || !drift_new.allFinite() || !pos.P.allFinite() || !ori.P.allFinite())
+  using sovs_detail::allFinite;
+  if (!allFinite(p) || !allFinite(q.coeffs()) || !allFinite(drift_new) || !allFinite(pos.P) || !allFinite(ori.P))
     throw vpException(vpException::fatalError,
                       "%s: the filtered pose is not finite (position %g %g %g, quaternion %g %g %g %g): check the "
                       "twist, the acceleration, dt and the measurement; the filter is unchanged",

@@ -11,10 +11,21 @@ namespace
 using sovs_detail::ErrorDerivativeEstimator;
 using sovs_detail::ErrorDerivativeInput;
 
+// e_dot = L v. A PBVS task (n = 6) takes the fixed-size product, the same sums in the same order.
+void lv(const ErrorDerivativeInput &in, Eigen::VectorXd &e_dot)
+{
+  typedef Eigen::Matrix<double, 6, 6> Matrix6;
+  if (e_dot.size() == 6 && in.L.rows() == 6)
+    Eigen::Map<Eigen::Matrix<double, 6, 1>>(e_dot.data()).noalias() =
+        Eigen::Map<const Matrix6>(in.L.data()).lazyProduct(in.v);
+  else
+    e_dot.noalias() = in.L.lazyProduct(in.v);
+}
+
 // e_dot from the twists alone: exact for a fixed s* or a known motion of it.
 void fromTwists(const ErrorDerivativeInput &in, Eigen::VectorXd &e_dot)
 {
-  e_dot.noalias() = in.L.lazyProduct(in.v);
+  lv(in, e_dot);
   e_dot -= in.s_star_dot;
   if (in.motion_set)
     e_dot += in.r_star;
@@ -23,10 +34,7 @@ void fromTwists(const ErrorDerivativeInput &in, Eigen::VectorXd &e_dot)
 class LV : public ErrorDerivativeEstimator
 {
 public:
-  void estimate(const ErrorDerivativeInput &in, Eigen::VectorXd &e_dot) override
-  {
-    e_dot.noalias() = in.L.lazyProduct(in.v);
-  }
+  void estimate(const ErrorDerivativeInput &in, Eigen::VectorXd &e_dot) override { lv(in, e_dot); }
 };
 
 class LVMinusSDot : public ErrorDerivativeEstimator
@@ -34,7 +42,7 @@ class LVMinusSDot : public ErrorDerivativeEstimator
 public:
   void estimate(const ErrorDerivativeInput &in, Eigen::VectorXd &e_dot) override
   {
-    e_dot.noalias() = in.L.lazyProduct(in.v);
+    lv(in, e_dot);
     e_dot -= in.s_star_dot;
   }
 };

@@ -29,6 +29,58 @@ void checkFiniteInput(const vpColVector &x, const char *where, const char *name)
   checkFinite(sovs::asEigen(x), where, name);
 }
 
+/*
+  The arithmetic of (20) for a task of dimension N, or Eigen::Dynamic: the PBVS tasks (n = 6) take fixed sizes, whose
+  loops unroll, with the operations of the dynamic expressions on each entry in the same order.
+*/
+template <int N> struct Law {
+  typedef Eigen::Matrix<double, N, 1> Vector;
+  typedef Eigen::Matrix<double, N, 6> Matrix;
+  typedef Eigen::Matrix<double, 6, 1> Vector6;
+
+  static Eigen::Map<const Vector> vec(const Eigen::VectorXd &x) { return Eigen::Map<const Vector>(x.data(), x.size()); }
+  static Eigen::Map<const Matrix> mat(const MatrixX6 &M) { return Eigen::Map<const Matrix>(M.data(), M.rows(), 6); }
+
+  // rhs = s*_ddot - kd e_dot - kp e - d* - d_hat - L [v x w; 0] - L_hat_dot v, d* and d_hat where not null.
+  static void rightHandSide(const Eigen::VectorXd &sd_ddot, double kd, const Eigen::VectorXd &e_dot, double kp,
+                            const Eigen::VectorXd &e, const Eigen::VectorXd *d_star, const Eigen::VectorXd *d_hat,
+                            const MatrixX6 &L, const Vector6 &coriolis, const MatrixX6 &L_hat_dot, const Vector6 &tw,
+                            Eigen::VectorXd &rhs)
+  {
+    Eigen::Map<Vector> r(rhs.data(), rhs.size());
+    r = vec(sd_ddot) - kd * vec(e_dot) - kp * vec(e);
+    if (d_star)
+      r -= vec(*d_star);
+    if (d_hat)
+      r -= vec(*d_hat);
+    r.noalias() -= mat(L).lazyProduct(coriolis);
+    r.noalias() -= mat(L_hat_dot).lazyProduct(tw);
+  }
+
+  // Lp rhs as Eigen's lazy product with an inner size known at run time sums it: from zero, the columns in sequence.
+  static Vector6 apply(const Eigen::Matrix<double, 6, Eigen::Dynamic> &Lp, const Eigen::VectorXd &rhs)
+  {
+    const Eigen::Index n = N == Eigen::Dynamic ? rhs.size() : N;
+    Vector6 acc = Vector6::Zero();
+    for (Eigen::Index k = 0; k < n; ++k)
+      acc += Lp.col(k) * rhs[k];
+    return acc;
+  }
+
+  // u = L (a + [v x w; 0]) + L_dot v - s*_ddot + d*, d* where not null.
+  static void input(const MatrixX6 &L, const Vector6 &acc, const Vector6 &coriolis, const MatrixX6 &L_dot,
+                    const Vector6 &tw, const Eigen::VectorXd &sd_ddot, const Eigen::VectorXd *d_star,
+                    Eigen::VectorXd &u)
+  {
+    Eigen::Map<Vector> out(u.data(), u.size());
+    out.noalias() = mat(L).lazyProduct(acc + coriolis);
+    out.noalias() += mat(L_dot).lazyProduct(tw);
+    out -= vec(sd_ddot);
+    if (d_star)
+      out += vec(*d_star);
+  }
+};
+
 const char *edotName(vpServoSecondOrder::vpErrorDerivativeType type)
 {
   switch (type) {
@@ -443,26 +495,19 @@ void vpServoSecondOrder::computeControlLaw(const vpColVector &v, vpColVector &a)
   Vector6 coriolis;
   coriolis.head<3>() = tw.head<3>().cross(tw.tail<3>());
   coriolis.tail<3>().setZero();
-  w.rhs = w.sd_ddot - kd * s.e_dot - kp * s.e;
-  if (motionSet)
-    w.rhs -= s.d_star;
-  if (const Eigen::VectorXd *d_hat = w.estimator->pendingDisturbance())
-    w.rhs -= *d_hat;
-  w.rhs.noalias() -= s.L.lazyProduct(coriolis);
-  w.rhs.noalias() -= s.estimateDerivative().lazyProduct(tw);
+  const bool six = dim == 6;
+  const Eigen::VectorXd *d_star = motionSet ? &s.d_star : nullptr;
+  const Eigen::VectorXd *d_hat = w.estimator->pendingDisturbance();
+  (six ? Law<6>::rightHandSide : Law<Eigen::Dynamic>::rightHandSide)(w.sd_ddot, kd, s.e_dot, kp, s.e, d_star, d_hat,
+                                                                     s.L, coriolis, s.estimateDerivative(), tw, w.rhs);
   s.rank = sovs_detail::normalPseudoInverse(s.estimate(), threshold, s.Lp, where);
 
-  const Vector6 acc = s.Lp.lazyProduct(w.rhs);
+  const Vector6 acc = six ? Law<6>::apply(s.Lp, w.rhs) : Law<Eigen::Dynamic>::apply(s.Lp, w.rhs);
   checkFinite(acc, where, "a", vpException::fatalError);
 
-  if (w.estimator->needsInput()) {
-    // What the commanded acceleration makes of e_ddot until the next call: the observer's input.
-    w.u.noalias() = s.L.lazyProduct(acc + coriolis);
-    w.u.noalias() += s.L_dot.lazyProduct(tw);
-    w.u -= w.sd_ddot;
-    if (motionSet)
-      w.u += s.d_star;
-  }
+  // What the commanded acceleration makes of e_ddot until the next call: the observer's input.
+  if (w.estimator->needsInput())
+    (six ? Law<6>::input : Law<Eigen::Dynamic>::input)(s.L, acc, coriolis, s.L_dot, tw, w.sd_ddot, d_star, w.u);
 
   // Commit: nothing below throws.
   if (a.size() != 6)
