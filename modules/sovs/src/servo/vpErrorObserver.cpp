@@ -105,17 +105,26 @@ void vpErrorObserver::update(const Eigen::Ref<const Eigen::VectorXd> &e)
   checkVector(e, where, "e");
   // Predict over T with the held input and disturbance, then correct by the innovation nu; one pass over the
   // components, each the same operations as the vector form.
-  const double T2 = 0.5 * T * T;
+  // The state is read and written through local pointers and scalars, which the compiler need not reload after each
+  // store; x * 0 is 0 for a finite x and NaN otherwise, so one sum tells whether the whole state is finite.
+  const double T2 = 0.5 * T * T, K0 = K[0], K1 = K[1], K2 = K[2];
+  double *x = e_hat.data(), *x_dot = e_dot_hat.data(), *d = d_hat.data(), *innovation = nu.data();
+  const double *input = u.data(), *measured = e.data();
+  double finite = 0.;
   for (Eigen::Index i = 0; i < e_hat.size(); ++i) {
-    const double ud = u[i] + d_hat[i];
-    e_hat[i] += T * e_dot_hat[i] + T2 * ud;
-    e_dot_hat[i] += T * ud;
-    nu[i] = e[i] - e_hat[i];
-    e_hat[i] += K[0] * nu[i];
-    e_dot_hat[i] += K[1] * nu[i];
-    d_hat[i] += K[2] * nu[i];
+    const double ud = input[i] + d[i];
+    double xi = x[i] + (T * x_dot[i] + T2 * ud), xi_dot = x_dot[i] + T * ud;
+    const double n = measured[i] - xi;
+    xi += K0 * n;
+    xi_dot += K1 * n;
+    const double di = d[i] + K2 * n;
+    x[i] = xi;
+    x_dot[i] = xi_dot;
+    d[i] = di;
+    innovation[i] = n;
+    finite += xi * 0. + xi_dot * 0. + di * 0.;
   }
-  if (!(sovs_detail::allFinite(e_hat) && sovs_detail::allFinite(e_dot_hat) && sovs_detail::allFinite(d_hat))) {
+  if (finite != 0.) {
     initialized = false;
     throw vpException(vpException::fatalError,
                       "%s: the state is not finite (the error or the input is too large); the observer was reset",
