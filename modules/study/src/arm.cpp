@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The Gen3 of the study: its speed limits, its initial posture, its null-space objective, and what each run reports
+// The arm of the study: its speed limits, its initial posture, its null-space objective, and what each run reports
 // of the limits it reached.
 #include <algorithm>
 #include <cmath>
@@ -31,12 +31,69 @@ void applyVelocityLimits(vpSimulatorMujocoArm &plant, const Options &opt)
   plant.setVelocityLimits(vpColVector(plant.nq(), 1e6));
 }
 
+double rangeMargin(const vpMujocoArmModel &model, const vpColVector &q)
+{
+  const Eigen::VectorXd &q_min = model.getJointLowerLimits(), &q_max = model.getJointUpperLimits();
+  if (q.size() != model.nq())
+    throw vpException(vpException::dimensionError, "rangeMargin: the posture has %u values, the arm %u joints",
+                      q.size(), model.nq());
+  double margin = 1.;
+  for (unsigned int i = 0; i < model.nq(); ++i) {
+    if (!std::isfinite(q[i]))
+      throw vpException(vpException::badValue, "rangeMargin: joint %u of the posture is %g", i + 1, q[i]);
+    if (std::isfinite(q_min(i)) && std::isfinite(q_max(i)) && q_max(i) > q_min(i))
+      margin = std::min(margin, std::min(q[i] - q_min(i), q_max(i) - q[i]) / (q_max(i) - q_min(i)));
+  }
+  return margin;
+}
+
+std::size_t choosePosture(const std::vector<double> &sigma_min, const std::vector<double> &margin, double min_margin)
+{
+  if (sigma_min.empty() || sigma_min.size() != margin.size())
+    throw vpException(vpException::dimensionError,
+                      "choosePosture: %u conditioning values and %u range margins, expected as many and at least one",
+                      static_cast<unsigned int>(sigma_min.size()), static_cast<unsigned int>(margin.size()));
+  if (!(min_margin >= 0. && min_margin < 0.5))
+    throw vpException(vpException::badValue, "choosePosture: the range margin %g is not in [0, 0.5)", min_margin);
+  for (std::size_t k = 0; k < sigma_min.size(); ++k)
+    if (!std::isfinite(sigma_min[k]) || !std::isfinite(margin[k]))
+      throw vpException(vpException::badValue, "choosePosture: candidate %u has sigma_min %g and range margin %g",
+                        static_cast<unsigned int>(k), sigma_min[k], margin[k]);
+  std::size_t best = 0;
+  bool best_clear = false;
+  for (std::size_t k = 0; k < sigma_min.size(); ++k) {
+    const bool clear = margin[k] >= min_margin;
+    // A clear candidate beats any that is not; among clear ones the best conditioned wins, among the others the one
+    // farthest from its stops. The first of equals is kept.
+    const bool better =
+        k > 0 && (clear != best_clear ? clear : (clear ? sigma_min[k] > sigma_min[best] : margin[k] > margin[best]));
+    if (k == 0 || better) {
+      best = k;
+      best_clear = clear;
+    }
+  }
+  return best;
+}
+
 vpColVector placeArm(vpSimulatorMujocoArm &plant, const Scene &scene, const Options &opt)
 {
   vpMujocoArmModel::IkParameters params;
   params.candidates = opt.ik_candidates;
-  return plant.setCameraPose(scene.bMc0,
-                             vpArmDescription::fromFile(plant.getModel().getModelFile(), opt.camera_site).home, params);
+  vpMujocoArmModel &model = plant.getModel();
+  const std::vector<vpColVector> candidates = model.inverseKinematicsSolutions(
+      scene.bMc0, vpArmDescription::fromFile(model.getModelFile(), opt.camera_site).home, params);
+  std::vector<double> sigma_min, margin;
+  vpArmModel::Matrix6X cJc(6, model.nq());
+  for (const vpColVector &q : candidates) {
+    model.computeCameraPose(Eigen::Map<const Eigen::VectorXd>(q.data, q.size()), &cJc);
+    const Eigen::Matrix<double, 6, 6> A = cJc * cJc.transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(A, Eigen::EigenvaluesOnly);
+    sigma_min.push_back(std::sqrt(std::max(eig.eigenvalues()(0), 0.)));
+    margin.push_back(rangeMargin(model, q));
+  }
+  const vpColVector &q0 = candidates[choosePosture(sigma_min, margin, opt.posture_range_margin)];
+  plant.setJointPositions(q0);
+  return q0;
 }
 
 std::string placeArmForRun(vpSimulatorMujocoArm &plant, const Scene &scene, const Options &opt, const RunSpec &spec)

@@ -423,6 +423,7 @@ void resolveArm(Options &o, bool model_given, bool site_given, bool limits_given
   for (const std::string &d : arm.defaults_taken)
     o.arm_record.push_back("default taken: " + d);
   o.scene_placement = {arm.scene_placement[0], arm.scene_placement[1], arm.scene_placement[2]};
+  o.posture_range_margin = arm.posture_range_margin;
 }
 
 // What involves several options, once they are all read.

@@ -32,6 +32,7 @@ const char *const text_home_keyframe = "sovs_home_keyframe";
 const char *const numeric_nominal = "sovs_velocity_limit";
 const char *const numeric_hard = "sovs_velocity_limit_hard";
 const char *const numeric_scene_placement = "sovs_scene_placement";
+const char *const numeric_posture_margin = "sovs_posture_range_margin";
 const char *const numeric_acceleration = "sovs_acceleration_limit";
 const char *const numeric_jerk = "sovs_jerk_limit";
 const char *const numeric_torque_rate = "sovs_torque_rate_limit";
@@ -284,6 +285,22 @@ vpArmDescription vpArmDescription::fromFile(const std::string &path, const std::
         throw vpException(vpException::badValue, "vpArmDescription::fromFile: custom numeric %s of \"%s\" holds %g",
                           numeric_scene_placement, path.c_str(), arm.scene_placement[i]);
     }
+
+  const int posture = mj_name2id(m, mjOBJ_NUMERIC, numeric_posture_margin);
+  arm.posture_range_margin = 0.;
+  if (posture < 0) {
+    arm.defaults_taken.push_back(std::string("posture range margin: 0, the best conditioned initial posture wherever "
+                                             "its joints are (no custom numeric ") +
+                                 numeric_posture_margin + ")");
+  } else {
+    const double margin = m->numeric_size[posture] == 1 ? m->numeric_data[m->numeric_adr[posture]] : std::nan("");
+    if (m->numeric_size[posture] != 1 || !(margin >= 0. && margin < 0.5))
+      throw vpException(vpException::badValue,
+                        "vpArmDescription::fromFile: custom numeric %s of \"%s\" must be one fraction of the joint "
+                        "ranges in [0, 0.5), got %d values (%g)",
+                        numeric_posture_margin, path.c_str(), m->numeric_size[posture], margin);
+    arm.posture_range_margin = margin;
+  }
 
   arm.viscous_friction.resize(n);
   arm.coulomb_friction.resize(n);

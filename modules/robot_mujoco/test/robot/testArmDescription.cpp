@@ -226,6 +226,7 @@ TEST(ArmDescription, HigherOrderLimitsAndCustomTexts)
                   "<numeric name=\"sovs_jerk_limit\" data=\"7500 3750\"/>"
                   "<numeric name=\"sovs_torque_rate_limit\" data=\"1000 1000\"/>"
                   "<numeric name=\"sovs_scene_placement\" data=\"0 0 -0.5\"/>"
+                  "<numeric name=\"sovs_posture_range_margin\" data=\"0.1\"/>"
                   "<text name=\"sovs_display_name\" data=\"Small arm\"/>"
                   "<text name=\"sovs_camera_site\" data=\"tcp\"/><text name=\"sovs_home_keyframe\" data=\"ready\"/>";
   small.keyframe += "<key name=\"ready\" qpos=\"0.5 0 -0.5\"/>";
@@ -258,7 +259,7 @@ TEST(ArmDescription, AFileWithoutSovsElementsTakesTheDefaults)
   for (const char *part : {"camera site \"tool_camera\"", "speed limits: none", "home posture: the file's qpos0",
                            "torque limits: none on j1, j2", "sovs_jerk_limit: none", "friction: none"})
     EXPECT_TRUE(hasDefault(arm, part)) << part;
-  EXPECT_EQ(arm.defaults_taken.size(), 10u);
+  EXPECT_EQ(arm.defaults_taken.size(), 11u);
   EXPECT_TRUE(hasDefault(arm, "display name: the file's name"));
   EXPECT_EQ(arm.display_name, "sovs-arm-plain.xml");
   EXPECT_TRUE(hasDefault(arm, "scene placement: none"));
@@ -280,6 +281,31 @@ TEST(ArmDescription, ScenePlacementIsReadAndChecked)
   EXPECT_TRUE(sovs_test::throwsWith<vpException>(
       [&] { vpArmDescription::fromFile(file); }, vpException::dimensionError,
       {"vpArmDescription::fromFile", file, "sovs_scene_placement", "2 values", "x y z (m)"}));
+}
+
+// The posture range margin: read from the file, 0 (a default taken) without it, refused outside [0, 0.5) or with
+// more than one value.
+TEST(ArmDescription, PostureRangeMarginIsReadAndChecked)
+{
+  SmallArm kept;
+  kept.custom = "<numeric name=\"sovs_posture_range_margin\" data=\"0.15\"/>";
+  const vpArmDescription arm = vpArmDescription::fromFile(kept.write("posture-margin"));
+  EXPECT_EQ(arm.posture_range_margin, 0.15);
+  EXPECT_FALSE(hasDefault(arm, "posture range margin"));
+  SmallArm plain;
+  plain.custom = "";
+  const vpArmDescription none = vpArmDescription::fromFile(plain.write("posture-margin-none"));
+  EXPECT_EQ(none.posture_range_margin, 0.);
+  EXPECT_TRUE(hasDefault(none, "posture range margin: 0"));
+  for (const char *data : {"0.5", "-0.1", "0.1 0.2"}) {
+    SmallArm bad;
+    bad.custom = std::string("<numeric name=\"sovs_posture_range_margin\" data=\"") + data + "\"/>";
+    const std::string file = bad.write("posture-margin-bad");
+    EXPECT_TRUE(sovs_test::throwsWith<vpException>(
+        [&] { vpArmDescription::fromFile(file); }, vpException::badValue,
+        {"vpArmDescription::fromFile", file, "sovs_posture_range_margin", "[0, 0.5)"}))
+        << data;
+  }
 }
 
 TEST(ArmDescription, AMissingCameraSiteSaysHowToName)

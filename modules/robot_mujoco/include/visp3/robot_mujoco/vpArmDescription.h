@@ -58,7 +58,10 @@ VISP_EXPORT std::string dataPath();
   - the display name, which reports give the arm: the custom text \c sovs_display_name; default, the file's name;
   - the scene placement (m): the custom numeric \c sovs_scene_placement, the translation x y z that carries the
     paper's scenes, given in the Gen3's base frame, into this arm's workspace (object, start and goal alike, so that
-    the relative motions and the tracking circle, whose axes are the base frame's, are kept exactly); default 0 0 0.
+    the relative motions and the tracking circle, whose axes are the base frame's, are kept exactly); default 0 0 0;
+  - the posture range margin: the custom numeric \c sovs_posture_range_margin, the fraction of each joint's range
+    that the initial posture of a run keeps between the joint and either stop when its inverse kinematics offers
+    such a posture (sovs::study::placeArm()); default 0, the best conditioned posture wherever its joints are.
 
   \code
   const vpArmDescription arm = vpArmDescription::named("panda");
@@ -88,6 +91,7 @@ struct VISP_EXPORT vpArmDescription {
   vpColVector coulomb_friction;            //!< in [N·m], the joints' \c frictionloss.
   std::string display_name;                //!< The arm's name in reports (fromFile() only).
   vpColVector scene_placement;             //!< in [m], x y z of the scenes' translation (fromFile() only).
+  double posture_range_margin = 0.;        //!< Fraction of the joint ranges kept from the stops, in [0, 0.5).
   std::vector<std::string> defaults_taken; //!< One sentence per default taken, in the order of the list above.
 
   //! Number of arm joints (fromFile() only; 0 for gen3()).
@@ -117,8 +121,8 @@ struct VISP_EXPORT vpArmDescription {
     \param camera_site [in] : Site of the camera optical frame; empty to take the file's (see above).
     \exception vpException::ioError : The file cannot be read or compiled.
     \exception vpException::badValue : No camera site can be found, a custom text names a missing site or keyframe,
-    an arm joint is not a hinge or slide, or an actuator on an arm joint is a servo; the message names the file, the
-    element and the fix.
+    an arm joint is not a hinge or slide, an actuator on an arm joint is a servo, or the posture range margin is not
+    one value in [0, 0.5); the message names the file, the element and the fix.
     \exception vpException::dimensionError : A limit numeric does not have one value per arm joint.
   */
   static vpArmDescription fromFile(const std::string &path, const std::string &camera_site = "");

@@ -4,8 +4,10 @@
 #define sovs_runs_h
 
 #include <atomic>
+#include <cstddef>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <visp3/core/vpColVector.h>
 #include <visp3/core/vpHomogeneousMatrix.h>
@@ -27,12 +29,35 @@ typedef std::function<void(double)> Progress;
 void applyVelocityLimits(vpSimulatorMujocoArm &plant, const Options &options);
 
 /*!
-  Puts the arm's camera at the scene's start, at rest, in the best conditioned of its redundant postures. A 7-joint
-  arm reaches a pose with a family of postures, and near a singularity the joint speeds a camera motion needs grow
-  like 1 / sigma_min(J). Inverse kinematics, started from the model's "home" keyframe and then from seeded random
-  postures, finds Options::ik_candidates distinct postures, and the one with the largest smallest singular value of
-  the camera Jacobian is kept (vpMujocoArmModel::inverseKinematics() with IkParameters::candidates). Returns the
-  joint positions (rad).
+  The range margin of posture \e q: over the joints with a finite range, the smallest distance to a range end as a
+  fraction of the range, min_i min(q_i - q_min,i, q_max,i - q_i) / (q_max,i - q_min,i); 0 at a stop, 0.5 at mid-range
+  on every joint, 1 when no joint has a finite range.
+  \exception vpException::dimensionError : \e q does not have one value per joint of \e model.
+  \exception vpException::badValue : A value of \e q is not finite.
+*/
+double rangeMargin(const vpMujocoArmModel &model, const vpColVector &q);
+
+/*!
+  The posture placeArm() keeps among inverse-kinematics candidates, from the smallest singular value of the camera
+  Jacobian (\e sigma_min) and the range margin (\e margin, rangeMargin()) of each. A candidate is clear when its margin
+  is at least \e min_margin. The score ranks a clear candidate above any that is not; among the clear ones, the best
+  conditioned (the largest sigma_min) first; among the others, the one farthest from its stops (the largest margin).
+  Of equal candidates, the first. When every candidate is clear, this is the best conditioned one.
+  \return The index of the chosen candidate.
+  \exception vpException::dimensionError : The two lists differ in length or are empty.
+  \exception vpException::badValue : \e min_margin is not in [0, 0.5), or a value is not finite.
+*/
+std::size_t choosePosture(const std::vector<double> &sigma_min, const std::vector<double> &margin, double min_margin);
+
+/*!
+  Puts the arm's camera at the scene's start, at rest, in the posture of its inverse-kinematics candidates that is
+  best conditioned and not at a stop. A 7-joint arm reaches a pose with a family of postures, any arm with several
+  (elbow up or down, wrist flipped, a joint a turn away), and near a singularity the joint speeds a camera motion
+  needs grow like 1 / sigma_min(J), while a joint that starts at a stop reaches its range end at the first motion.
+  Inverse kinematics, started from the model's "home" keyframe and then from seeded random postures, finds
+  Options::ik_candidates distinct postures (vpMujocoArmModel::inverseKinematicsSolutions()), and choosePosture()
+  keeps one: the best conditioned of those whose every joint is at least Options::posture_range_margin (the arm
+  description's) of its range from either stop. Returns the joint positions (rad).
 */
 vpColVector placeArm(vpSimulatorMujocoArm &plant, const Scene &scene, const Options &options);
 

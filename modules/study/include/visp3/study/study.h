@@ -97,6 +97,7 @@ struct Options {
   std::string fo_form = "paper";             //!< form of (26): paper (e(0) through the current L^+) or visp (ViSP's)
   bool limits_aware = false;                 //!< the joint mapping scales the acceleration to stay within the limits
   unsigned int ik_candidates = 20;           //!< IK solutions compared for the initial posture (see placeArm())
+  double posture_range_margin = 0.;          //!< fraction of the joint ranges the initial posture keeps from the stops
   double null_damping = 10.;                 //!< in [1/s]: damping of the self-motion
   double null_manipulability = 1.;           //!< in [1/s²]: gain of the manipulability gradient in the null space
   double null_centring = 1.;                 //!< in [1/s²]: gain of the joint centring in the null space
