@@ -195,6 +195,12 @@ if(BUILD_TESTS)
                    ${PROJECT_SOURCE_DIR}/data/universal_robots_ur5e.xml ${CMAKE_CURRENT_BINARY_DIR}/unreachable)
   set_tests_properties(sovs-experiments-unreachable PROPERTIES LABELS app TIMEOUT 300 FAIL_REGULAR_EXPRESSION "FAIL")
 
+  # The report names the runs that passed near a singularity (sigma_min below 0.02), and only those.
+  add_test(NAME sovs-experiments-near-singular
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test/check_near_singular.sh $<TARGET_FILE:sovs-experiments>
+                   ${CMAKE_CURRENT_BINARY_DIR}/near-singular)
+  set_tests_properties(sovs-experiments-near-singular PROPERTIES LABELS app TIMEOUT 300 FAIL_REGULAR_EXPRESSION "FAIL")
+
   # A failed write (the file a link to /dev/full, a full disk) is an error naming the file, and exit status 1.
   set(one_run --scenario fixed-L1 --controller SO --noise 0 --duration 1 --quiet)
   foreach(full metrics.csv fixed-L1_SO_L1_Lv_noise0_seed1.csv.part report.md fig2-fixed-L1.gp fig2-fixed-L1.png)

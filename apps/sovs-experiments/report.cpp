@@ -554,6 +554,21 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt, const s
     }
   if (not_ok == 0)
     md << "None.\n";
+  // Only when a run passed near a singularity, so that a report with none keeps its bytes.
+  const double near_singular = 0.02;
+  std::vector<const RunResult *> singular;
+  for (const RunResult &r : runs)
+    if (r.metrics.sigma_min_J >= 0. && r.metrics.sigma_min_J < near_singular)
+      singular.push_back(&r);
+  if (!singular.empty()) {
+    md << "\n## Runs that passed near a singularity\n\n"
+       << "The runs whose camera Jacobian's smallest singular value fell below " << near_singular
+       << " m/rad: there the joint speeds and torques that a camera motion needs grow like 1 / sigma min, so a limit "
+          "reached near it is the posture's as much as the law's.\n\n";
+    for (const RunResult *r : singular)
+      md << "- " << r->spec.id() << ": sigma min " << fmt(r->metrics.sigma_min_J) << ", ok "
+         << (r->metrics.ok ? "1" : "0") << ".\n";
+  }
   md << "\n## Figures\n\n";
   for (const char *f : {"fig2-fixed-L1", "fig2-fixed-L2", "fig3-ibvs", "fig4-tracking", "fig5-real-L1", "fig6-real-L2",
                         "fig7-real-L1-image", "fig8-real-L2-image", "fig9-tracking-L1"})
