@@ -86,14 +86,15 @@ bool sectionIV(const std::string &scenario)
   return scenario.rfind("real-", 0) == 0;
 }
 
-vpArmVideoScene videoScene(const std::string &scenario, const RunLog &log)
+vpArmVideoScene videoScene(const std::string &scenario, const RunLog &log, const std::string &model_file)
 {
   const Scene scene = makeScene(scenario);
   const bool section_iv = sectionIV(scenario);
   vpArmVideoScene s;
   s.title = vpIoTools::getNameWE(log.path());
-  s.description = section_iv ? "section IV: rendered tag, detection and pose by ViSP, Gen3 velocity control"
-                             : "section III: Gen3 under computed torque, the paper's camera and object";
+  s.arm = vpArmDescription::fromFile(model_file).display_name;
+  s.description = section_iv ? "section IV: rendered tag, detection and pose by ViSP, " + s.arm + " velocity control"
+                             : "section III: " + s.arm + " under computed torque, the paper's camera and object";
   s.bMo = scene.bMo;
   s.o_P = scene.corners();
   s.marker_side = scene.marker_side;
@@ -131,7 +132,7 @@ class FrameComposer::Impl
 {
 public:
   Impl(const std::string &scenario, const RunLog &log_, const VideoOptions &options)
-      : log(log_), fps(options.fps), composer(options.model_file, videoScene(scenario, log_))
+      : log(log_), fps(options.fps), composer(options.model_file, videoScene(scenario, log_, options.model_file))
   {
     const unsigned int n = videoFrameCount(log, fps);
     std::vector<const std::vector<double> *> q_columns;

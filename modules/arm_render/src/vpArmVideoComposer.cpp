@@ -219,8 +219,10 @@ private:
     const Rect arm_rect = {0., 0., arm_width - 1., arm_height - 1.};
     label(F, arm_rect, bMcd.getTranslationVector(), "desired camera pose c*", desired_color, -1);
     label(F, arm_rect, b_c, "camera c", current_color, 1);
-    fillRect(F, 0, 0, 250, 44, label_box);
-    fonts.title->drawText(F, "Kinova Gen3 (MuJoCo)", vpImagePoint(11, 12), text_color);
+    // The box fits a title of 20 characters and widens, about 12 pixels a character, for a longer one.
+    const std::string arm_title = (scene.arm.empty() ? std::string() : scene.arm + " ") + "(MuJoCo)";
+    fillRect(F, 0, 0, std::max(250u, 10u + 12u * static_cast<unsigned int>(arm_title.size())), 44, label_box);
+    fonts.title->drawText(F, arm_title, vpImagePoint(11, 12), text_color);
     fillRect(F, 0, arm_height - 58, 400, 58, label_box);
     fonts.small->drawText(F, "frames: x red, y green, z blue (the optical axis)", vpImagePoint(arm_height - 52, 12),
                           text_color);

@@ -223,3 +223,27 @@ TEST_F(ArmVideoComposer, BadTracksAreRefusedAndTheTrackKept)
   composer.compose(4, after);
   EXPECT_TRUE(same(before, after));
 }
+
+// The arm's name titles its picture, in a box 250 px wide that widens for a name longer than the Gen3's.
+TEST(ArmVideoComposerTitle, TheTitleBoxFitsTheArmsName)
+{
+  const vpRGBa box(20, 22, 28, 255);
+  vpArmVideoScene s = scene(false);
+  vpImage<vpRGBa> short_name, long_name;
+  s.arm = "Kinova Gen3";
+  vpArmVideoComposer gen3(gen3_test::modelFile(), s);
+  gen3.setTrack(track(gen3.nq()));
+  gen3.compose(0, short_name);
+  s.arm = "An arm with a name of thirty-four";
+  vpArmVideoComposer other(gen3_test::modelFile(), s);
+  other.setTrack(track(other.nq()));
+  other.compose(0, long_name);
+  // Below the title's text, inside the box: 250 px for "Kinova Gen3 (MuJoCo)" (20 characters), 10 + 12 px a
+  // character for a longer title (42 characters: 514 px).
+  EXPECT_TRUE(colour(short_name[40][240], box));
+  EXPECT_TRUE(colour(long_name[40][240], box));
+  EXPECT_FALSE(colour(short_name[40][330], box));
+  EXPECT_TRUE(colour(long_name[40][330], box));
+  EXPECT_TRUE(colour(long_name[40][505], box));
+  EXPECT_FALSE(colour(long_name[40][525], box));
+}

@@ -28,6 +28,7 @@
 struct vpArmVideoScene {
   std::string title;       //!< The header's first line (the run's name).
   std::string description; //!< The header's second line (what the run is).
+  std::string arm;         //!< The arm's name, the title over its picture (vpArmDescription::display_name).
   vpHomogeneousMatrix bMo; //!< The object (marker) frame in the base frame.
   //! The four object points (the marker's corners) in the object frame, homogeneous: (X, Y, Z, 1).
   std::array<vpColVector, 4> o_P;
