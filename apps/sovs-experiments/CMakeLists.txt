@@ -201,6 +201,12 @@ if(BUILD_TESTS)
                    ${CMAKE_CURRENT_BINARY_DIR}/near-singular)
   set_tests_properties(sovs-experiments-near-singular PROPERTIES LABELS app TIMEOUT 300 FAIL_REGULAR_EXPRESSION "FAIL")
 
+  # A shard's manifest records the arm and its model file only when --robot names the plant.
+  add_test(NAME sovs-experiments-manifest-arm
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test/check_manifest_arm.sh $<TARGET_FILE:sovs-experiments>
+                   ${CMAKE_CURRENT_BINARY_DIR}/manifest-arm)
+  set_tests_properties(sovs-experiments-manifest-arm PROPERTIES LABELS app TIMEOUT 120 FAIL_REGULAR_EXPRESSION "FAIL")
+
   # A failed write (the file a link to /dev/full, a full disk) is an error naming the file, and exit status 1.
   set(one_run --scenario fixed-L1 --controller SO --noise 0 --duration 1 --quiet)
   foreach(full metrics.csv fixed-L1_SO_L1_Lv_noise0_seed1.csv.part report.md fig2-fixed-L1.gp fig2-fixed-L1.png)

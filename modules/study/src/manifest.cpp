@@ -300,7 +300,8 @@ std::vector<std::pair<std::string, std::string>> studySettings(const CommandLine
 {
   const OptionText text(cl.options);
   auto model = [&](std::string Options::*f) { return text(f) == default_model ? std::string("(default)") : text(f); };
-  return {{"scenarios", listText(cl.scenarios)},
+  std::vector<std::pair<std::string, std::string>> list;
+  list = {{"scenarios", listText(cl.scenarios)},
           {"controllers", listText(cl.controllers)},
           {"features", listText(cl.features)},
           {"edots", listText(cl.edots)},
@@ -340,6 +341,10 @@ std::vector<std::pair<std::string, std::string>> studySettings(const CommandLine
           {"null-manipulability", text(&Options::null_manipulability)},
           {"null-centring", text(&Options::null_centring)},
           {"sweep", cl.sweep.name.empty() ? "-" : cl.sweep.name + "=" + join(cl.sweep.values)}};
+  // The arm only when --robot or --model named it, so that the default study's manifest keeps its bytes.
+  if (!cl.options.arm_record.empty())
+    list.push_back({"arm", cl.options.arm_name + " (" + cl.options.model_file + ")"});
+  return list;
 }
 
 std::string manifestText(const ShardManifest &m)
