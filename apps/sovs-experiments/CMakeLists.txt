@@ -198,7 +198,7 @@ if(BUILD_TESTS)
   # The report names the runs that passed near a singularity (sigma_min below 0.02), and only those.
   add_test(NAME sovs-experiments-near-singular
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test/check_near_singular.sh $<TARGET_FILE:sovs-experiments>
-                   ${CMAKE_CURRENT_BINARY_DIR}/near-singular)
+                   ${PROJECT_SOURCE_DIR}/data/universal_robots_ur5e.xml ${CMAKE_CURRENT_BINARY_DIR}/near-singular)
   set_tests_properties(sovs-experiments-near-singular PROPERTIES LABELS app TIMEOUT 300 FAIL_REGULAR_EXPRESSION "FAIL")
 
   # A shard's manifest records the arm and its model file only when --robot names the plant.

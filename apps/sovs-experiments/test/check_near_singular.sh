@@ -1,14 +1,18 @@
 #!/bin/sh
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The report names the runs that passed closer than sigma_min 0.02 to a singularity of the camera Jacobian, and only
-# those: on the UR5e, fixed-L2's first-order run swings the arm through a singularity within its first second, while
-# fixed-L1's second-order run stays well conditioned. A study with no such run has no such section (the Gen3's
-# default study, whose report the recorded checksums fix).
-# Usage: check_near_singular.sh <sovs-experiments> <work dir>
-exe=$1 dir=$2
+# those: the UR5e with its scenes placed at (0.2, 0.2, -0.5) m, near its base axis, swings through a singularity
+# within the first second of fixed-L2's first-order run, while fixed-L1's second-order run stays well conditioned. A
+# study with no such run has no such section (the UR5e at its own placement; the Gen3's default study, whose report
+# the recorded checksums fix).
+# Usage: check_near_singular.sh <sovs-experiments> <UR5e model> <work dir>
+exe=$1 model=$2 dir=$3
 . "$(dirname "$0")/check_common.sh"
 mkdir -p "$dir"
-"$exe" --robot ur5e --scenario fixed-L1,fixed-L2 --controller FO,SO --edot Lv --noise 0 --duration 1.2 --no-plots \
+sed 's|<numeric name="sovs_scene_placement" data="[^"]*"/>|<numeric name="sovs_scene_placement" data="0.2 0.2 -0.5"/>|' \
+  "$model" >"$dir/ur5e-near-base.xml" || fail "cannot copy $model"
+grep -q 'data="0.2 0.2 -0.5"' "$dir/ur5e-near-base.xml" || fail "no sovs_scene_placement in $model"
+"$exe" --robot "$dir/ur5e-near-base.xml" --scenario fixed-L1,fixed-L2 --controller FO,SO --edot Lv --noise 0 --duration 1.2 --no-plots \
   --quiet --out "$dir/out" >"$dir/stdout" 2>"$dir/stderr" || fail "sovs-experiments exited with $?: $(cat "$dir/stderr")"
 report=$dir/out/report.md
 [ -s "$report" ] || fail "no report.md"
