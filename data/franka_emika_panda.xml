@@ -15,7 +15,7 @@
   <custom>
     <!-- Translation x y z (m) of the study's scenes, which the paper gives in the Gen3's base frame, into this arm's
          workspace (see the .md, Choices). -->
-    <numeric name="sovs_scene_placement" data="0.2 0 -0.3"/>
+    <numeric name="sovs_scene_placement" data="0 0.1 -0.2"/>
     <numeric name="sovs_posture_range_margin" data="0.1"/>
     <!-- The site of the camera optical frame. -->
     <text name="sovs_camera_site" data="camera_optical"/>
