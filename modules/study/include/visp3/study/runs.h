@@ -57,7 +57,8 @@ std::size_t choosePosture(const std::vector<double> &sigma_min, const std::vecto
   Inverse kinematics, started from the model's "home" keyframe and then from seeded random postures, finds
   Options::ik_candidates distinct postures (vpMujocoArmModel::inverseKinematicsSolutions()), and choosePosture()
   keeps one: the best conditioned of those whose every joint is at least Options::posture_range_margin (the arm
-  description's) of its range from either stop. Returns the joint positions (rad).
+  description's) of its range from either stop, or when none is, the one farthest from its stops. Returns the joint
+  positions (rad).
 */
 vpColVector placeArm(vpSimulatorMujocoArm &plant, const Scene &scene, const Options &options);
 
