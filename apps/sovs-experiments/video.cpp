@@ -86,13 +86,16 @@ bool sectionIV(const std::string &scenario)
   return scenario.rfind("real-", 0) == 0;
 }
 
-vpArmVideoScene videoScene(const std::string &scenario, const RunLog &log, const std::string &model_file)
+vpArmVideoScene videoScene(const std::string &scenario, const RunLog &log, const VideoOptions &options)
 {
-  const Scene scene = makeScene(scenario);
+  const vpArmDescription arm = vpArmDescription::fromFile(options.model_file, options.camera_site);
+  Options placement;
+  placement.scene_placement = {arm.scene_placement[0], arm.scene_placement[1], arm.scene_placement[2]};
+  const Scene scene = placedScene(scenario, placement);
   const bool section_iv = sectionIV(scenario);
   vpArmVideoScene s;
   s.title = vpIoTools::getNameWE(log.path());
-  s.arm = vpArmDescription::fromFile(model_file).display_name;
+  s.arm = arm.display_name;
   s.description = section_iv ? "section IV: rendered tag, detection and pose by ViSP, " + s.arm + " velocity control"
                              : "section III: " + s.arm + " under computed torque, the paper's camera and object";
   s.bMo = scene.bMo;
@@ -132,7 +135,7 @@ class FrameComposer::Impl
 {
 public:
   Impl(const std::string &scenario, const RunLog &log_, const VideoOptions &options)
-      : log(log_), fps(options.fps), composer(options.model_file, videoScene(scenario, log_, options.model_file))
+      : log(log_), fps(options.fps), composer(options.model_file, videoScene(scenario, log_, options))
   {
     const unsigned int n = videoFrameCount(log, fps);
     std::vector<const std::vector<double> *> q_columns;
@@ -275,6 +278,7 @@ void writeRunVideo(const RunSpec &spec, const Options &options, const std::atomi
   const std::string stem = options.out_dir + "/" + spec.id();
   VideoOptions video;
   video.model_file = options.model_file;
+  video.camera_site = options.camera_site;
   const auto start = std::chrono::steady_clock::now();
   const unsigned int n = writeVideo(spec.scenario, stem + ".csv", stem + ".mp4", video, stop);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -21,7 +21,10 @@ namespace sovs::study
 struct VideoOptions {
   double fps = 25.;       //!< in [1/s]: frames per second of simulated time, min_video_fps to max_video_fps
   std::string model_file; //!< MJCF of the arm
-  double timeout = 60.;   //!< in [s]: the longest ffmpeg may take to accept a frame or to finish the file
+  //! The arm's camera site, for its description (vpArmDescription::fromFile()), whose display name titles the video
+  //! and whose scene placement puts the object where the run had it; empty: the one the file names
+  std::string camera_site;
+  double timeout = 60.; //!< in [s]: the longest ffmpeg may take to accept a frame or to finish the file
 };
 
 /*!
@@ -65,15 +68,14 @@ private:
 void checkVideoSupport();
 
 /*!
-  Writes the video of a run, the frames of FrameComposer encoded by vpVideoEncoder, at \e options.fps. When \e stop becomes true the frames written so far stay a valid, shorter
-  video. The file written is checked: an MP4 whose boxes do not cover it exactly, or no file, is an error.
-  \param scenario [in] : The run's scenario (makeScene()).
-  \param mp4_path [in] : The video, a .mp4 file.
-  \return The number of frames written.
-  \exception vpException::badValue : A path that does not end in .mp4; as FrameComposer.
-  \exception vpException::ioError : An unreadable CSV, a folder that is missing or cannot be written, ffmpeg missing,
-  failing, taking no frame or not ending within \e options.timeout, or stopped after an interruption
-  (sovs::interruptChildren()), or a video not written; the message names the file and gives ffmpeg's own words.
+  Writes the video of a run, the frames of FrameComposer encoded by vpVideoEncoder, at \e options.fps. When \e stop
+  becomes true the frames written so far stay a valid, shorter video. The file written is checked: an MP4 whose boxes do
+  not cover it exactly, or no file, is an error. \param scenario [in] : The run's scenario (makeScene()). \param
+  mp4_path [in] : The video, a .mp4 file. \return The number of frames written. \exception vpException::badValue : A
+  path that does not end in .mp4; as FrameComposer. \exception vpException::ioError : An unreadable CSV, a folder that
+  is missing or cannot be written, ffmpeg missing, failing, taking no frame or not ending within \e options.timeout, or
+  stopped after an interruption (sovs::interruptChildren()), or a video not written; the message names the file and
+  gives ffmpeg's own words.
 */
 unsigned int writeVideo(const std::string &scenario, const std::string &csv_path, const std::string &mp4_path,
                         const VideoOptions &options, const std::atomic<bool> &stop);
