@@ -482,10 +482,14 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt, const s
      << " px (IBVS). Controller model: mass x" << opt.mass_scale << ", friction x" << opt.friction_scale
      << ". First-order law (26) in the " << (opt.fo_form == "visp" ? "ViSP" : "paper's")
      << " form. Plant speed limits: " << opt.velocity_limits << "; initial posture: best conditioned of "
-     << opt.ik_candidates << " inverse-kinematics solutions; null space: damping " << opt.null_damping
-     << " 1/s, manipulability gradient " << opt.null_manipulability << " 1/s², joint centring " << opt.null_centring
-     << " 1/s²; limits-aware mapping " << (opt.limits_aware ? "on" : "off")
-     << "; pose filter in front of every controller " << (opt.pose_filter ? "on" : "off (the observer always has one)")
+     << opt.ik_candidates << " inverse-kinematics solutions"
+     << (opt.posture_range_margin > 0. ? " (of those clear of the joint stops by " + fmt(opt.posture_range_margin, 3) +
+                                             " of each range, when any is)"
+                                       : std::string())
+     << "; null space: damping " << opt.null_damping << " 1/s, manipulability gradient " << opt.null_manipulability
+     << " 1/s², joint centring " << opt.null_centring << " 1/s²; limits-aware mapping "
+     << (opt.limits_aware ? "on" : "off") << "; pose filter in front of every controller "
+     << (opt.pose_filter ? "on" : "off (the observer always has one)")
      << ". Noisy runs are made once per seed; the claims use their mean over the "
      << "seeds.\n\n";
   if (!runs.empty() && !runs.front().spec.sweep_name.empty())

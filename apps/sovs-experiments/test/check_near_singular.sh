@@ -26,6 +26,9 @@ awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
 grep -q "^fixed-L2_FO_L2_noise0_seed1$" "$dir/expected" || fail "fixed-L2 FO did not pass near a singularity: $(cat "$dir/out/metrics.csv")"
 grep -q "^fixed-L1_SO_L1_Lv_noise0_seed1$" "$dir/expected" && fail "fixed-L1 SO passed near a singularity"
 grep -q "^## Runs that passed near a singularity$" "$report" || fail "report.md has no section of near-singular runs"
+# The settings name the arm's posture range margin (0.1 in the UR5e's file).
+grep -q "initial posture: best conditioned of 20 inverse-kinematics solutions (of those clear of the joint stops by 0.1 of each range, when any is);" "$report" ||
+  fail "report.md does not give the posture range margin"
 sed -n '/^## Runs that passed near a singularity$/,/^## /p' "$report" | sed -n 's/^- \([^:]*\): sigma min .*/\1/p' \
   >"$dir/listed"
 cmp -s "$dir/expected" "$dir/listed" || fail "report.md lists $(cat "$dir/listed"), metrics.csv gives $(cat "$dir/expected")"
