@@ -4,6 +4,7 @@
 // vpPoseFilter and, with MuJoCo, the 1 kHz torque step (model update, (23)-(24), a plant step). Count every heap
 // allocation while they run.
 #include <atomic>
+#include <cmath>
 #include <cstdlib>
 #include <new>
 #include <vector>
@@ -11,8 +12,10 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include <visp3/core/vpCameraParameters.h>
 #include <visp3/core/vpExponentialMap.h>
 #include <visp3/core/vpMath.h>
+#include <visp3/core/vpPoint.h>
 #include <visp3/sovs/vpCameraVelocityIntegrator.h>
 #include <visp3/sovs/vpFeaturePointSecondOrder.h>
 #include <visp3/sovs/vpFeatureQuaternion.h>
@@ -242,9 +245,9 @@ TEST(NoAllocation, IBVSStep)
 #ifdef SOVS_HAVE_ROBOT_MUJOCO
 // The torque loop of sovs-experiments once sized: the controller's model evaluated at the plant's state, the joint
 // mapping (23) and computed torque (24) with the study's null-space terms, then 1 ms of physics. Both entry points of
-// vpComputedTorque, in each limits mode: none, the limits-aware scaling, and the QP with the torque, speed, range,
-// acceleration and torque-rate rows (the acceleration limit low enough that its rows act). The visibility rows read
-// the camera pose through vpArmModel::get_fMc(), which returns a vpHomogeneousMatrix by value.
+// vpComputedTorque, in each limits mode: none, the limits-aware scaling, and the QP with every row: torque, speed,
+// range, acceleration (its limit low enough that its rows act), torque rate, and the visibility and minimum-depth rows
+// of the four corners of a 10 cm square 0.6 m ahead of the start, its left corners on the 20 px margin.
 TEST(NoAllocation, TorqueStep)
 {
   const std::string arm_file = vpArmDescription::gen3().model_file;
@@ -266,6 +269,10 @@ TEST(NoAllocation, TorqueStep)
       qp.setTorqueRateLimits(Eigen::VectorXd::Constant(7, 1e4));
       qp.setJointLimits(model.getJointLowerLimits(), model.getJointUpperLimits(), model.getVelocityLimits());
       qp.setAccelerationLimits(Eigen::VectorXd::Constant(7, 0.5));
+      qp.setVisibility(vpCameraParameters(600.0, 600.0, 320.0, 240.0), 640, 480, 20.0);
+      qp.setMinimumDepth(0.1);
+      qp.setObjectPoints(
+          {vpPoint(-0.05, -0.05, 0.0), vpPoint(0.05, -0.05, 0.0), vpPoint(0.05, 0.05, 0.0), vpPoint(-0.05, 0.05, 0.0)});
       ct.setConstrainedMapping(&qp);
       ct.setLimitsMode(vpComputedTorque::limitsQP);
     }
@@ -275,6 +282,11 @@ TEST(NoAllocation, TorqueStep)
     a << 0.2, -0.1, 0.3, 0.5, -0.4, 0.2; // m/s², rad/s²
     vpColVector tau_v(7);
     ct.compute(Eigen::Map<const Eigen::VectorXd>(home.data, 7), Eigen::VectorXd::Zero(7), a, tau);
+    if (mode == 2) {
+      // The target ahead of the camera at home; the counters restart without the sizing step, which saw it elsewhere.
+      qp.setObjectPose(model.get_fMc() * vpHomogeneousMatrix(-0.25, 0.0, 0.6, 0.0, 0.0, 0.0));
+      qp.resetCounters();
+    }
     plant.step(); // sizes the per-thread state of the MuJoCo warning handler
 
     const long before = allocations.load();
@@ -298,6 +310,10 @@ TEST(NoAllocation, TorqueStep)
     EXPECT_EQ(allocations.load() - before, 0) << modes[mode];
     if (mode == 2) {
       EXPECT_GT(qp.getConstrainedSteps(), 100u);
+      // The visibility rows were built at every step: every corner stayed in the image, the nearest to the border
+      // about on the 20 px margin where it started.
+      EXPECT_GT(qp.getSmallestBorderDistance(), 15.0);
+      EXPECT_LT(qp.getSmallestBorderDistance(), 25.0);
     }
     EXPECT_TRUE(tau.allFinite());
   }

@@ -22,6 +22,8 @@
 #include <visp3/sovs/vpDualActiveSetQP.h>
 #include <visp3/sovs/vpEigenViSP.h>
 
+#include "../test/sovsTestArms.h"
+
 namespace
 {
 const int n_var = 8, n_rows = 45, n_problems = 256;
@@ -144,49 +146,12 @@ void BM_QP_ViSP_vpQuadProg(benchmark::State &state)
   state.counters["max_diff_to_dual_active_set"] = diff;
 }
 
-// A 7-joint model: a fixed camera Jacobian of rank 6, a full state-dependent inertia, gravity-like bias forces; its
-// evaluation is not part of the timed step (the caller updates the model once per step for the law and vpComputedTorque
-// in any case).
-class SyntheticArm : public vpArmModel
-{
-public:
-  static constexpr int n = 7;
-  SyntheticArm() : J(6, n), a_drift(Vector6::Zero()), M(n, n), B(n, n), h(n), friction(Eigen::VectorXd::Zero(n))
-  {
-    for (int i = 0; i < 6; ++i)
-      for (int j = 0; j < n; ++j)
-        J(i, j) = (i == j ? 1.0 : 0.0) + 0.1 * static_cast<double>((i + 2 * j) % 5) - 0.2;
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j)
-        B(i, j) = 0.1 * std::sin(1.0 + i + 2.0 * j);
-  }
-  unsigned int nq() const override { return n; }
-  void update(const ConstVectorRef &q, const ConstVectorRef &dq) override
-  {
-    M = B * B.transpose();
-    for (int i = 0; i < n; ++i) {
-      M(i, i) += 0.5 + 0.2 * i + 0.05 * q(i) * q(i);
-      h(i) = 20.0 * std::sin(q(i)) + 0.2 * dq(i) * dq(i);
-    }
-    a_drift = 0.1 * J * dq;
-  }
-  vpHomogeneousMatrix get_fMc() const override { return fMc; }
-  const Matrix6X &get_cJc() const override { return J; }
-  const Vector6 &get_c_a_drift() const override { return a_drift; }
-  const Eigen::MatrixXd &get_M() const override { return M; }
-  const Eigen::VectorXd &get_h() const override { return h; }
-  const Eigen::VectorXd &get_friction() const override { return friction; }
-
-  Matrix6X J;
-  Vector6 a_drift;
-  Eigen::MatrixXd M, B;
-  Eigen::VectorXd h, friction;
-  vpHomogeneousMatrix fMc;
-};
-
 void BM_ConstrainedMappingStep(benchmark::State &state)
 {
-  SyntheticArm arm;
+  // The 7-joint model of the mapping's tests with gravity-like bias forces of 20 N·m and neither friction nor the
+  // quadratic drift term; its evaluation is not part of the timed step (the caller updates the model once per step
+  // for the law and vpComputedTorque in any case).
+  sovs_test::AffineArm arm(20.0, 0.0, 0.0);
   vpComputedTorque ct(arm);
   vpConstrainedJointMapping map(arm, 1e-3);
   const Eigen::VectorXd ones = Eigen::VectorXd::Ones(7);

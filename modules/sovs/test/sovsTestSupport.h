@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Helpers shared by the sovs tests: seeded random poses and twists, the Table I scene, exact rigid motions,
-// a free-flying camera that realises a commanded classical acceleration and an arm model whose outputs a test sets.
+// a free-flying camera that realises a commanded classical acceleration and the arm models of sovsTestArms.h.
 #ifndef sovsTestSupport_h
 #define sovsTestSupport_h
 
@@ -25,6 +25,8 @@
 #include <visp3/sovs/vpArmModel.h>
 #include <visp3/sovs/vpEigenViSP.h>
 #include <visp3/sovs/vpPaperScene.h>
+
+#include "sovsTestArms.h"
 
 namespace sovs_test
 {
@@ -254,37 +256,6 @@ struct TableIScene {
 //! The paper's SO gains (section III): critically damped, kd^2 = 4 kp.
 const double paperKp = 11.56;
 const double paperKd = 6.8;
-
-/*!
-  An arm model that returns what the test stores in its members: the camera Jacobian, the drift, the inertia, the
-  bias forces and the friction of nq joints, all zero but for the Jacobian and the inertia, both the identity.
-  update() changes nothing; a derived model overrides it to make the outputs depend on the state.
-*/
-class StoredArm : public vpArmModel
-{
-public:
-  explicit StoredArm(unsigned int nq_)
-      : J(Matrix6X::Identity(6, nq_)), drift(Vector6::Zero()), M(Eigen::MatrixXd::Identity(nq_, nq_)),
-        h(Eigen::VectorXd::Zero(nq_)), friction(Eigen::VectorXd::Zero(nq_)), joints(nq_)
-  {
-  }
-  unsigned int nq() const override { return joints; }
-  void update(const ConstVectorRef &, const ConstVectorRef &) override {}
-  vpHomogeneousMatrix get_fMc() const override { return vpHomogeneousMatrix(); }
-  const Matrix6X &get_cJc() const override { return J; }
-  const Vector6 &get_c_a_drift() const override { return drift; }
-  const Eigen::MatrixXd &get_M() const override { return M; }
-  const Eigen::VectorXd &get_h() const override { return h; }
-  const Eigen::VectorXd &get_friction() const override { return friction; }
-
-  Matrix6X J;
-  Vector6 drift;
-  Eigen::MatrixXd M;
-  Eigen::VectorXd h, friction;
-
-private:
-  unsigned int joints;
-};
 
 inline bool allFinite(const vpColVector &x)
 {

@@ -60,7 +60,7 @@ public:
     cJc.noalias() = T * model.get_cJc();
     drift.noalias() = T * model.get_c_a_drift();
   }
-  vpHomogeneousMatrix get_fMc() const override { return model.get_fMc(); }
+  const vpHomogeneousMatrix &get_fMc() const override { return model.get_fMc(); }
   const Matrix6X &get_cJc() const override { return cJc; }
   const Vector6 &get_c_a_drift() const override { return drift; }
   const Eigen::MatrixXd &get_M() const override { return model.get_M(); }

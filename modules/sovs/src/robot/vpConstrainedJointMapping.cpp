@@ -283,7 +283,7 @@ void vpConstrainedJointMapping::visibilityRows(const ConstVectorRef &dq, const C
                                                int slack_col)
 {
   const vpArmModel::Matrix6X &J = model.get_cJc();
-  const vpHomogeneousMatrix fMc = model.get_fMc();
+  const vpHomogeneousMatrix &fMc = model.get_fMc();
   Eigen::Matrix3d fRc;
   Eigen::Vector3d ftc;
   for (int i = 0; i < 3; ++i) {

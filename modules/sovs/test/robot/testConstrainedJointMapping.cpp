@@ -38,104 +38,27 @@ vpCameraParameters camera()
   return vpCameraParameters(600.0, 600.0, 320.0, 240.0);
 }
 
-// A redundant arm (7 joints) with a full-rank camera Jacobian, a full state-dependent inertia, bias forces and
-// friction; its camera pose is set by the test.
-class AffineArm : public vpArmModel
-{
-public:
-  static constexpr int n = 7;
-  AffineArm() : J(6, n), a_drift(), M(n, n), B(n, n), h(n), friction(n), fMc()
-  {
-    for (int i = 0; i < 6; ++i)
-      for (int j = 0; j < n; ++j)
-        J(i, j) = (i == j ? 1.0 : 0.0) + 0.1 * static_cast<double>((i + 2 * j) % 5) - 0.2;
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j)
-        B(i, j) = 0.1 * std::sin(1.0 + i + 2.0 * j);
-    a_drift.setZero();
-  }
-  unsigned int nq() const override { return n; }
-  void update(const ConstVectorRef &q, const ConstVectorRef &dq) override
-  {
-    M = B * B.transpose();
-    for (int i = 0; i < n; ++i) {
-      M(i, i) += 0.5 + 0.2 * i + 0.05 * q(i) * q(i);
-      h(i) = 4.0 * std::sin(q(i)) + 0.2 * dq(i) * dq(i);
-      friction(i) = 0.05 * dq(i);
-    }
-    a_drift = 0.1 * J * dq;
-    a_drift(0) += 0.05 * dq.squaredNorm();
-  }
-  vpHomogeneousMatrix get_fMc() const override { return fMc; }
-  const Matrix6X &get_cJc() const override { return J; }
-  const Vector6 &get_c_a_drift() const override { return a_drift; }
-  const Eigen::MatrixXd &get_M() const override { return M; }
-  const Eigen::VectorXd &get_h() const override { return h; }
-  const Eigen::VectorXd &get_friction() const override { return friction; }
-
-  Matrix6X J;
-  Vector6 a_drift;
-  Eigen::MatrixXd M, B;
-  Eigen::VectorXd h, friction;
-  vpHomogeneousMatrix fMc;
-};
+using sovs_test::AffineArm;
 
 // A camera flying freely, as an arm of six joints whose velocities are the camera twist: cJc = I, and the classical
-// acceleration a = v_dot - [v x w; 0], so a_drift = -[v x w; 0]. Unit inertia, no bias force; the pose is the
-// test's integrated one.
-class FreeCameraArm : public vpArmModel
+// acceleration a = v_dot - [v x w; 0], so drift = -[v x w; 0]. Unit inertia, no bias force; the pose is the test's
+// integrated one.
+class FreeCameraArm : public sovs_test::StoredArm
 {
 public:
-  FreeCameraArm() : J(Matrix6X::Identity(6, 6)), a_drift(), M(Eigen::MatrixXd::Identity(6, 6)), h(6), friction(6)
-  {
-    h.setZero();
-    friction.setZero();
-    a_drift.setZero();
-  }
-  unsigned int nq() const override { return 6; }
+  FreeCameraArm() : StoredArm(6) {}
   void update(const ConstVectorRef &, const ConstVectorRef &dq) override
   {
-    a_drift.setZero();
-    a_drift.head<3>() = -dq.head<3>().cross(dq.tail<3>());
+    drift.setZero();
+    drift.head<3>() = -dq.head<3>().cross(dq.tail<3>());
   }
-  vpHomogeneousMatrix get_fMc() const override { return fMc; }
-  const Matrix6X &get_cJc() const override { return J; }
-  const Vector6 &get_c_a_drift() const override { return a_drift; }
-  const Eigen::MatrixXd &get_M() const override { return M; }
-  const Eigen::VectorXd &get_h() const override { return h; }
-  const Eigen::VectorXd &get_friction() const override { return friction; }
-
-  Matrix6X J;
-  Vector6 a_drift;
-  Eigen::MatrixXd M;
-  Eigen::VectorXd h, friction;
-  vpHomogeneousMatrix fMc;
 };
 
-// One joint carrying the camera along its x axis.
-class SliderArm : public vpArmModel
+// One joint carrying the camera along its x axis, of inertia 2.
+class SliderArm : public sovs_test::StoredArm
 {
 public:
-  SliderArm()
-      : J(Matrix6X::Zero(6, 1)), a_drift(Vector6::Zero()), M(Eigen::MatrixXd::Constant(1, 1, 2.0)), h(1), friction(1)
-  {
-    J(0, 0) = 1.0;
-    h.setZero();
-    friction.setZero();
-  }
-  unsigned int nq() const override { return 1; }
-  void update(const ConstVectorRef &, const ConstVectorRef &) override {}
-  vpHomogeneousMatrix get_fMc() const override { return vpHomogeneousMatrix(); }
-  const Matrix6X &get_cJc() const override { return J; }
-  const Vector6 &get_c_a_drift() const override { return a_drift; }
-  const Eigen::MatrixXd &get_M() const override { return M; }
-  const Eigen::VectorXd &get_h() const override { return h; }
-  const Eigen::VectorXd &get_friction() const override { return friction; }
-
-  Matrix6X J;
-  Vector6 a_drift;
-  Eigen::MatrixXd M;
-  Eigen::VectorXd h, friction;
+  SliderArm() : StoredArm(1) { M(0, 0) = 2.0; }
 };
 
 // The corners of a square of side 2 * half (m) in the plane z = 0 of the object frame.
@@ -281,7 +204,7 @@ TEST(ConstrainedJointMapping, EveryRowHoldsOverRandomStatesAndCommands)
         EXPECT_LE(stop - (q_next - q_min(i)), 1e-9 * dt) << "step " << k << ", joint " << i;
     }
     if (st != vpConstrainedJointMapping::relaxed) {
-      const Vector6 v = arm.J * dq, a_real = arm.J * ddq + arm.a_drift;
+      const Vector6 v = arm.J * dq, a_real = arm.J * ddq + arm.drift;
       const std::vector<double> b = barriers(cMo, points, v, a_real, margin, k0, k1);
       bool active = false;
       for (size_t j = 0; j < b.size(); ++j) {
@@ -385,7 +308,7 @@ TEST(ConstrainedJointMapping, KeepsTheTargetInViewOfAFreeCamera)
       std::vector<double> h;
       barriers(cam.wMc.inverse() * wMo, points, cam.v, Vector6::Zero(), margin, k0, k1, &h);
       smallest_h = std::min(smallest_h, *std::min_element(h.begin(), h.end()));
-      const Vector6 a = ddq + arm.a_drift; // a = J ddq + a_drift, J = I
+      const Vector6 a = ddq + arm.drift; // a = J ddq + a_drift, J = I
       cam.step(a, dt);
     }
     if (constrained) {
@@ -432,7 +355,7 @@ TEST(ConstrainedJointMapping, BringsBackAPointThatStartsOutside)
     const Eigen::VectorXd dq = cam.v;
     ct.compute(q, dq, Vector6::Zero(), tau);
     map.compute(q, dq, ct.getJointAcceleration(), ddq, tau);
-    cam.step(ddq + arm.a_drift, dt);
+    cam.step(ddq + arm.drift, dt);
   }
   EXPECT_NEAR(map.getSmallestBorderDistance(), -81.0, 1e-6);
   EXPECT_GT(v_px, margin - 1.0);

@@ -120,7 +120,7 @@ public:
   void update(const vpColVector &q, const vpColVector &dq);
 
   //! Camera pose in the base frame at the last update().
-  vpHomogeneousMatrix get_fMc() const override { return fMc; }
+  const vpHomogeneousMatrix &get_fMc() const override { return fMc; }
   //! Camera Jacobian \f${^c}{\bf J}_c\f$ (6 x nq()) at the last update().
   const Matrix6X &get_cJc() const override { return cJc; }
   //! Drift \f${\bf a}(\ddot\theta = 0)\f$ at the last update() (see vpArmModel).

@@ -57,7 +57,7 @@ public:
   virtual void update(const ConstVectorRef &q, const ConstVectorRef &dq) = 0;
 
   //! Camera pose in the base frame at the last update().
-  virtual vpHomogeneousMatrix get_fMc() const = 0;
+  virtual const vpHomogeneousMatrix &get_fMc() const = 0;
   //! Camera Jacobian \f${^c}{\bf J}_c\f$ (6 x nq()) in the camera frame at the last update().
   virtual const Matrix6X &get_cJc() const = 0;
   //! Drift \f${\bf a}(\ddot\theta = 0)\f$: the classical camera acceleration (m/s², rad/s²) at zero joint acceleration,

@@ -95,8 +95,7 @@
 
   \b Checks. Setters check sizes (vpException::dimensionError) and values (vpException::badValue) and change
   nothing when they throw. compute() checks its inputs and the model's outputs (vpException::fatalError for a value
-  that is not finite) before it changes anything. It does not allocate once the problem's shape is set, but for the
-  camera pose of the visibility rows, which vpArmModel::get_fMc() returns by value.
+  that is not finite) before it changes anything. It does not allocate once the problem's shape is set.
 
   \code
   vpComputedTorque ct(model);

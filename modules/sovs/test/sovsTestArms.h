@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Arm models for the tests and benchmarks of the joint mapping: one that returns what its user stores, and a
+// redundant arm whose outputs depend on the state. Without GoogleTest, so that the benchmarks include it too.
+#ifndef sovsTestArms_h
+#define sovsTestArms_h
+
+#include <cmath>
+
+#include <Eigen/Core>
+
+#include <visp3/core/vpHomogeneousMatrix.h>
+#include <visp3/sovs/vpArmModel.h>
+
+namespace sovs_test
+{
+/*!
+  An arm model that returns what the test stores in its members: the camera pose, the camera Jacobian, the drift, the
+  inertia, the bias forces and the friction of nq joints, all zero but for the Jacobian and the inertia, both the
+  identity, and the pose, the identity too. update() changes nothing; a derived model overrides it to make the outputs
+  depend on the state.
+*/
+class StoredArm : public vpArmModel
+{
+public:
+  explicit StoredArm(unsigned int nq_)
+      : fMc(), J(Matrix6X::Identity(6, nq_)), drift(Vector6::Zero()), M(Eigen::MatrixXd::Identity(nq_, nq_)),
+        h(Eigen::VectorXd::Zero(nq_)), friction(Eigen::VectorXd::Zero(nq_)), joints(nq_)
+  {
+  }
+  unsigned int nq() const override { return joints; }
+  void update(const ConstVectorRef &, const ConstVectorRef &) override {}
+  const vpHomogeneousMatrix &get_fMc() const override { return fMc; }
+  const Matrix6X &get_cJc() const override { return J; }
+  const Vector6 &get_c_a_drift() const override { return drift; }
+  const Eigen::MatrixXd &get_M() const override { return M; }
+  const Eigen::VectorXd &get_h() const override { return h; }
+  const Eigen::VectorXd &get_friction() const override { return friction; }
+
+  vpHomogeneousMatrix fMc;
+  Matrix6X J;
+  Vector6 drift;
+  Eigen::MatrixXd M;
+  Eigen::VectorXd h, friction;
+
+private:
+  unsigned int joints;
+};
+
+/*!
+  A redundant arm (7 joints) with a constant camera Jacobian of rank 6 and a full state-dependent inertia
+  \f${\bf M} = {\bf B}{\bf B}^\top + \mathrm{diag}(0.5 + 0.2 i + 0.05 q_i^2)\f$, bias forces
+  \f$g \sin q_i + 0.2 \dot q_i^2\f$, friction \f$c \dot q_i\f$ and the drift
+  \f$0.1 {\bf J}\dot q + d \|\dot q\|^2 {\bf e}_1\f$, with the coefficients \e g, \e c and \e d of the constructor.
+  Its camera pose is the user's.
+*/
+class AffineArm : public StoredArm
+{
+public:
+  static constexpr int n = 7;
+  explicit AffineArm(double gravity_ = 4.0, double friction_coefficient_ = 0.05, double drift_coefficient_ = 0.05)
+      : StoredArm(n), B(n, n), gravity(gravity_), friction_coefficient(friction_coefficient_),
+        drift_coefficient(drift_coefficient_)
+  {
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < n; ++j)
+        J(i, j) = (i == j ? 1.0 : 0.0) + 0.1 * static_cast<double>((i + 2 * j) % 5) - 0.2;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        B(i, j) = 0.1 * std::sin(1.0 + i + 2.0 * j);
+  }
+  void update(const ConstVectorRef &q, const ConstVectorRef &dq) override
+  {
+    M = B * B.transpose();
+    for (int i = 0; i < n; ++i) {
+      M(i, i) += 0.5 + 0.2 * i + 0.05 * q(i) * q(i);
+      h(i) = gravity * std::sin(q(i)) + 0.2 * dq(i) * dq(i);
+      friction(i) = friction_coefficient * dq(i);
+    }
+    drift = 0.1 * J * dq;
+    drift(0) += drift_coefficient * dq.squaredNorm();
+  }
+
+  Eigen::MatrixXd B;
+
+private:
+  double gravity, friction_coefficient, drift_coefficient;
+};
+} // namespace sovs_test
+
+#endif
