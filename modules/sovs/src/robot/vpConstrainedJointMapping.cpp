@@ -79,12 +79,12 @@ double viableUpper(double q, double dq, double q_max, double D, double dt)
 
 vpConstrainedJointMapping::vpConstrainedJointMapping(vpArmModel &arm_model, double dt_)
     : model(arm_model), n(static_cast<int>(arm_model.nq())), dt(dt_), tau_max(), dtau_max(), q_min(), q_max(), dq_max(),
-      ddq_max(), tau_last(), has_tau_last(false), visibility(false), px(1.0), py(1.0), u0(0.0), v0(0.0), width(0.0),
-      height(0.0), margin(0.0), k0(100.0), k1(20.0), Z_min(0.0), oP(), fMo(), point(), epsilon(1e-3), w_vis(1e3),
-      w_hard(1e6), mu(slack_quadratic), n_vis_rows(0), n_rows_fallback(0), qp(), qp_fb(), H(), C(), C_fb(), G(), Gz(),
-      g(), d(), d_fb(), x(), box_lo(), box_hi(), tau_ref(), ddq_next(), tau_next(), fP(), ddq_out(), tau_out(),
-      box_lo_out(), box_hi_out(), last_status(unconstrained), last_sigma(0.0), last_border(inf), smallest_border(inf),
-      border_next(inf), last_active(0), constrained_steps(0), relaxed_steps(0), fallback_steps(0)
+      ddq_max(), tau_last(), has_tau_last(false), visibility(false), image{1.0, 1.0, 0.0, 0.0, 0, 0, 0.0, 100.0, 20.0},
+      Z_min(0.0), oP(), fMo(), point(), epsilon(1e-3), w_vis(1e3), w_hard(1e6), mu(slack_quadratic), n_vis_rows(0),
+      n_rows_fallback(0), qp(), qp_fb(), H(), C(), C_fb(), G(), Gz(), g(), d(), d_fb(), x(), box_lo(), box_hi(),
+      tau_ref(), ddq_next(), tau_next(), fP(), ddq_out(), tau_out(), box_lo_out(),
+      box_hi_out(), last{unconstrained, 0.0, inf, 0}, smallest_border(inf), border_next(inf), constrained_steps(0),
+      relaxed_steps(0), fallback_steps(0)
 {
   if (!(std::isfinite(dt) && dt > 0.0))
     throw vpException(
@@ -166,15 +166,7 @@ void vpConstrainedJointMapping::setVisibility(const vpCameraParameters &cam, uns
               margin_ >= 0.0 && 2.0 * margin_ < std::min(width_, height_) - 1.0);
   checkScalar("setVisibility", "k0 (1/s²)", k0_, std::isfinite(k0_) && k0_ > 0.0);
   checkScalar("setVisibility", "k1 (1/s)", k1_, std::isfinite(k1_) && k1_ > 0.0);
-  px = cam.get_px();
-  py = cam.get_py();
-  u0 = cam.get_u0();
-  v0 = cam.get_v0();
-  width = width_;
-  height = height_;
-  margin = margin_;
-  k0 = k0_;
-  k1 = k1_;
+  image = ImageBarrier{cam.get_px(), cam.get_py(), cam.get_u0(), cam.get_v0(), width_, height_, margin_, k0_, k1_};
   visibility = true;
   shapeProblem();
 }
@@ -313,21 +305,23 @@ void vpConstrainedJointMapping::visibilityRows(const ConstVectorRef &dq, const C
       const Eigen::Vector2d s_dot = L * v;
       const Eigen::Vector2d s_ddot = L * vdot + L_dot * v;
       G.noalias() = L * J;
-      const double u = u0 + px * xn, vv = v0 + py * yn;
-      const double h[4] = {u - margin, (width - 1.0 - margin) - u, vv - margin, (height - 1.0 - margin) - vv};
+      const double u = image.u0 + image.px * xn, vv = image.v0 + image.py * yn;
+      const double h[4] = {u - image.margin, (image.width - 1.0 - image.margin) - u, vv - image.margin,
+                           (image.height - 1.0 - image.margin) - vv};
       const double sign[4] = {1.0, -1.0, 1.0, -1.0};
       const int axis[4] = {0, 0, 1, 1};
-      const double f[2] = {px, py};
+      const double f[2] = {image.px, image.py};
       for (int k = 0; k < 4; ++k) {
         // h_dd + k1 h_d + k0 h + sigma >= 0, h_dd = sign f (G delta + s_ddot), h_d = sign f s_dot.
         const double scale = sign[k] * f[axis[k]];
         C.row(row).head(n) = scale * G.row(axis[k]);
         C.row(row).tail(cols - n).setZero();
         C(row, slack_col) = 1.0;
-        d(row) = -(scale * s_ddot(axis[k]) + k1 * scale * s_dot(axis[k]) + k0 * h[k]);
+        d(row) = -(scale * s_ddot(axis[k]) + image.k1 * scale * s_dot(axis[k]) + image.k0 * h[k]);
         ++row;
       }
-      border_next = std::min(border_next, std::min(std::min(u, width - 1.0 - u), std::min(vv, height - 1.0 - vv)));
+      border_next =
+          std::min(border_next, std::min(std::min(u, image.width - 1.0 - u), std::min(vv, image.height - 1.0 - vv)));
     } else {
       for (int k = 0; k < 4; ++k, ++row) {
         C.row(row).setZero();
@@ -342,10 +336,10 @@ void vpConstrainedJointMapping::visibilityRows(const ConstVectorRef &dq, const C
       const Eigen::Vector3d vdot_lin = vdot.head<3>(), wdot = vdot.tail<3>();
       const double Z_ddot = -vdot_lin(2) + P(0) * wdot(1) - P(1) * wdot(0) - w.cross(P_dot)(2);
       Gz = -J.row(2) - P(1) * J.row(3) + P(0) * J.row(4);
-      C.row(row).head(n) = px * Gz;
+      C.row(row).head(n) = image.px * Gz;
       C.row(row).tail(cols - n).setZero();
       C(row, slack_col) = 1.0;
-      d(row) = -px * (Z_ddot + k1 * Z_dot + k0 * (Z - Z_min));
+      d(row) = -image.px * (Z_ddot + image.k1 * Z_dot + image.k0 * (Z - Z_min));
       ++row;
     }
   }
@@ -493,10 +487,7 @@ vpConstrainedJointMapping::Status vpConstrainedJointMapping::compute(const Const
   box_hi_out = box_hi;
   tau_last = tau_out;
   has_tau_last = true;
-  last_status = st;
-  last_sigma = sigma;
-  last_active = active;
-  last_border = border_next;
+  last = {st, sigma, border_next, active};
   smallest_border = std::min(smallest_border, border_next);
   if (st != unconstrained)
     ++constrained_steps;

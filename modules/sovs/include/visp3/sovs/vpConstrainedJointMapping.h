@@ -188,16 +188,16 @@ public:
   //! Torque of the last compute() (N·m).
   const Eigen::VectorXd &getTorque() const { return tau_out; }
   //! Status of the last compute().
-  Status getStatus() const { return last_status; }
+  Status getStatus() const { return last.status; }
   //! Slack \f$\sigma\f$ of the visibility rows at the last compute() (px/s²).
-  double getVisibilitySlack() const { return last_sigma; }
+  double getVisibilitySlack() const { return last.sigma; }
   //! Number of rows active at the last compute() (the slacks' own bounds left out).
-  unsigned int getActiveRows() const { return last_active; }
+  unsigned int getActiveRows() const { return last.active; }
   /*!
     Smallest distance (px) of a point to the image border (not the margin) at the last compute(), negative outside
     the image; +inf without visibility rows.
   */
-  double getBorderDistance() const { return last_border; }
+  double getBorderDistance() const { return last.border; }
   //! Smallest getBorderDistance() since the last resetCounters() (px).
   double getSmallestBorderDistance() const { return smallest_border; }
   //! compute() calls with a row active (constrained, relaxed or fallback) since resetCounters().
@@ -225,9 +225,16 @@ private:
   double dt;
   Eigen::VectorXd tau_max, dtau_max, q_min, q_max, dq_max, ddq_max, tau_last;
   bool has_tau_last;
-  // Visibility.
+  // Visibility: the image and the barrier of its rows, set together by setVisibility().
+  struct ImageBarrier {
+    double px, py, u0, v0;      // intrinsics (px)
+    unsigned int width, height; // image size (px)
+    double margin;              // px
+    double k0, k1;              // barrier gains (1/s², 1/s)
+  };
   bool visibility;
-  double px, py, u0, v0, width, height, margin, k0, k1, Z_min;
+  ImageBarrier image;
+  double Z_min;
   std::vector<Eigen::Vector3d> oP;
   vpHomogeneousMatrix fMo;
   vpFeaturePointSecondOrder point;
@@ -241,9 +248,14 @@ private:
   std::vector<Eigen::Vector3d> fP; // the points in the base frame
   // Results committed at the end of compute().
   Eigen::VectorXd ddq_out, tau_out, box_lo_out, box_hi_out;
-  Status last_status;
-  double last_sigma, last_border, smallest_border, border_next;
-  unsigned int last_active;
+  // What the last compute() reports.
+  struct StepReport {
+    Status status;
+    double sigma, border;
+    unsigned int active;
+  };
+  StepReport last;
+  double smallest_border, border_next;
   unsigned long constrained_steps, relaxed_steps, fallback_steps;
 };
 
