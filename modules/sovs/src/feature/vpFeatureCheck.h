@@ -77,6 +77,24 @@ inline void checkRepresentationType(int type, int count, const char *what, const
     throw vpException(vpException::badValue, "%s: unknown %s type %d (expected %s)", where, what, type, expected);
 }
 
+// The enumeration of a feature's representation types, as checkRepresentationType() names it.
+struct RepresentationTypes {
+  int count;
+  const char *what, *expected;
+};
+// The rotation features' cdRc and cRcd.
+const RepresentationTypes rotationTypes = {2, "rotation", "cdRc or cRcd"};
+// The translation feature's cdMc, cMcd and cMo.
+const RepresentationTypes translationTypes = {3, "translation", "cdMc, cMcd or cMo"};
+
+// \e type, once checkRepresentationType() has accepted it as one of \e types: for a constructor's initialiser list
+// and a setter.
+template <typename Enum> Enum checkedRepresentationType(Enum type, const RepresentationTypes &types, const char *where)
+{
+  checkRepresentationType(static_cast<int>(type), types.count, types.what, types.expected, where);
+  return type;
+}
+
 // The 6 values of a twist or an acceleration (linear, angular); dimensionError for another size, badValue for a value
 // that is not finite.
 inline Eigen::Matrix<double, 6, 1> toVector6(const vpColVector &x, const char *where, const char *name)

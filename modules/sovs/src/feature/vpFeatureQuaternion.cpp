@@ -10,17 +10,14 @@
 
 using sovs_detail::skew;
 
-vpFeatureQuaternion::vpFeatureQuaternion() : vpFeatureRotationSecondOrder(), rotation(cdRc), q0(1.)
-{
-  init();
-}
+vpFeatureQuaternion::vpFeatureQuaternion() : vpFeatureQuaternion(cdRc) {}
 
 vpFeatureQuaternion::vpFeatureQuaternion(vpFeatureQuaternionRotationRepresentationType r)
-    : vpFeatureRotationSecondOrder(), rotation(cdRc), q0(1.)
+    : vpFeatureRotationBuilder<vpFeatureQuaternion>("vpFeatureQuaternion::buildFrom"),
+      rotation(sovs_detail::checkedRepresentationType(r, sovs_detail::rotationTypes,
+                                                      "vpFeatureQuaternion::vpFeatureQuaternion")),
+      q0(1.)
 {
-  sovs_detail::checkRepresentationType(static_cast<int>(r), 2, "rotation", "cdRc or cRcd",
-                                       "vpFeatureQuaternion::vpFeatureQuaternion");
-  rotation = r;
   init();
 }
 
@@ -32,9 +29,8 @@ void vpFeatureQuaternion::init()
 
 void vpFeatureQuaternion::setFeatureQuaternionType(vpFeatureQuaternionRotationRepresentationType r)
 {
-  sovs_detail::checkRepresentationType(static_cast<int>(r), 2, "rotation", "cdRc or cRcd",
-                                       "vpFeatureQuaternion::setFeatureQuaternionType");
-  rotation = r;
+  rotation = sovs_detail::checkedRepresentationType(r, sovs_detail::rotationTypes,
+                                                    "vpFeatureQuaternion::setFeatureQuaternionType");
 }
 
 void vpFeatureQuaternion::setFromQuaternion(double w, double x, double y, double z)
@@ -48,24 +44,6 @@ void vpFeatureQuaternion::setFromQuaternion(double w, double x, double y, double
   s[1] = sign * y / n;
   s[2] = sign * z / n;
   setFlags();
-}
-
-vpFeatureQuaternion &vpFeatureQuaternion::buildFrom(const vpRotationMatrix &R)
-{
-  setFromRotation(R, "vpFeatureQuaternion::buildFrom");
-  return *this;
-}
-
-vpFeatureQuaternion &vpFeatureQuaternion::buildFrom(const vpHomogeneousMatrix &M)
-{
-  setFromRotation(M, "vpFeatureQuaternion::buildFrom");
-  return *this;
-}
-
-vpFeatureQuaternion &vpFeatureQuaternion::buildFrom(const vpQuaternionVector &q)
-{
-  setFromQuaternion(q.w(), q.x(), q.y(), q.z());
-  return *this;
 }
 
 vpFeatureQuaternion &vpFeatureQuaternion::buildFrom(double w, double x, double y, double z)

@@ -48,16 +48,16 @@ void vpFeatureRotationSecondOrder::computeInteractionWithDesiredMotion(const Twi
   selectRows(withZeroLinear(Lw_cd_dot), select, L_cd_dot);
 }
 
-void vpFeatureRotationSecondOrder::setFromRotation(const vpRotationMatrix &R, const char *where)
+void vpFeatureRotationSecondOrder::setFromRotation(const vpRotationMatrix &R)
 {
   double w, x, y, z;
-  unitQuaternionOf(R, where, w, x, y, z);
+  unitQuaternionOf(R, build_name, w, x, y, z);
   setFromQuaternion(w, x, y, z);
 }
 
-void vpFeatureRotationSecondOrder::setFromRotation(const vpHomogeneousMatrix &M, const char *where)
+void vpFeatureRotationSecondOrder::setFromRotation(const vpHomogeneousMatrix &M)
 {
   double w, x, y, z;
-  unitQuaternionOf(M, where, w, x, y, z);
+  unitQuaternionOf(M, build_name, w, x, y, z);
   setFromQuaternion(w, x, y, z);
 }

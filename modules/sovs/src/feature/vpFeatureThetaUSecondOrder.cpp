@@ -30,25 +30,17 @@ const char *typeName(vpFeatureThetaUSecondOrder::vpFeatureThetaUSecondOrderRotat
 {
   return r == vpFeatureThetaUSecondOrder::cdRc ? "cdRc" : "cRcd";
 }
-
-void checkType(vpFeatureThetaUSecondOrder::vpFeatureThetaUSecondOrderRotationRepresentationType r, const char *where)
-{
-  sovs_detail::checkRepresentationType(static_cast<int>(r), 2, "rotation", "cdRc or cRcd", where);
-}
 } // namespace
 
 using sovs_detail::skew;
 
-vpFeatureThetaUSecondOrder::vpFeatureThetaUSecondOrder() : vpFeatureRotationSecondOrder(), rotation(cdRc)
-{
-  init();
-}
+vpFeatureThetaUSecondOrder::vpFeatureThetaUSecondOrder() : vpFeatureThetaUSecondOrder(cdRc) {}
 
 vpFeatureThetaUSecondOrder::vpFeatureThetaUSecondOrder(vpFeatureThetaUSecondOrderRotationRepresentationType r)
-    : vpFeatureRotationSecondOrder(), rotation(cdRc)
+    : vpFeatureRotationBuilder<vpFeatureThetaUSecondOrder>("vpFeatureThetaUSecondOrder::buildFrom"),
+      rotation(sovs_detail::checkedRepresentationType(r, sovs_detail::rotationTypes,
+                                                      "vpFeatureThetaUSecondOrder::vpFeatureThetaUSecondOrder"))
 {
-  checkType(r, "vpFeatureThetaUSecondOrder::vpFeatureThetaUSecondOrder");
-  rotation = r;
   init();
 }
 
@@ -59,8 +51,8 @@ void vpFeatureThetaUSecondOrder::init()
 
 void vpFeatureThetaUSecondOrder::setFeatureThetaUType(vpFeatureThetaUSecondOrderRotationRepresentationType r)
 {
-  checkType(r, "vpFeatureThetaUSecondOrder::setFeatureThetaUType");
-  rotation = r;
+  rotation = sovs_detail::checkedRepresentationType(r, sovs_detail::rotationTypes,
+                                                    "vpFeatureThetaUSecondOrder::setFeatureThetaUType");
 }
 
 double vpFeatureThetaUSecondOrder::getTheta() const
@@ -83,18 +75,6 @@ void vpFeatureThetaUSecondOrder::setFromQuaternion(double w, double x, double y,
   setFlags();
 }
 
-vpFeatureThetaUSecondOrder &vpFeatureThetaUSecondOrder::buildFrom(const vpRotationMatrix &R)
-{
-  setFromRotation(R, "vpFeatureThetaUSecondOrder::buildFrom");
-  return *this;
-}
-
-vpFeatureThetaUSecondOrder &vpFeatureThetaUSecondOrder::buildFrom(const vpHomogeneousMatrix &M)
-{
-  setFromRotation(M, "vpFeatureThetaUSecondOrder::buildFrom");
-  return *this;
-}
-
 vpFeatureThetaUSecondOrder &vpFeatureThetaUSecondOrder::buildFrom(const vpThetaUVector &tu)
 {
   sovs_detail::checkFinite(Eigen::Vector3d(tu[0], tu[1], tu[2]), "vpFeatureThetaUSecondOrder::buildFrom",
@@ -109,12 +89,6 @@ vpFeatureThetaUSecondOrder &vpFeatureThetaUSecondOrder::buildFrom(const vpThetaU
   // The same rotation by an angle of at most pi: the quaternion (cos(theta/2), sin(theta/2) u), made w >= 0.
   const double c = std::cos(0.5 * theta), k = std::sin(0.5 * theta) / theta;
   setFromQuaternion(c, k * tu[0], k * tu[1], k * tu[2]);
-  return *this;
-}
-
-vpFeatureThetaUSecondOrder &vpFeatureThetaUSecondOrder::buildFrom(const vpQuaternionVector &q)
-{
-  setFromQuaternion(q.w(), q.x(), q.y(), q.z());
   return *this;
 }
 

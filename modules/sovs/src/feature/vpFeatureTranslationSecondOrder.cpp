@@ -10,18 +10,14 @@
 
 using sovs_detail::skew;
 
-vpFeatureTranslationSecondOrder::vpFeatureTranslationSecondOrder()
-    : vpBasicFeatureSecondOrder(), translation(cdMc), R{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}
-{
-  init();
-}
+vpFeatureTranslationSecondOrder::vpFeatureTranslationSecondOrder() : vpFeatureTranslationSecondOrder(cdMc) {}
 
 vpFeatureTranslationSecondOrder::vpFeatureTranslationSecondOrder(vpFeatureTranslationRepresentationType r)
-    : vpBasicFeatureSecondOrder(), translation(cdMc), R{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}
+    : vpBasicFeatureSecondOrder(),
+      translation(sovs_detail::checkedRepresentationType(
+          r, sovs_detail::translationTypes, "vpFeatureTranslationSecondOrder::vpFeatureTranslationSecondOrder")),
+      R{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}
 {
-  sovs_detail::checkRepresentationType(static_cast<int>(r), 3, "translation", "cdMc, cMcd or cMo",
-                                       "vpFeatureTranslationSecondOrder::vpFeatureTranslationSecondOrder");
-  translation = r;
   init();
 }
 
@@ -32,9 +28,8 @@ void vpFeatureTranslationSecondOrder::init()
 
 void vpFeatureTranslationSecondOrder::setFeatureTranslationType(vpFeatureTranslationRepresentationType r)
 {
-  sovs_detail::checkRepresentationType(static_cast<int>(r), 3, "translation", "cdMc, cMcd or cMo",
-                                       "vpFeatureTranslationSecondOrder::setFeatureTranslationType");
-  translation = r;
+  translation = sovs_detail::checkedRepresentationType(r, sovs_detail::translationTypes,
+                                                       "vpFeatureTranslationSecondOrder::setFeatureTranslationType");
 }
 
 vpFeatureTranslationSecondOrder &vpFeatureTranslationSecondOrder::buildFrom(double tx, double ty, double tz,

@@ -72,7 +72,7 @@ int main()
 }
   \endcode
 */
-class VISP_EXPORT vpFeatureQuaternion : public vpFeatureRotationSecondOrder
+class VISP_EXPORT vpFeatureQuaternion : public vpFeatureRotationBuilder<vpFeatureQuaternion>
 {
 public:
   //! Which rotation the quaternion represents.
@@ -87,12 +87,8 @@ public:
   //! cdRc nor cRcd).
   explicit vpFeatureQuaternion(vpFeatureQuaternionRotationRepresentationType r);
 
-  //! From the rotation matrix of the feature's type (\f${^{c^*}}{\bf R}_c\f$ or \f${^{c}}{\bf R}_{c^*}\f$).
-  vpFeatureQuaternion &buildFrom(const vpRotationMatrix &R);
-  //! From the rotation part of \e M (\f${^{c^*}}{\bf M}_c\f$ or \f${^{c}}{\bf M}_{c^*}\f$).
-  vpFeatureQuaternion &buildFrom(const vpHomogeneousMatrix &M);
-  //! From a unit quaternion (badValue otherwise), turned to \f$q_0 \geq 0\f$.
-  vpFeatureQuaternion &buildFrom(const vpQuaternionVector &q);
+  // From a rotation matrix, a pose or a vpQuaternionVector, turned to q0 >= 0.
+  using vpFeatureRotationBuilder<vpFeatureQuaternion>::buildFrom;
   //! From a unit quaternion \f$(q_0, q_1, q_2, q_3)\f$ (badValue otherwise), turned to \f$q_0 \geq 0\f$.
   vpFeatureQuaternion &buildFrom(double q0, double q1, double q2, double q3);
 

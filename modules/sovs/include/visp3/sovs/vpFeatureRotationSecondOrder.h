@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include <visp3/core/vpHomogeneousMatrix.h>
+#include <visp3/core/vpQuaternionVector.h>
 #include <visp3/core/vpRotationMatrix.h>
 #include <visp3/sovs/vpBasicFeatureSecondOrder.h>
 
@@ -31,7 +32,8 @@
 
   A derived class is also built from a rotation matrix through its unit quaternion, computed by Shepperd's method
   (division by the largest of the four candidates, accurate at any angle, the half turn included): setFromRotation()
-  validates the matrix, then hands the quaternion to the derived class's setFromQuaternion().
+  validates the matrix, then hands the quaternion to the derived class's setFromQuaternion(). The derived classes
+  take their buildFrom() from a rotation matrix, a pose and a unit quaternion from vpFeatureRotationBuilder.
 */
 class VISP_EXPORT vpFeatureRotationSecondOrder : public vpBasicFeatureSecondOrder
 {
@@ -45,6 +47,9 @@ public:
   bool dependsOnDesiredFrame() const override { return true; }
 
 protected:
+  //! \param build_name_ [in] : "Class::buildFrom" of the derived class, which the messages of setFromRotation() name.
+  explicit vpFeatureRotationSecondOrder(const char *build_name_) : build_name(build_name_) {}
+
   /*!
     The angular blocks of \f${\bf L}_s\f$, \f$\dot{\bf L}_s\f$, \f${\bf L}_{s,c^*}\f$ and \f$\dot{\bf L}_{s,c^*}\f$
     for all three components.
@@ -59,11 +64,57 @@ protected:
     naming the class's buildFrom() unless it is a finite unit quaternion.
   */
   virtual void setFromQuaternion(double w, double x, double y, double z) = 0;
-  //! setFromQuaternion() with the unit quaternion of \e R; vpException::badValue naming \e where unless \e R is a
-  //! finite rotation.
-  void setFromRotation(const vpRotationMatrix &R, const char *where);
+  //! setFromQuaternion() with the unit quaternion of \e R; vpException::badValue naming the derived class's
+  //! buildFrom() unless \e R is a finite rotation.
+  void setFromRotation(const vpRotationMatrix &R);
   //! setFromRotation() with the rotation part of \e M.
-  void setFromRotation(const vpHomogeneousMatrix &M, const char *where);
+  void setFromRotation(const vpHomogeneousMatrix &M);
+
+private:
+  const char *build_name;
+};
+
+/*!
+  \class vpFeatureRotationBuilder
+  \ingroup group_sovs_features
+
+  \brief The buildFrom() of the orientation features from a rotation matrix, a pose and a unit quaternion, declared
+  once for vpFeatureQuaternion and vpFeatureThetaUSecondOrder.
+
+  Each goes through vpFeatureRotationSecondOrder::setFromRotation() or straight to the derived class's
+  setFromQuaternion(), which validates the quaternion and keeps its own representative of the rotation (\f$q_0 \geq
+  0\f$, \f$\theta \leq \pi\f$), and returns the feature as its own class, so that calls chain as on ViSP's features.
+  A derived class that adds buildFrom() overloads brings these back into scope with a using-declaration.
+
+  \tparam Derived The feature class that derives from this one.
+*/
+template <typename Derived> class vpFeatureRotationBuilder : public vpFeatureRotationSecondOrder
+{
+public:
+  //! From the rotation matrix of the feature's type (\f${^{c^*}}{\bf R}_c\f$ or \f${^{c}}{\bf R}_{c^*}\f$);
+  //! vpException::badValue, the feature unchanged, unless it is a finite rotation.
+  Derived &buildFrom(const vpRotationMatrix &R)
+  {
+    setFromRotation(R);
+    return static_cast<Derived &>(*this);
+  }
+  //! From the rotation part of \e M (\f${^{c^*}}{\bf M}_c\f$ or \f${^{c}}{\bf M}_{c^*}\f$), as buildFrom(const
+  //! vpRotationMatrix &).
+  Derived &buildFrom(const vpHomogeneousMatrix &M)
+  {
+    setFromRotation(M);
+    return static_cast<Derived &>(*this);
+  }
+  //! From a unit quaternion (vpException::badValue, the feature unchanged, otherwise).
+  Derived &buildFrom(const vpQuaternionVector &q)
+  {
+    setFromQuaternion(q.w(), q.x(), q.y(), q.z());
+    return static_cast<Derived &>(*this);
+  }
+
+protected:
+  //! \param build_name_ [in] : "Class::buildFrom" of \e Derived.
+  explicit vpFeatureRotationBuilder(const char *build_name_) : vpFeatureRotationSecondOrder(build_name_) {}
 };
 
 #endif

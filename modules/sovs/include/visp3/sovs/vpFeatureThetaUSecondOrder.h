@@ -96,7 +96,7 @@ int main()
 }
   \endcode
 */
-class VISP_EXPORT vpFeatureThetaUSecondOrder : public vpFeatureRotationSecondOrder
+class VISP_EXPORT vpFeatureThetaUSecondOrder : public vpFeatureRotationBuilder<vpFeatureThetaUSecondOrder>
 {
 public:
   //! Which rotation the rotation vector represents.
@@ -111,15 +111,10 @@ public:
   //! until buildFrom().
   explicit vpFeatureThetaUSecondOrder(vpFeatureThetaUSecondOrderRotationRepresentationType r);
 
-  //! From the rotation matrix of the feature's type (\f${^{c^*}}{\bf R}_c\f$ or \f${^{c}}{\bf R}_{c^*}\f$);
-  //! badValue unless it is a finite rotation.
-  vpFeatureThetaUSecondOrder &buildFrom(const vpRotationMatrix &R);
-  //! From the rotation part of \e M (\f${^{c^*}}{\bf M}_c\f$ or \f${^{c}}{\bf M}_{c^*}\f$).
-  vpFeatureThetaUSecondOrder &buildFrom(const vpHomogeneousMatrix &M);
+  // From a rotation matrix, a pose or a unit quaternion, the rotation vector with theta <= pi.
+  using vpFeatureRotationBuilder<vpFeatureThetaUSecondOrder>::buildFrom;
   //! From a rotation vector (badValue if not finite), turned to the equivalent one with \f$\theta \leq \pi\f$.
   vpFeatureThetaUSecondOrder &buildFrom(const vpThetaUVector &tu);
-  //! From a unit quaternion (badValue otherwise).
-  vpFeatureThetaUSecondOrder &buildFrom(const vpQuaternionVector &q);
 
   //! True if \e other is a vpFeatureThetaUSecondOrder (or derived) of the same rotation type.
   bool hasSameTypeAs(const vpBasicFeatureSecondOrder &other) const override;
