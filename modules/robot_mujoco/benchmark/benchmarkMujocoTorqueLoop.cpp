@@ -200,13 +200,10 @@ void BM_ComputedTorque(benchmark::State &state)
 }
 BENCHMARK(BM_ComputedTorque);
 
-// One 1 kHz torque-loop step: model update, (23) and (24), and the SO-PBVS law (20) every range(0) steps, its
-// acceleration held in between (50: sovs-experiments' 20 Hz servo rate; 1: the law at every step). The mean is over
-// the steps; the 99.9th percentile and the worst case are the steps that evaluate the law.
-void BM_TorqueLoopStep(benchmark::State &state)
+// Times the steps of \e loop, the law every range(0) steps, its acceleration held in between.
+void timeTorqueLoopSteps(benchmark::State &state, MovingLoop &loop)
 {
   const long torque_per_servo = state.range(0);
-  MovingLoop loop;
   StepTimer timer;
   long k = 0;
   for (auto _ : state) {
@@ -216,6 +213,15 @@ void BM_TorqueLoopStep(benchmark::State &state)
     benchmark::DoNotOptimize(loop.tau.data());
   }
   timer.report(state);
+}
+
+// One 1 kHz torque-loop step: model update, (23) and (24), and the SO-PBVS law (20) every range(0) steps, its
+// acceleration held in between (50: sovs-experiments' 20 Hz servo rate; 1: the law at every step). The mean is over
+// the steps; the 99.9th percentile and the worst case are the steps that evaluate the law.
+void BM_TorqueLoopStep(benchmark::State &state)
+{
+  MovingLoop loop;
+  timeTorqueLoopSteps(state, loop);
 }
 BENCHMARK(BM_TorqueLoopStep)->ArgName("torque_per_servo")->Arg(50)->Arg(1);
 
@@ -246,17 +252,8 @@ public:
 
 void BM_TorqueLoopStepQP(benchmark::State &state)
 {
-  const long torque_per_servo = state.range(0);
   QPLoop loop;
-  StepTimer timer;
-  long k = 0;
-  for (auto _ : state) {
-    timer.start();
-    loop.step(k++ % torque_per_servo == 0);
-    timer.stop();
-    benchmark::DoNotOptimize(loop.tau.data());
-  }
-  timer.report(state);
+  timeTorqueLoopSteps(state, loop);
   state.counters["qp_active_fraction"] =
       static_cast<double>(loop.qp.getConstrainedSteps()) / static_cast<double>(state.iterations());
 }

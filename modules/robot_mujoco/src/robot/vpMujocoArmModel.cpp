@@ -81,6 +81,18 @@ void velocityProductAccelerations(const mjModel *m, mjData *d)
 }
 
 // Smallest singular value of a 6 x n Jacobian, from the eigenvalues of J J^T (fixed size).
+// The id of the element \e name of the type \e type in the model of \e file; vpException::badValue naming \e where,
+// the element (\e what) and the XML that would add it (\e open, the name, \e close) if there is none.
+int elementId(const mjModel *m, mjtObj type, const std::string &name, const std::string &file, const char *where,
+              const char *what, const char *open, const char *close)
+{
+  const int id = mj_name2id(m, type, name.c_str());
+  if (id < 0)
+    throw vpException(vpException::badValue, "%s: no %s \"%s\" in \"%s\": add %s%s%s to the file", where, what,
+                      name.c_str(), file.c_str(), open, name.c_str(), close);
+  return id;
+}
+
 double smallestSingularValue(const vpArmModel::Matrix6X &J)
 {
   const Eigen::Matrix<double, 6, 6> A = J * J.transpose();
@@ -158,13 +170,8 @@ vpMujocoArmModel::vpMujocoArmModel(const std::string &mjcf_file, const std::stri
 
 vpColVector vpMujocoArmModel::getKeyframe(const std::string &name) const
 {
-  const int k = mj_name2id(m.get(), mjOBJ_KEY, name.c_str());
-  if (k < 0) {
-    throw vpException(vpException::badValue,
-                      "vpMujocoArmModel::getKeyframe: no keyframe \"%s\" in \"%s\": add <keyframe><key name=\"%s\" "
-                      "qpos=\"...\"/></keyframe> to the file",
-                      name.c_str(), file.c_str(), name.c_str());
-  }
+  const int k = elementId(m.get(), mjOBJ_KEY, name, file, "vpMujocoArmModel::getKeyframe", "keyframe",
+                          "<keyframe><key name=\"", "\" qpos=\"...\"/></keyframe>");
   vpColVector q(n);
   for (unsigned int i = 0; i < n; ++i) {
     q[i] = m->key_qpos[k * m->nq + qpos_adr[i]];
@@ -174,13 +181,8 @@ vpColVector vpMujocoArmModel::getKeyframe(const std::string &name) const
 
 vpColVector vpMujocoArmModel::getNumeric(const std::string &name) const
 {
-  const int id = mj_name2id(m.get(), mjOBJ_NUMERIC, name.c_str());
-  if (id < 0) {
-    throw vpException(vpException::badValue,
-                      "vpMujocoArmModel::getNumeric: no custom numeric \"%s\" in \"%s\": add <custom><numeric "
-                      "name=\"%s\" data=\"...\"/></custom> to the file",
-                      name.c_str(), file.c_str(), name.c_str());
-  }
+  const int id = elementId(m.get(), mjOBJ_NUMERIC, name, file, "vpMujocoArmModel::getNumeric", "custom numeric",
+                           "<custom><numeric name=\"", "\" data=\"...\"/></custom>");
   vpColVector x(static_cast<unsigned int>(m->numeric_size[id]));
   for (unsigned int i = 0; i < x.size(); ++i) {
     x[i] = m->numeric_data[m->numeric_adr[id] + static_cast<int>(i)];

@@ -51,6 +51,35 @@ void rotateColumns(Eigen::MatrixXd &J, int n, int j, double c, double s)
     J(k, j + 1) = -s * a + c * b;
   }
 }
+
+// out = J^T v over the first n rows and columns of J.
+template <typename Vector>
+void transposedProduct(const Eigen::MatrixXd &J, const Vector &v, int n, Eigen::VectorXd &out)
+{
+  for (int j = 0; j < n; ++j) {
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i)
+      sum += J(i, j) * v(i);
+    out(j) = sum;
+  }
+}
+
+// out = J_2 v_2 (Negate: -J_2 v_2, each term subtracted in turn), with J_2 the columns first..n-1 of J and v_2 the
+// same entries of v.
+template <bool Negate>
+void trailingColumnsProduct(const Eigen::MatrixXd &J, const Eigen::VectorXd &v, int first, int n, Eigen::VectorXd &out)
+{
+  for (int i = 0; i < n; ++i) {
+    double sum = 0.0;
+    for (int j = first; j < n; ++j) {
+      if (Negate)
+        sum -= J(i, j) * v(j);
+      else
+        sum += J(i, j) * v(j);
+    }
+    out(i) = sum;
+  }
+}
 } // namespace
 
 vpDualActiveSetQP::vpDualActiveSetQP(unsigned int n, unsigned int m_eq, unsigned int m_in)
@@ -194,18 +223,8 @@ bool vpDualActiveSetQP::factorise(const Eigen::Ref<const Eigen::MatrixXd> &H, in
 template <typename Row> void vpDualActiveSetQP::stepDirections(const Row &np, int n)
 {
   // d = J^T n_p; z = J_2 d_2; r = R^{-1} d_1.
-  for (int j = 0; j < n; ++j) {
-    double v = 0.0;
-    for (int i = 0; i < n; ++i)
-      v += J(i, j) * np(i);
-    d(j) = v;
-  }
-  for (int i = 0; i < n; ++i) {
-    double v = 0.0;
-    for (int j = q; j < n; ++j)
-      v += J(i, j) * d(j);
-    z(i) = v;
-  }
+  transposedProduct(J, np, n, d);
+  trailingColumnsProduct<false>(J, d, q, n, z);
   for (int i = q - 1; i >= 0; --i) {
     double v = d(i);
     for (int k = i + 1; k < q; ++k)
@@ -279,18 +298,8 @@ vpDualActiveSetQP::solve(const Eigen::Ref<const Eigen::MatrixXd> &H, const Eigen
   const bool warm = warm_n == n && warm_eq == me && warm_in == mi;
 
   // Unconstrained minimum x = -H^{-1} g = -J J^T g.
-  for (int j = 0; j < n; ++j) {
-    double v = 0.0;
-    for (int i = 0; i < n; ++i)
-      v += J(i, j) * g(i);
-    d(j) = v;
-  }
-  for (int i = 0; i < n; ++i) {
-    double v = 0.0;
-    for (int j = 0; j < n; ++j)
-      v -= J(i, j) * d(j);
-    xw(i) = v;
-  }
+  transposedProduct(J, g, n, d);
+  trailingColumnsProduct<true>(J, d, 0, n, xw);
   q = 0;
   unsigned int iter = 0;
   auto finish = [&](Status st) {
