@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Helpers shared by the sovs tests: seeded random poses and twists, the Table I scene, exact rigid motions,
-// a free-flying camera that realises a commanded classical acceleration and the arm models of sovsTestArms.h.
+// a free-flying camera that realises a commanded classical acceleration, the arm models of sovsTestArms.h, and the
+// paper's SO-PBVS task.
 #ifndef sovsTestSupport_h
 #define sovsTestSupport_h
 
@@ -9,6 +10,8 @@
 #include <random>
 #include <string>
 #include <typeinfo>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -24,7 +27,10 @@
 #include <visp3/core/vpTranslationVector.h>
 #include <visp3/sovs/vpArmModel.h>
 #include <visp3/sovs/vpEigenViSP.h>
+#include <visp3/sovs/vpFeatureQuaternion.h>
+#include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
 #include <visp3/sovs/vpPaperScene.h>
+#include <visp3/sovs/vpServoSecondOrder.h>
 
 #include "sovsTestArms.h"
 
@@ -257,6 +263,30 @@ struct TableIScene {
 const double paperKp = 11.56;
 const double paperKd = 6.8;
 
+//! The paper's SO-PBVS task on \f${\bf L}_s^1\f$: translation cdMc and quaternion cdRc, \f${\bf s}^* = 0\f$, with the
+//! gains \e kp and \e kd.
+struct PaperPbvsTask {
+  explicit PaperPbvsTask(double kp = paperKp, double kd = paperKd)
+      : t(vpFeatureTranslationSecondOrder::cdMc), q(vpFeatureQuaternion::cdRc)
+  {
+    task.addFeature(t);
+    task.addFeature(q);
+    task.setGains(kp, kd);
+  }
+  PaperPbvsTask(const PaperPbvsTask &) = delete;
+  PaperPbvsTask &operator=(const PaperPbvsTask &) = delete;
+  //! Builds both features from the pose \f${^{c^*}}{\bf M}_c\f$.
+  void buildFrom(const vpHomogeneousMatrix &cdMc)
+  {
+    t.buildFrom(cdMc);
+    q.buildFrom(cdMc);
+  }
+
+  vpFeatureTranslationSecondOrder t;
+  vpFeatureQuaternion q;
+  vpServoSecondOrder task; // holds t and q
+};
+
 inline bool allFinite(const vpColVector &x)
 {
   for (unsigned int i = 0; i < x.size(); ++i)
@@ -274,7 +304,7 @@ inline bool contains(const std::string &haystack, const std::string &needle)
   parts (the offending value, the size, the name of the parameter).
 */
 template <typename Exception, typename F>
-::testing::AssertionResult throwsWith(F &&f, int code, std::initializer_list<std::string> parts)
+::testing::AssertionResult throwsWith(F &&f, int code, const std::vector<std::string> &parts)
 {
   try {
     f();
@@ -291,6 +321,13 @@ template <typename Exception, typename F>
     return ::testing::AssertionFailure() << "threw another type: " << e.what();
   }
   return ::testing::AssertionFailure() << "did not throw";
+}
+
+//! throwsWith() with the parts listed in braces.
+template <typename Exception, typename F>
+::testing::AssertionResult throwsWith(F &&f, int code, std::initializer_list<std::string> parts)
+{
+  return throwsWith<Exception>(std::forward<F>(f), code, std::vector<std::string>(parts));
 }
 } // namespace sovs_test
 

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -80,6 +81,15 @@ struct SmallArm {
     const std::string path = testing::TempDir() + "sovs-arm-" + name + ".xml";
     std::ofstream(path) << xml();
     return path;
+  }
+  // Success if vpArmDescription::fromFile() (with \e camera_site unless empty) refuses the file written as \e name
+  // with \e code, its message naming the function, the file and each of \e parts.
+  ::testing::AssertionResult refused(const std::string &name, int code, std::vector<std::string> parts,
+                                     const std::string &camera_site = "") const
+  {
+    const std::string path = write(name);
+    parts.insert(parts.begin(), {"vpArmDescription::fromFile", path});
+    return sovs_test::throwsWith<vpException>([&] { vpArmDescription::fromFile(path, camera_site); }, code, parts);
   }
 };
 
@@ -276,33 +286,39 @@ TEST(ArmDescription, ScenePlacementIsReadAndChecked)
   EXPECT_FALSE(hasDefault(arm, "scene placement"));
   SmallArm two;
   two.custom = "<numeric name=\"sovs_scene_placement\" data=\"0.25 -0.5\"/>";
-  const std::string file = two.write("placement-two");
-  EXPECT_TRUE(sovs_test::throwsWith<vpException>(
-      [&] { vpArmDescription::fromFile(file); }, vpException::dimensionError,
-      {"vpArmDescription::fromFile", file, "sovs_scene_placement", "2 values", "x y z (m)"}));
+  EXPECT_TRUE(
+      two.refused("placement-two", vpException::dimensionError, {"sovs_scene_placement", "2 values", "x y z (m)"}));
 }
 
 TEST(ArmDescription, AMissingCameraSiteSaysHowToName)
 {
-  SmallArm none;
-  none.sites = "<site name=\"tcp\" pos=\"0 0 0.35\"/>";
-  const std::string file = none.write("no-camera");
-  EXPECT_TRUE(sovs_test::throwsWith<vpException>(
-      [&] { vpArmDescription::fromFile(file); }, vpException::badValue,
-      {"vpArmDescription::fromFile", file, "0 sites", "--camera-site NAME", "<text name=\"sovs_camera_site\""}));
-  SmallArm two;
-  two.sites = "<site name=\"camera_left\"/><site name=\"camera_right\"/>";
-  const std::string file2 = two.write("two-cameras");
-  EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { vpArmDescription::fromFile(file2); }, vpException::badValue,
-                                                 {file2, "2 sites", "camera_left, camera_right", "--camera-site"}));
-  EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { vpArmDescription::fromFile(file2, "camera_middle"); },
-                                                 vpException::badValue,
-                                                 {file2, "no site \"camera_middle\"", "camera_left, camera_right"}));
-  SmallArm wrong_text;
-  wrong_text.custom = "<text name=\"sovs_camera_site\" data=\"lens\"/>";
-  const std::string file3 = wrong_text.write("wrong-camera-text");
-  EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { vpArmDescription::fromFile(file3); }, vpException::badValue,
-                                                 {file3, "sovs_camera_site", "\"lens\"", "--camera-site NAME"}));
+  // Each file by its sites (or its camera text), the camera site asked for, and what the message must say.
+  struct Refused {
+    const char *name, *sites, *custom, *camera_site;
+    std::vector<std::string> parts;
+  };
+  const char *tcp_only = "<site name=\"tcp\" pos=\"0 0 0.35\"/>";
+  const char *two_cameras = "<site name=\"camera_left\"/><site name=\"camera_right\"/>";
+  const SmallArm plain;
+  const std::vector<Refused> cases = {
+      {"no-camera", tcp_only, nullptr, "", {"0 sites", "--camera-site NAME", "<text name=\"sovs_camera_site\""}},
+      {"two-cameras", two_cameras, nullptr, "", {"2 sites", "camera_left, camera_right", "--camera-site"}},
+      {"two-cameras",
+       two_cameras,
+       nullptr,
+       "camera_middle",
+       {"no site \"camera_middle\"", "camera_left, camera_right"}},
+      {"wrong-camera-text",
+       nullptr,
+       "<text name=\"sovs_camera_site\" data=\"lens\"/>",
+       "",
+       {"sovs_camera_site", "\"lens\"", "--camera-site NAME"}}};
+  for (const Refused &c : cases) {
+    SmallArm arm;
+    arm.sites = c.sites ? c.sites : plain.sites;
+    arm.custom = c.custom ? c.custom : plain.custom;
+    EXPECT_TRUE(arm.refused(c.name, vpException::badValue, c.parts, c.camera_site)) << c.name << " " << c.camera_site;
+  }
   // A camera on the world body does not move with the arm.
   SmallArm fixed;
   fixed.sites = "";
@@ -338,20 +354,15 @@ TEST(ArmDescription, AMissingLimitSetSaysHowToAddIt)
   // A limit numeric must have one value per arm joint (the finger is not one).
   SmallArm three;
   three.custom = "<numeric name=\"sovs_jerk_limit\" data=\"1 2 3\"/>";
-  const std::string file2 = three.write("three-values");
-  EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { vpArmDescription::fromFile(file2); },
-                                                 vpException::dimensionError,
-                                                 {file2, "sovs_jerk_limit", "3 values", "2 joints"}));
+  EXPECT_TRUE(three.refused("three-values", vpException::dimensionError, {"sovs_jerk_limit", "3 values", "2 joints"}));
 }
 
 TEST(ArmDescription, AMissingKeyframeSaysHowToAddIt)
 {
   SmallArm small;
   small.custom = "<text name=\"sovs_home_keyframe\" data=\"ready\"/>";
-  const std::string file = small.write("missing-keyframe");
-  EXPECT_TRUE(
-      sovs_test::throwsWith<vpException>([&] { vpArmDescription::fromFile(file); }, vpException::badValue,
-                                         {file, "sovs_home_keyframe", "\"ready\"", "<keyframe><key name=\"ready\""}));
+  EXPECT_TRUE(small.refused("missing-keyframe", vpException::badValue,
+                            {"sovs_home_keyframe", "\"ready\"", "<keyframe><key name=\"ready\""}));
   small.custom = "";
   small.keyframe = "";
   const std::string file2 = small.write("no-keyframe");
@@ -380,9 +391,8 @@ TEST(ArmDescription, ServoActuatorsAreRefused)
                                                  vpException::badValue, {file, "servo_1"}));
   SmallArm velocity;
   velocity.actuators = "<velocity name=\"servo_2\" joint=\"j2\" kv=\"10\"/>";
-  const std::string file2 = velocity.write("velocity-servo");
-  EXPECT_TRUE(sovs_test::throwsWith<vpException>([&] { vpArmDescription::fromFile(file2); }, vpException::badValue,
-                                                 {file2, "\"servo_2\"", "velocity servo (<velocity>)", "<motor"}));
+  EXPECT_TRUE(velocity.refused("velocity-servo", vpException::badValue,
+                               {"\"servo_2\"", "velocity servo (<velocity>)", "<motor"}));
 }
 
 TEST(ArmDescription, NamesAndRobotOption)

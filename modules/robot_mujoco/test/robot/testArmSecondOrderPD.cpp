@@ -14,11 +14,10 @@
 #include <visp3/robot_mujoco/vpMujocoArmModel.h>
 #include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
 #include <visp3/sovs/vpComputedTorque.h>
-#include <visp3/sovs/vpFeatureQuaternion.h>
-#include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
 #include <visp3/sovs/vpPaperScene.h>
 #include <visp3/sovs/vpServoSecondOrder.h>
 
+#include "../../../sovs/test/sovsTestSupport.h"
 #include "armsTestSupport.h"
 
 namespace
@@ -46,11 +45,7 @@ double closedFormSettlingTime()
   return hi;
 }
 
-class EveryArm : public ::testing::TestWithParam<std::string>
-{
-protected:
-  const vpArmDescription arm = vpArmDescription::named(GetParam());
-};
+using EveryArm = arms_test::ArmTest;
 INSTANTIATE_TEST_SUITE_P(Arms, EveryArm, arms_test::everyArm(), arms_test::armName);
 } // namespace
 
@@ -87,12 +82,8 @@ TEST_P(EveryArm, FollowsTheClosedFormOfTheSecondOrderLawAt1kHz)
     ct.setNullSpaceDamping(10.);
     ct.setRestPosture(q0, 25.);
   }
-  vpFeatureTranslationSecondOrder t(vpFeatureTranslationSecondOrder::cdMc);
-  vpFeatureQuaternion q(vpFeatureQuaternion::cdRc);
-  vpServoSecondOrder task;
-  task.addFeature(t);
-  task.addFeature(q);
-  task.setGains(kp, kd);
+  sovs_test::PaperPbvsTask pbvs(kp, kd);
+  vpServoSecondOrder &task = pbvs.task;
 
   Eigen::VectorXd q_j(n), dq_j(n), tau_j(n);
   vpColVector v(6), a(6, 0.), tau(n), e0;
@@ -109,8 +100,7 @@ TEST_P(EveryArm, FollowsTheClosedFormOfTheSecondOrderLawAt1kHz)
     for (unsigned int i = 0; i < 6; ++i)
       v[i] = v_j[i];
     const vpHomogeneousMatrix cdMc = bMcd.inverse() * model.get_fMc();
-    t.buildFrom(cdMc);
-    q.buildFrom(cdMc);
+    pbvs.buildFrom(cdMc);
     task.computeControlLaw(v, a);
     const vpColVector e = task.getError();
     if (k == 0)

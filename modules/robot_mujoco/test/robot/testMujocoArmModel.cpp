@@ -80,11 +80,7 @@ TEST(vpMujocoArmModel, LoadsTheGen3)
 }
 
 // The properties of every arm of the data folder, each loaded from its description.
-class EveryArm : public ::testing::TestWithParam<std::string>
-{
-protected:
-  const vpArmDescription arm = vpArmDescription::named(GetParam());
-};
+using EveryArm = arms_test::ArmTest;
 INSTANTIATE_TEST_SUITE_P(Arms, EveryArm, arms_test::everyArm(), arms_test::armName);
 
 namespace

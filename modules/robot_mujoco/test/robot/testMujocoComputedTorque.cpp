@@ -78,17 +78,11 @@ using sovs::toVisp;
 // rounding when the model is the plant and cJc has full rank. The residual is bounded by cond(M) cond(cJc) eps times
 // the accelerations (|a| ~ 1): 1e-8 m/s², rad/s² is well above it (measured ~1e-12) and far below any modelling
 // error (a 1 % mass error gives ~1e-2).
-class EveryArm : public ::testing::TestWithParam<std::string>
-{
-protected:
-  const vpArmDescription arm = vpArmDescription::named(GetParam());
-};
+using EveryArm = arms_test::ArmPlantTest;
 INSTANTIATE_TEST_SUITE_P(Arms, EveryArm, arms_test::everyArm(), arms_test::armName);
 
 TEST_P(EveryArm, IdealModelRealisesTheCommandedAcceleration)
 {
-  vpMujocoArmModel model(arm);
-  vpSimulatorMujocoArm plant(arm);
   const unsigned int n = model.nq();
   plant.setTorqueLimits(vpColVector(n, 1e6));
   vpComputedTorque ct(model);

@@ -93,11 +93,7 @@ TEST(vpSimulatorMujocoArm, TorqueAboveTheLimitIsClampedAndReported)
   EXPECT_EQ(robot.getLimitStatus().torque_clamp_steps, 0u);
 }
 
-class EveryArm : public ::testing::TestWithParam<std::string>
-{
-protected:
-  const vpArmDescription arm = vpArmDescription::named(GetParam());
-};
+using EveryArm = arms_test::ArmPlantTest;
 INSTANTIATE_TEST_SUITE_P(Arms, EveryArm, arms_test::everyArm(), arms_test::armName);
 
 // From the home posture, its gravity torque plus half its torque limit pushes the last joint that has a range (the
@@ -106,8 +102,7 @@ INSTANTIATE_TEST_SUITE_P(Arms, EveryArm, arms_test::everyArm(), arms_test::armNa
 // range's end, and the plant reports both.
 TEST_P(EveryArm, SpeedAndRangeAreEnforcedAndReported)
 {
-  vpSimulatorMujocoArm robot(arm);
-  vpMujocoArmModel model(arm);
+  vpSimulatorMujocoArm &robot = plant;
   const unsigned int n = robot.nq();
   unsigned int pushed = n;
   for (unsigned int i = n; i-- > 0 && pushed == n;)
