@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Helpers shared by the sovs tests: seeded random poses and twists, the Table I scene, exact rigid motions,
-// a free-flying camera that realises a commanded classical acceleration and an arm model whose outputs a test sets.
+// a free-flying camera that realises a commanded classical acceleration, the arm models of sovsTestArms.h, and the
+// paper's SO-PBVS task.
 #ifndef sovsTestSupport_h
 #define sovsTestSupport_h
 
@@ -9,6 +10,8 @@
 #include <random>
 #include <string>
 #include <typeinfo>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -24,7 +27,12 @@
 #include <visp3/core/vpTranslationVector.h>
 #include <visp3/sovs/vpArmModel.h>
 #include <visp3/sovs/vpEigenViSP.h>
+#include <visp3/sovs/vpFeatureQuaternion.h>
+#include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
 #include <visp3/sovs/vpPaperScene.h>
+#include <visp3/sovs/vpServoSecondOrder.h>
+
+#include "sovsTestArms.h"
 
 namespace sovs_test
 {
@@ -255,35 +263,28 @@ struct TableIScene {
 const double paperKp = 11.56;
 const double paperKd = 6.8;
 
-/*!
-  An arm model that returns what the test stores in its members: the camera Jacobian, the drift, the inertia, the
-  bias forces and the friction of nq joints, all zero but for the Jacobian and the inertia, both the identity.
-  update() changes nothing; a derived model overrides it to make the outputs depend on the state.
-*/
-class StoredArm : public vpArmModel
-{
-public:
-  explicit StoredArm(unsigned int nq_)
-      : J(Matrix6X::Identity(6, nq_)), drift(Vector6::Zero()), M(Eigen::MatrixXd::Identity(nq_, nq_)),
-        h(Eigen::VectorXd::Zero(nq_)), friction(Eigen::VectorXd::Zero(nq_)), joints(nq_)
+//! The paper's SO-PBVS task on \f${\bf L}_s^1\f$: translation cdMc and quaternion cdRc, \f${\bf s}^* = 0\f$, with the
+//! gains \e kp and \e kd.
+struct PaperPbvsTask {
+  explicit PaperPbvsTask(double kp = paperKp, double kd = paperKd)
+      : t(vpFeatureTranslationSecondOrder::cdMc), q(vpFeatureQuaternion::cdRc)
   {
+    task.addFeature(t);
+    task.addFeature(q);
+    task.setGains(kp, kd);
   }
-  unsigned int nq() const override { return joints; }
-  void update(const ConstVectorRef &, const ConstVectorRef &) override {}
-  vpHomogeneousMatrix get_fMc() const override { return vpHomogeneousMatrix(); }
-  const Matrix6X &get_cJc() const override { return J; }
-  const Vector6 &get_c_a_drift() const override { return drift; }
-  const Eigen::MatrixXd &get_M() const override { return M; }
-  const Eigen::VectorXd &get_h() const override { return h; }
-  const Eigen::VectorXd &get_friction() const override { return friction; }
+  PaperPbvsTask(const PaperPbvsTask &) = delete;
+  PaperPbvsTask &operator=(const PaperPbvsTask &) = delete;
+  //! Builds both features from the pose \f${^{c^*}}{\bf M}_c\f$.
+  void buildFrom(const vpHomogeneousMatrix &cdMc)
+  {
+    t.buildFrom(cdMc);
+    q.buildFrom(cdMc);
+  }
 
-  Matrix6X J;
-  Vector6 drift;
-  Eigen::MatrixXd M;
-  Eigen::VectorXd h, friction;
-
-private:
-  unsigned int joints;
+  vpFeatureTranslationSecondOrder t;
+  vpFeatureQuaternion q;
+  vpServoSecondOrder task; // holds t and q
 };
 
 inline bool allFinite(const vpColVector &x)
@@ -303,7 +304,7 @@ inline bool contains(const std::string &haystack, const std::string &needle)
   parts (the offending value, the size, the name of the parameter).
 */
 template <typename Exception, typename F>
-::testing::AssertionResult throwsWith(F &&f, int code, std::initializer_list<std::string> parts)
+::testing::AssertionResult throwsWith(F &&f, int code, const std::vector<std::string> &parts)
 {
   try {
     f();
@@ -320,6 +321,13 @@ template <typename Exception, typename F>
     return ::testing::AssertionFailure() << "threw another type: " << e.what();
   }
   return ::testing::AssertionFailure() << "did not throw";
+}
+
+//! throwsWith() with the parts listed in braces.
+template <typename Exception, typename F>
+::testing::AssertionResult throwsWith(F &&f, int code, std::initializer_list<std::string> parts)
+{
+  return throwsWith<Exception>(std::forward<F>(f), code, std::vector<std::string>(parts));
 }
 } // namespace sovs_test
 
