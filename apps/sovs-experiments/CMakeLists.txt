@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # sovs-experiments: the command line over the study library (visp_study), and what it writes from the runs made,
 # the report and the figures, which the app's tests also drive.
-add_library(sovs-experiments-report STATIC report.cpp rotation_report.cpp sweep_report.cpp plots.cpp)
+add_library(sovs-experiments-report STATIC report.cpp rotation_report.cpp sweep_report.cpp limits_report.cpp plots.cpp)
 target_include_directories(sovs-experiments-report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sovs-experiments-report PUBLIC visp_study sovs-child-process)
 
@@ -158,6 +158,29 @@ if(BUILD_TESTS)
   sovs_experiments_refuses(camera-site "no site \"lens\" in" --camera-site lens)
   # The Panda's file has Franka's one speed-limit set: --velocity-limits hard asked for says what to do.
   sovs_experiments_refuses(robot-limit-set "has no speed-limit set \"hard\"" --robot panda --velocity-limits hard)
+  # The limits modes: an unknown mode, --limits-aware (the mode scale) against another mode, a margin that is negative,
+  # not a number, absurd or without the QP that applies it.
+  sovs_experiments_refuses(limits-mode "--limits-mode: unknown value 'hard' (expected none, scale, qp)"
+                           --limits-mode hard)
+  sovs_experiments_refuses(limits-mode-conflict
+                           "--limits-aware (the mode scale) and --limits-mode qp contradict each other: give one of them"
+                           --limits-aware --limits-mode qp)
+  sovs_experiments_refuses(visibility-margin-negative "--visibility-margin -1 is out of bounds: 0 <= PX <= 300"
+                           --limits-mode qp --visibility-margin -1)
+  sovs_experiments_refuses(visibility-margin-nan "--visibility-margin expects a number, got 'nan'" --limits-mode qp
+                           --visibility-margin nan)
+  sovs_experiments_refuses(visibility-margin-text "--visibility-margin expects a number, got '20px'" --limits-mode qp
+                           --visibility-margin 20px)
+  sovs_experiments_refuses(visibility-margin-absurd "--visibility-margin 1e6 is out of bounds: 0 <= PX <= 300"
+                           --limits-mode qp --visibility-margin 1e6)
+  sovs_experiments_refuses(visibility-margin-without-qp
+                           "--visibility-margin acts through the QP of --limits-mode qp, and the limits mode is none"
+                           --visibility-margin 20)
+  # --limits-mode qp keeps the SO-IBVS run within the limits and the corners in the image (check_limits_qp.sh).
+  add_test(NAME sovs-experiments-limits-qp
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test/check_limits_qp.sh $<TARGET_FILE:sovs-experiments>
+                   ${CMAKE_CURRENT_BINARY_DIR}/limits-qp)
+  set_tests_properties(sovs-experiments-limits-qp PROPERTIES LABELS app TIMEOUT 300 FAIL_REGULAR_EXPRESSION "FAIL")
   # The desired frame's motion is planned where the reference moves; at a fixed one it would be L v exactly.
   sovs_experiments_refuses(edot-motion-fixed "the selection leaves no run" --scenario fixed-L1,fixed-L2,real-L1
                            --controller SO --edot motion)

@@ -6,6 +6,7 @@
 #include <csignal>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <new>
 #include <sstream>
@@ -15,6 +16,7 @@
 #include <visp3/core/vpIoTools.h>
 
 #include "childProcess.h"
+#include <visp3/study/constraints.h>
 #include <visp3/study/merge.h>
 #include <visp3/study/options.h>
 #include <visp3/study/output.h>
@@ -108,11 +110,17 @@ int main(int argc, char **argv)
     const size_t total = plan.runs.size();
 
     MetricsFile metrics(opt.out_dir + "/metrics.csv", cl.sweep.name);
+    // Only when a limits mode was asked for, so that the default study writes the files it always did.
+    std::unique_ptr<ConstraintsFile> constraints;
+    if (opt.limits_mode_given)
+      constraints.reset(new ConstraintsFile(opt.out_dir + "/constraints.csv"));
     std::vector<RunResult> done;
     size_t status_width = 0; // of the status line a tty shows, to be blanked before a run's line
     size_t printed = 0;      // runs whose line is out
     auto deliver = [&](size_t, const RunResult &res) {
       metrics.append(res);
+      if (constraints)
+        constraints->append(res, opt);
       done.push_back(res);
       if (cl.video)
         writeRunVideo(res.spec, opt, stop_requested);
@@ -146,7 +154,45 @@ int main(int argc, char **argv)
       writeShardManifest(cl, default_model, whole.runs.size(), done);
     if (!missing.empty())
       std::cout << "\ninterrupted: " << done.size() << " of " << total << " runs kept" << std::endl;
-    writeOutputs(done, opt, missing);
+    // --limits-mode: the report sets the SO-IBVS and section IV runs without and with the QP side by side, making
+    // those that the study did not make under that mode (a whole study, not a shard, which --merge could not match).
+    std::unique_ptr<LimitsComparison> limits;
+    if (opt.limits_mode_given && !cl.shard_count && missing.empty()) {
+      limits.reset(new LimitsComparison);
+      std::map<std::string, RunResult> made_for[2];
+      const char *const modes[2] = {"none", "qp"};
+      for (int m = 0; m < 2 && !stop_requested; ++m) {
+        const Plan p = limitsComparisonPlan(plan, modes[m]);
+        if (p.runs.empty())
+          continue;
+        const std::string folder = limitsComparisonFolder(opt.out_dir, modes[m]);
+        vpIoTools::makeDirectory(folder);
+        clearStudyOutputs(folder);
+        if (!opt.quiet)
+          std::cout << "limits comparison: " << p.runs.size() << " runs with --limits-mode " << modes[m] << " into "
+                    << folder << std::endl;
+        MetricsFile comparison_metrics(folder + "/metrics.csv", cl.sweep.name);
+        ConstraintsFile comparison_constraints(folder + "/constraints.csv");
+        runPlan(p, cl.jobs, stop_requested,
+                [&](size_t i, const RunResult &res) {
+                  comparison_metrics.append(res);
+                  comparison_constraints.append(res, p.options[i]);
+                  made_for[m][res.spec.id()] = res;
+                },
+                {});
+      }
+      for (size_t i = 0; i < plan.runs.size() && !stop_requested; ++i) {
+        if (!isLimitsComparisonRun(plan.runs[i]))
+          continue;
+        for (int m = 0; m < 2; ++m)
+          (m == 0 ? limits->none : limits->qp)
+              .push_back(comparesAs(plan.runs[i], plan.options[i], modes[m]) ? done[i]
+                                                                             : made_for[m].at(plan.runs[i].id()));
+      }
+      if (stop_requested)
+        limits.reset();
+    }
+    writeOutputs(done, opt, missing, limits.get());
     if (!opt.quiet)
       std::cout << "wrote " << opt.out_dir << "/metrics.csv and " << opt.out_dir << "/report.md" << std::endl;
     return missing.empty() ? EXIT_SUCCESS : 128 + stop_signal;

@@ -245,7 +245,8 @@ void writeBeyond(std::ostream &md, Lookup &L, const Options &opt)
 }
 } // namespace
 
-void writeReport(const std::vector<RunResult> &runs, const Options &opt, const std::vector<RunSpec> &missing_runs)
+void writeReport(const std::vector<RunResult> &runs, const Options &opt, const std::vector<RunSpec> &missing_runs,
+                 const LimitsComparison *limits)
 {
   const std::string path = opt.out_dir + "/report.md";
   std::ofstream md(path);
@@ -506,6 +507,8 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt, const s
   md << "\n";
   writeRotationFeature(md, runs, opt);
   writeSweepSection(md, runs);
+  if (limits)
+    writeLimitsSection(md, *limits);
   md << "## Metrics\n\n"
      << "t_conv: first time after which the true position and rotation errors both stay below 2 % of their initial "
         "values (- if never, and for tracking, which starts on the trajectory). Errors are the true camera pose "
@@ -562,9 +565,10 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt, const s
   checkWritten(md, path);
 }
 
-void writeOutputs(const std::vector<RunResult> &runs, const Options &options, const std::vector<RunSpec> &missing)
+void writeOutputs(const std::vector<RunResult> &runs, const Options &options, const std::vector<RunSpec> &missing,
+                  const LimitsComparison *limits)
 {
-  writeReport(runs, options, missing);
+  writeReport(runs, options, missing, limits);
   if (options.plots)
     writeFigures(runs, options);
 }

@@ -300,7 +300,8 @@ std::vector<std::pair<std::string, std::string>> studySettings(const CommandLine
 {
   const OptionText text(cl.options);
   auto model = [&](std::string Options::*f) { return text(f) == default_model ? std::string("(default)") : text(f); };
-  return {{"scenarios", listText(cl.scenarios)},
+  using Set = std::vector<std::pair<std::string, std::string>>;
+  Set set{{"scenarios", listText(cl.scenarios)},
           {"controllers", listText(cl.controllers)},
           {"features", listText(cl.features)},
           {"edots", listText(cl.edots)},
@@ -340,6 +341,12 @@ std::vector<std::pair<std::string, std::string>> studySettings(const CommandLine
           {"null-manipulability", text(&Options::null_manipulability)},
           {"null-centring", text(&Options::null_centring)},
           {"sweep", cl.sweep.name.empty() ? "-" : cl.sweep.name + "=" + join(cl.sweep.values)}};
+  // Only when not the default, so that the manifest of a default study keeps its bytes.
+  if (cl.options.limits_mode == "qp")
+    set.push_back({"limits-mode", text(&Options::limits_mode)});
+  if (cl.options.visibility_margin_given)
+    set.push_back({"visibility-margin", text(&Options::visibility_margin)});
+  return set;
 }
 
 std::string manifestText(const ShardManifest &m)

@@ -316,7 +316,17 @@ const std::vector<Section> &table()
         flag("--limits-aware",
              "the joint mapping scales the commanded acceleration so that the next joint speeds and torques stay\n"
              "within the plant's limits (off by default)",
-             &Options::limits_aware, true)}},
+             &Options::limits_aware, true),
+        choice("--limits-mode", "M",
+               "none|scale|qp: how the joint mapping keeps the arm's limits: not at all (default), by\n"
+               "scaling the acceleration (scale, the same as --limits-aware), or by a QP at the torque rate with\n"
+               "the torque, speed, range (and where the arm's file has them, acceleration and torque-rate) limits\n"
+               "and, in section IV and the IBVS runs, the marker kept in the image (qp); writes DIR/constraints.csv",
+               {"none", "scale", "qp"}, &Options::limits_mode),
+        number("--visibility-margin", "PX",
+               "margin in px that the QP keeps between each marker corner and the image border\n"
+               "(default 20); given, the section III PBVS runs get the visibility rows too",
+               closed(0., 300.), &Options::visibility_margin)}},
       {"Posture and redundancy of the arm:",
        {{"--ik-candidates", "N",
          "the initial posture is the best conditioned of N inverse-kinematics solutions (default 20); integer\n"
@@ -495,6 +505,22 @@ CommandLine parseCommandLine(int argc, const char *const argv[], const std::stri
     throw vpException(vpException::badValue,
                       "--%s and --sweep %s=...: the sweep sets --%s for each run; give its values in the sweep only",
                       c.sweep.name.c_str(), c.sweep.name.c_str(), c.sweep.name.c_str());
+  // --limits-aware is the name of --limits-mode scale.
+  if (given.count("--limits-aware")) {
+    if (given.count("--limits-mode") && c.options.limits_mode != "scale")
+      throw vpException(vpException::badValue,
+                        "--limits-aware (the mode scale) and --limits-mode %s contradict each other: give one of them",
+                        c.options.limits_mode.c_str());
+    c.options.limits_mode = "scale";
+  }
+  c.options.limits_aware = c.options.limits_mode == "scale";
+  c.options.limits_mode_given = given.count("--limits-mode") > 0 || given.count("--limits-aware") > 0;
+  c.options.visibility_margin_given = given.count("--visibility-margin") > 0 || c.sweep.name == "visibility-margin";
+  if (c.options.visibility_margin_given && c.options.limits_mode != "qp")
+    throw vpException(vpException::badValue,
+                      "--visibility-margin acts through the QP of --limits-mode qp, and the limits mode is %s: give "
+                      "--limits-mode qp with it",
+                      c.options.limits_mode.c_str());
   if (!c.help) {
     resolveArm(c.options, given.count("--model") > 0, given.count("--camera-site") > 0,
                given.count("--velocity-limits") > 0);

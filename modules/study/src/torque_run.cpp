@@ -2,6 +2,7 @@
 // Section III on a physics engine: the controller's pose measurement and visual law at the servo rate, the joint
 // mapping (23) and computed torque (24) at the torque rate, MuJoCo at the physics rate.
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <random>
 #include <sstream>
@@ -13,6 +14,7 @@
 #include <visp3/robot_mujoco/vpMujocoArmModel.h>
 #include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
 #include <visp3/sovs/vpComputedTorque.h>
+#include <visp3/sovs/vpConstrainedJointMapping.h>
 #include <visp3/sovs/vpEigenViSP.h>
 #include <visp3/sovs/vpFeaturePointSecondOrder.h>
 #include <visp3/sovs/vpFeatureQuaternion.h>
@@ -23,6 +25,7 @@
 #include <visp3/sovs/vpServoSecondOrder.h>
 #include <visp3/vs/vpServo.h>
 
+#include <visp3/study/constraints.h>
 #include <visp3/study/recorder.h>
 #include <visp3/study/runs.h>
 #include <visp3/study/scenarios.h>
@@ -133,6 +136,19 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
     const vpColVector dq_max = plant.getVelocityLimits(), tau_max = plant.getTorqueLimits();
     ct.setLimits(dq_max, tau_max, dt_torque);
   }
+  // --limits-mode qp: the arm's limits, and the image where the run has one (hasVisibility()), as the rows of one QP
+  // per torque step. The IBVS object is where the scene puts it; a PBVS object where the last measured pose puts it.
+  std::unique_ptr<vpConstrainedJointMapping> qp;
+  const bool visibility = hasVisibility(spec, opt);
+  if (opt.limits_mode == "qp") {
+    qp.reset(new vpConstrainedJointMapping(mapping_model, dt_torque));
+    setArmLimits(*qp, plant, mapping_model, dt_torque, opt);
+    if (visibility)
+      setVisibility(*qp, scene, scene.bMo, opt);
+    ct.setConstrainedMapping(qp.get());
+    ct.setLimitsMode(vpComputedTorque::limitsQP);
+  }
+  double min_image_margin = std::numeric_limits<double>::infinity(), start_image_margin = 0., image_margin = 0.;
   LimitMonitor limits(plant);
 
   // Features. The translation is c*t_c (L1, T1) or c t_o (L2, T2); the orientation the quaternion (L1, L2) or theta u
@@ -255,6 +271,8 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
         bMc_meas = scene.bMo * filter.correct(bMc_meas.inverse() * scene.bMo).inverse();
       if (opt.noisy_mapping)
         mapping_model.setMeasuredFrame(bMc, bMc_meas);
+      if (qp && visibility && pbvs)
+        qp->setObjectPose(bMc * bMc_meas.inverse() * scene.bMo);
     }
     // One evaluation of the controller's model per torque step, for the law and for (23)-(24).
     try {
@@ -343,6 +361,10 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
     limits.sample(time, model.get_cJc(), servo.v);
 
     rec.sample(time, bMc, tau);
+    image_margin = imageMargin(scene, bMc);
+    if (k == 0)
+      start_image_margin = image_margin;
+    min_image_margin = std::min(min_image_margin, image_margin);
     if (k % torque_per_log == 0)
       rec.log(time, bMc, servo, qv, dqv, tau);
 
@@ -373,6 +395,12 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
 
   RunResult result = finishRun(spec, rec, &limits, stop, ok, note.str());
   result.metrics.scaled_steps = ct.getScaledSteps();
+  result.metrics.active_steps = qp ? qp->getConstrainedSteps() : ct.getScaledSteps();
+  result.metrics.relaxed_steps = qp ? qp->getRelaxedSteps() : 0;
+  result.metrics.fallback_steps = qp ? qp->getFallbackSteps() : 0;
+  result.metrics.min_image_margin_px = min_image_margin;
+  result.metrics.start_image_margin_px = start_image_margin;
+  result.metrics.final_image_margin_px = image_margin;
   result.metrics.a_w_peak = a_w_peak;
   return result;
 }

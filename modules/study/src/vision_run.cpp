@@ -3,6 +3,7 @@
 // detected and its pose estimated by ViSP; PBVS turns that pose into a camera velocity command for the robot's own
 // velocity controller (the Gen3 in MuJoCo, or ViSP's vpSimulatorCamera).
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include <visp3/core/vpMath.h>
@@ -10,10 +11,15 @@
 #include <visp3/core/vpThetaUVector.h>
 #include <visp3/robot/vpSimulatorCamera.h>
 #include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
+#include <visp3/robot_mujoco/vpMujocoArmModel.h>
+#include <visp3/sovs/vpConstrainedJointMapping.h>
+#include <visp3/sovs/vpEigenViSP.h>
+#include <visp3/sovs/vpJointVelocityLoop.h>
 #include <visp3/sovs/vpPBVSVelocityController.h>
 #include <visp3/vision_sim/vpSimulatedTagCamera.h>
 #include <visp3/tag_pose/vpTagPoseEstimator.h>
 
+#include <visp3/study/constraints.h>
 #include <visp3/study/recorder.h>
 #include <visp3/study/runs.h>
 #include <visp3/study/scenarios.h>
@@ -40,6 +46,56 @@ void gains(const RunSpec &spec, const Options &opt, double &kp, double &kd)
   // ambiguous. The default is the critically damped kd = 2 sqrt(kp); --real-so-kd 0.5 gives the literal reading.
   kd = opt.real_so_kd >= 0. ? opt.real_so_kd : 2. * std::sqrt(kp);
 }
+
+// --limits-mode qp on the arm: the robot's velocity controller with the constrained joint mapping between its loop and
+// the drives. At each physics step the loop (vpJointVelocityLoop, the plant's gain and damping, on a model of the
+// plant) gives the joint acceleration kv (dq_r - dq) that it would command; the QP corrects it to hold the arm's
+// limits and keep the marker in the image, and its torque drives the plant. The marker is where the last detected pose
+// puts it.
+class ConstrainedVelocityDrive
+{
+public:
+  ConstrainedVelocityDrive(vpSimulatorMujocoArm &arm_, const Scene &scene, const Options &opt, bool visibility)
+      : arm(arm_), arm_model(arm_.getModel().getModelFile(), opt.camera_site), loop(arm_model),
+        qp(arm_model, 1. / opt.physics_rate), n(arm_.nq()), q(n), dq(n), tau_loop(n), ddq_ref(n), ddq(n), tau(n)
+  {
+    loop.setVelocityLimits(sovs::asEigen(arm.getVelocityLimits()));
+    setArmLimits(qp, arm, arm_model, 1. / opt.physics_rate, opt);
+    if (visibility)
+      setVisibility(qp, scene, scene.bMo, opt);
+  }
+  //! The marker measured at \e cMo from the camera at \e bMc.
+  void setObjectPose(const vpHomogeneousMatrix &bMc, const vpHomogeneousMatrix &cMo) { qp.setObjectPose(bMc * cMo); }
+  //! One physics step towards the camera twist \e v (m/s, rad/s).
+  void step(const vpColVector &v)
+  {
+    const vpColVector qv = arm.getJointPositions(), dqv = arm.getJointVelocities();
+    for (unsigned int i = 0; i < n; ++i) {
+      q[i] = qv[i];
+      dq[i] = dqv[i];
+    }
+    vpArmModel::Vector6 v_c;
+    for (unsigned int i = 0; i < 6; ++i)
+      v_c[i] = v[i];
+    loop.setCameraVelocity(v_c);
+    loop.computeTorque(q, dq, tau_loop); // updates the model at (q, dq)
+    ddq_ref = loop.getGain() * (loop.getReferenceVelocity() - dq);
+    qp.compute(q, dq, ddq_ref, ddq, tau);
+    arm.setTorque(sovs::toVisp(tau));
+    arm.step(1);
+  }
+  const vpConstrainedJointMapping &mapping() const { return qp; }
+  //! The model of the plant that the loop and the QP use, updated at the last step's state.
+  const vpMujocoArmModel &model() const { return arm_model; }
+
+private:
+  vpSimulatorMujocoArm &arm;
+  vpMujocoArmModel arm_model;
+  vpJointVelocityLoop loop;
+  vpConstrainedJointMapping qp;
+  unsigned int n;
+  Eigen::VectorXd q, dq, tau_loop, ddq_ref, ddq, tau;
+};
 } // namespace
 
 RunResult runVision(const RunSpec &spec, const Options &opt, const std::atomic<bool> &stop, const Progress &progress)
@@ -113,6 +169,10 @@ RunResult runVision(const RunSpec &spec, const Options &opt, const std::atomic<b
   // Between the tag pose estimate and the law, with its default noise model (the paper's 0.5 cm and 0.5 deg).
   servo.setPoseFilter(opt.pose_filter || spec.edot == EDot::Observer);
 
+  std::unique_ptr<ConstrainedVelocityDrive> drive;
+  if (arm && opt.limits_mode == "qp")
+    drive.reset(new ConstrainedVelocityDrive(*arm, scene, opt, hasVisibility(spec, opt)));
+  double min_image_margin = std::numeric_limits<double>::infinity(), start_image_margin = 0., image_margin = 0.;
   const unsigned int n_joints = arm ? arm->nq() : 0;
   std::unique_ptr<LimitMonitor> limits;
   if (arm)
@@ -154,6 +214,8 @@ RunResult runVision(const RunSpec &spec, const Options &opt, const std::atomic<b
     const vpColVector v_meas = velocity();
     if (status == vpTagPoseEstimator::TAG_DETECTED) {
       const vpHomogeneousMatrix cMo_est = estimator.get_cMo() * oMtag.inverse();
+      if (drive)
+        drive->setObjectPose(bMc, cMo_est);
       const vpHomogeneousMatrix dM = cMo_true.inverse() * cMo_est;
       const double et = dM.getTranslationVector().frobeniusNorm();
       const double er = vpMath::deg(vpThetaUVector(dM.getRotationMatrix()).getTheta());
@@ -179,19 +241,26 @@ RunResult runVision(const RunSpec &spec, const Options &opt, const std::atomic<b
       const vpHomogeneousMatrix bMcj = pose();
       const vpColVector tau = arm ? arm->getAppliedTorques() : empty;
       rec.sample(tj, bMcj, tau);
+      image_margin = imageMargin(scene, bMcj);
+      if (k == 0 && j == 0)
+        start_image_margin = image_margin;
+      min_image_margin = std::min(min_image_margin, image_margin);
       if ((k * physics_per_servo + j) % physics_per_log == 0)
         rec.log(tj, bMcj, state, arm ? arm->getJointPositions() : empty, arm ? arm->getJointVelocities() : empty, tau);
       if (k == total)
         break;
       try {
-        robot.setVelocity(vpRobot::CAMERA_FRAME, state.v);
+        if (drive)
+          drive->step(state.v);
+        else
+          robot.setVelocity(vpRobot::CAMERA_FRAME, state.v);
       } catch (const vpException &e) {
         ok = false;
         failure = "diverged at t = " + std::to_string(tj) + " s: " + e.getMessage() + ". ";
         break;
       }
       if (arm)
-        limits->sample(tj, arm->getModel().get_cJc(), arm->getCameraVelocity());
+        limits->sample(tj, drive ? drive->model().get_cJc() : arm->getModel().get_cJc(), arm->getCameraVelocity());
     }
     if (!ok)
       break;
@@ -205,6 +274,14 @@ RunResult runVision(const RunSpec &spec, const Options &opt, const std::atomic<b
   }
   r.metrics.lost_frames = lost;
   r.metrics.a_w_peak = a_w_peak;
+  r.metrics.min_image_margin_px = min_image_margin;
+  r.metrics.start_image_margin_px = start_image_margin;
+  r.metrics.final_image_margin_px = image_margin;
+  if (drive) {
+    r.metrics.active_steps = drive->mapping().getConstrainedSteps();
+    r.metrics.relaxed_steps = drive->mapping().getRelaxedSteps();
+    r.metrics.fallback_steps = drive->mapping().getFallbackSteps();
+  }
   return r;
 }
 } // namespace sovs::study

@@ -102,6 +102,10 @@ struct Options {
   double null_centring = 1.;                 //!< in [1/s²]: gain of the joint centring in the null space
   bool plots = true;                         //!< write the gnuplot figures (false with --no-plots)
   bool quiet = false;                        //!< no progress display (--quiet)
+  std::string limits_mode = "none";          //!< --limits-mode: none, scale (limits_aware) or qp (the QP's rows)
+  bool limits_mode_given = false;            //!< --limits-mode or --limits-aware given: constraints.csv is written
+  double visibility_margin = 20.;            //!< in [px]: --visibility-margin, the margin of the visibility rows
+  bool visibility_margin_given = false;      //!< --visibility-margin given: the section III PBVS runs get it too
 };
 
 //! The metrics of one run (metrics.csv columns).
@@ -125,9 +129,15 @@ struct Metrics {
   double dq_peak_ratio = 0.;   //!< largest |dq_i| / dq_max,i the dynamics asked for (> 1: the speed limit acted)
   double tau_peak_ratio = 0.;  //!< largest |tau_i| / tau_max,i commanded (> 1: the torque limit acted)
   double sigma_min_J = -1.;    //!< smallest singular value of the 6 x 7 camera Jacobian over the run (< 0: no arm)
-  unsigned long scaled_steps = 0; //!< torque steps whose acceleration the limits-aware mapping scaled down
-  bool ok = true;                 //!< no limit was hit and the state stayed finite and bounded
-  std::string note;               //!< why ok is false, if it is
+  unsigned long scaled_steps = 0;    //!< torque steps whose acceleration the limits-aware mapping scaled down
+  bool ok = true;                    //!< no limit was hit and the state stayed finite and bounded
+  std::string note;                  //!< why ok is false, if it is
+  unsigned long active_steps = 0;    //!< torque steps where a limit row acted (the QP's rows, or the scaling)
+  unsigned long relaxed_steps = 0;   //!< torque steps where the QP relaxed its visibility rows
+  unsigned long fallback_steps = 0;  //!< torque steps where the QP's hard rows conflicted and were relaxed
+  double min_image_margin_px = 0.;   //!< in [px]: smallest corner distance to the border of section IV's image
+  double start_image_margin_px = 0.; //!< in [px]: that distance at the start of the run (negative: outside)
+  double final_image_margin_px = 0.; //!< in [px]: that distance at the end of the run
 };
 
 //! What a run gives: its spec, its metrics and its time series.
