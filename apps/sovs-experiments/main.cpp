@@ -185,16 +185,18 @@ int main(int argc, char **argv)
         if (!isLimitsComparisonRun(plan.runs[i]))
           continue;
         for (int m = 0; m < 2; ++m)
-          (m == 0 ? limits->none : limits->qp)
-              .push_back(comparesAs(plan.runs[i], plan.options[i], modes[m]) ? done[i]
-                                                                             : made_for[m].at(plan.runs[i].id()));
+          if (comparesAs(plan.runs[i], plan.options[i], modes[m]))
+            (m == 0 ? limits->none : limits->qp).push_back(done[i]);
+          else if (made_for[m].count(plan.runs[i].id()))
+            (m == 0 ? limits->none : limits->qp).push_back(made_for[m][plan.runs[i].id()]);
       }
-      if (stop_requested)
+      // An interrupted comparison leaves the section out rather than pair the wrong runs.
+      if (stop_requested || limits->none.size() != limits->qp.size())
         limits.reset();
     }
     writeOutputs(done, opt, missing, limits.get());
     if (!opt.quiet)
       std::cout << "wrote " << opt.out_dir << "/metrics.csv and " << opt.out_dir << "/report.md" << std::endl;
-    return missing.empty() ? EXIT_SUCCESS : 128 + stop_signal;
+    return missing.empty() && stop_signal == 0 ? EXIT_SUCCESS : 128 + stop_signal;
   });
 }
