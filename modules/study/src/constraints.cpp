@@ -47,20 +47,21 @@ const double inside = 1. - 1e-6;
 } // namespace
 
 void setArmLimits(vpConstrainedJointMapping &qp, const vpSimulatorMujocoArm &plant, vpArmModel &model_qp, double dt,
-                  const Options &opt)
+                  bool derive_acceleration, const Options &opt)
 {
   const vpMujocoArmModel &model = plant.getModel();
   const Eigen::VectorXd tau_max = inside * sovs::asEigen(plant.getTorqueLimits()),
                         dq_max = inside * sovs::asEigen(plant.getVelocityLimits());
   const vpArmDescription arm = vpArmDescription::fromFile(model.getModelFile(), opt.camera_site);
+  const bool from_file = arm.acceleration_limits.size() == plant.nq();
   Eigen::VectorXd ddq_max(plant.nq());
-  if (arm.acceleration_limits.size() == plant.nq()) {
+  if (from_file) {
     ddq_max = sovs::asEigen(arm.acceleration_limits);
   } else {
     // Without an acceleration limit the viability rows would take any deceleration, which the torque limits do not
-    // give: a joint near its range end, fast, asks for more torque than there is. The deceleration is then what each
-    // joint's torque limit gives it alone at the posture of the start, tau_max,i / M_ii; the torque rows stay hard
-    // beside it.
+    // give: a joint near its range end, fast, asks for more torque than there is. The acceleration each joint's
+    // torque limit gives it alone at the posture of the start, tau_max,i / M_ii, stands for it; the torque rows stay
+    // hard beside it.
     const vpColVector q0 = plant.getJointPositions();
     model_qp.update(sovs::asEigen(q0), Eigen::VectorXd::Zero(q0.size()));
     const Eigen::MatrixXd &M = model_qp.get_M();
@@ -79,7 +80,8 @@ void setArmLimits(vpConstrainedJointMapping &qp, const vpSimulatorMujocoArm &pla
     }
   qp.setTorqueLimits(tau_max);
   qp.setJointLimits(q_min, q_max, dq_max);
-  qp.setAccelerationLimits(ddq_max);
+  if (from_file || derive_acceleration)
+    qp.setAccelerationLimits(ddq_max);
   if (arm.torque_rate_limits.size() == plant.nq())
     qp.setTorqueRateLimits(sovs::asEigen(arm.torque_rate_limits));
 }

@@ -142,7 +142,7 @@ RunResult runTorque(const RunSpec &spec, const Options &opt, const std::atomic<b
   const bool visibility = hasVisibility(spec, opt);
   if (opt.limits_mode == "qp") {
     qp.reset(new vpConstrainedJointMapping(mapping_model, dt_torque));
-    setArmLimits(*qp, plant, mapping_model, dt_torque, opt);
+    setArmLimits(*qp, plant, mapping_model, dt_torque, true, opt);
     if (visibility)
       setVisibility(*qp, scene, scene.bMo, opt);
     ct.setConstrainedMapping(qp.get());

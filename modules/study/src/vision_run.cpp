@@ -60,7 +60,9 @@ public:
         qp(arm_model, 1. / opt.physics_rate), n(arm_.nq()), q(n), dq(n), tau_loop(n), ddq_ref(n), ddq(n), tau(n)
   {
     loop.setVelocityLimits(sovs::asEigen(arm.getVelocityLimits()));
-    setArmLimits(qp, arm, arm_model, 1. / opt.physics_rate, opt);
+    // No acceleration limit derived from the torques here: the velocity loop asks kv = 100 1/s times a speed error,
+    // and such a box would cut the loop's own response below what the barrier needs to keep the marker in view.
+    setArmLimits(qp, arm, arm_model, 1. / opt.physics_rate, false, opt);
     if (visibility)
       setVisibility(qp, scene, scene.bMo, opt);
   }

@@ -34,14 +34,16 @@ double imageMargin(const Scene &scene, const vpHomogeneousMatrix &bMc);
 /*!
   The hard rows of \e qp from the plant's limits as the run sets them: its torque limits, its joint ranges and speed
   limits (Options::velocity_limits), and where the arm's file gives them its acceleration and torque-rate limits.
-  Without acceleration limits in the file, each joint gets the acceleration its torque limit gives it alone at the
-  plant's posture, \f$\tau_{max,i} / M_{ii}\f$ (\e model_qp, the QP's model, is updated there), so that the viability
-  rows ask for no more torque than there is. Each limit is a relative 1e-6 inside the plant's, which counts a step on
-  its limit even at a rounding's excess, and each range is narrowed by \f$\Delta t^2\ddot\theta_{max}/2\f$ (\e dt the
-  QP's step, s), the most that MuJoCo's semi-implicit Euler step goes beyond the QP's prediction.
+  Without acceleration limits in the file, the acceleration each joint's torque limit gives it alone at the plant's
+  posture, \f$\tau_{max,i} / M_{ii}\f$ (\e model_qp, the QP's model, is updated there), stands for them: as the
+  acceleration limit with \e derive_acceleration (the torque runs), so that the viability rows ask for no more torque
+  than there is, and in any case in the narrowing of the ranges below. Each limit is a relative 1e-6 inside the
+  plant's, which counts a step on its limit even at a rounding's excess, and each range is narrowed by
+  \f$\Delta t^2\ddot\theta_{max}/2\f$ (\e dt the QP's step, s), the most that MuJoCo's semi-implicit Euler step goes
+  beyond the QP's prediction.
 */
 void setArmLimits(vpConstrainedJointMapping &qp, const vpSimulatorMujocoArm &plant, vpArmModel &model_qp, double dt,
-                  const Options &options);
+                  bool derive_acceleration, const Options &options);
 
 /*!
   The visibility rows of \e qp: the four marker corners of \e scene in the image of visibilityCamera(), kept
