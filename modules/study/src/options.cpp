@@ -318,10 +318,11 @@ const std::vector<Section> &table()
              "within the plant's limits (off by default)",
              &Options::limits_aware, true),
         choice("--limits-mode", "M",
-               "none|scale|qp: how the joint mapping keeps the arm's limits: not at all (default), by\n"
-               "scaling the acceleration (scale, the same as --limits-aware), or by a QP at the torque rate with\n"
-               "the torque, speed, range (and where the arm's file has them, acceleration and torque-rate) limits\n"
-               "and, in section IV and the IBVS runs, the marker kept in the image (qp); writes DIR/constraints.csv",
+               "none|scale|qp: how the joint mapping keeps the arm's limits: not at all (default),\n"
+               "by scaling the acceleration (scale, the same as --limits-aware), or by a QP at the torque\n"
+               "rate with the torque, speed and range limits (and the acceleration and torque-rate\n"
+               "limits where the arm's file has them) and, in section IV and the IBVS runs, the marker\n"
+               "kept in the image (qp); writes DIR/constraints.csv and the report's comparison",
                {"none", "scale", "qp"}, &Options::limits_mode),
         number("--visibility-margin", "PX",
                "margin in px that the QP keeps between each marker corner and the image border\n"
@@ -567,8 +568,10 @@ std::string usage()
        "Each time series is written as <run>.csv.part and renamed when its run is complete. An interrupted study\n"
        "(Ctrl-C, SIGTERM) keeps the runs already made and writes the report for them, naming the missing runs.\n"
        "Before it writes, a study (or --merge) removes from DIR the files an earlier study left there under the\n"
-       "names it writes: metrics.csv, report.md, shard.txt, shard-metrics.txt, fig<N>-<name>.png/.gp/.log and the\n"
-       "files named after a run id (<run>.csv, .csv.part, .mp4, .mp4.ffmpeg.log); nothing else in DIR is touched.\n"
+       "names it writes: metrics.csv, constraints.csv, report.md, shard.txt, shard-metrics.txt,\n"
+       "fig<N>-<name>.png/.gp/.log and the files named after a run id (<run>.csv, .csv.part, .mp4,\n"
+       ".mp4.ffmpeg.log); nothing else in DIR is touched (the folders limits-none and limits-qp are cleared\n"
+       "the same way when a limits mode makes runs there).\n"
        "A shard also writes DIR/shard.txt, which --merge reads: the shard, the study's arguments and settings, and\n"
        "the size and hash of every file the shard wrote with each run's metrics. --merge refuses, naming the file,\n"
        "a shard whose files do not match it, a link or a file that is not regular, shards of different studies,\n"

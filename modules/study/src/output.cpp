@@ -185,12 +185,11 @@ bool isStudyOutput(const std::string &file)
   for (const std::string &n : sweepableOptions())
     names += (names.empty() ? "" : "|") + n;
   // A run id (RunSpec::id()) with the suffixes of its time series, its unfinished time series and its video.
-  static const std::regex owned(
-      "metrics\\.csv|constraints\\.csv|report\\.md|shard\\.txt|shard\\.txt\\.part|shard-metrics\\.txt|"
-      "fig[0-9]+-[A-Za-z0-9-]+\\.(png|gp|log)|"
-      "(fixed-L1|fixed-L2|fixed-ibvs|tracking-L2|tracking-L1|real-L1|real-L2)_(FO|FOFF|SO)_"
-      "(L1|L2|G1|G2|G3)(_(Lv|Lv-sd|fd|motion|observer))?_noise[01]_seed[0-9]+(_(" +
-      names + ")[-+.0-9e]+)?\\.(csv|csv\\.part|mp4|mp4\\.ffmpeg\\.log)");
+  static const std::regex owned("metrics\\.csv|report\\.md|shard\\.txt|shard\\.txt\\.part|shard-metrics\\.txt|"
+                                "fig[0-9]+-[A-Za-z0-9-]+\\.(png|gp|log)|constraints\\.csv|"
+                                "(fixed-L1|fixed-L2|fixed-ibvs|tracking-L2|tracking-L1|real-L1|real-L2)_(FO|FOFF|SO)_"
+                                "(L1|L2|G1|G2|G3)(_(Lv|Lv-sd|fd|motion|observer))?_noise[01]_seed[0-9]+(_(" +
+                                names + ")[-+.0-9e]+)?\\.(csv|csv\\.part|mp4|mp4\\.ffmpeg\\.log)");
   return std::regex_match(file, owned);
 }
 
