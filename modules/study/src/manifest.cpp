@@ -341,9 +341,14 @@ std::vector<std::pair<std::string, std::string>> studySettings(const CommandLine
           {"null-manipulability", text(&Options::null_manipulability)},
           {"null-centring", text(&Options::null_centring)},
           {"sweep", cl.sweep.name.empty() ? "-" : cl.sweep.name + "=" + join(cl.sweep.values)}};
-  // The arm only when --robot or --model named it, so that the default study's manifest keeps its bytes.
+  // The arm, the limits mode and the visibility margin only when they are not the default, so that the default
+  // study's manifest keeps its bytes.
   if (!cl.options.arm_record.empty())
     list.push_back({"arm", cl.options.arm_name + " (" + cl.options.model_file + ")"});
+  if (cl.options.limits_mode == "qp")
+    list.push_back({"limits-mode", text(&Options::limits_mode)});
+  if (cl.options.visibility_margin_given)
+    list.push_back({"visibility-margin", text(&Options::visibility_margin)});
   return list;
 }
 
