@@ -245,7 +245,8 @@ void writeBeyond(std::ostream &md, Lookup &L, const Options &opt)
 }
 } // namespace
 
-void writeReport(const std::vector<RunResult> &runs, const Options &opt, const std::vector<RunSpec> &missing_runs)
+void writeReport(const std::vector<RunResult> &runs, const Options &opt, const std::vector<RunSpec> &missing_runs,
+                 const LimitsComparison *limits)
 {
   const std::string path = opt.out_dir + "/report.md";
   std::ofstream md(path);
@@ -482,10 +483,14 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt, const s
      << " px (IBVS). Controller model: mass x" << opt.mass_scale << ", friction x" << opt.friction_scale
      << ". First-order law (26) in the " << (opt.fo_form == "visp" ? "ViSP" : "paper's")
      << " form. Plant speed limits: " << opt.velocity_limits << "; initial posture: best conditioned of "
-     << opt.ik_candidates << " inverse-kinematics solutions; null space: damping " << opt.null_damping
-     << " 1/s, manipulability gradient " << opt.null_manipulability << " 1/s², joint centring " << opt.null_centring
-     << " 1/s²; limits-aware mapping " << (opt.limits_aware ? "on" : "off")
-     << "; pose filter in front of every controller " << (opt.pose_filter ? "on" : "off (the observer always has one)")
+     << opt.ik_candidates << " inverse-kinematics solutions"
+     << (opt.posture_range_margin > 0. ? " (of those clear of the joint stops by " + fmt(opt.posture_range_margin, 3) +
+                                             " of each range, when any is)"
+                                       : std::string())
+     << "; null space: damping " << opt.null_damping << " 1/s, manipulability gradient " << opt.null_manipulability
+     << " 1/s², joint centring " << opt.null_centring << " 1/s²; limits-aware mapping "
+     << (opt.limits_aware ? "on" : "off") << "; pose filter in front of every controller "
+     << (opt.pose_filter ? "on" : "off (the observer always has one)")
      << ". Noisy runs are made once per seed; the claims use their mean over the "
      << "seeds.\n\n";
   if (!runs.empty() && !runs.front().spec.sweep_name.empty())
@@ -506,6 +511,8 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt, const s
   md << "\n";
   writeRotationFeature(md, runs, opt);
   writeSweepSection(md, runs);
+  if (limits)
+    writeLimitsSection(md, *limits);
   md << "## Metrics\n\n"
      << "t_conv: first time after which the true position and rotation errors both stay below 2 % of their initial "
         "values (- if never, and for tracking, which starts on the trajectory). Errors are the true camera pose "
@@ -554,6 +561,21 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt, const s
     }
   if (not_ok == 0)
     md << "None.\n";
+  // Only when a run passed near a singularity, so that a report with none keeps its bytes.
+  const double near_singular = 0.02;
+  std::vector<const RunResult *> singular;
+  for (const RunResult &r : runs)
+    if (r.metrics.sigma_min_J >= 0. && r.metrics.sigma_min_J < near_singular)
+      singular.push_back(&r);
+  if (!singular.empty()) {
+    md << "\n## Runs that passed near a singularity\n\n"
+       << "The runs whose camera Jacobian's smallest singular value fell below " << near_singular
+       << " m/rad: there the joint speeds and torques that a camera motion needs grow like 1 / sigma min, so a limit "
+          "reached near it is the posture's as much as the law's.\n\n";
+    for (const RunResult *r : singular)
+      md << "- " << r->spec.id() << ": sigma min " << fmt(r->metrics.sigma_min_J) << ", ok "
+         << (r->metrics.ok ? "1" : "0") << ".\n";
+  }
   md << "\n## Figures\n\n";
   for (const char *f : {"fig2-fixed-L1", "fig2-fixed-L2", "fig3-ibvs", "fig4-tracking", "fig5-real-L1", "fig6-real-L2",
                         "fig7-real-L1-image", "fig8-real-L2-image", "fig9-tracking-L1"})
@@ -562,9 +584,10 @@ void writeReport(const std::vector<RunResult> &runs, const Options &opt, const s
   checkWritten(md, path);
 }
 
-void writeOutputs(const std::vector<RunResult> &runs, const Options &options, const std::vector<RunSpec> &missing)
+void writeOutputs(const std::vector<RunResult> &runs, const Options &options, const std::vector<RunSpec> &missing,
+                  const LimitsComparison *limits)
 {
-  writeReport(runs, options, missing);
+  writeReport(runs, options, missing, limits);
   if (options.plots)
     writeFigures(runs, options);
 }

@@ -316,7 +316,18 @@ const std::vector<Section> &table()
         flag("--limits-aware",
              "the joint mapping scales the commanded acceleration so that the next joint speeds and torques stay\n"
              "within the plant's limits (off by default)",
-             &Options::limits_aware, true)}},
+             &Options::limits_aware, true),
+        choice("--limits-mode", "M",
+               "none|scale|qp: how the joint mapping keeps the arm's limits: not at all (default),\n"
+               "by scaling the acceleration (scale, the same as --limits-aware), or by a QP at the torque\n"
+               "rate with the torque, speed and range limits (and the acceleration and torque-rate\n"
+               "limits where the arm's file has them) and, in section IV and the IBVS runs, the marker\n"
+               "kept in the image (qp); writes DIR/constraints.csv and the report's comparison",
+               {"none", "scale", "qp"}, &Options::limits_mode),
+        number("--visibility-margin", "PX",
+               "margin in px that the QP keeps between each marker corner and the image border\n"
+               "(default 20); given, the section III PBVS runs get the visibility rows too",
+               closed(0., 300.), &Options::visibility_margin)}},
       {"Posture and redundancy of the arm:",
        {{"--ik-candidates", "N",
          "the initial posture is the best conditioned of N inverse-kinematics solutions (default 20); integer\n"
@@ -423,6 +434,7 @@ void resolveArm(Options &o, bool model_given, bool site_given, bool limits_given
   for (const std::string &d : arm.defaults_taken)
     o.arm_record.push_back("default taken: " + d);
   o.scene_placement = {arm.scene_placement[0], arm.scene_placement[1], arm.scene_placement[2]};
+  o.posture_range_margin = arm.posture_range_margin;
 }
 
 // What involves several options, once they are all read.
@@ -495,6 +507,22 @@ CommandLine parseCommandLine(int argc, const char *const argv[], const std::stri
     throw vpException(vpException::badValue,
                       "--%s and --sweep %s=...: the sweep sets --%s for each run; give its values in the sweep only",
                       c.sweep.name.c_str(), c.sweep.name.c_str(), c.sweep.name.c_str());
+  // --limits-aware is the name of --limits-mode scale.
+  if (given.count("--limits-aware")) {
+    if (given.count("--limits-mode") && c.options.limits_mode != "scale")
+      throw vpException(vpException::badValue,
+                        "--limits-aware (the mode scale) and --limits-mode %s contradict each other: give one of them",
+                        c.options.limits_mode.c_str());
+    c.options.limits_mode = "scale";
+  }
+  c.options.limits_aware = c.options.limits_mode == "scale";
+  c.options.limits_mode_given = given.count("--limits-mode") > 0 || given.count("--limits-aware") > 0;
+  c.options.visibility_margin_given = given.count("--visibility-margin") > 0 || c.sweep.name == "visibility-margin";
+  if (c.options.visibility_margin_given && c.options.limits_mode != "qp")
+    throw vpException(vpException::badValue,
+                      "--visibility-margin acts through the QP of --limits-mode qp, and the limits mode is %s: give "
+                      "--limits-mode qp with it",
+                      c.options.limits_mode.c_str());
   if (!c.help) {
     resolveArm(c.options, given.count("--model") > 0, given.count("--camera-site") > 0,
                given.count("--velocity-limits") > 0);
@@ -541,8 +569,10 @@ std::string usage()
        "Each time series is written as <run>.csv.part and renamed when its run is complete. An interrupted study\n"
        "(Ctrl-C, SIGTERM) keeps the runs already made and writes the report for them, naming the missing runs.\n"
        "Before it writes, a study (or --merge) removes from DIR the files an earlier study left there under the\n"
-       "names it writes: metrics.csv, report.md, shard.txt, shard-metrics.txt, fig<N>-<name>.png/.gp/.log and the\n"
-       "files named after a run id (<run>.csv, .csv.part, .mp4, .mp4.ffmpeg.log); nothing else in DIR is touched.\n"
+       "names it writes: metrics.csv, constraints.csv, report.md, shard.txt, shard-metrics.txt,\n"
+       "fig<N>-<name>.png/.gp/.log and the files named after a run id (<run>.csv, .csv.part, .mp4,\n"
+       ".mp4.ffmpeg.log); nothing else in DIR is touched (the folders limits-none and limits-qp are cleared\n"
+       "the same way when a limits mode makes runs there).\n"
        "A shard also writes DIR/shard.txt, which --merge reads: the shard, the study's arguments and settings, and\n"
        "the size and hash of every file the shard wrote with each run's metrics. --merge refuses, naming the file,\n"
        "a shard whose files do not match it, a link or a file that is not regular, shards of different studies,\n"
