@@ -51,6 +51,11 @@ if(TARGET sovs-experiments)
   set_tests_properties(slurm-study PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 330 RUN_SERIAL TRUE)
 endif()
 
+# scripts/run-fuzz refuses bad arguments and a build folder configured without SOVS_FUZZ before it installs anything.
+add_test(NAME run-fuzz-refusals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_run_fuzz_refusals.sh ${PROJECT_SOURCE_DIR}
+                                        ${CMAKE_CURRENT_BINARY_DIR}/run-fuzz-refusals)
+set_tests_properties(run-fuzz-refusals PROPERTIES LABELS integration TIMEOUT 120)
+
 # The GNU parallel and Slurm recipes of doc/scaling.md are the lines the scaling and Slurm tests run, word for word.
 add_test(NAME readme-recipes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_recipes.sh ${PROJECT_SOURCE_DIR}
                                      gnu-parallel slurm-study)
