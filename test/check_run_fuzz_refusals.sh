@@ -9,26 +9,8 @@ rm -rf "$work"
 mkdir -p "$work/release"
 printf 'CMAKE_CXX_COMPILER:FILEPATH=/usr/bin/c++\nSOVS_FUZZ:BOOL=OFF\n' >"$work/release/CMakeCache.txt"
 cp "$work/release/CMakeCache.txt" "$work/cache-before"
-failed=0
-# refused <expected message> <arguments...>
-refused() {
-  local expected=$1 out status
-  shift
-  out=$("$script" "$@" 2>&1)
-  status=$?
-  if [ $status -ne 2 ]; then
-    echo "FAIL: run-fuzz $*: exit status $status, expected 2 ($out)"
-    failed=1
-  elif ! printf '%s\n' "$out" | grep -qF -- "$expected"; then
-    echo "FAIL: run-fuzz $*: expected '$expected', got '$out'"
-    failed=1
-  elif [ -e "$work/new" ]; then
-    echo "FAIL: run-fuzz $*: created $work/new"
-    failed=1
-  else
-    echo "refused: run-fuzz $*: $expected"
-  fi
-}
+want_status=2
+source "$1"/test/refused.sh
 refused "must be a whole number from 1, got 'abc'" abc "$work/new"
 refused "must be a whole number from 1, got '0'" 0 "$work/new"
 refused "must be a whole number from 1, got '-5'" -5 "$work/new"

@@ -8,26 +8,8 @@ exe=$(readlink -f "$1") script="$2/scripts/slurm-study" work=$3
 rm -rf "$work"
 mkdir -p "$work"
 export PATH="$(dirname "$exe"):$PATH"
-failed=0
-# refused <expected message> <arguments...>
-refused() {
-  local expected=$1 out status
-  shift
-  out=$("$script" "$@" 2>&1)
-  status=$?
-  if [ $status -ne 1 ]; then
-    echo "FAIL: slurm-study $*: exit status $status, expected 1 ($out)"
-    failed=1
-  elif ! printf '%s\n' "$out" | grep -qF -- "$expected"; then
-    echo "FAIL: slurm-study $*: expected '$expected', got '$out'"
-    failed=1
-  elif [ -e "$work/new" ]; then
-    echo "FAIL: slurm-study $*: created $work/new"
-    failed=1
-  else
-    echo "refused: slurm-study $*: $expected"
-  fi
-}
+want_status=1
+source "$2"/test/refused.sh
 one="--scenario fixed-L1 --controller SO,FO --edot Lv --noise 0" # 2 runs
 refused "--out DIR is required" $one
 refused "--tasks 0 is out of bounds: integer 1 to 10000" --tasks 0 $one --out "$work/new"
