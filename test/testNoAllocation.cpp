@@ -3,6 +3,8 @@
 // control law, with every e-dot estimator and the desired camera motion, and the steps of benchmarkControlStep),
 // vpPoseFilter and, with MuJoCo, the 1 kHz torque step (model update, (23)-(24), a plant step). Count every heap
 // allocation while they run.
+#include "addressSanitizer.h"
+
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -33,14 +35,6 @@ namespace
 {
 std::atomic<long> allocations{0};
 }
-
-#if defined(__SANITIZE_ADDRESS__) // GCC
-#define SOVS_ADDRESS_SANITIZER
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) // clang
-#define SOVS_ADDRESS_SANITIZER
-#endif
-#endif
 
 #if defined(SOVS_ADDRESS_SANITIZER)
 // AddressSanitizer owns malloc: count operator new only.

@@ -3,6 +3,8 @@
 // detected, its pose estimated, and vpPBVSVelocityController turns it into a camera velocity for the robot (ViSP's
 // free-flying vpSimulatorCamera, or the simulated Gen3 behind its own velocity controller). Checked: convergence from
 // the Table II start with the tag kept in view, and a smooth stop and restart when the tag disappears for 1 s.
+#include "addressSanitizer.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -29,14 +31,8 @@
 
 namespace
 {
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(SOVS_ADDRESS_SANITIZER)
 const bool underSanitizer = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-const bool underSanitizer = true;
-#else
-const bool underSanitizer = false;
-#endif
 #else
 const bool underSanitizer = false;
 #endif
