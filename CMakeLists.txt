@@ -13,9 +13,14 @@ option(BUILD_ARM_RENDERER "Build vpMujocoArmRenderer (headless, EGL) and the vid
 option(BUILD_SHARED_LIBS "Build the modules as shared libraries, as ViSP does" ON)
 option(SOVS_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(SOVS_FUZZ "Build the libFuzzer targets of test/fuzz, with AddressSanitizer and UBSan (clang only)" OFF)
+# SOVS_FUZZ implies the sanitizers: with SOVS_SANITIZE and BUILD_TESTS too, one clang build serves the sanitized
+# test suite and the fuzzers (.ci/run), and the libraries are instrumented once.
+if(SOVS_FUZZ)
+  set(SOVS_SANITIZE ON)
+endif()
 # The Python module (python/): on when Python 3 with NumPy and pybind11 are found, off by default under the
 # sanitizers, whose ASan-built extension a plain python3 cannot load.
-if(SOVS_SANITIZE OR SOVS_FUZZ)
+if(SOVS_SANITIZE)
   option(BUILD_PYTHON "Build the Python module sovs (pybind11)" OFF)
 else()
   option(BUILD_PYTHON "Build the Python module sovs (pybind11)" ON)
@@ -36,11 +41,6 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 # One set of warnings for every target of the tree: libraries, tests, benchmarks, programs and tutorials.
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
-# SOVS_FUZZ implies the sanitizers: with SOVS_SANITIZE and BUILD_TESTS too, one clang build serves the sanitized
-# test suite and the fuzzers (.ci/run), and the libraries are instrumented once.
-if(SOVS_FUZZ)
-  set(SOVS_SANITIZE ON)
-endif()
 if(SOVS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
