@@ -19,28 +19,23 @@ namespace sovs_test
   identity, and the pose, the identity too. update() changes nothing; a derived model overrides it to make the outputs
   depend on the state.
 */
-class StoredArm : public vpArmModel
+class StoredArm : public vpStoredArmModel
 {
 public:
-  explicit StoredArm(unsigned int nq_)
-      : fMc(), J(Matrix6X::Identity(6, nq_)), drift(Vector6::Zero()), M(Eigen::MatrixXd::Identity(nq_, nq_)),
-        h(Eigen::VectorXd::Zero(nq_)), friction(Eigen::VectorXd::Zero(nq_)), joints(nq_)
+  explicit StoredArm(unsigned int nq_) : vpStoredArmModel(nq_), joints(nq_)
   {
+    cJc = Matrix6X::Identity(6, nq_);
+    M = Eigen::MatrixXd::Identity(nq_, nq_);
   }
   unsigned int nq() const override { return joints; }
   void update(const ConstVectorRef &, const ConstVectorRef &) override {}
-  const vpHomogeneousMatrix &get_fMc() const override { return fMc; }
-  const Matrix6X &get_cJc() const override { return J; }
-  const Vector6 &get_c_a_drift() const override { return drift; }
-  const Eigen::MatrixXd &get_M() const override { return M; }
-  const Eigen::VectorXd &get_h() const override { return h; }
-  const Eigen::VectorXd &get_friction() const override { return friction; }
 
-  vpHomogeneousMatrix fMc;
-  Matrix6X J;
-  Vector6 drift;
-  Eigen::MatrixXd M;
-  Eigen::VectorXd h, friction;
+  using vpStoredArmModel::c_a_drift;
+  using vpStoredArmModel::cJc;
+  using vpStoredArmModel::fMc;
+  using vpStoredArmModel::friction;
+  using vpStoredArmModel::h;
+  using vpStoredArmModel::M;
 
 private:
   unsigned int joints;
@@ -63,7 +58,7 @@ public:
   {
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < n; ++j)
-        J(i, j) = (i == j ? 1.0 : 0.0) + 0.1 * static_cast<double>((i + 2 * j) % 5) - 0.2;
+        cJc(i, j) = (i == j ? 1.0 : 0.0) + 0.1 * static_cast<double>((i + 2 * j) % 5) - 0.2;
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j)
         B(i, j) = 0.1 * std::sin(1.0 + i + 2.0 * j);
@@ -76,8 +71,8 @@ public:
       h(i) = gravity * std::sin(q(i)) + 0.2 * dq(i) * dq(i);
       friction(i) = friction_coefficient * dq(i);
     }
-    drift = 0.1 * J * dq;
-    drift(0) += drift_coefficient * dq.squaredNorm();
+    c_a_drift = 0.1 * cJc * dq;
+    c_a_drift(0) += drift_coefficient * dq.squaredNorm();
   }
 
   Eigen::MatrixXd B;

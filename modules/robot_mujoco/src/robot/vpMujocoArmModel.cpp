@@ -157,11 +157,7 @@ vpMujocoArmModel::vpMujocoArmModel(const std::string &mjcf_file, const std::stri
   Fv = damping0;
   Fc = frictionloss0;
 
-  cJc = Matrix6X::Zero(6, ne);
-  c_a_drift.setZero();
-  M = Eigen::MatrixXd::Zero(ne, ne);
-  h = Eigen::VectorXd::Zero(ne);
-  friction = Eigen::VectorXd::Zero(ne);
+  resizeResults(n);
   M_rowmajor.setZero(m->nv, m->nv);
   jacp.setZero(3, m->nv);
   jacr.setZero(3, m->nv);

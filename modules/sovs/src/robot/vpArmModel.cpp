@@ -31,3 +31,13 @@ void vpArmModel::get_friction(vpColVector &friction) const
 {
   friction = sovs::toVisp(get_friction());
 }
+
+void vpStoredArmModel::resizeResults(unsigned int nq)
+{
+  fMc.eye();
+  cJc = Matrix6X::Zero(6, nq);
+  c_a_drift.setZero();
+  M = Eigen::MatrixXd::Zero(nq, nq);
+  h = Eigen::VectorXd::Zero(nq);
+  friction = Eigen::VectorXd::Zero(nq);
+}

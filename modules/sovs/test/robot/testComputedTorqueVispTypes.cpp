@@ -29,7 +29,7 @@ public:
   {
     for (Eigen::Index i = 0; i < 6; ++i)
       for (Eigen::Index j = 0; j < static_cast<Eigen::Index>(n); ++j)
-        J(i, j) = (i == j ? 1.0 : 0.0) + 0.1 * static_cast<double>((i + 2 * j) % 5) - 0.2;
+        cJc(i, j) = (i == j ? 1.0 : 0.0) + 0.1 * static_cast<double>((i + 2 * j) % 5) - 0.2;
   }
   void update(const ConstVectorRef &q, const ConstVectorRef &dq) override
   {
@@ -38,7 +38,7 @@ public:
       h(i) = 9.81 * std::sin(q(i)) + 0.3 * dq(i) * dq(i);
       friction(i) = 0.05 * dq(i);
     }
-    drift = 0.2 * J * dq;
+    c_a_drift = 0.2 * cJc * dq;
   }
 };
 

@@ -49,8 +49,8 @@ public:
   FreeCameraArm() : StoredArm(6) {}
   void update(const ConstVectorRef &, const ConstVectorRef &dq) override
   {
-    drift.setZero();
-    drift.head<3>() = -dq.head<3>().cross(dq.tail<3>());
+    c_a_drift.setZero();
+    c_a_drift.head<3>() = -dq.head<3>().cross(dq.tail<3>());
   }
 };
 
@@ -204,7 +204,7 @@ TEST(ConstrainedJointMapping, EveryRowHoldsOverRandomStatesAndCommands)
         EXPECT_LE(stop - (q_next - q_min(i)), 1e-9 * dt) << "step " << k << ", joint " << i;
     }
     if (st != vpConstrainedJointMapping::relaxed) {
-      const Vector6 v = arm.J * dq, a_real = arm.J * ddq + arm.drift;
+      const Vector6 v = arm.cJc * dq, a_real = arm.cJc * ddq + arm.c_a_drift;
       const std::vector<double> b = barriers(cMo, points, v, a_real, margin, k0, k1);
       bool active = false;
       for (size_t j = 0; j < b.size(); ++j) {
@@ -308,7 +308,7 @@ TEST(ConstrainedJointMapping, KeepsTheTargetInViewOfAFreeCamera)
       std::vector<double> h;
       barriers(cam.wMc.inverse() * wMo, points, cam.v, Vector6::Zero(), margin, k0, k1, &h);
       smallest_h = std::min(smallest_h, *std::min_element(h.begin(), h.end()));
-      const Vector6 a = ddq + arm.drift; // a = J ddq + a_drift, J = I
+      const Vector6 a = ddq + arm.c_a_drift; // a = J ddq + a_drift, J = I
       cam.step(a, dt);
     }
     if (constrained) {
@@ -355,7 +355,7 @@ TEST(ConstrainedJointMapping, BringsBackAPointThatStartsOutside)
     const Eigen::VectorXd dq = cam.v;
     ct.compute(q, dq, Vector6::Zero(), tau);
     map.compute(q, dq, ct.getJointAcceleration(), ddq, tau);
-    cam.step(ddq + arm.drift, dt);
+    cam.step(ddq + arm.c_a_drift, dt);
   }
   EXPECT_NEAR(map.getSmallestBorderDistance(), -81.0, 1e-6);
   EXPECT_GT(v_px, margin - 1.0);

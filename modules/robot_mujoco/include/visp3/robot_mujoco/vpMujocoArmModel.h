@@ -75,7 +75,7 @@
   }
   \endcode
 */
-class VISP_EXPORT vpMujocoArmModel : public vpArmModel
+class VISP_EXPORT vpMujocoArmModel : public vpStoredArmModel
 {
 public:
   //! Options of inverseKinematics().
@@ -118,24 +118,6 @@ public:
   void update(const ConstVectorRef &q, const ConstVectorRef &dq) override;
   //! vpColVector front end of update().
   void update(const vpColVector &q, const vpColVector &dq);
-
-  //! Camera pose in the base frame at the last update().
-  const vpHomogeneousMatrix &get_fMc() const override { return fMc; }
-  //! Camera Jacobian \f${^c}{\bf J}_c\f$ (6 x nq()) at the last update().
-  const Matrix6X &get_cJc() const override { return cJc; }
-  //! Drift \f${\bf a}(\ddot\theta = 0)\f$ at the last update() (see vpArmModel).
-  const Vector6 &get_c_a_drift() const override { return c_a_drift; }
-  //! Joint-space inertia matrix at the last update().
-  const Eigen::MatrixXd &get_M() const override { return M; }
-  //! Bias forces \f${\bf C}\dot\theta + {\bf G}\f$ at the last update().
-  const Eigen::VectorXd &get_h() const override { return h; }
-  //! Friction torques at the last update().
-  const Eigen::VectorXd &get_friction() const override { return friction; }
-  using vpArmModel::get_c_a_drift;
-  using vpArmModel::get_cJc;
-  using vpArmModel::get_friction;
-  using vpArmModel::get_h;
-  using vpArmModel::get_M;
 
   /*!
     Forward kinematics only, on a scratch copy of the data: the results of the last update() stay valid.
@@ -245,11 +227,7 @@ private:
   std::vector<double> body_mass0, body_inertia0;
   Eigen::VectorXd damping0, frictionloss0;
 
-  vpHomogeneousMatrix fMc;
-  Matrix6X cJc;
-  Vector6 c_a_drift;
-  Eigen::MatrixXd M;
-  Eigen::VectorXd h, friction, Fv, Fc;
+  Eigen::VectorXd Fv, Fc;
   Eigen::VectorXd q_min, q_max, dq_max, tau_max;
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> M_rowmajor, jacp, jacr;
 };

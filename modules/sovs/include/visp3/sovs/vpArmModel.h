@@ -84,4 +84,44 @@ public:
   void get_friction(vpColVector &friction) const;
 };
 
+/*!
+  \class vpStoredArmModel
+  \ingroup group_sovs_robot
+
+  \brief A vpArmModel that keeps its results: update() writes them into the protected members below, and the
+  getters return references to them.
+
+  This is the data half of the Model/Data split held once, for every model that computes its own results
+  (vpMujocoArmModel, an analytic model of one's own arm). A model that forwards another model's results, in another
+  frame say, derives from vpArmModel directly.
+*/
+class VISP_EXPORT vpStoredArmModel : public vpArmModel
+{
+public:
+  const vpHomogeneousMatrix &get_fMc() const override { return fMc; }
+  const Matrix6X &get_cJc() const override { return cJc; }
+  const Vector6 &get_c_a_drift() const override { return c_a_drift; }
+  const Eigen::MatrixXd &get_M() const override { return M; }
+  const Eigen::VectorXd &get_h() const override { return h; }
+  const Eigen::VectorXd &get_friction() const override { return friction; }
+  using vpArmModel::get_c_a_drift;
+  using vpArmModel::get_cJc;
+  using vpArmModel::get_friction;
+  using vpArmModel::get_h;
+  using vpArmModel::get_M;
+
+protected:
+  //! Results for \e nq joints at rest: the pose the identity, the Jacobian, drift, inertia, bias and friction zero.
+  explicit vpStoredArmModel(unsigned int nq = 0) { resizeResults(nq); }
+  //! Sizes the results for \e nq joints and sets them as the constructor does.
+  void resizeResults(unsigned int nq);
+
+  vpHomogeneousMatrix fMc;  //!< Camera pose in the base frame.
+  Matrix6X cJc;             //!< Camera Jacobian, 6 x nq().
+  Vector6 c_a_drift;        //!< Drift, the classical camera acceleration at zero joint acceleration.
+  Eigen::MatrixXd M;        //!< Joint-space inertia matrix.
+  Eigen::VectorXd h;        //!< Bias forces.
+  Eigen::VectorXd friction; //!< Friction torques.
+};
+
 #endif
