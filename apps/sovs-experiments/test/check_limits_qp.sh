@@ -5,7 +5,8 @@
 # starts outside section IV's image (81 px above it) goes no further out (its smallest margin is its start's) and
 # ends inside the image. The same run without the QP, made for the report's comparison, asks the joints for more
 # than their speed limits (dq_peak_ratio > 1), so that the bounds above are the QP's doing. The report has the
-# section with both runs, and constraints.csv counts the steps where a row acted.
+# section with both runs, and constraints.csv counts the steps where a row acted. Last, a study of two such runs made
+# in two shards and merged gives the constraints.csv and metrics.csv of the same study made at once.
 # Usage: check_limits_qp.sh <sovs-experiments> <work dir>
 exe=$1 dir=$2
 . "$(dirname "$0")/check_common.sh"
@@ -39,4 +40,15 @@ awk -v dq="$(value "$dir/metrics.csv" dq_peak_ratio $run)" -v tau="$(value "$dir
 grep -q "^## Within the arm's limits and the camera's view" "$dir/report.md" || fail "report.md has no limits section"
 grep -q "^| $run | none | " "$dir/report.md" || fail "the limits section has no row without the QP"
 grep -q "^| $run | qp | yes, " "$dir/report.md" || fail "the limits section has no converged row with the QP"
+study="--scenario fixed-ibvs --feature G1,G3 --noise 0 --duration 1 --limits-mode qp --no-plots --quiet"
+# $study is split into its words on purpose.
+"$exe" $study --out "$dir/whole" || fail "the unsharded study failed"
+for k in 1 2; do
+  "$exe" $study --shard $k/2 --out "$dir/shard$k" || fail "shard $k/2 failed"
+done
+"$exe" --merge "$dir/shard1" "$dir/shard2" --out "$dir/merged" --no-plots --quiet || fail "the merge failed"
+for f in constraints.csv metrics.csv; do
+  cmp "$dir/whole/$f" "$dir/merged/$f" || fail "the merged $f is not the unsharded study's"
+done
+[ "$(wc -l <"$dir/merged/constraints.csv")" -eq 3 ] || fail "the merged constraints.csv has not two runs"
 echo "limits qp checks passed"

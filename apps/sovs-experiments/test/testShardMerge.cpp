@@ -4,9 +4,11 @@
   time series, shard.txt) with made-up series and metrics, merged back; then each way a shard can be damaged,
   edited or mixed up, which --merge must refuse naming the file and the value, leaving --out as it was.
 */
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <memory>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -18,6 +20,7 @@
 #include <visp3/core/vpException.h>
 #include <visp3/robot_mujoco/vpArmDescription.h>
 
+#include <visp3/study/constraints.h>
 #include <visp3/study/manifest.h>
 #include <visp3/study/merge.h>
 #include <visp3/study/output.h>
@@ -71,6 +74,13 @@ sovs::study::Metrics metricsOf(size_t run)
   m.dq_peak_ratio = 0.5;
   m.tau_peak_ratio = 0.25;
   m.sigma_min_J = 0.2;
+  // The constraints.csv columns, written when the study has a limits mode.
+  m.active_steps = 10 * run;
+  m.relaxed_steps = run;
+  m.fallback_steps = run % 2;
+  m.start_image_margin_px = -80.7 + i;
+  m.min_image_margin_px = -80.7 + 0.5 * i;
+  m.final_image_margin_px = 100. / 3. + i;
   return m;
 }
 
@@ -95,6 +105,9 @@ void writeShard(const std::string &dir, std::vector<std::string> args, unsigned 
   std::vector<sovs::study::RunResult> done;
   {
     sovs::study::MetricsFile metrics(dir + "/metrics.csv", cl.sweep.name);
+    std::unique_ptr<sovs::study::ConstraintsFile> constraints;
+    if (cl.options.limits_mode_given)
+      constraints.reset(new sovs::study::ConstraintsFile(dir + "/constraints.csv"));
     for (size_t i = 0; i < whole.runs.size(); ++i) {
       if (i % n != k - 1)
         continue;
@@ -104,6 +117,8 @@ void writeShard(const std::string &dir, std::vector<std::string> args, unsigned 
       r.csv = r.spec.id() + ".csv";
       write(dir + "/" + r.csv, seriesOf(i));
       metrics.append(r);
+      if (constraints)
+        constraints->append(r, whole.options[i]);
       done.push_back(r);
     }
   }
@@ -124,6 +139,24 @@ std::string unshardedMetrics(const std::vector<std::string> &args)
       r.metrics = metricsOf(i);
       r.csv = r.spec.id() + ".csv";
       metrics.append(r);
+    }
+  }
+  return readFile(path);
+}
+
+// The whole study's constraints.csv, as one process writes it.
+std::string unshardedConstraints(const std::vector<std::string> &args)
+{
+  const std::string path = work + "/unsharded-constraints.csv";
+  const sovs::study::CommandLine cl = parse(args);
+  const sovs::study::Plan plan = sovs::study::makePlan(cl);
+  {
+    sovs::study::ConstraintsFile constraints(path);
+    for (size_t i = 0; i < plan.runs.size(); ++i) {
+      sovs::study::RunResult r;
+      r.spec = plan.runs[i];
+      r.metrics = metricsOf(i);
+      constraints.append(r, plan.options[i]);
     }
   }
   return readFile(path);
@@ -247,6 +280,111 @@ TEST_F(ShardMerge, MergesTheShardsIntoTheUnshardedStudy)
     EXPECT_EQ(st.st_nlink, 1u) << file << " is a hard link into a shard, not a copy";
   }
   EXPECT_NE(readFile(out + "/report.md").find("## Sweep of --so-kp"), std::string::npos);
+}
+
+// A study with a limits mode writes constraints.csv: the shards record its columns, and the merge writes the file of
+// the unsharded study.
+TEST_F(ShardMerge, MergesConstraintsOfAStudyWithALimitsMode)
+{
+  std::vector<std::string> args = study_args;
+  args.insert(args.end(), {"--limits-mode", "qp"});
+  writeShard(s1, args, 1, 2);
+  writeShard(s2, args, 2, 2);
+  ASSERT_EQ(merge({s1, s2}), 6u);
+  EXPECT_EQ(readFile(out + "/metrics.csv"), unshardedMetrics(args));
+  const std::string constraints = readFile(out + "/constraints.csv");
+  EXPECT_EQ(constraints, unshardedConstraints(args));
+  EXPECT_EQ(std::count(constraints.begin(), constraints.end(), '\n'), 7);
+  EXPECT_NE(constraints.find(",qp,50,5,1,"), std::string::npos) << constraints;
+  // Without a limits mode, no constraints.csv, as the study writes none.
+  writeShard(s1, study_args, 1, 2);
+  writeShard(s2, study_args, 2, 2);
+  ASSERT_EQ(merge({s1, s2}), 6u);
+  EXPECT_FALSE(fs::exists(out + "/constraints.csv"));
+}
+
+TEST_F(ShardMerge, RefusesConstraintsThatAreNotTheRecordedOnes)
+{
+  std::vector<std::string> args = study_args;
+  args.insert(args.end(), {"--limits-mode", "qp"});
+  auto remake = [&] {
+    writeShard(s1, args, 1, 2);
+    writeShard(s2, args, 2, 2);
+  };
+  remake();
+  const std::string csv = s1 + "/constraints.csv";
+  // constraints.csv edited: its hash no longer matches; or removed.
+  std::string text = readFile(csv);
+  text.replace(text.find(",qp,0,"), 6, ",qp,1,");
+  write(csv, text);
+  EXPECT_TRUE(mergeRefused({"'" + csv + "' does not match its size and hash"}));
+  fs::remove(csv);
+  EXPECT_TRUE(mergeRefused({"cannot read '" + csv + "'"}, vpException::ioError));
+
+  // Fields after the note (25): 26 active_steps, 27 relaxed_steps, 28 fallback_steps, 29-31 the margins.
+  struct Case {
+    size_t field;
+    std::string value, expected;
+  };
+  const std::vector<Case> cases = {
+      {26, "-1", "active_steps of " + firstSeries() + " expects an integer, got '-1'"},
+      {27, "2002", "relaxed_steps 2002 is impossible (expected 0 to 2001)"},
+      {28, "1.5", "fallback_steps of " + firstSeries() + " expects an integer, got '1.5'"},
+      {29, "nan", "start_image_margin_px nan is impossible"},
+      {30, "x", "min_image_margin_px of " + firstSeries() + " 'x' is not a number"},
+      {26, "3", "row 1 of '" + csv + "' ('fixed-L1_FO_L1_noise0_seed1_so-kp4,qp,0,"},
+      {31, "-1", "is not the row of the metrics recorded in"},
+  };
+  for (const Case &c : cases) {
+    remake();
+    editManifest(s1, [&](std::string t) { return replaceRunField(t, c.field, c.value); });
+    EXPECT_TRUE(mergeRefused({"'" + s1 + "/shard.txt'", c.expected})) << "field " << c.field << " = " << c.value;
+  }
+
+  // A run record without the columns that its constraints.csv record announces.
+  remake();
+  editManifest(s1, [&](std::string t) {
+    const size_t start = t.find("\nrun\t") + 1, end = t.find('\n', start);
+    size_t cut = end;
+    for (int k = 0; k < 6; ++k)
+      cut = t.rfind('\t', cut - 1);
+    return t.erase(cut, end - cut);
+  });
+  EXPECT_TRUE(mergeRefused({"'" + s1 + "/shard.txt'", "the 'run' record has 26 fields, expected 32"}));
+
+  // A manifest that records no constraints.csv although its arguments write one, and one that records it although
+  // they do not.
+  remake();
+  editManifest(s1, [&](std::string t) {
+    const size_t start = t.find("file\tconstraints.csv");
+    t.erase(start, t.find('\n', start) + 1 - start);
+    for (size_t at = t.find("\nrun\t"); at != std::string::npos; at = t.find("\nrun\t", at + 1)) {
+      const size_t end = t.find('\n', at + 1);
+      size_t cut = end;
+      for (int k = 0; k < 6; ++k)
+        cut = t.rfind('\t', cut - 1);
+      t.erase(cut, end - cut);
+    }
+    return t;
+  });
+  EXPECT_TRUE(mergeRefused({"'" + s1 + "/shard.txt' records no constraints.csv, which its arguments"}));
+  writeShard(s1, study_args, 1, 2);
+  writeShard(s2, study_args, 2, 2);
+  write(s1 + "/constraints.csv", "made up\n");
+  editManifest(s1, [&](std::string t) {
+    const sovs::study::FileDigest d = sovs::study::digestFile(s1 + "/constraints.csv", 1000, false);
+    t = replaceOnce(t, "\nrun\t",
+                    "\nfile\tconstraints.csv\t" + std::to_string(d.size) + "\t" + sovs::study::hexHash(d.hash) +
+                        "\nrun\t");
+    for (size_t at = t.find("\nrun\t"); at != std::string::npos; at = t.find("\nrun\t", at + 1))
+      t.insert(t.find('\n', at + 1), "\t0\t0\t0\t1\t1\t1");
+    return t;
+  });
+  EXPECT_TRUE(mergeRefused({"'" + s1 + "/shard.txt' records a constraints.csv, which its arguments do not write"}));
+  // The second file record must name constraints.csv.
+  remake();
+  editManifest(s1, [&](std::string t) { return replaceOnce(t, "file\tconstraints.csv", "file\tother.csv"); });
+  EXPECT_TRUE(mergeRefused({"'" + s1 + "/shard.txt'", "the second file record names 'other.csv'"}));
 }
 
 TEST_F(ShardMerge, RefusesSeriesThatAreNotTheShardsFiles)

@@ -41,6 +41,9 @@ std::vector<double *> numbers(Metrics &m)
           &m.min_margin_px, &m.est_err_t,      &m.est_err_r,   &m.dq_peak_ratio, &m.tau_peak_ratio, &m.sigma_min_J};
 }
 const size_t run_fields = 4 + 18 + 4;
+// With constraints.csv, the run record goes on with active_steps, relaxed_steps, fallback_steps and the start, smallest
+// and final image margins.
+const size_t constraint_fields = 6;
 
 void checkText(const std::string &what, const std::string &text)
 {
@@ -365,13 +368,20 @@ std::string manifestText(const ShardManifest &m)
     s << "setting\t" << setting.first << "\t" << setting.second << "\n";
   }
   s << "file\tmetrics.csv\t" << m.metrics_csv.size << "\t" << hexHash(m.metrics_csv.hash) << "\n";
+  if (m.has_constraints)
+    s << "file\tconstraints.csv\t" << m.constraints_csv.size << "\t" << hexHash(m.constraints_csv.hash) << "\n";
   for (const ShardRun &r : m.runs) {
     Metrics x = r.metrics;
     checkText("--shard: the note of " + r.file, x.note);
     s << "run\t" << r.file << "\t" << r.digest.size << "\t" << hexHash(r.digest.hash);
     for (double *v : numbers(x))
       s << "\t" << full(*v);
-    s << "\t" << x.lost_frames << "\t" << x.scaled_steps << "\t" << (x.ok ? 1 : 0) << "\t" << x.note << "\n";
+    s << "\t" << x.lost_frames << "\t" << x.scaled_steps << "\t" << (x.ok ? 1 : 0) << "\t" << x.note;
+    if (m.has_constraints)
+      s << "\t" << x.active_steps << "\t" << x.relaxed_steps << "\t" << x.fallback_steps << "\t"
+        << full(x.start_image_margin_px) << "\t" << full(x.min_image_margin_px) << "\t"
+        << full(x.final_image_margin_px);
+    s << "\n";
   }
   const std::string body = s.str();
   return body + "checksum\t" + hexHash(fnv1a64(body.data(), body.size())) + "\n";
@@ -416,10 +426,19 @@ ShardManifest parseManifest(const std::string &text, const std::string &path)
     in.failAt("the file record names '" + csv[1] + "', expected metrics.csv");
   }
   m.metrics_csv = in.digest(csv[1], csv[2], csv[3]);
+  if (in.key() == "file") {
+    const std::vector<std::string> c = in.take("file", 4);
+    if (c[1] != "constraints.csv") {
+      --in.line;
+      in.failAt("the second file record names '" + c[1] + "', expected constraints.csv");
+    }
+    m.has_constraints = true;
+    m.constraints_csv = in.digest(c[1], c[2], c[3]);
+  }
   while (in.key() == "run") {
     if (m.runs.size() >= m.total)
       in.failHere("more run records than the study's runs");
-    const std::vector<std::string> f = in.take("run", run_fields);
+    const std::vector<std::string> f = in.take("run", run_fields + (m.has_constraints ? constraint_fields : 0));
     ShardRun r;
     r.file = in.fileName(f[1]);
     r.digest = in.digest(r.file, f[2], f[3]);
@@ -439,7 +458,15 @@ ShardManifest parseManifest(const std::string &text, const std::string &path)
       in.failAt("ok of " + r.file + " '" + f[k] + "' is neither 0 nor 1");
     }
     r.metrics.ok = f[k++] == "1";
-    r.metrics.note = f[k];
+    r.metrics.note = f[k++];
+    if (m.has_constraints) {
+      r.metrics.active_steps = in.integer("active_steps of " + r.file, f[k++], 0, 1ull << 50);
+      r.metrics.relaxed_steps = in.integer("relaxed_steps of " + r.file, f[k++], 0, 1ull << 50);
+      r.metrics.fallback_steps = in.integer("fallback_steps of " + r.file, f[k++], 0, 1ull << 50);
+      r.metrics.start_image_margin_px = in.number("start_image_margin_px of " + r.file, f[k++]);
+      r.metrics.min_image_margin_px = in.number("min_image_margin_px of " + r.file, f[k++]);
+      r.metrics.final_image_margin_px = in.number("final_image_margin_px of " + r.file, f[k]);
+    }
     m.runs.push_back(r);
   }
   const size_t checked = in.offset();

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <visp3/study/merge.h>
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include <visp3/core/vpException.h>
 #include <visp3/core/vpIoTools.h>
 
+#include <visp3/study/constraints.h>
 #include <visp3/study/manifest.h>
 #include <visp3/study/output.h>
 #include <visp3/study/sweep.h>
@@ -24,8 +26,10 @@ namespace
 struct Shard {
   std::string dir, canonical;
   ShardManifest m;
-  std::string header;            // the first line of its metrics.csv
-  std::vector<std::string> rows; // the others
+  std::string header;                        // the first line of its metrics.csv
+  std::vector<std::string> rows;             // the others
+  std::string constraints_header;            // the first line of its constraints.csv, with m.has_constraints
+  std::vector<std::string> constraints_rows; // the others
 };
 
 std::string describe(const Shard &s)
@@ -38,6 +42,31 @@ std::string describe(const Shard &s)
 std::string manifestPath(const Shard &s)
 {
   return s.dir + "/" + manifest_name;
+}
+
+// The lines of the table \e csv, whose bytes must be those \e manifest records: its header and its rows.
+void readTable(const std::string &csv, const FileDigest &recorded, const std::string &manifest, std::string &header,
+               std::vector<std::string> &rows)
+{
+  const std::string text = readRegularFile(csv, recorded.size);
+  FileDigest d;
+  d.size = text.size();
+  d.hash = fnv1a64(text.data(), text.size());
+  if (!(d == recorded))
+    throw vpException(
+        vpException::badValue,
+        "--merge: '%s' does not match its size and hash in '%s' (it was changed after the shard was made)", csv.c_str(),
+        manifest.c_str());
+  if (text.empty() || text.back() != '\n')
+    throw vpException(vpException::badValue, "--merge: '%s' does not end with a line break", csv.c_str());
+  for (size_t pos = 0; pos < text.size();) {
+    const size_t end = text.find('\n', pos);
+    if (pos == 0)
+      header = text.substr(0, end);
+    else
+      rows.push_back(text.substr(pos, end - pos));
+    pos = end + 1;
+  }
 }
 
 Shard readShard(const std::string &dir)
@@ -53,26 +82,9 @@ Shard readShard(const std::string &dir)
                       dir.c_str(), manifest_name);
   s.m = parseManifest(readRegularFile(path, max_manifest_bytes), path);
 
-  const std::string csv = dir + "/metrics.csv";
-  const std::string text = readRegularFile(csv, s.m.metrics_csv.size);
-  FileDigest d;
-  d.size = text.size();
-  d.hash = fnv1a64(text.data(), text.size());
-  if (!(d == s.m.metrics_csv))
-    throw vpException(
-        vpException::badValue,
-        "--merge: '%s' does not match its size and hash in '%s' (it was changed after the shard was made)", csv.c_str(),
-        path.c_str());
-  if (text.empty() || text.back() != '\n')
-    throw vpException(vpException::badValue, "--merge: '%s' does not end with a line break", csv.c_str());
-  for (size_t pos = 0; pos < text.size();) {
-    const size_t end = text.find('\n', pos);
-    if (pos == 0)
-      s.header = text.substr(0, end);
-    else
-      s.rows.push_back(text.substr(pos, end - pos));
-    pos = end + 1;
-  }
+  readTable(dir + "/metrics.csv", s.m.metrics_csv, path, s.header, s.rows);
+  if (s.m.has_constraints)
+    readTable(dir + "/constraints.csv", s.m.constraints_csv, path, s.constraints_header, s.constraints_rows);
   return s;
 }
 
@@ -195,6 +207,23 @@ void checkMetrics(const Metrics &m, const RunSpec &spec, const Options &o, const
   c.count("scaled_steps", static_cast<double>(m.scaled_steps), std::round(spec.duration * o.torque_rate) + 1.);
 }
 
+// The constraints.csv columns of a run read back from a manifest: step counts the run could have made (a torque step
+// or, in a section IV run, a physics step each), margins that are numbers (infinite where no corner has an image).
+void checkConstraintMetrics(const Metrics &m, const RunSpec &spec, const Options &o, const std::string &where)
+{
+  const MetricsCheck c(m, where);
+  const double steps = std::round(spec.duration * std::max(o.torque_rate, o.physics_rate)) + 1.;
+  c.count("active_steps", static_cast<double>(m.active_steps), steps);
+  c.count("relaxed_steps", static_cast<double>(m.relaxed_steps), steps);
+  c.count("fallback_steps", static_cast<double>(m.fallback_steps), steps);
+  for (const auto &f : {std::make_pair("start_image_margin_px", m.start_image_margin_px),
+                        std::make_pair("min_image_margin_px", m.min_image_margin_px),
+                        std::make_pair("final_image_margin_px", m.final_image_margin_px)})
+    if (std::isnan(f.second))
+      throw vpException(vpException::badValue, "--merge: %s: %s nan is impossible (expected a number)", where.c_str(),
+                        f.first);
+}
+
 // Copies a verified time series: the bytes are hashed as they are copied, and the copy kept only if they are those
 // of the manifest.
 void copySeries(const std::string &from, const std::string &to, const FileDigest &expected, const std::string &manifest)
@@ -218,6 +247,27 @@ void copySeries(const std::string &from, const std::string &to, const FileDigest
   }
   if (std::rename(part.c_str(), to.c_str()) != 0)
     throw vpException(vpException::ioError, "--merge: cannot rename '%s' to '%s'", part.c_str(), to.c_str());
+}
+// The table \e csv of shard \e s, read by readShard(), must start with \e expected and hold a row per recorded run.
+void checkTable(const Shard &s, const std::string &csv, const std::string &header, const std::vector<std::string> &rows,
+                const std::string &expected)
+{
+  if (header != expected)
+    throw vpException(vpException::badValue, "--merge: '%s' starts '%s', expected the header '%s'", csv.c_str(),
+                      header.substr(0, 200).c_str(), expected.c_str());
+  if (rows.size() != s.m.runs.size())
+    throw vpException(vpException::badValue, "--merge: '%s' has %zu rows, '%s' records %zu runs", csv.c_str(),
+                      rows.size(), manifestPath(s).c_str(), s.m.runs.size());
+}
+
+void writeTable(const std::string &path, const std::string &header, const std::vector<std::string> &rows)
+{
+  std::ofstream f(path);
+  f << header << "\n";
+  for (const std::string &row : rows)
+    f << row << "\n";
+  f.close();
+  checkWritten(f, path);
 }
 } // namespace
 
@@ -251,6 +301,9 @@ void writeShardManifest(const CommandLine &cl, const std::string &default_model,
   m.args = cl.study_args;
   m.settings = studySettings(cl, default_model);
   m.metrics_csv = digestFile(dir + "/metrics.csv", UINT64_MAX, false);
+  m.has_constraints = cl.options.limits_mode_given;
+  if (m.has_constraints)
+    m.constraints_csv = digestFile(dir + "/constraints.csv", UINT64_MAX, false);
   for (const RunResult &r : done) {
     ShardRun run;
     run.file = r.csv;
@@ -333,15 +386,17 @@ size_t mergeShards(const CommandLine &cl, const std::string &default_model,
   std::vector<const Shard *> source(plan.runs.size(), nullptr);
   std::vector<const ShardRun *> recorded(plan.runs.size(), nullptr);
   std::vector<RunResult> results(plan.runs.size());
-  std::vector<std::string> rows(plan.runs.size());
+  std::vector<std::string> rows(plan.runs.size()), constraint_rows(plan.runs.size());
+  const bool constraints = study.options.limits_mode_given;
   for (const Shard &s : shards) {
-    const std::string csv = s.dir + "/metrics.csv";
-    if (s.header != header)
-      throw vpException(vpException::badValue, "--merge: '%s' starts '%s', expected the header '%s'", csv.c_str(),
-                        s.header.substr(0, 200).c_str(), header.c_str());
-    if (s.rows.size() != s.m.runs.size())
-      throw vpException(vpException::badValue, "--merge: '%s' has %zu rows, '%s' records %zu runs", csv.c_str(),
-                        s.rows.size(), manifestPath(s).c_str(), s.m.runs.size());
+    const std::string csv = s.dir + "/metrics.csv", constraints_csv = s.dir + "/constraints.csv";
+    checkTable(s, csv, s.header, s.rows, header);
+    if (s.m.has_constraints != constraints)
+      throw vpException(vpException::badValue, "--merge: '%s' %s constraints.csv, which its arguments %s",
+                        manifestPath(s).c_str(), constraints ? "records no" : "records a",
+                        constraints ? "(--limits-mode or --limits-aware) write" : "do not write");
+    if (constraints)
+      checkTable(s, constraints_csv, s.constraints_header, s.constraints_rows, constraintsHeader());
     for (size_t k = 0; k < s.m.runs.size(); ++k) {
       const ShardRun &run = s.m.runs[k];
       const auto found = index_of.find(run.file);
@@ -365,6 +420,15 @@ size_t mergeShards(const CommandLine &cl, const std::string &default_model,
         throw vpException(vpException::badValue,
                           "--merge: row %zu of '%s' ('%s') is not the row of the metrics recorded in '%s' ('%s')",
                           k + 1, csv.c_str(), s.rows[k].substr(0, 300).c_str(), manifestPath(s).c_str(), row.c_str());
+      if (constraints) {
+        checkConstraintMetrics(r.metrics, r.spec, plan.options[i], "'" + manifestPath(s) + "', run " + run.file);
+        constraint_rows[i] = constraintsRow(r, plan.options[i]);
+        if (s.constraints_rows[k] != constraint_rows[i])
+          throw vpException(vpException::badValue,
+                            "--merge: row %zu of '%s' ('%s') is not the row of the metrics recorded in '%s' ('%s')",
+                            k + 1, constraints_csv.c_str(), s.constraints_rows[k].substr(0, 300).c_str(),
+                            manifestPath(s).c_str(), constraint_rows[i].c_str());
+      }
       source[i] = &s;
       recorded[i] = &run;
       rows[i] = row;
@@ -395,15 +459,9 @@ size_t mergeShards(const CommandLine &cl, const std::string &default_model,
   opt.quiet = cl.options.quiet;
   vpIoTools::makeDirectory(opt.out_dir);
   clearStudyOutputs(opt.out_dir);
-  const std::string path = opt.out_dir + "/metrics.csv";
-  {
-    std::ofstream f(path);
-    f << header << "\n";
-    for (const std::string &row : rows)
-      f << row << "\n";
-    f.close();
-    checkWritten(f, path);
-  }
+  writeTable(opt.out_dir + "/metrics.csv", header, rows);
+  if (constraints)
+    writeTable(opt.out_dir + "/constraints.csv", constraintsHeader(), constraint_rows);
   for (size_t i = 0; i < plan.runs.size(); ++i)
     copySeries(source[i]->dir + "/" + recorded[i]->file, opt.out_dir + "/" + recorded[i]->file, recorded[i]->digest,
                manifestPath(*source[i]));

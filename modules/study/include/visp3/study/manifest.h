@@ -46,7 +46,9 @@ struct ShardRun {
       arg        ARGUMENT                   (each argument that defines the study, in order; none or more)
       setting    NAME  VALUE                (every option the runs depend on, as parsed; one or more)
       file       metrics.csv  SIZE  HASH
-      run        FILE  SIZE  HASH  M...     (each run made, in plan order; M: its metrics, see manifest.cpp)
+      file       constraints.csv  SIZE  HASH  (a study with --limits-mode or --limits-aware; none without)
+      run        FILE  SIZE  HASH  M... C...  (each run made, in plan order; M: its metrics, see manifest.cpp;
+                                             C: with constraints.csv, its six columns after the mode)
       checksum   HASH                       (of every byte before this line)
 
   SIZE is in bytes, HASH the 16 hexadecimal digits of the FNV-1a hash of the file. Every record is required in
@@ -61,6 +63,8 @@ struct ShardManifest {
   std::vector<std::string> args;                             //!< CommandLine::study_args
   std::vector<std::pair<std::string, std::string>> settings; //!< studySettings()
   FileDigest metrics_csv;                                    //!< of the shard's metrics.csv
+  bool has_constraints = false;                              //!< the shard wrote constraints.csv
+  FileDigest constraints_csv;                                //!< of it, with has_constraints
   std::vector<ShardRun> runs;                                //!< the runs the shard made, in plan order
 };
 
