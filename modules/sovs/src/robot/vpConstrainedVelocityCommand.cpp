@@ -55,6 +55,7 @@ vpConstrainedVelocityCommand::vpConstrainedVelocityCommand(vpArmModel &arm_model
   eig = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m);
   inv_s2 = Eigen::VectorXd::Zero(m);
   dq_ref = ddq_ref = ddq = tau = dq_cmd = dq_out = dq_ref_out = Eigen::VectorXd::Zero(n);
+  v_out.setZero();
 }
 
 void vpConstrainedVelocityCommand::setDamping(double lambda_)
@@ -162,6 +163,7 @@ vpConstrainedVelocityCommand::Status vpConstrainedVelocityCommand::compute(const
   dq_cmd.noalias() += dt * ddq;
   dq_out = dq_cmd;
   dq_ref_out = dq_ref;
+  v_out.noalias() = J * dq_cmd;
   dq_next = dq_cmd;
   return status;
 }

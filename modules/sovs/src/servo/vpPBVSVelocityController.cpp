@@ -4,6 +4,8 @@
 #include <visp3/core/vpException.h>
 #include <visp3/sovs/vpPBVSVelocityController.h>
 
+#include <visp3/sovs/vpEigenViSP.h>
+
 #include "../feature/vpFeatureCheck.h"
 
 vpPBVSVelocityController::vpPBVSVelocityController(vpLawType law_, vpTranslationType translation_,
@@ -11,7 +13,8 @@ vpPBVSVelocityController::vpPBVSVelocityController(vpLawType law_, vpTranslation
     : law(law_), translation(translation_),
       t(translation_ == TRANSLATION_CMO ? vpFeatureTranslationSecondOrder::cMo : vpFeatureTranslationSecondOrder::cdMc),
       t_star(t.getFeatureTranslationType()), q(vpFeatureQuaternion::cdRc), q_star(vpFeatureQuaternion::cdRc),
-      tau_stop(0.2), gainsSet(false), braking(false), filtered(false), v(6, 0.), e(6, 0.), a(6, 0.)
+      tau_stop(0.2), gainsSet(false), braking(false), filtered(false), v(6, 0.), e(6, 0.), a(6, 0.),
+      constrained(nullptr), dq_joint()
 {
   if (law != FIRST_ORDER && law != SECOND_ORDER)
     throw vpException(vpException::badValue,
@@ -140,4 +143,46 @@ const vpColVector &vpPBVSVelocityController::updateWithoutMeasurement(double dt)
   integrator.reset(v);
   braking = true;
   return v;
+}
+
+void vpPBVSVelocityController::setConstrainedCommand(vpConstrainedVelocityCommand *command)
+{
+  constrained = command;
+  dq_joint = command ? vpColVector(command->nq(), 0.) : vpColVector();
+}
+
+void vpPBVSVelocityController::setJointVelocity(const vpColVector &dq)
+{
+  if (!constrained)
+    throw vpException(vpException::notInitialized,
+                      "vpPBVSVelocityController::setJointVelocity: no constrained command; call "
+                      "setConstrainedCommand() first");
+  if (dq.size() != constrained->nq())
+    throw vpException(vpException::dimensionError,
+                      "vpPBVSVelocityController::setJointVelocity: dq has %u values, the arm has %u joints", dq.size(),
+                      constrained->nq());
+  for (unsigned int i = 0; i < dq.size(); ++i)
+    if (!std::isfinite(dq[i]))
+      throw vpException(vpException::badValue,
+                        "vpPBVSVelocityController::setJointVelocity: dq[%u] = %g rad/s is not finite", i, dq[i]);
+  dq_joint = dq;
+}
+
+const vpColVector &vpPBVSVelocityController::computeJointVelocity(const vpColVector &q)
+{
+  if (!constrained)
+    throw vpException(vpException::notInitialized,
+                      "vpPBVSVelocityController::computeJointVelocity: no constrained command; call "
+                      "setConstrainedCommand() first");
+  vpColVector dq_next;
+  try {
+    dq_next = constrained->compute(q, dq_joint, v);
+  } catch (const vpException &ex) {
+    throw vpException(ex.getCode(), "vpPBVSVelocityController::computeJointVelocity: " + ex.getStringMessage());
+  }
+  // The camera follows the constrained command: the SO law integrates on from the twist that command realises.
+  if (constrained->getStatus() != vpConstrainedJointMapping::unconstrained && law == SECOND_ORDER)
+    integrator.reset(sovs::toVisp(constrained->getCameraVelocity()));
+  dq_joint = dq_next;
+  return dq_joint;
 }

@@ -113,6 +113,7 @@ TEST(ConstrainedVelocityCommand, WithNoRowActiveTheCommandIsThePseudoInverseOfTh
     EXPECT_EQ(command.getJointVelocity(), dq_next);
     // Realised by the arm, the command gives the twist.
     EXPECT_LE((arm.J * dq_next - v).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LE((command.getCameraVelocity() - v).cwiseAbs().maxCoeff(), 1e-9);
   }
   EXPECT_EQ(command.getConstrainedSteps(), 0u);
   // The vpColVector front end gives the same command.

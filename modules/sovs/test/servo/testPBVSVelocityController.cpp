@@ -2,20 +2,29 @@
 // vpPBVSVelocityController with its pose filter, on a camera that realises the velocity commands, at 20 Hz with the
 // paper's pose noise: the filtered law holds the goal closer and commands a smoother velocity, for both laws, and a
 // lost measurement resets the filter without a jump.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
 
+#include <visp3/sovs/vpConstrainedVelocityCommand.h>
 #include <visp3/sovs/vpPBVSVelocityController.h>
 
+#include "../sovsTestArms.h"
 #include "../sovsTestSupport.h"
 
 using namespace sovs_test;
 
 namespace
 {
+using sovs_test::StoredArm;
+double inf()
+{
+  return std::numeric_limits<double>::infinity();
+}
 const double T = 0.05;
 const vpHomogeneousMatrix cdMo(0., 0., 0.5, 0., 0., 0.);
 
@@ -156,4 +165,123 @@ TEST(PBVSVelocityController, FailedUpdateKeepsTheCommandAndRestartsTheEstimators
       }
     }
   }
+}
+
+namespace
+{
+// A camera flying freely as six joints whose velocities are its twist (cJc = I); its pose is the test's.
+class FreeCameraArm : public StoredArm
+{
+public:
+  FreeCameraArm() : StoredArm(6) {}
+  void update(const ConstVectorRef &, const ConstVectorRef &dq) override
+  {
+    drift.setZero();
+    drift.head<3>() = -dq.head<3>().cross(dq.tail<3>());
+  }
+};
+} // namespace
+
+// With no row active, the joint velocity output is J^+ v and the camera-velocity outputs are bit for bit those of a
+// controller without it.
+TEST(PBVSVelocityController, JointVelocityOutputIsThePseudoInverseWhenNoRowActs)
+{
+  for (vpPBVSVelocityController::vpLawType law :
+       {vpPBVSVelocityController::FIRST_ORDER, vpPBVSVelocityController::SECOND_ORDER}) {
+    FreeCameraArm arm;
+    vpConstrainedVelocityCommand command(arm, T);
+    vpPBVSVelocityController A(law, vpPBVSVelocityController::TRANSLATION_CMO, cdMo),
+        B(law, vpPBVSVelocityController::TRANSLATION_CMO, cdMo);
+    for (vpPBVSVelocityController *c : {&A, &B})
+      c->setGains(law == vpPBVSVelocityController::FIRST_ORDER ? 2.35 : paperKp, paperKd);
+    A.setConstrainedCommand(&command);
+    vpHomogeneousMatrix wMc = cdMo.inverse() * vpHomogeneousMatrix(0.03, -0.04, 0.02, 0.05, -0.05, 0.06);
+    vpColVector v_meas(6, 0.);
+    const vpColVector q(6, 0.);
+    for (int k = 0; k < 60; ++k) {
+      arm.fMc = wMc;
+      const vpColVector v_A = A.update(wMc.inverse(), v_meas, T), v_B = B.update(wMc.inverse(), v_meas, T);
+      ASSERT_EQ((v_A - v_B).frobeniusNorm(), 0.) << "law " << law << " step " << k;
+      const vpColVector dq = A.computeJointVelocity(q);
+      EXPECT_EQ(command.getStatus(), vpConstrainedJointMapping::unconstrained);
+      EXPECT_LE((toEigen(dq) - toEigen(v_A)).cwiseAbs().maxCoeff(), 1e-9) << "law " << law << " step " << k;
+      EXPECT_EQ(A.getJointVelocity(), dq);
+      wMc = wMc * expTwist(toEigen(dq), T);
+      v_meas = dq;
+    }
+    EXPECT_LT(translationOf(cdMo * wMc).norm(), 5e-3) << "law " << law; // the servo converges
+  }
+}
+
+// A joint speed limit far below the law's demand: every joint command within it, and the SO law integrates on from
+// the twist the command realises, so that its own command stays near the limit instead of running away from it, and
+// the servo still converges.
+TEST(PBVSVelocityController, ConstrainedJointVelocityKeepsTheLimitsAndTheSOLawFromWindingUp)
+{
+  const double limit = 0.02; // m/s and rad/s
+  FreeCameraArm arm;
+  vpConstrainedVelocityCommand command(arm, T);
+  command.setJointLimits(Eigen::VectorXd::Constant(6, -inf()), Eigen::VectorXd::Constant(6, inf()),
+                         Eigen::VectorXd::Constant(6, limit));
+  vpPBVSVelocityController servo(vpPBVSVelocityController::SECOND_ORDER, vpPBVSVelocityController::TRANSLATION_CMO,
+                                 cdMo);
+  servo.setGains(4.5, 2. * std::sqrt(4.5));
+  servo.setConstrainedCommand(&command);
+  vpHomogeneousMatrix wMc = cdMo.inverse() * vpHomogeneousMatrix(0.1, -0.05, 0.05, 0.05, -0.05, 0.1);
+  vpColVector v_meas(6, 0.);
+  const vpColVector q(6, 0.);
+  double law_peak = 0.;
+  for (int k = 0; k < 600; ++k) { // 30 s
+    arm.fMc = wMc;
+    servo.update(wMc.inverse(), v_meas, T);
+    law_peak = std::max(law_peak, toEigen(servo.getVelocity()).cwiseAbs().maxCoeff());
+    const vpColVector dq = servo.computeJointVelocity(q);
+    ASSERT_LE(toEigen(dq).cwiseAbs().maxCoeff(), limit + 1e-9) << "step " << k;
+    wMc = wMc * expTwist(toEigen(dq), T);
+    v_meas = dq;
+  }
+  EXPECT_GT(command.getConstrainedSteps(), 50u);
+  // One period of the law's acceleration beyond the limit at most (about kp e T = 4.5 * 0.12 * 0.05 = 0.03 m/s).
+  EXPECT_LT(law_peak, limit + 0.05);
+  EXPECT_LT(translationOf(cdMo * wMc).norm(), 1e-3);
+}
+
+TEST(PBVSVelocityController, JointVelocityOutputRefusesBadInputsUnchanged)
+{
+  vpPBVSVelocityController servo(vpPBVSVelocityController::FIRST_ORDER, vpPBVSVelocityController::TRANSLATION_CMO,
+                                 cdMo);
+  servo.setGains(1.);
+  const vpColVector q(6, 0.);
+  EXPECT_TRUE(throwsWith<vpException>([&] { servo.computeJointVelocity(q); }, vpException::notInitialized,
+                                      {"vpPBVSVelocityController::computeJointVelocity", "setConstrainedCommand"}));
+  EXPECT_TRUE(throwsWith<vpException>([&] { servo.setJointVelocity(q); }, vpException::notInitialized,
+                                      {"vpPBVSVelocityController::setJointVelocity", "setConstrainedCommand"}));
+  FreeCameraArm arm;
+  vpConstrainedVelocityCommand command(arm, T);
+  servo.setConstrainedCommand(&command);
+  EXPECT_EQ(servo.getConstrainedCommand(), &command);
+  EXPECT_EQ(servo.getJointVelocity().size(), 6u);
+  servo.update(vpHomogeneousMatrix(0.01, 0., 0.5, 0., 0., 0.), vpColVector(6, 0.), T);
+  const vpColVector good = servo.computeJointVelocity(q);
+  EXPECT_TRUE(throwsWith<vpException>([&] { servo.computeJointVelocity(vpColVector(7, 0.)); },
+                                      vpException::dimensionError,
+                                      {"vpPBVSVelocityController::computeJointVelocity", "q has size 7"}));
+  vpColVector q_nan = q;
+  q_nan[1] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(throwsWith<vpException>([&] { servo.computeJointVelocity(q_nan); }, vpException::badValue,
+                                      {"vpPBVSVelocityController::computeJointVelocity", "q[1] = nan"}));
+  EXPECT_TRUE(throwsWith<vpException>([&] { servo.setJointVelocity(vpColVector(5, 0.)); }, vpException::dimensionError,
+                                      {"dq has 5 values", "6 joints"}));
+  vpColVector dq_inf(6, 0.);
+  dq_inf[4] = inf();
+  EXPECT_TRUE(throwsWith<vpException>([&] { servo.setJointVelocity(dq_inf); }, vpException::badValue,
+                                      {"vpPBVSVelocityController::setJointVelocity", "dq[4] = inf"}));
+  EXPECT_EQ(servo.getJointVelocity(), good);
+  // The previous joint command is as it was: the same inputs give the same command.
+  servo.setJointVelocity(vpColVector(6, 0.));
+  EXPECT_EQ(servo.computeJointVelocity(q), good);
+  // A null pointer disables the output.
+  servo.setConstrainedCommand(nullptr);
+  EXPECT_TRUE(throwsWith<vpException>([&] { servo.computeJointVelocity(q); }, vpException::notInitialized,
+                                      {"setConstrainedCommand"}));
 }

@@ -174,6 +174,8 @@ public:
   const Eigen::VectorXd &getJointVelocity() const { return dq_out; }
   //! The unconstrained command \f${^c}{\bf J}_c^+{\bf v}\f$ of the last compute() (rad/s).
   const Eigen::VectorXd &getReferenceVelocity() const { return dq_ref_out; }
+  //! The camera twist \f${^c}{\bf J}_c\dot\theta^+\f$ (m/s, rad/s) that the command of the last compute() realises.
+  const vpArmModel::Vector6 &getCameraVelocity() const { return v_out; }
   //! Status of the last compute().
   Status getStatus() const { return mapping.getStatus(); }
   //! The joint mapping whose rows act (its counters, its slack, the smallest border distance).
@@ -199,6 +201,7 @@ private:
   Eigen::MatrixXd gram, Jp;
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig;
   Eigen::VectorXd inv_s2, dq_ref, ddq_ref, ddq, tau, dq_cmd, dq_out, dq_ref_out;
+  vpArmModel::Vector6 v_out;
 };
 
 #endif

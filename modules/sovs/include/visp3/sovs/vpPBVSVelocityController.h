@@ -9,6 +9,7 @@
 #include <visp3/core/vpColVector.h>
 #include <visp3/core/vpHomogeneousMatrix.h>
 #include <visp3/sovs/vpCameraVelocityIntegrator.h>
+#include <visp3/sovs/vpConstrainedVelocityCommand.h>
 #include <visp3/sovs/vpFeatureQuaternion.h>
 #include <visp3/sovs/vpFeatureTranslationSecondOrder.h>
 #include <visp3/sovs/vpPoseFilter.h>
@@ -39,6 +40,15 @@
   \b Pose \b filter. setPoseFilter(true) puts a vpPoseFilter in front of either law: each measured pose is corrected
   by the filter's prediction from the camera's own motion (the measured twist and the commanded acceleration for SO,
   the velocity command for FO, which the robot is assumed to realise), and a lost measurement resets it.
+
+  \b Joint \b velocity \b output. For a robot that takes joint velocity commands, setConstrainedCommand() hands the
+  twist of each update to a vpConstrainedVelocityCommand, and computeJointVelocity() returns the joint velocity
+  command that realises it within the arm's speed, range and acceleration limits and keeps the marker in view (its
+  pose in the robot's base frame given to the command at each measurement). With no row of the command active this
+  is \f${^c}{\bf J}_c^+{\bf v}\f$. When a row is active, the camera moves with the twist
+  \f${^c}{\bf J}_c\dot\theta^+\f$ of the constrained command instead of \f${\bf v}\f$; the SO law then integrates its
+  next acceleration from that twist (its integrator is reset to it), so that its command does not run away from what the
+  robot does. The camera-velocity outputs of update() are those of a controller without this output until a row acts.
 
   \code
   vpPBVSVelocityController servo(vpPBVSVelocityController::SECOND_ORDER, vpPBVSVelocityController::TRANSLATION_CDMC,
@@ -109,6 +119,34 @@ public:
   //! One control period without a measurement: the command decays towards zero.
   const vpColVector &updateWithoutMeasurement(double dt);
 
+  /*!
+    Enables the joint velocity output (see the class description), or disables it with a null pointer.
+    \param command [in] : Kept by pointer: it must outlive its use here. Its previous joint command starts at zero.
+  */
+  void setConstrainedCommand(vpConstrainedVelocityCommand *command);
+  /*!
+    The joint velocity command (rad/s) of the last update's twist at the measured joint positions \e q: the
+    constrained command's compute() from the previous joint command (zero at first, or setJointVelocity()). Call it
+    once per control period, after update() or updateWithoutMeasurement().
+    \param q [in] : Measured joint positions (rad), of the command's arm.
+    \return The joint velocity command to send (rad/s).
+    \exception vpException::notInitialized : no setConstrainedCommand(). Otherwise the exceptions of
+    vpConstrainedVelocityCommand::compute() (a \e q of the wrong size or not finite), with this method's name first;
+    the controller is then unchanged.
+  */
+  const vpColVector &computeJointVelocity(const vpColVector &q);
+  /*!
+    Sets the previous joint command (rad/s) from which the next computeJointVelocity() starts, e.g. the robot's
+    measured joint velocities when the servo starts on a moving arm.
+    \exception vpException::notInitialized : no setConstrainedCommand(). vpException::dimensionError,
+    vpException::badValue : a size other than the arm's, a value not finite; nothing changed.
+  */
+  void setJointVelocity(const vpColVector &dq);
+  //! The joint velocity command (rad/s) of the last computeJointVelocity(), or of setJointVelocity().
+  const vpColVector &getJointVelocity() const { return dq_joint; }
+  //! The constrained command of setConstrainedCommand(), null if none.
+  const vpConstrainedVelocityCommand *getConstrainedCommand() const { return constrained; }
+
   //! Camera velocity command (m/s, rad/s) of the last update.
   const vpColVector &getVelocity() const { return v; }
   //! Error of the last update with a measurement (6 values).
@@ -135,6 +173,8 @@ private:
   double tau_stop;
   bool gainsSet, braking, filtered;
   vpColVector v, e, a;
+  vpConstrainedVelocityCommand *constrained;
+  vpColVector dq_joint;
 };
 
 #endif
