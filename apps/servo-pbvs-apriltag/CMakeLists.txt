@@ -27,7 +27,20 @@ if(BUILD_TESTS)
                    --csv ${CMAKE_CURRENT_BINARY_DIR}/servo-pbvs-apriltag-saturation.csv)
   set_tests_properties(servo-pbvs-apriltag-saturation PROPERTIES PASS_REGULAR_EXPRESSION
                        "; 20 commands saturated to 0.05 m/s, 30 deg/s")
+  # The paper's printed kd = 0.5: without the constraints the tag leaves the image (at 1.1 s); with the joint velocity
+  # commands of --limits-mode qp it is seen in every image and never closer to the border than at the start (7.7 px).
+  add_test(NAME servo-pbvs-apriltag-kd05-loses-the-tag
+           COMMAND servo-pbvs-apriltag --robot gen3 --law SO-Lv --kd 0.5 --duration 5 --no-display
+                   --csv ${CMAKE_CURRENT_BINARY_DIR}/servo-pbvs-apriltag-kd05.csv)
+  set_tests_properties(servo-pbvs-apriltag-kd05-loses-the-tag PROPERTIES PASS_REGULAR_EXPRESSION
+                       "; tag lost in [1-9][0-9]* of 100 images")
+  add_test(NAME servo-pbvs-apriltag-kd05-qp-keeps-the-tag
+           COMMAND servo-pbvs-apriltag --robot gen3 --law SO-Lv --kd 0.5 --duration 5 --no-display --limits-mode qp
+                   --csv ${CMAKE_CURRENT_BINARY_DIR}/servo-pbvs-apriltag-kd05-qp.csv)
+  set_tests_properties(servo-pbvs-apriltag-kd05-qp-keeps-the-tag PROPERTIES PASS_REGULAR_EXPRESSION
+                       "; tag lost in 0 of 100 images, its corners 7\\.7[0-9]* px from the image border at the closest; limits qp: [1-9]")
   set_tests_properties(servo-pbvs-apriltag-gen3 servo-pbvs-apriltag-camera servo-pbvs-apriltag-saturation
+                       servo-pbvs-apriltag-kd05-loses-the-tag servo-pbvs-apriltag-kd05-qp-keeps-the-tag
                        PROPERTIES LABELS apps)
 endif()
 
@@ -55,6 +68,19 @@ if(BUILD_TESTS)
   servo_refuses(source "--source: 'usb' is none of" --source usb)
   servo_refuses(source-opencv "--source opencv:N expects an integer, got 'abc'" --source opencv:abc)
   servo_refuses(intrinsics "--intrinsics: '/nonexistent.xml' does not exist" --intrinsics /nonexistent.xml)
+  servo_refuses(limits-mode "--limits-mode: unknown value 'scale' (expected none, qp)" --limits-mode scale)
+  servo_refuses(limits-mode-camera-sim "--limits-mode qp: --robot camera-sim has no arm" --robot camera-sim
+                --limits-mode qp)
+  servo_refuses(visibility-margin "--visibility-margin -1 is out of bounds: 0 <= PX <= 200" --limits-mode qp
+                --visibility-margin -1)
+  servo_refuses(visibility-margin-absurd "--visibility-margin 1e6 is out of bounds: 0 <= PX <= 200" --limits-mode qp
+                --visibility-margin 1e6)
+  servo_refuses(visibility-margin-nan "--visibility-margin expects a number, got 'nan'" --limits-mode qp
+                --visibility-margin nan)
+  servo_refuses(visibility-margin-text "--visibility-margin expects a number, got 'wide'" --limits-mode qp
+                --visibility-margin wide)
+  servo_refuses(visibility-margin-without-qp "--visibility-margin 30: the margin applies with --limits-mode qp only"
+                --visibility-margin 30)
   servo_refuses(unknown-option "unknown option '--bogus'" --bogus)
   servo_refuses(log-not-written "cannot write /nonexistent-folder/log.csv" --csv /nonexistent-folder/log.csv
                 --robot camera-sim --duration 0.1)

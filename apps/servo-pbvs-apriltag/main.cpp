@@ -3,13 +3,15 @@
 // first- or second-order law of vpPBVSVelocityController (the paper's section IV). The loop is that of ViSP's
 // servoFrankaPBVS and servoAfma6AprilTagPBVS examples: grab, detect, estimate cMo, compute v, send it, log.
 // By default everything is simulated (the tag rendered from the pose of the simulated Gen3, or of ViSP's
-// free-flying camera), so the program runs end to end without hardware.
+// free-flying camera), so the program runs end to end without hardware. With --limits-mode qp the twist is turned into
+// the arm's joint velocity command by vpConstrainedVelocityCommand, within the arm's limits and keeping the tag in view.
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -25,7 +27,10 @@
 #include <visp3/gui/vpDisplayX.h>
 #include <visp3/io/vpVideoReader.h>
 #include <visp3/robot/vpSimulatorCamera.h>
+#include <visp3/robot_mujoco/vpMujocoArmModel.h>
 #include <visp3/robot_mujoco/vpSimulatorMujocoArm.h>
+#include <visp3/sovs/vpConstrainedVelocityCommand.h>
+#include <visp3/sovs/vpEigenViSP.h>
 #include <visp3/sovs/vpPBVSVelocityController.h>
 #include <visp3/sovs/vpPaperScene.h>
 #include <visp3/tag_pose/vpTagPoseEstimator.h>
@@ -50,7 +55,10 @@ const vpHomogeneousMatrix bMcd = vpPaperScene::tableII_bMcd();
 struct Options {
   std::string source = "sim", robot = "gen3-sim", intrinsics, camera_name = "Camera", law = "SO-Lv", feature = "L1";
   std::string csv = "servo-pbvs-apriltag.csv", camera_site; // camera_site: empty, the arm file's own
-  vpArmDescription arm;                                     // the simulated arm, unless --robot camera-sim
+  std::string limits_mode = "none";                         // none: camera twists; qp: constrained joint velocities
+  double visibility_margin = 20.;                           // in [px]: with --limits-mode qp
+  bool visibility_margin_given = false;
+  vpArmDescription arm;    // the simulated arm, unless --robot camera-sim
   double tag_size = 0.025; // in [m]: black border; the Table II start keeps a 0.025 m tag in view
   int tag_id = 0;
   double kp = -1., kd = -1.; // negative: the paper's gains
@@ -68,6 +76,8 @@ const sovs_apps::Bounds tag_size_bounds = sovs_apps::closed(1e-4, 1.), duration_
 const sovs_apps::Bounds gain_bounds = sovs_apps::aboveZero(40.);
 const int max_tag_id = 586; // tag36h11 has 587 ids
 const sovs_apps::Bounds vt_bounds = sovs_apps::aboveZero(10.), vr_bounds = sovs_apps::aboveZero(720.);
+// Below half of the smaller side of a 640 x 480 image, less a pixel.
+const sovs_apps::Bounds margin_bounds = sovs_apps::closed(0., 200.);
 
 void usage(const char *name)
 {
@@ -86,6 +96,10 @@ void usage(const char *name)
             << "  --cdMo x y z rx ry rz     desired tag pose in the camera, m and deg, R = Rz Ry Rx (Table II); z > 0\n"
             << "  --max-velocity <m/s> <deg/s>   camera twist saturation (0.5 90; " << vt_bounds.text("vt") << ", "
             << vr_bounds.text("vr") << ")\n"
+            << "  --limits-mode none | qp (none)   qp: joint velocity commands within the arm's limits\n"
+            << "                            (speed, range, acceleration) that keep the tag in view\n"
+            << "  --visibility-margin <px>  kept from the image border with qp (20; " << margin_bounds.text("PX")
+            << ")\n"
             << "  --duration <s> (10; " << duration_bounds.text("T") << ")  --csv <file>  --no-display\n"
             << "  --check                   exit 1 unless the final error is below 2 mm and 0.5 deg\n";
 }
@@ -164,6 +178,11 @@ Options parseOptions(int argc, char **argv)
     } else if (a == "--max-velocity") {
       o.max_vt = sovs_apps::parseNumber("--max-velocity vt", value(2), "vt", vt_bounds);
       o.max_vr = sovs_apps::parseNumber("--max-velocity vr", value(), "vr", vr_bounds);
+    } else if (a == "--limits-mode") {
+      o.limits_mode = oneOf(a, value(), {"none", "qp"});
+    } else if (a == "--visibility-margin") {
+      o.visibility_margin = sovs_apps::parseNumber(a, value(), "PX", margin_bounds);
+      o.visibility_margin_given = true;
     } else if (a == "--duration") {
       o.duration = sovs_apps::parseNumber(a, value(), "T", duration_bounds);
     } else if (a == "--cdMo") {
@@ -185,6 +204,11 @@ Options parseOptions(int argc, char **argv)
   }
   if (o.robot == "camera-sim" && !o.camera_site.empty())
     throw vpException(vpException::badValue, "--camera-site %s: --robot camera-sim has no arm", o.camera_site.c_str());
+  if (o.robot == "camera-sim" && o.limits_mode == "qp")
+    throw vpException(vpException::badValue, "--limits-mode qp: --robot camera-sim has no arm, no joint to command");
+  if (o.visibility_margin_given && o.limits_mode != "qp")
+    throw vpException(vpException::badValue, "--visibility-margin %g: the margin applies with --limits-mode qp only",
+                      o.visibility_margin);
   if (o.robot != "camera-sim")
     o.arm = vpArmDescription::fromRobotOption(o.robot == "gen3-sim" ? "gen3" : o.robot, o.camera_site);
   if (kd_given && o.law == "FO")
@@ -315,6 +339,39 @@ bool servo(vpRobot &robot, const Options &o, const vpCameraParameters &cam, bool
                                               : vpServoSecondOrder::ERROR_DERIVATIVE_LV,
                              1. / o.rate);
   vpTagPoseEstimator estimator(o.tag_size, o.tag_id, cam);
+  const double half = 0.5 * o.tag_size;
+  const std::vector<vpPoint> corners = {vpPoint(-half, -half, 0.), vpPoint(half, -half, 0.), vpPoint(half, half, 0.),
+                                        vpPoint(-half, half, 0.)};
+  // --limits-mode qp: the twist becomes a joint velocity command within the arm's speed, range and acceleration limits
+  // that keeps the tag's corners the margin away from the image border, sent to the arm's joint velocity interface.
+  std::unique_ptr<vpMujocoArmModel> model;
+  std::unique_ptr<vpConstrainedVelocityCommand> command;
+  bool visibility_set = false;
+  if (o.limits_mode == "qp") {
+    model.reset(new vpMujocoArmModel(o.arm));
+    const double period = 1. / o.rate;
+    command.reset(new vpConstrainedVelocityCommand(*model, period));
+    const Eigen::VectorXd dq_max =
+        sovs::asEigen(o.arm.velocityLimits(o.arm.hard_speed_limits.size() > 0 ? "hard" : "nominal"));
+    // The rows predict the position at the end of a period as a ramp from the old command to the new one; a drive that
+    // reaches the new one at once goes up to dt dq_max / 2 further: each finite range is narrowed by that much.
+    Eigen::VectorXd q_min = model->getJointLowerLimits(), q_max = model->getJointUpperLimits();
+    for (Eigen::Index i = 0; i < q_min.size(); ++i)
+      if (std::isfinite(q_min[i]) && std::isfinite(q_max[i]) && std::isfinite(dq_max[i])) {
+        q_min[i] += 0.5 * period * dq_max[i];
+        q_max[i] -= 0.5 * period * dq_max[i];
+      }
+    command->setJointLimits(q_min, q_max, dq_max);
+    if (o.arm.acceleration_limits.size() == model->nq())
+      command->setAccelerationLimits(sovs::asEigen(o.arm.acceleration_limits));
+    command->setObjectPoints(corners);
+    servo.setConstrainedCommand(command.get());
+  }
+  auto jointPositions = [&robot]() {
+    vpColVector q;
+    robot.getPosition(vpRobot::JOINT_STATE, q);
+    return q;
+  };
   // The camera twist is saturated as ViSP's robots do (vpRobot::saturateVelocities(), which keeps its direction),
   // before it is sent and logged; a real robot keeps its own saturation besides.
   vpColVector v_max(6);
@@ -337,7 +394,9 @@ bool servo(vpRobot &robot, const Options &o, const vpCameraParameters &cam, bool
   const double t0 = vpTime::measureTimeMs();
   double t = 0., t_prev = 0.;
   bool detected = false;
-  unsigned long saturated = 0;
+  unsigned long saturated = 0, images = 0, lost = 0;
+  // The true smallest distance of the tag's corners to the image border (px, negative outside), simulated images only.
+  double border = std::numeric_limits<double>::infinity();
   vpHomogeneousMatrix fMc_prev = get_fMc(robot);
   vpColVector v_measured(6, 0.);
   for (unsigned long k = 0;; ++k) {
@@ -356,10 +415,35 @@ bool servo(vpRobot &robot, const Options &o, const vpCameraParameters &cam, bool
       v_measured = vpExponentialMap::inverse(fMc_prev.inverse() * fMc, dt);
     fMc_prev = fMc;
     detected = estimator.track(I) == vpTagPoseEstimator::TAG_DETECTED;
+    ++images;
+    lost += !detected;
+    if (simulated) {
+      const vpHomogeneousMatrix cMtag = fMc.inverse() * bMtag;
+      for (vpPoint p : corners) {
+        p.changeFrame(cMtag);
+        const double u = cam.get_u0() + cam.get_px() * p.get_X() / p.get_Z();
+        const double w = cam.get_v0() + cam.get_py() * p.get_Y() / p.get_Z();
+        border = std::min({border, u, I.getWidth() - 1. - u, w, I.getHeight() - 1. - w});
+      }
+    }
     const vpColVector v_law = detected ? servo.update(estimator.get_cMo(), v_measured, dt)
                                        : servo.updateWithoutMeasurement(dt); // brake smoothly while the tag is lost
-    const vpColVector v = vpRobot::saturateVelocities(v_law, v_max);
+    vpColVector v = vpRobot::saturateVelocities(v_law, v_max);
     saturated += (v - v_law).frobeniusNorm() > 0.;
+    vpColVector dq;
+    if (command) {
+      const vpColVector q = jointPositions();
+      if (detected) { // the tag's pose in the base frame of the model, from the joint positions
+        model->update(sovs::asEigen(q), Eigen::VectorXd::Zero(q.size()));
+        command->setObjectPose(model->get_fMc() * estimator.get_cMo());
+        if (!visibility_set) {
+          command->setVisibility(cam, I.getWidth(), I.getHeight(), o.visibility_margin);
+          visibility_set = true;
+        }
+      }
+      dq = servo.computeJointVelocity(q, v);
+      v = sovs::toVisp(command->getCameraVelocity()); // the twist the joint command realises, logged
+    }
 
     csv << t << "," << detected;
     for (unsigned int i = 0; i < 12; ++i)
@@ -368,7 +452,10 @@ bool servo(vpRobot &robot, const Options &o, const vpCameraParameters &cam, bool
     checkLog();
     if (display && !show(I, estimator, cam, o, detected))
       break;
-    robot.setVelocity(vpRobot::CAMERA_FRAME, v);
+    if (command)
+      robot.setVelocity(vpRobot::JOINT_STATE, dq);
+    else
+      robot.setVelocity(vpRobot::CAMERA_FRAME, v);
     if (simulated && display) // at the camera's rate, to be watched
       vpTime::wait(t_loop_ms, 1e3 / o.rate);
   }
@@ -387,6 +474,12 @@ bool servo(vpRobot &robot, const Options &o, const vpCameraParameters &cam, bool
     std::cout << "; true " << 1e3 * cdMc_true.getTranslationVector().frobeniusNorm() << " mm, "
               << vpMath::deg(vpThetaUVector(cdMc_true.getRotationMatrix()).getTheta()) << " deg";
   }
+  std::cout << "; tag lost in " << lost << " of " << images << " images";
+  if (simulated)
+    std::cout << ", its corners " << border << " px from the image border at the closest";
+  if (command)
+    std::cout << "; limits qp: " << command->getConstrainedSteps() << " joint commands constrained, "
+              << command->getRelaxedSteps() << " relaxed, " << command->getFallbackSteps() << " fallback";
   std::cout << "; " << saturated << " commands saturated to " << o.max_vt << " m/s, " << o.max_vr << " deg/s; log in "
             << o.csv << std::endl;
   return detected && et < 2e-3 && er < 0.5;

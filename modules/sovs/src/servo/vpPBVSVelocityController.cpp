@@ -170,18 +170,24 @@ void vpPBVSVelocityController::setJointVelocity(const vpColVector &dq)
 
 const vpColVector &vpPBVSVelocityController::computeJointVelocity(const vpColVector &q)
 {
+  return computeJointVelocity(q, v);
+}
+
+const vpColVector &vpPBVSVelocityController::computeJointVelocity(const vpColVector &q, const vpColVector &v_sent)
+{
   if (!constrained)
     throw vpException(vpException::notInitialized,
                       "vpPBVSVelocityController::computeJointVelocity: no constrained command; call "
                       "setConstrainedCommand() first");
   vpColVector dq_next;
   try {
-    dq_next = constrained->compute(q, dq_joint, v);
+    dq_next = constrained->compute(q, dq_joint, v_sent);
   } catch (const vpException &ex) {
     throw vpException(ex.getCode(), "vpPBVSVelocityController::computeJointVelocity: " + ex.getStringMessage());
   }
-  // The camera follows the constrained command: the SO law integrates on from the twist that command realises.
-  if (constrained->getStatus() != vpConstrainedJointMapping::unconstrained && law == SECOND_ORDER)
+  // The camera follows the joint command: the SO law integrates on from the twist that command realises.
+  const bool same_twist = v_sent.size() == v.size() && (v_sent - v).frobeniusNorm() == 0.;
+  if (law == SECOND_ORDER && (constrained->getStatus() != vpConstrainedJointMapping::unconstrained || !same_twist))
     integrator.reset(sovs::toVisp(constrained->getCameraVelocity()));
   dq_joint = dq_next;
   return dq_joint;

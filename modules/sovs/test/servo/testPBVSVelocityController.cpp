@@ -270,6 +270,9 @@ TEST(PBVSVelocityController, JointVelocityOutputRefusesBadInputsUnchanged)
   q_nan[1] = std::numeric_limits<double>::quiet_NaN();
   EXPECT_TRUE(throwsWith<vpException>([&] { servo.computeJointVelocity(q_nan); }, vpException::badValue,
                                       {"vpPBVSVelocityController::computeJointVelocity", "q[1] = nan"}));
+  EXPECT_TRUE(throwsWith<vpException>([&] { servo.computeJointVelocity(q, vpColVector(5, 0.)); },
+                                      vpException::dimensionError,
+                                      {"vpPBVSVelocityController::computeJointVelocity", "v has 5 values"}));
   EXPECT_TRUE(throwsWith<vpException>([&] { servo.setJointVelocity(vpColVector(5, 0.)); }, vpException::dimensionError,
                                       {"dq has 5 values", "6 joints"}));
   vpColVector dq_inf(6, 0.);
@@ -284,4 +287,32 @@ TEST(PBVSVelocityController, JointVelocityOutputRefusesBadInputsUnchanged)
   servo.setConstrainedCommand(nullptr);
   EXPECT_TRUE(throwsWith<vpException>([&] { servo.computeJointVelocity(q); }, vpException::notInitialized,
                                       {"setConstrainedCommand"}));
+}
+
+// A twist sent other than the law's (saturated by the caller): the SO law integrates on from the sent one.
+TEST(PBVSVelocityController, SOLawIntegratesOnFromTheTwistSent)
+{
+  FreeCameraArm arm_A, arm_B;
+  vpConstrainedVelocityCommand command_A(arm_A, T), command_B(arm_B, T);
+  vpPBVSVelocityController A(vpPBVSVelocityController::SECOND_ORDER, vpPBVSVelocityController::TRANSLATION_CMO, cdMo),
+      B(vpPBVSVelocityController::SECOND_ORDER, vpPBVSVelocityController::TRANSLATION_CMO, cdMo);
+  A.setConstrainedCommand(&command_A);
+  B.setConstrainedCommand(&command_B);
+  const vpHomogeneousMatrix cMo = (cdMo.inverse() * vpHomogeneousMatrix(0.1, -0.05, 0.05, 0.05, -0.05, 0.1)).inverse();
+  const vpColVector q(6, 0.), v_meas(6, 0.);
+  for (vpPBVSVelocityController *c : {&A, &B}) {
+    c->setGains(4.5, 2. * std::sqrt(4.5));
+    for (int k = 0; k < 3; ++k)
+      c->update(cMo, v_meas, T);
+  }
+  const vpColVector v_law = A.getVelocity();
+  ASSERT_GT(v_law.frobeniusNorm(), 0.05);
+  const vpColVector half = 0.5 * v_law;
+  const vpColVector dq_A = A.computeJointVelocity(q, half), dq_B = B.computeJointVelocity(q);
+  EXPECT_LE((toEigen(dq_A) - toEigen(half)).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LE((toEigen(dq_B) - toEigen(v_law)).cwiseAbs().maxCoeff(), 1e-9);
+  A.update(cMo, v_meas, T);
+  B.update(cMo, v_meas, T);
+  // The same acceleration integrated from half the twist: the commands differ by about that half.
+  EXPECT_LT((toEigen(A.getVelocity()) - toEigen(B.getVelocity()) + toEigen(half)).norm(), 0.1 * half.frobeniusNorm());
 }

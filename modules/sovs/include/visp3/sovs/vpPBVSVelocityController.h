@@ -136,6 +136,14 @@ public:
   */
   const vpColVector &computeJointVelocity(const vpColVector &q);
   /*!
+    computeJointVelocity() for a twist \e v_sent other than getVelocity(), e.g. getVelocity() saturated as a robot
+    saturates its commands (vpRobot::saturateVelocities()). When \e v_sent differs from getVelocity() or a row acts,
+    the SO law integrates on from the twist that the joint command realises.
+    \param q [in] : Measured joint positions (rad). \param v_sent [in] : The camera twist to realise (6 values).
+    \exception vpException : as computeJointVelocity(); dimensionError for a \e v_sent that is not 6 long.
+  */
+  const vpColVector &computeJointVelocity(const vpColVector &q, const vpColVector &v_sent);
+  /*!
     Sets the previous joint command (rad/s) from which the next computeJointVelocity() starts, e.g. the robot's
     measured joint velocities when the servo starts on a moving arm.
     \exception vpException::notInitialized : no setConstrainedCommand(). vpException::dimensionError,
