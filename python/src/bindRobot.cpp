@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The robots: ViSP's vpRobot frames and vpSimulatorCamera (the free-flying camera of tutorial 01), the arm model
-// interface vpArmModel, vpComputedTorque with its limits modes and vpConstrainedJointMapping.
+// interface vpArmModel, vpComputedTorque with its limits modes, vpConstrainedJointMapping and
+// vpConstrainedVelocityCommand.
 #include <vector>
 
 #include <visp3/core/vpPoint.h>
@@ -8,6 +9,7 @@
 #include <visp3/sovs/vpArmModel.h>
 #include <visp3/sovs/vpComputedTorque.h>
 #include <visp3/sovs/vpConstrainedJointMapping.h>
+#include <visp3/sovs/vpConstrainedVelocityCommand.h>
 
 #include "sovsPython.h"
 
@@ -198,6 +200,59 @@ void bindConstrainedJointMapping(py::module_ &m)
       .def("getFallbackSteps", &Q::getFallbackSteps)
       .def("resetCounters", &Q::resetCounters);
 }
+
+void bindConstrainedVelocityCommand(py::module_ &m)
+{
+  using V = vpConstrainedVelocityCommand;
+  py::class_<V>(m, "ConstrainedVelocityCommand",
+                "The joint velocity command of a velocity interface (vpConstrainedVelocityCommand): dq+ = dq + dt ddq, "
+                "ddq the constrained joint mapping's closest to (J^+ v - dq) / dt within the speed, range and "
+                "acceleration limits and the visibility barrier; no torque rows. Joint vectors in are read without a "
+                "copy; the command out is a new array; state getters are views.")
+      .def(py::init<vpArmModel &, double>(), arg("model"), arg("dt"), py::keep_alive<1, 2>())
+      .def("nq", &V::nq)
+      .def("getPeriod", &V::getPeriod)
+      .def("setDamping", &V::setDamping, arg("lambda_"))
+      .def("setJointLimits", &V::setJointLimits, arg("q_min"), arg("q_max"), arg("dq_max"))
+      .def("setAccelerationLimits", &V::setAccelerationLimits, arg("ddq_max"))
+      .def("setVisibility", &V::setVisibility, arg("cam"), arg("width"), arg("height"), arg("margin") = 20.0,
+           arg("k0") = 100.0, arg("k1") = 20.0)
+      .def("clearVisibility", &V::clearVisibility)
+      .def(
+          "setObjectPoints",
+          [](V &c, const vpMatrix &oX) {
+            if (oX.getCols() != 3)
+              throw vpException(vpException::dimensionError,
+                                "ConstrainedVelocityCommand.setObjectPoints: oX must be an (N, 3) array, got %u "
+                                "columns",
+                                oX.getCols());
+            std::vector<vpPoint> points;
+            for (unsigned int i = 0; i < oX.getRows(); ++i)
+              points.emplace_back(oX[i][0], oX[i][1], oX[i][2]);
+            c.setObjectPoints(points);
+          },
+          arg("oX"), "The target's points: an (N, 3) array of their coordinates in the object frame (m), copied.")
+      .def("setObjectPose", &V::setObjectPose, arg("fMo"))
+      .def("setCostWeights", &V::setCostWeights, arg("epsilon"), arg("w_visibility"), arg("w_hard"))
+      .def(
+          "compute",
+          [](V &c, const vpColVector &q, const vpColVector &dq, const vpColVector &v) { return c.compute(q, dq, v); },
+          arg("q"), arg("dq"), arg("v"),
+          "The next joint velocity command (rad/s) at the measured q from the previous command dq, for the camera "
+          "twist v; updates the model at (q, dq).")
+      .def(
+          "getJointVelocity", [](const V &c) -> const Eigen::VectorXd & { return c.getJointVelocity(); }, view)
+      .def(
+          "getReferenceVelocity", [](const V &c) -> const Eigen::VectorXd & { return c.getReferenceVelocity(); }, view)
+      .def(
+          "getCameraVelocity", [](const V &c) -> const vpArmModel::Vector6 & { return c.getCameraVelocity(); }, view)
+      .def("getStatus", &V::getStatus)
+      .def("getSmallestBorderDistance", &V::getSmallestBorderDistance)
+      .def("getConstrainedSteps", &V::getConstrainedSteps)
+      .def("getRelaxedSteps", &V::getRelaxedSteps)
+      .def("getFallbackSteps", &V::getFallbackSteps)
+      .def("resetCounters", &V::resetCounters);
+}
 } // namespace
 
 void bindRobot(py::module_ &m)
@@ -206,5 +261,6 @@ void bindRobot(py::module_ &m)
   bindArmModel(m);
   bindComputedTorque(m);
   bindConstrainedJointMapping(m);
+  bindConstrainedVelocityCommand(m);
 }
 } // namespace sovs::python

@@ -223,3 +223,40 @@ def test_constrained_mapping_refusals_name_the_value():
     with raises_visp(E.notInitialized, "vpComputedTorque::setLimitsMode"):
         ct.setLimitsMode(sovs.ComputedTorque.limitsQP)  # no mapping given
     assert ct.getLimitsMode() == sovs.ComputedTorque.limitsNone
+
+
+def test_constrained_velocity_command_is_the_pseudo_inverse_within_the_limits():
+    robot, model, q = placed()
+    command = sovs.ConstrainedVelocityCommand(model, 0.05)
+    assert command.nq() == 7 and command.getPeriod() == 0.05
+    v = np.array([0.02, -0.01, 0.03, 0.1, -0.05, 0.08])
+    dq = command.compute(q, np.zeros(7), v)
+    assert command.getStatus() == sovs.ConstrainedJointMapping.unconstrained
+    model.update(q, np.zeros(7))
+    np.testing.assert_allclose(dq, np.linalg.pinv(model.get_cJc()) @ v, atol=1e-9)
+    np.testing.assert_allclose(command.getCameraVelocity(), v, atol=1e-9)
+    # A speed limit below what the twist asks: every joint within it, the camera as close as it allows.
+    limit = 0.5 * np.max(np.abs(dq))
+    command.setJointLimits(np.full(7, -np.inf), np.full(7, np.inf), np.full(7, limit))
+    dq_lim = command.compute(q, np.zeros(7), v)
+    assert command.getStatus() == sovs.ConstrainedJointMapping.constrained and command.getConstrainedSteps() == 1
+    assert np.all(np.abs(dq_lim) <= limit + 1e-9)
+    np.testing.assert_allclose(command.getJointVelocity(), dq_lim, atol=0)
+
+
+def test_constrained_velocity_command_refusals_name_the_value():
+    robot, model, q = placed()
+    with raises_visp(E.badValue, "vpConstrainedVelocityCommand::vpConstrainedVelocityCommand", "dt = -1"):
+        sovs.ConstrainedVelocityCommand(model, -1.0)
+    command = sovs.ConstrainedVelocityCommand(model, 0.05)
+    with raises_visp(E.badValue, "vpConstrainedVelocityCommand::setVisibility", "margin"):
+        command.setVisibility(sovs.CameraParameters(600.0, 600.0, 320.0, 240.0), 640, 480, -1.0)
+    with raises_visp(E.badValue, "vpConstrainedVelocityCommand::setAccelerationLimits", "-2"):
+        command.setAccelerationLimits(np.full(7, -2.0))
+    with raises_visp(E.dimensionError, "vpConstrainedVelocityCommand::compute", "q has size 6"):
+        command.compute(np.zeros(6), np.zeros(7), np.zeros(6))
+    with raises_visp(E.badValue, "v[2] = nan"):
+        command.compute(q, np.zeros(7), np.array([0.0, 0.0, np.nan, 0.0, 0.0, 0.0]))
+    with raises_visp(E.dimensionError, "setObjectPoints", "2 columns"):
+        command.setObjectPoints(np.zeros((4, 2)))
+    assert command.getConstrainedSteps() == 0 and np.all(command.getJointVelocity() == 0.0)
