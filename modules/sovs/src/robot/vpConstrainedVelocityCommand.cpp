@@ -38,17 +38,26 @@ void checkVector(const char *name, const vpConstrainedVelocityCommand::ConstVect
       throw vpException(vpException::badValue, "vpConstrainedVelocityCommand::compute: %s[%ld] = %g %s is not finite",
                         name, static_cast<long>(i), x(i), unit);
 }
-} // namespace
 
-vpConstrainedVelocityCommand::vpConstrainedVelocityCommand(vpArmModel &arm_model, double dt_)
-    : model(arm_model), n(static_cast<Eigen::Index>(arm_model.nq())), dt(dt_), lambda(1e-4),
-      mapping(arm_model, std::isfinite(dt_) && dt_ > 0.0 ? dt_ : 1.0)
+// The period, checked with the model before the joint mapping is built on them.
+double checkedPeriod(const vpArmModel &model, double dt)
 {
   if (!(std::isfinite(dt) && dt > 0.0))
     throw vpException(vpException::badValue,
                       "vpConstrainedVelocityCommand::vpConstrainedVelocityCommand: the control period dt = %g s must "
                       "be finite and > 0",
                       dt);
+  if (model.nq() == 0)
+    throw vpException(vpException::dimensionError,
+                      "vpConstrainedVelocityCommand::vpConstrainedVelocityCommand: the arm model has no joint");
+  return dt;
+}
+} // namespace
+
+vpConstrainedVelocityCommand::vpConstrainedVelocityCommand(vpArmModel &arm_model, double dt_)
+    : model(arm_model), n(static_cast<Eigen::Index>(arm_model.nq())), dt(checkedPeriod(arm_model, dt_)), lambda(1e-4),
+      mapping(arm_model, dt)
+{
   const Eigen::Index m = std::min<Eigen::Index>(n, 6);
   gram = Eigen::MatrixXd::Zero(m, m);
   Jp = Eigen::MatrixXd::Zero(n, 6);

@@ -237,7 +237,8 @@ TEST(ConstrainedVelocityCommand, BadInputsThrowNamedAndLeaveTheObjectUnchanged)
   EXPECT_TRUE(throwsWith<E>([&]() { vpConstrainedVelocityCommand c(arm, nan); }, E::badValue, {"dt = nan"}));
   EXPECT_TRUE(throwsWith<E>([&]() { vpConstrainedVelocityCommand c(arm, inf); }, E::badValue, {"dt = inf"}));
   sovs_test::StoredArm empty(0);
-  EXPECT_TRUE(throwsWith<E>([&]() { vpConstrainedVelocityCommand c(empty, dt); }, E::dimensionError, {"no joint"}));
+  EXPECT_TRUE(throwsWith<E>([&]() { vpConstrainedVelocityCommand c(empty, dt); }, E::dimensionError,
+                            {"vpConstrainedVelocityCommand::vpConstrainedVelocityCommand", "no joint"}));
 
   vpConstrainedVelocityCommand command(arm, dt);
   command.setJointLimits(Eigen::VectorXd::Constant(7, -1.0), Eigen::VectorXd::Constant(7, 1.0),
