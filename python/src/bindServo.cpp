@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The tasks and what surrounds them: ViSP's vpServo (for the first-order baselines), vpServoSecondOrder, the velocity
-// integrator, the first-order acceleration baselines, the pose filter, the error observer and the paper's scenes.
+// integrator, the first-order acceleration baselines, the pose filter, the error observer, the paper's scenes and the
+// velocity-level PBVS of section IV with its joint velocity output.
 #include <visp3/sovs/vpCameraVelocityIntegrator.h>
+#include <visp3/sovs/vpConstrainedVelocityCommand.h>
 #include <visp3/sovs/vpErrorObserver.h>
+#include <visp3/sovs/vpPBVSVelocityController.h>
 #include <visp3/sovs/vpPaperScene.h>
 #include <visp3/sovs/vpPoseFilter.h>
 #include <visp3/sovs/vpServoFirstOrderAcceleration.h>
@@ -205,6 +208,53 @@ void bindObserver(py::module_ &m)
       .def("getInput", &O::getInput, view);
 }
 
+void bindPBVSVelocityController(py::module_ &m)
+{
+  using P = vpPBVSVelocityController;
+  py::class_<P> c(m, "PBVSVelocityController",
+                  "Section IV's PBVS for a robot that takes velocity commands (vpPBVSVelocityController): FO (25) or "
+                  "SO (20) integrated, from a measured cMo that may be missing; optionally the joint velocity command "
+                  "of a ConstrainedVelocityCommand. Poses are 4x4 arrays; the commands out are new arrays.");
+  py::enum_<P::vpLawType>(c, "vpLawType")
+      .value("FIRST_ORDER", P::FIRST_ORDER)
+      .value("SECOND_ORDER", P::SECOND_ORDER)
+      .export_values();
+  py::enum_<P::vpTranslationType>(c, "vpTranslationType")
+      .value("TRANSLATION_CDMC", P::TRANSLATION_CDMC)
+      .value("TRANSLATION_CMO", P::TRANSLATION_CMO)
+      .export_values();
+  c.def(py::init<P::vpLawType, P::vpTranslationType, const vpHomogeneousMatrix &>(), arg("law"), arg("translation"),
+        arg("cdMo"))
+      .def("setGains", &P::setGains, arg("kp"), arg("kd") = 0.)
+      .def("setErrorDerivative", &P::setErrorDerivative, arg("type"), arg("dt") = 0.)
+      .def("setStopTimeConstant", &P::setStopTimeConstant, arg("tau"))
+      .def("setDesiredPose", &P::setDesiredPose, arg("cdMo"))
+      .def("setPoseFilter", &P::setPoseFilter, arg("enable"))
+      .def(
+          "update",
+          [](P &p, const vpHomogeneousMatrix &cMo, const vpColVector &v, double dt) { return p.update(cMo, v, dt); },
+          arg("cMo"), arg("v_measured"), arg("dt"), "One period with a measurement: the camera velocity command.")
+      .def(
+          "updateWithoutMeasurement", [](P &p, double dt) { return p.updateWithoutMeasurement(dt); }, arg("dt"),
+          "One period without a measurement: the command decays towards zero.")
+      .def("setConstrainedCommand", &P::setConstrainedCommand, arg("command"), py::keep_alive<1, 2>(),
+           "The ConstrainedVelocityCommand of computeJointVelocity() (kept alive by this object; None to remove it).")
+      .def(
+          "computeJointVelocity", [](P &p, const vpColVector &q) { return p.computeJointVelocity(q); }, arg("q"),
+          "The joint velocity command (rad/s) of the last update's twist at the measured joint positions q.")
+      .def(
+          "computeJointVelocity",
+          [](P &p, const vpColVector &q, const vpColVector &v_sent) { return p.computeJointVelocity(q, v_sent); },
+          arg("q"), arg("v_sent"), "The same for a twist v_sent other than getVelocity(), e.g. a saturated one.")
+      .def("setJointVelocity", &P::setJointVelocity, arg("dq"))
+      .def("getJointVelocity", [](const P &p) { return p.getJointVelocity(); })
+      .def("getVelocity", [](const P &p) { return p.getVelocity(); })
+      .def("getError", [](const P &p) { return p.getError(); })
+      .def("getAcceleration", [](const P &p) { return p.getAcceleration(); })
+      .def("isBraking", &P::isBraking)
+      .def("getLawType", &P::getLawType);
+}
+
 void bindScene(py::module_ &m)
 {
   using P = vpPaperScene;
@@ -229,6 +279,7 @@ void bindServo(py::module_ &m)
   bindPoseFilter(m);
   bindObserver(m);
   bindScene(m);
+  bindPBVSVelocityController(m);
   // The C++ side of python/benchmark: n calls of the control law timed in C++, in the calling process.
   m.def(
       "_timeControlLaw",

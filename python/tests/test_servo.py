@@ -171,3 +171,31 @@ def test_observer_gain_places_the_poles():
     assert not view.flags.writeable  # a view of the observer's state
     o.update(np.array([0.1 + 0.5 * 5 * T_]))
     assert view[0] == pytest.approx(0.1 + 0.5 * 5 * T_, abs=1e-12)
+
+
+def test_pbvs_velocity_controller_joint_output_is_the_pseudo_inverse_within_the_limits():
+    gen3 = sovs.ArmDescription.gen3()
+    robot, model = sovs.SimulatorMujocoArm(gen3), sovs.MujocoArmModel(gen3)
+    q = robot.setCameraPose(sovs.PaperScene.tableII_bMc0(), model.getKeyframe(gen3.home_keyframe))
+    P = sovs.PBVSVelocityController
+    cdMo = np.linalg.inv(sovs.PaperScene.tableII_bMcd()) @ sovs.PaperScene.tableII_bMo()
+    cMo = np.linalg.inv(sovs.PaperScene.tableII_bMc0()) @ sovs.PaperScene.tableII_bMo()
+    servo = P(P.SECOND_ORDER, P.TRANSLATION_CDMC, cdMo)
+    servo.setGains(4.5, 2.0 * np.sqrt(4.5))
+    with raises_visp(sovs.VispException.notInitialized, "vpPBVSVelocityController::computeJointVelocity"):
+        servo.computeJointVelocity(q)
+    command = sovs.ConstrainedVelocityCommand(model, 0.05)
+    servo.setConstrainedCommand(command)
+    v = servo.update(cMo, np.zeros(6), 0.05)
+    dq = servo.computeJointVelocity(q)
+    model.update(q, np.zeros(7))
+    np.testing.assert_allclose(dq, np.linalg.pinv(model.get_cJc()) @ v, atol=1e-9)
+    np.testing.assert_allclose(servo.getJointVelocity(), dq, atol=0)
+    # A speed limit below the command: every joint within it.
+    limit = 0.5 * np.max(np.abs(dq))
+    command.setJointLimits(np.full(7, -np.inf), np.full(7, np.inf), np.full(7, limit))
+    servo.setJointVelocity(np.zeros(7))
+    assert np.all(np.abs(servo.computeJointVelocity(q)) <= limit + 1e-9)
+    with raises_visp(sovs.VispException.dimensionError, "vpPBVSVelocityController::computeJointVelocity",
+                     "q has size 6"):
+        servo.computeJointVelocity(np.zeros(6))
