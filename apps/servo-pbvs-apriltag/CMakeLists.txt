@@ -39,9 +39,18 @@ if(BUILD_TESTS)
                    --csv ${CMAKE_CURRENT_BINARY_DIR}/servo-pbvs-apriltag-kd05-qp.csv)
   set_tests_properties(servo-pbvs-apriltag-kd05-qp-keeps-the-tag PROPERTIES PASS_REGULAR_EXPRESSION
                        "; tag lost in 0 of 100 images, its corners 7\\.7[0-9]* px from the image border at the closest; limits qp: [1-9]")
+  # ... and converges within 30 s (22.3 s to 2 mm and 0.5 deg); at the default gains the rows do not act.
+  add_test(NAME servo-pbvs-apriltag-kd05-qp-converges
+           COMMAND servo-pbvs-apriltag --robot gen3 --law SO-Lv --kd 0.5 --duration 30 --no-display --limits-mode qp
+                   --check --csv ${CMAKE_CURRENT_BINARY_DIR}/servo-pbvs-apriltag-kd05-qp-30s.csv)
+  add_test(NAME servo-pbvs-apriltag-gen3-qp
+           COMMAND servo-pbvs-apriltag --robot gen3-sim --law SO-Lv --feature L1 --duration 5 --no-display --check
+                   --limits-mode qp --csv ${CMAKE_CURRENT_BINARY_DIR}/servo-pbvs-apriltag-gen3-qp.csv)
+  # (the exit status of --check still counts beside a FAIL_REGULAR_EXPRESSION)
+  set_tests_properties(servo-pbvs-apriltag-gen3-qp PROPERTIES FAIL_REGULAR_EXPRESSION "limits qp: [1-9]")
   set_tests_properties(servo-pbvs-apriltag-gen3 servo-pbvs-apriltag-camera servo-pbvs-apriltag-saturation
                        servo-pbvs-apriltag-kd05-loses-the-tag servo-pbvs-apriltag-kd05-qp-keeps-the-tag
-                       PROPERTIES LABELS apps)
+                       servo-pbvs-apriltag-kd05-qp-converges servo-pbvs-apriltag-gen3-qp PROPERTIES LABELS apps)
 endif()
 
 if(BUILD_TESTS)
