@@ -60,6 +60,14 @@ public:
   }
 };
 
+// A model whose Jacobian has one column fewer than its joints, to stand for a model of another arm.
+class WrongSizeArm : public sovs_test::StoredArm
+{
+public:
+  WrongSizeArm() : StoredArm(6) {}
+  void update(const ConstVectorRef &, const ConstVectorRef &) override { J = Matrix6X::Identity(6, 5); }
+};
+
 std::vector<vpPoint> square(double half)
 {
   return {vpPoint(-half, -half, 0.0), vpPoint(half, -half, 0.0), vpPoint(half, half, 0.0), vpPoint(-half, half, 0.0)};
@@ -334,4 +342,10 @@ TEST(ConstrainedVelocityCommand, BadInputsThrowNamedAndLeaveTheObjectUnchanged)
   EXPECT_TRUE(throwsWith<E>([&]() { nan_command.compute(Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6), v, out); },
                             E::fatalError, {"vpConstrainedVelocityCommand::compute", "Jacobian", "not finite"}));
   EXPECT_EQ(nan_command.getJointVelocity(), Eigen::VectorXd::Zero(6));
+  WrongSizeArm wrong_arm;
+  vpConstrainedVelocityCommand wrong_command(wrong_arm, dt);
+  EXPECT_TRUE(
+      throwsWith<E>([&]() { wrong_command.compute(Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6), v, out); },
+                    E::dimensionError, {"vpConstrainedVelocityCommand::compute", "Jacobian has 5 columns, not 6"}));
+  EXPECT_EQ(wrong_command.getJointVelocity(), Eigen::VectorXd::Zero(6));
 }
