@@ -4,7 +4,8 @@
 // servoFrankaPBVS and servoAfma6AprilTagPBVS examples: grab, detect, estimate cMo, compute v, send it, log.
 // By default everything is simulated (the tag rendered from the pose of the simulated Gen3, or of ViSP's
 // free-flying camera), so the program runs end to end without hardware. With --limits-mode qp the twist is turned into
-// the arm's joint velocity command by vpConstrainedVelocityCommand, within the arm's limits and keeping the tag in view.
+// the arm's joint velocity command by vpConstrainedVelocityCommand, within the arm's limits and keeping the tag in
+// view.
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
