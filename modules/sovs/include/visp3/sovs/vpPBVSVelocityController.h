@@ -48,7 +48,8 @@
   is \f${^c}{\bf J}_c^+{\bf v}\f$. When a row is active, the camera moves with the twist
   \f${^c}{\bf J}_c\dot\theta^+\f$ of the constrained command instead of \f${\bf v}\f$; the SO law then integrates its
   next acceleration from that twist (its integrator is reset to it), so that its command does not run away from what the
-  robot does. The camera-velocity outputs of update() are those of a controller without this output until a row acts.
+  robot does. The camera-velocity outputs of update() are those of a controller without this output until a row acts
+  or a twist other than getVelocity() is sent (computeJointVelocity(q, v_sent)).
 
   \code
   vpPBVSVelocityController servo(vpPBVSVelocityController::SECOND_ORDER, vpPBVSVelocityController::TRANSLATION_CDMC,
