@@ -5,10 +5,14 @@
 #define sovsTestArms_h
 
 #include <cmath>
+#include <random>
+#include <vector>
 
 #include <Eigen/Core>
 
+#include <visp3/core/vpCameraParameters.h>
 #include <visp3/core/vpHomogeneousMatrix.h>
+#include <visp3/core/vpPoint.h>
 #include <visp3/sovs/vpArmModel.h>
 
 namespace sovs_test
@@ -80,6 +84,52 @@ public:
 private:
   double gravity, friction_coefficient, drift_coefficient;
 };
+
+/*!
+  A camera flying freely, as an arm of six joints whose velocities are the camera twist: cJc = I, and the classical
+  acceleration a = v_dot - [v x w; 0], so the drift is -[v x w; 0]. Unit inertia, no bias force; the pose is the
+  test's.
+*/
+class FreeCameraArm : public StoredArm
+{
+public:
+  FreeCameraArm() : StoredArm(6) {}
+  void update(const ConstVectorRef &, const ConstVectorRef &dq) override
+  {
+    c_a_drift.setZero();
+    c_a_drift.head<3>() = -dq.head<3>().cross(dq.tail<3>());
+  }
+};
+
+//! The corners of a square of side 2 \e half (m) in the plane z = 0 of the object frame.
+inline std::vector<vpPoint> square(double half)
+{
+  return {vpPoint(-half, -half, 0.0), vpPoint(half, -half, 0.0), vpPoint(half, half, 0.0), vpPoint(-half, half, 0.0)};
+}
+
+/*!
+  Visibility rows that cannot hold, set on \e constrained (a vpConstrainedJointMapping or a
+  vpConstrainedVelocityCommand): a target point 40 px from the left border of a 640 x 480 image (600 px focal length,
+  margin 20 px), 1 m ahead, and an acceleration limit of 0.5 m/s²; a camera moving at 1 m/s along x, the point coming
+  towards the border at 600 px/s, cannot stop in time.
+*/
+template <class Constrained> void setUnstoppableApproach(Constrained &constrained)
+{
+  constrained.setAccelerationLimits(Eigen::VectorXd::Constant(6, 0.5));
+  constrained.setVisibility(vpCameraParameters(600.0, 600.0, 320.0, 240.0), 640, 480, 20.0);
+  constrained.setObjectPoints({vpPoint(0.0, 0.0, 0.0)});
+  constrained.setObjectPose(vpHomogeneousMatrix(-280.0 / 600.0, 0.0, 1.0, 0.0, 0.0, 0.0)); // u = 40 px
+}
+
+//! A vector of \e n values drawn uniformly in [\e lo, \e hi) from \e rng.
+inline Eigen::VectorXd randomVector(std::mt19937 &rng, int n, double lo, double hi)
+{
+  std::uniform_real_distribution<double> u(lo, hi);
+  Eigen::VectorXd x(n);
+  for (int i = 0; i < n; ++i)
+    x(i) = u(rng);
+  return x;
+}
 } // namespace sovs_test
 
 #endif

@@ -39,20 +39,9 @@ vpCameraParameters camera()
 }
 
 using sovs_test::AffineArm;
-
-// A camera flying freely, as an arm of six joints whose velocities are the camera twist: cJc = I, and the classical
-// acceleration a = v_dot - [v x w; 0], so drift = -[v x w; 0]. Unit inertia, no bias force; the pose is the test's
-// integrated one.
-class FreeCameraArm : public sovs_test::StoredArm
-{
-public:
-  FreeCameraArm() : StoredArm(6) {}
-  void update(const ConstVectorRef &, const ConstVectorRef &dq) override
-  {
-    c_a_drift.setZero();
-    c_a_drift.head<3>() = -dq.head<3>().cross(dq.tail<3>());
-  }
-};
+using sovs_test::FreeCameraArm;
+using sovs_test::randomVector;
+using sovs_test::square;
 
 // One joint carrying the camera along its x axis, of inertia 2.
 class SliderArm : public sovs_test::StoredArm
@@ -60,12 +49,6 @@ class SliderArm : public sovs_test::StoredArm
 public:
   SliderArm() : StoredArm(1) { M(0, 0) = 2.0; }
 };
-
-// The corners of a square of side 2 * half (m) in the plane z = 0 of the object frame.
-std::vector<vpPoint> square(double half)
-{
-  return {vpPoint(-half, -half, 0.0), vpPoint(half, -half, 0.0), vpPoint(half, half, 0.0), vpPoint(-half, half, 0.0)};
-}
 
 // The barrier values h_dd + k1 h_d + k0 h of the four borders of each point, recomputed through the ViSP interface
 // of vpFeaturePointSecondOrder (interaction(), interactionDerivative()) from the camera's state and acceleration.
@@ -98,14 +81,6 @@ std::vector<double> barriers(const vpHomogeneousMatrix &cMo, const std::vector<v
   return out;
 }
 
-Eigen::VectorXd randomVector(std::mt19937 &rng, int n, double lo, double hi)
-{
-  std::uniform_real_distribution<double> u(lo, hi);
-  Eigen::VectorXd x(n);
-  for (int i = 0; i < n; ++i)
-    x(i) = u(rng);
-  return x;
-}
 } // namespace
 
 TEST(ConstrainedJointMapping, WithNoRowActiveTheOutputIsTheUnconstrainedMapping)
@@ -223,14 +198,11 @@ TEST(ConstrainedJointMapping, EveryRowHoldsOverRandomStatesAndCommands)
 
 TEST(ConstrainedJointMapping, VisibilityRowsRelaxWhenTheArmCannotStopInTime)
 {
-  // The camera moves at 1 m/s along x, a target point 40 px from the left border (margin 20) moving towards it at
-  // 600 px/s; an acceleration limit of 0.5 m/s² cannot stop it in time: the barrier is relaxed, the hard rows hold.
+  // The camera moves at 1 m/s along x towards a point it cannot keep in view: the barrier is relaxed, the hard rows
+  // hold.
   FreeCameraArm arm;
   vpConstrainedJointMapping map(arm, dt);
-  map.setAccelerationLimits(Eigen::VectorXd::Constant(6, 0.5));
-  map.setVisibility(camera(), width, height, 20.0);
-  map.setObjectPoints({vpPoint(0.0, 0.0, 0.0)});
-  map.setObjectPose(vpHomogeneousMatrix(-280.0 / 600.0, 0.0, 1.0, 0.0, 0.0, 0.0)); // u = 40 px
+  sovs_test::setUnstoppableApproach(map);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(6), dq = Eigen::VectorXd::Zero(6), ddq(6), tau(6);
   dq(0) = 1.0;
   arm.update(q, dq);
