@@ -90,7 +90,10 @@ vpArmVideoScene videoScene(const std::string &scenario, const RunLog &log, const
 {
   const vpArmDescription arm = vpArmDescription::fromFile(options.model_file, options.camera_site);
   Options placement;
-  placement.scene_placement = {arm.scene_placement[0], arm.scene_placement[1], arm.scene_placement[2]};
+  placement.scene_placement.assign(arm.scene_placement.data, arm.scene_placement.data + arm.scene_placement.size());
+  placement.scene_placement_section_iii.assign(arm.scene_placement_section_iii.data,
+                                               arm.scene_placement_section_iii.data +
+                                                   arm.scene_placement_section_iii.size());
   const Scene scene = placedScene(scenario, placement);
   const bool section_iv = sectionIV(scenario);
   vpArmVideoScene s;

@@ -433,7 +433,9 @@ void resolveArm(Options &o, bool model_given, bool site_given, bool limits_given
   o.arm_record = {"model file " + arm.model_file};
   for (const std::string &d : arm.defaults_taken)
     o.arm_record.push_back("default taken: " + d);
-  o.scene_placement = {arm.scene_placement[0], arm.scene_placement[1], arm.scene_placement[2]};
+  o.scene_placement.assign(arm.scene_placement.data, arm.scene_placement.data + arm.scene_placement.size());
+  o.scene_placement_section_iii.assign(arm.scene_placement_section_iii.data,
+                                       arm.scene_placement_section_iii.data + arm.scene_placement_section_iii.size());
   o.posture_range_margin = arm.posture_range_margin;
 }
 

@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <visp3/study/scenarios.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 
 #include <visp3/core/vpMath.h>
+#include <visp3/core/vpRotationMatrix.h>
+#include <visp3/core/vpTranslationVector.h>
 
 #include <visp3/core/vpException.h>
 #include <visp3/vision_sim/vpSimulatedTagCamera.h>
@@ -57,18 +60,30 @@ Scene makeScene(const std::string &scenario)
   return s;
 }
 
+vpHomogeneousMatrix scenePlacement(const std::vector<double> &p)
+{
+  if (p.size() != 3 && p.size() != 6)
+    throw vpException(vpException::dimensionError,
+                      "scenePlacement: the scene placement has %u values, not x y z (m) or x y z (m) rx ry rz (deg)",
+                      static_cast<unsigned int>(p.size()));
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!std::isfinite(p[i]))
+      throw vpException(vpException::badValue, "scenePlacement: value %u of the scene placement is %g",
+                        static_cast<unsigned int>(i + 1), p[i]);
+  if (p.size() == 3)
+    return vpHomogeneousMatrix(vpTranslationVector(p[0], p[1], p[2]), vpRotationMatrix());
+  return vpPaperScene::pose(p[0], p[1], p[2], p[3], p[4], p[5]);
+}
+
 Scene placedScene(const std::string &scenario, const Options &opt)
 {
   Scene s = makeScene(scenario);
-  const std::vector<double> &d = opt.scene_placement;
-  if (d.size() != 3)
-    throw vpException(vpException::dimensionError, "placedScene: the scene placement has %u values, not x y z",
-                      static_cast<unsigned int>(d.size()));
-  if (d[0] == 0. && d[1] == 0. && d[2] == 0.)
+  const bool section_iii = scenario.rfind("real-", 0) != 0;
+  const std::vector<double> &p =
+      section_iii && !opt.scene_placement_section_iii.empty() ? opt.scene_placement_section_iii : opt.scene_placement;
+  const vpHomogeneousMatrix M = scenePlacement(p);
+  if (std::all_of(p.begin(), p.end(), [](double v) { return v == 0.; }))
     return s;
-  for (vpHomogeneousMatrix *M : {&s.bMo, &s.bMc0, &s.bMcd0})
-    for (unsigned int i = 0; i < 3; ++i)
-      (*M)[i][3] += d[i];
-  return s;
+  return s.placed(M);
 }
 } // namespace sovs::study

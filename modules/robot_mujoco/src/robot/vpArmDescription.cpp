@@ -32,6 +32,7 @@ const char *const text_home_keyframe = "sovs_home_keyframe";
 const char *const numeric_nominal = "sovs_velocity_limit";
 const char *const numeric_hard = "sovs_velocity_limit_hard";
 const char *const numeric_scene_placement = "sovs_scene_placement";
+const char *const numeric_scene_placement_iii = "sovs_scene_placement_section_iii";
 const char *const numeric_posture_margin = "sovs_posture_range_margin";
 const char *const numeric_acceleration = "sovs_acceleration_limit";
 const char *const numeric_jerk = "sovs_jerk_limit";
@@ -80,6 +81,27 @@ vpColVector limitNumeric(const mjModel *m, const char *name, unsigned int n, con
   for (unsigned int i = 0; i < n; ++i)
     x[i] = m->numeric_data[m->numeric_adr[id] + static_cast<int>(i)];
   return x;
+}
+
+// A scene placement numeric: x y z (m), or x y z (m) rx ry rz (deg); returned as six values, no rotation for three.
+vpColVector placementNumeric(const mjModel *m, int id, const char *name, const std::string &file)
+{
+  const int size = m->numeric_size[id];
+  if (size != 3 && size != 6)
+    throw vpException(vpException::dimensionError,
+                      "vpArmDescription::fromFile: custom numeric %s of \"%s\" has %d values: give the translation "
+                      "x y z (m) of the scenes in the arm's base frame, or x y z (m) rx ry rz (deg), the rotation "
+                      "R = Rz(rz) Ry(ry) Rx(rx) after it",
+                      name, file.c_str(), size);
+  vpColVector p(6, 0.);
+  for (int i = 0; i < size; ++i) {
+    p[static_cast<unsigned int>(i)] = m->numeric_data[m->numeric_adr[id] + i];
+    if (!std::isfinite(p[static_cast<unsigned int>(i)]))
+      throw vpException(vpException::badValue,
+                        "vpArmDescription::fromFile: custom numeric %s of \"%s\" holds %g (value %d)", name,
+                        file.c_str(), p[static_cast<unsigned int>(i)], i + 1);
+  }
+  return p;
 }
 
 std::vector<std::string> siteNames(const mjModel *m)
@@ -268,23 +290,16 @@ vpArmDescription vpArmDescription::fromFile(const std::string &path, const std::
                                  ")");
   }
   const int placement = mj_name2id(m, mjOBJ_NUMERIC, numeric_scene_placement);
-  arm.scene_placement = vpColVector(3, 0.);
+  arm.scene_placement = vpColVector(6, 0.);
   if (placement < 0)
     arm.defaults_taken.push_back(std::string("scene placement: none, the scenes where the paper puts them (no custom "
                                              "numeric ") +
                                  numeric_scene_placement + ")");
-  else if (m->numeric_size[placement] != 3)
-    throw vpException(vpException::dimensionError,
-                      "vpArmDescription::fromFile: custom numeric %s of \"%s\" has %d values: give the translation "
-                      "x y z (m) of the scenes in the arm's base frame",
-                      numeric_scene_placement, path.c_str(), m->numeric_size[placement]);
   else
-    for (unsigned int i = 0; i < 3; ++i) {
-      arm.scene_placement[i] = m->numeric_data[m->numeric_adr[placement] + static_cast<int>(i)];
-      if (!std::isfinite(arm.scene_placement[i]))
-        throw vpException(vpException::badValue, "vpArmDescription::fromFile: custom numeric %s of \"%s\" holds %g",
-                          numeric_scene_placement, path.c_str(), arm.scene_placement[i]);
-    }
+    arm.scene_placement = placementNumeric(m, placement, numeric_scene_placement, path);
+  const int placement_iii = mj_name2id(m, mjOBJ_NUMERIC, numeric_scene_placement_iii);
+  arm.scene_placement_section_iii =
+      placement_iii < 0 ? arm.scene_placement : placementNumeric(m, placement_iii, numeric_scene_placement_iii, path);
 
   const int posture = mj_name2id(m, mjOBJ_NUMERIC, numeric_posture_margin);
   arm.posture_range_margin = 0.;

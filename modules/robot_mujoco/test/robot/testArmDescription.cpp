@@ -280,15 +280,39 @@ TEST(ArmDescription, ScenePlacementIsReadAndChecked)
   SmallArm placed;
   placed.custom = "<numeric name=\"sovs_scene_placement\" data=\"0.25 -0.5 0.125\"/>";
   const vpArmDescription arm = vpArmDescription::fromFile(placed.write("placed"));
-  ASSERT_EQ(arm.scene_placement.size(), 3u);
+  ASSERT_EQ(arm.scene_placement.size(), 6u);
   EXPECT_EQ(arm.scene_placement[0], 0.25);
   EXPECT_EQ(arm.scene_placement[1], -0.5);
   EXPECT_EQ(arm.scene_placement[2], 0.125);
+  EXPECT_EQ(arm.scene_placement[3] * arm.scene_placement[3] + arm.scene_placement[4] * arm.scene_placement[4] +
+                arm.scene_placement[5] * arm.scene_placement[5],
+            0.);
+  EXPECT_EQ((arm.scene_placement_section_iii - arm.scene_placement).frobeniusNorm(), 0.);
   EXPECT_FALSE(hasDefault(arm, "scene placement"));
+  // Six values: the rotation too; the section III placement read on its own.
+  SmallArm rotated;
+  rotated.custom = "<numeric name=\"sovs_scene_placement\" data=\"0.25 -0.5 0.125 10 -20 30\"/>"
+                   "<numeric name=\"sovs_scene_placement_section_iii\" data=\"0.4 0 1.4 180 0 90\"/>";
+  const vpArmDescription turned = vpArmDescription::fromFile(rotated.write("placed-rotated"));
+  ASSERT_EQ(turned.scene_placement.size(), 6u);
+  EXPECT_EQ(turned.scene_placement[4], -20.);
+  EXPECT_EQ(turned.scene_placement[5], 30.);
+  ASSERT_EQ(turned.scene_placement_section_iii.size(), 6u);
+  EXPECT_EQ(turned.scene_placement_section_iii[2], 1.4);
+  EXPECT_EQ(turned.scene_placement_section_iii[3], 180.);
   SmallArm two;
   two.custom = "<numeric name=\"sovs_scene_placement\" data=\"0.25 -0.5\"/>";
   EXPECT_TRUE(
-      two.refused("placement-two", vpException::dimensionError, {"sovs_scene_placement", "2 values", "x y z (m)"}));
+      two.refused("placement-two", vpException::dimensionError,
+                  {"sovs_scene_placement", "2 values", "x y z (m)", "rx ry rz (deg)", "sovs-arm-placement-two"}));
+  SmallArm seven;
+  seven.custom = "<numeric name=\"sovs_scene_placement_section_iii\" data=\"0 0 0 0 0 0 1\"/>";
+  EXPECT_TRUE(seven.refused("placement-seven", vpException::dimensionError,
+                            {"sovs_scene_placement_section_iii", "7 values", "sovs-arm-placement-seven"}));
+  SmallArm undefined;
+  undefined.custom = "<numeric name=\"sovs_scene_placement_section_iii\" data=\"0 0 0 0 nan 0\"/>";
+  EXPECT_TRUE(undefined.refused("placement-nan", vpException::badValue,
+                                {"sovs_scene_placement_section_iii", "nan (value 5)", "sovs-arm-placement-nan"}));
 }
 
 // The posture range margin: read from the file, 0 (a default taken) without it, refused outside [0, 0.5) or with

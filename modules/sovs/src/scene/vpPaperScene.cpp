@@ -172,11 +172,60 @@ vpPaperScene vpPaperScene::tableII(const vpCameraParameters &camera, double side
   return s;
 }
 
+namespace
+{
+bool isIdentity(const vpHomogeneousMatrix &M)
+{
+  for (unsigned int i = 0; i < 4; ++i)
+    for (unsigned int j = 0; j < 4; ++j)
+      if (M[i][j] != (i == j ? 1. : 0.))
+        return false;
+  return true;
+}
+} // namespace
+
+vpPaperScene vpPaperScene::placed(const vpHomogeneousMatrix &M) const
+{
+  for (unsigned int i = 0; i < 4; ++i)
+    for (unsigned int j = 0; j < 4; ++j)
+      if (!std::isfinite(M[i][j]))
+        throw vpException(vpException::badValue, "vpPaperScene::placed: entry (%u, %u) of the placement is %g", i, j,
+                          M[i][j]);
+  if (M[3][0] != 0. || M[3][1] != 0. || M[3][2] != 0. || M[3][3] != 1.)
+    throw vpException(vpException::badValue,
+                      "vpPaperScene::placed: the last row of the placement is %g %g %g %g, not 0 0 0 1", M[3][0],
+                      M[3][1], M[3][2], M[3][3]);
+  const vpHomogeneousMatrix &R = M;
+  double off = 0.;
+  for (unsigned int i = 0; i < 3; ++i)
+    for (unsigned int j = 0; j < 3; ++j) {
+      double d = 0.;
+      for (unsigned int k = 0; k < 3; ++k)
+        d += M[k][i] * M[k][j];
+      off = std::max(off, std::abs(d - (i == j ? 1. : 0.)));
+    }
+  const double det = R[0][0] * (R[1][1] * R[2][2] - R[1][2] * R[2][1]) -
+                     R[0][1] * (R[1][0] * R[2][2] - R[1][2] * R[2][0]) +
+                     R[0][2] * (R[1][0] * R[2][1] - R[1][1] * R[2][0]);
+  if (off > 1e-9 || std::abs(det - 1.) > 1e-9)
+    throw vpException(vpException::badValue,
+                      "vpPaperScene::placed: the rotation of the placement is not one (|R^T R - I| = %g, det R = %g)",
+                      off, det);
+  vpPaperScene s = *this;
+  s.bMo = M * bMo;
+  s.bMc0 = M * bMc0;
+  s.bMcd0 = M * bMcd0;
+  s.bMp = M * bMp;
+  return s;
+}
+
 vpHomogeneousMatrix vpPaperScene::bMcd(double t) const
 {
   if (!tracking)
     return bMcd0;
-  return trackingPose(bMcd0, t, tf, lambda, alpha_deg, beta_deg);
+  if (isIdentity(bMp))
+    return trackingPose(bMcd0, t, tf, lambda, alpha_deg, beta_deg);
+  return bMp * trackingPose(bMp.inverse() * bMcd0, t, tf, lambda, alpha_deg, beta_deg);
 }
 
 void vpPaperScene::desiredCameraMotion(double t, vpColVector &v_star, vpColVector &a_star) const
@@ -186,7 +235,8 @@ void vpPaperScene::desiredCameraMotion(double t, vpColVector &v_star, vpColVecto
     a_star = vpColVector(6, 0.);
     return;
   }
-  trackingMotion(bMcd0, t, v_star, a_star, tf, lambda, alpha_deg, beta_deg);
+  // The twist and acceleration in c* do not depend on the placement; the circle's angles are the paper's in p.
+  trackingMotion(isIdentity(bMp) ? bMcd0 : bMp.inverse() * bMcd0, t, v_star, a_star, tf, lambda, alpha_deg, beta_deg);
 }
 
 void vpPaperScene::desiredObjectTranslation(double t, vpColVector &s, vpColVector &s_dot, vpColVector &s_ddot) const

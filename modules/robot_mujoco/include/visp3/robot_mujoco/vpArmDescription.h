@@ -56,9 +56,12 @@ VISP_EXPORT std::string dataPath();
     \c sovs_acceleration_limit, \c sovs_jerk_limit and \c sovs_torque_rate_limit; default, none (empty vectors);
   - the friction: the joints' \c damping (viscous, N·m·s/rad) and \c frictionloss (Coulomb, N·m); default 0.
   - the display name, which reports give the arm: the custom text \c sovs_display_name; default, the file's name;
-  - the scene placement (m): the custom numeric \c sovs_scene_placement, the translation x y z that carries the
-    paper's scenes, given in the Gen3's base frame, into this arm's workspace (object, start and goal alike, so that
-    the relative motions and the tracking circle, whose axes are the base frame's, are kept exactly); default 0 0 0;
+  - the scene placement: the custom numeric \c sovs_scene_placement, the rigid transform that carries the paper's
+    scenes, given in the Gen3's base frame, into this arm's workspace: x y z (m), a translation, or x y z (m) rx ry
+    rz (deg), the translation after the rotation R = Rz(rz) Ry(ry) Rx(rx); the object, the start, the goal and the
+    tracking circle move as one body, so the relative motions are kept exactly (sovs::study::placedScene()); default
+    none (0 0 0). The custom numeric \c sovs_scene_placement_section_iii, in the same form, places the scenes of
+    Table I (section III: the fixed, tracking and large-rotation scenarios) instead; default, the same as the others;
   - the posture range margin: the custom numeric \c sovs_posture_range_margin, the fraction of each joint's range
     that the initial posture of a run keeps between the joint and either stop when its inverse kinematics offers
     such a posture (sovs::study::placeArm()); default 0, the best conditioned posture wherever its joints are.
@@ -90,7 +93,8 @@ struct VISP_EXPORT vpArmDescription {
   vpColVector viscous_friction;            //!< in [N·m·s/rad], the joints' \c damping.
   vpColVector coulomb_friction;            //!< in [N·m], the joints' \c frictionloss.
   std::string display_name;                //!< The arm's name in reports (fromFile() only).
-  vpColVector scene_placement;             //!< in [m], x y z of the scenes' translation (fromFile() only).
+  vpColVector scene_placement;             //!< x y z [m], rx ry rz [deg] of the scenes' placement (fromFile() only).
+  vpColVector scene_placement_section_iii; //!< The same for Table I's scenes; scene_placement when the file has none.
   double posture_range_margin = 0.;        //!< Fraction of the joint ranges kept from the stops, in [0, 0.5).
   std::vector<std::string> defaults_taken; //!< One sentence per default taken, in the order of the list above.
 

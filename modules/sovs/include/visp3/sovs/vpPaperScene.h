@@ -72,6 +72,12 @@ public:
   double lambda = 0.1;       //!< Radius in [m] of the circle.
   double alpha_deg = 5.;     //!< Swing in [deg] of the first two angles on the circle.
   double beta_deg = 20.;     //!< Swing in [deg] of the third angle on the circle.
+  /*!
+    The placement of the scene: the frame in which the paper gives its poses (the paper's base frame \f$p\f$) in the
+    base frame, \f${^b}{\bf M}_p\f$; the identity unless placed() moved the scene. The circle (30)-(31) is the
+    paper's in \f$p\f$.
+  */
+  vpHomogeneousMatrix bMp;
 
   /*!
     The scene of section III: the marker of side 0.2 m at tableI_bMo(), the camera from tableI_bMc0() to
@@ -87,7 +93,19 @@ public:
   */
   static vpPaperScene tableII(const vpCameraParameters &camera, double side);
 
-  //! Desired camera pose in the base frame at time \e t ([s]): bMcd0, or trackingPose() for a tracking scene.
+  /*!
+    The scene moved rigidly by \e M: the object, the start and the desired pose premultiplied by \e M, and
+    \f${^b}{\bf M}_p\f$ = \e M bMp, so that the circle (30)-(31) turns and moves with the rest. Every relative pose
+    (\f${^c}{\bf M}_o\f$ at the start and at every desired pose, \f${^{c^*}}{\bf M}_c\f$ at the start, the twist
+    and acceleration of desiredCameraMotion(), desiredObjectTranslation()) is the unmoved scene's: they are products
+    in which \e M and its inverse meet.
+    \exception vpException::badValue : \e M not a rigid transform (a non-finite entry, a rotation part more than
+    1e-9 from orthonormal with determinant 1, or a last row other than 0 0 0 1).
+  */
+  vpPaperScene placed(const vpHomogeneousMatrix &M) const;
+
+  //! Desired camera pose in the base frame at time \e t ([s]): bMcd0, or trackingPose() for a tracking scene, in the
+  //! frame \f$p\f$ of bMp.
   vpHomogeneousMatrix bMcd(double t) const;
   /*!
     The twist \e v_star of \f$c^*\f$ in \f$c^*\f$ at time \e t ([s]) and its classical acceleration \e a_star, for

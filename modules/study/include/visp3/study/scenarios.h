@@ -4,6 +4,7 @@
 #define sovs_scenarios_h
 
 #include <string>
+#include <vector>
 
 #include <visp3/core/vpHomogeneousMatrix.h>
 #include <visp3/robot_mujoco/vpArmDescription.h>
@@ -34,10 +35,20 @@ vpHomogeneousMatrix largeRotationStart(double angle_deg);
 Scene makeScene(const std::string &scenario);
 
 /*!
-  The scene of a scenario placed in the arm's workspace: makeScene() with the object, the start and the desired pose
-  translated by Options::scene_placement (the arm description's \c sovs_scene_placement). A translation keeps the
-  relative motions of Tables I and II, and the tracking circle (30)-(31), whose axes are the base frame's, exactly; with
-  no placement the scene is makeScene()'s, unchanged.
+  The rigid transform of a scene placement (Options::scene_placement): x y z in [m], a translation, or x y z in [m]
+  and rx ry rz in [deg], the translation after the rotation R = Rz(rz) Ry(ry) Rx(rx) (the paper's convention,
+  vpPaperScene::pose()).
+  \exception vpException::dimensionError : neither 3 nor 6 values.
+  \exception vpException::badValue : a value not finite.
+*/
+vpHomogeneousMatrix scenePlacement(const std::vector<double> &placement);
+
+/*!
+  The scene of a scenario placed in the arm's workspace: makeScene() moved by scenePlacement() of
+  Options::scene_placement (the arm description's \c sovs_scene_placement) with vpPaperScene::placed(). The object,
+  the start, the desired pose and the tracking circle (30)-(31) move as one rigid body, so the relative motions of
+  Tables I and II and of the circle are kept; with no placement (all values 0) the scene is makeScene()'s, unchanged.
+  \exception vpException::dimensionError, vpException::badValue : as scenePlacement().
 */
 Scene placedScene(const std::string &scenario, const Options &options);
 

@@ -61,7 +61,8 @@ struct Options {
   unsigned int arm_joints = 7;          //!< the plant's number of arm joints
   //! The plant's description, when --robot or --model named it: its model file, then each default taken
   std::vector<std::string> arm_record;
-  std::vector<double> scene_placement = {0., 0., 0.}; //!< in [m]: the arm's translation of the scenes (placedScene())
+  std::vector<double> scene_placement = {0., 0., 0.}; //!< x y z [m] (rx ry rz [deg]): the scenes' placement
+  std::vector<double> scene_placement_section_iii;    //!< Table I's scenes' placement; empty: scene_placement
   double mass_scale = 1.;                             //!< controller model mass / plant mass
   double friction_scale = 1.;                         //!< controller model friction / plant friction
   double servo_rate = 20.;                            //!< in [Hz]: measurement and visual control law
