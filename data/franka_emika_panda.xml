@@ -13,9 +13,11 @@
   </option>
 
   <custom>
-    <!-- Translation x y z (m) of the study's scenes, which the paper gives in the Gen3's base frame, into this arm's
-         workspace (see the .md, Choices). -->
+    <!-- Placement of the study's scenes, which the paper gives in the Gen3's base frame, into this arm's workspace:
+         Table II's (section IV) translated by x y z (m); Table I's (section III) turned by 180 deg about x, so that
+         its camera looks down, then translated (x y z in m, rx ry rz in deg; see the .md, Choices). -->
     <numeric name="sovs_scene_placement" data="0 0.1 -0.2"/>
+    <numeric name="sovs_scene_placement_section_iii" data="0.45 0.35 1.5 180 0 0"/>
     <numeric name="sovs_posture_range_margin" data="0.1"/>
     <!-- The site of the camera optical frame. -->
     <text name="sovs_camera_site" data="camera_optical"/>

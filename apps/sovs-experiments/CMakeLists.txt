@@ -224,6 +224,12 @@ if(BUILD_TESTS)
                    ${PROJECT_SOURCE_DIR}/data/universal_robots_ur5e.xml ${CMAKE_CURRENT_BINARY_DIR}/near-singular)
   set_tests_properties(sovs-experiments-near-singular PROPERTIES LABELS app TIMEOUT 300 FAIL_REGULAR_EXPRESSION "FAIL")
 
+  # The Panda's section III placement: its fixed-scene PBVS runs converge, with the translation alone they do not.
+  add_test(NAME sovs-experiments-panda-placement
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test/check_panda_placement.sh $<TARGET_FILE:sovs-experiments>
+                   ${PROJECT_SOURCE_DIR}/data/franka_emika_panda.xml ${CMAKE_CURRENT_BINARY_DIR}/panda-placement)
+  set_tests_properties(sovs-experiments-panda-placement PROPERTIES LABELS app TIMEOUT 300 FAIL_REGULAR_EXPRESSION "FAIL")
+
   # A shard's manifest records the arm and its model file only when --robot names the plant.
   add_test(NAME sovs-experiments-manifest-arm
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test/check_manifest_arm.sh $<TARGET_FILE:sovs-experiments>
