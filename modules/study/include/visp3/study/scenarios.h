@@ -45,9 +45,11 @@ vpHomogeneousMatrix scenePlacement(const std::vector<double> &placement);
 
 /*!
   The scene of a scenario placed in the arm's workspace: makeScene() moved by scenePlacement() of
-  Options::scene_placement (the arm description's \c sovs_scene_placement) with vpPaperScene::placed(). The object,
-  the start, the desired pose and the tracking circle (30)-(31) move as one rigid body, so the relative motions of
-  Tables I and II and of the circle are kept; with no placement (all values 0) the scene is makeScene()'s, unchanged.
+  Options::scene_placement (the arm description's \c sovs_scene_placement), or for a scene of Table I (every scenario
+  but real-L1 and real-L2) of Options::scene_placement_section_iii when it is not empty (the description's
+  \c sovs_scene_placement_section_iii), with vpPaperScene::placed(). The object, the start, the desired pose and the
+  tracking circle (30)-(31) move as one rigid body, so the relative motions of Tables I and II and of the circle are
+  kept; with no placement (all values 0) the scene is makeScene()'s, unchanged.
   \exception vpException::dimensionError, vpException::badValue : as scenePlacement().
 */
 Scene placedScene(const std::string &scenario, const Options &options);
