@@ -42,7 +42,9 @@ void bindDescription(py::module_ &m)
       .def_readonly("defaults_taken", &D::defaults_taken, "One sentence per default that fromFile() took.")
       .def_readonly("display_name", &D::display_name, "The arm's name in reports (fromFile() only).")
       .def_readonly("scene_placement", &D::scene_placement,
-                    "m: x y z of the study's scene translation (fromFile() only)")
+                    "x y z (m), rx ry rz (deg, R = Rz Ry Rx) of the study's scene placement (fromFile() only)")
+      .def_readonly("scene_placement_section_iii", &D::scene_placement_section_iii,
+                    "The same for the scenes of Table I; scene_placement when the file has none")
       .def("nq", &D::nq)
       .def("velocityLimits", &D::velocityLimits, arg("set"), "The set nominal, hard or none (rad/s).")
       .def_static("gen3", &D::gen3, "The Kinova Gen3's names in dataPath(), without reading its file.")

@@ -129,9 +129,11 @@ def test_the_arm_is_chosen_at_construction():
     assert panda.options.model_file.endswith("franka_emika_panda.xml")
     assert panda.options.camera_site == sovs.ArmDescription.named("panda").camera_site
     obs, info = panda.reset(seed=1)
-    # At the scene's start, the scene placed in the Panda's workspace by the translation of its data file.
-    P = np.eye(4)
-    P[:3, 3] = sovs.ArmDescription.named("panda").scene_placement
+    # At the scene's start, the scene placed in the Panda's workspace by the rigid transform of its data file that
+    # places the scenes of Table I (a translation and a half turn about x).
+    placement = sovs.ArmDescription.named("panda").scene_placement_section_iii
+    assert len(placement) == 6 and placement[3] != 0.0
+    P = np.asarray(sovs.PaperScene.pose(*placement))
     np.testing.assert_allclose(info["bMc"], P @ sovs.PaperScene.tableI_bMc0(), atol=1e-8)
     e0 = np.linalg.norm(obs[:6])
     for _ in range(10):
