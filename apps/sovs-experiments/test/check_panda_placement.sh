@@ -3,7 +3,8 @@
 # The Panda's section III placement (a half turn about x, then a translation; data/franka_emika_panda.md) lets its
 # noise-free PBVS runs of fixed-L1 and fixed-L2 converge with ok = 1 and no limit reached; the file with the
 # translation alone, as its section IV scenes have, does not (a joint stop or the speed limit is reached). A placement
-# numeric with a value not finite is refused, the message naming the file, the numeric and the value.
+# numeric with a value not finite is refused, the message naming the file, the numeric and the value. The report
+# states both placements with the plant.
 # Usage: check_panda_placement.sh <sovs-experiments> <Panda model> <work dir>
 exe=$1 model=$2 dir=$3
 . "$(dirname "$0")/check_common.sh"
@@ -17,6 +18,8 @@ okRows() {
 "$exe" --robot "$model" --scenario fixed-L1,fixed-L2 --noise 0 --no-plots --quiet --out "$dir/placed" \
   >"$dir/stdout" 2>"$dir/stderr" || fail "sovs-experiments exited with $?: $(cat "$dir/stderr")"
 [ "$(okRows "$dir/placed/metrics.csv")" = "8 8" ] || fail "placed: $(okRows "$dir/placed/metrics.csv") ok: $(cat "$dir/placed/metrics.csv")"
+grep -qF "scenes placed by (0, 0.1, -0.2) m, (0, 0, 0) deg, those of Table I by (0.45, 0.35, 1.5) m, (180, 0, 0) deg" \
+  "$dir/placed/report.md" || fail "the report does not state the placements: $(grep '^Plant' "$dir/placed/report.md")"
 grep -v 'sovs_scene_placement_section_iii' "$model" >"$dir/translated.xml" || fail "cannot copy $model"
 "$exe" --robot "$dir/translated.xml" --scenario fixed-L1,fixed-L2 --noise 0 --no-plots --quiet --out "$dir/translated" \
   >"$dir/stdout1" 2>"$dir/stderr1" || fail "sovs-experiments exited with $?: $(cat "$dir/stderr1")"

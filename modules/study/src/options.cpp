@@ -437,6 +437,14 @@ void resolveArm(Options &o, bool model_given, bool site_given, bool limits_given
   o.scene_placement_section_iii.assign(arm.scene_placement_section_iii.data,
                                        arm.scene_placement_section_iii.data + arm.scene_placement_section_iii.size());
   o.posture_range_margin = arm.posture_range_margin;
+  // The placement of the scenes in the arm's workspace, as the report states the plant.
+  auto placement = [](const vpColVector &p) {
+    std::ostringstream s;
+    s << "(" << p[0] << ", " << p[1] << ", " << p[2] << ") m, (" << p[3] << ", " << p[4] << ", " << p[5] << ") deg";
+    return s.str();
+  };
+  o.arm_record.push_back("scenes placed by " + placement(arm.scene_placement) + ", those of Table I by " +
+                         placement(arm.scene_placement_section_iii));
 }
 
 // What involves several options, once they are all read.
