@@ -10,11 +10,12 @@ and time series as NumPy arrays.
 """
 import os
 
-from ._sovs._study import Metrics, Options, RunLog, RunResult, RunSpec, metricsHeader, metricsRow, plan  # noqa: F401
+from ._sovs._study import (Metrics, Options, RunLog, RunResult, RunSpec, constraintsHeader,  # noqa: F401
+                           constraintsRow, metricsHeader, metricsRow, plan)
 from ._sovs._study import run as _run
 
-__all__ = ["Metrics", "Options", "RunLog", "RunResult", "RunSpec", "metricsHeader", "metricsRow", "plan", "run",
-           "time_series"]
+__all__ = ["Metrics", "Options", "RunLog", "RunResult", "RunSpec", "constraintsHeader", "constraintsRow",
+           "metricsHeader", "metricsRow", "plan", "run", "time_series"]
 
 
 def run(spec, options):

@@ -4,6 +4,7 @@
 #include <atomic>
 
 #include <visp3/robot_mujoco/vpArmDescription.h>
+#include <visp3/study/constraints.h>
 #include <visp3/study/options.h>
 #include <visp3/study/output.h>
 #include <visp3/study/runLog.h>
@@ -82,6 +83,10 @@ void bindSpec(py::module_ &s)
   SOVS_OPTION(fo_form);
   SOVS_OPTION(limits_aware);
   SOVS_OPTION(ik_candidates);
+  SOVS_OPTION(limits_mode);
+  SOVS_OPTION(visibility_margin);
+  SOVS_OPTION(scene_placement);
+  SOVS_OPTION(scene_placement_section_iii);
 #undef SOVS_OPTION
 }
 
@@ -109,6 +114,12 @@ void bindResult(py::module_ &s)
   SOVS_METRIC(tau_peak_ratio);
   SOVS_METRIC(sigma_min_J);
   SOVS_METRIC(scaled_steps);
+  SOVS_METRIC(active_steps);
+  SOVS_METRIC(relaxed_steps);
+  SOVS_METRIC(fallback_steps);
+  SOVS_METRIC(start_image_margin_px);
+  SOVS_METRIC(min_image_margin_px);
+  SOVS_METRIC(final_image_margin_px);
   SOVS_METRIC(ok);
   SOVS_METRIC(note);
 #undef SOVS_METRIC
@@ -158,5 +169,8 @@ void bindStudy(py::module_ &m)
       "Makes one run (the GIL released): writes its CSV into options.out_dir, which must exist, and returns it.");
   s.def("metricsHeader", &metricsHeader, arg("sweep_name") = "", "The header line of metrics.csv.");
   s.def("metricsRow", &metricsRow, arg("result"), "The run's row of metrics.csv, as sovs-experiments prints it.");
+  s.def("constraintsHeader", &constraintsHeader, "The header line of constraints.csv (--limits-mode).");
+  s.def("constraintsRow", &constraintsRow, arg("result"), arg("options"),
+        "The run's row of constraints.csv under its options' limits mode, as sovs-experiments prints it.");
 }
 } // namespace sovs::python

@@ -72,3 +72,28 @@ def test_a_run_into_a_missing_folder_makes_it(tmp_path):
     assert (tmp_path / "a" / "b" / result.csv).is_file()
     with raises_visp(E.ioError):
         sovs.study.RunLog(str(tmp_path / "missing.csv"))
+
+
+def test_a_run_with_the_qp_keeps_the_limits_and_the_image_as_sovs_experiments_does(tmp_path):
+    # The noise-free SO-IBVS run with G1, whose corner starts outside section IV's image.
+    args = ["--scenario", "fixed-ibvs", "--feature", "G1", "--noise", "0", "--duration", "3", "--limits-mode", "qp"]
+    spec, options = sovs.study.plan(args + ["--out", str(tmp_path)])[0]
+    assert (options.limits_mode, options.visibility_margin) == ("qp", 20.0)
+    m = sovs.study.run(spec, options).metrics
+    assert m.ok and m.dq_peak_ratio <= 1.0 and m.tau_peak_ratio <= 1.0 and 0 < m.t_conv < 3.0
+    assert m.active_steps > 0 and m.fallback_steps == 0
+    assert m.start_image_margin_px < 0 <= m.final_image_margin_px
+    assert m.min_image_margin_px >= m.start_image_margin_px - 1e-6  # never further out than at the start
+    assert sovs.study.constraintsHeader().startswith("run,limits_mode,active_steps,")
+    row = sovs.study.constraintsRow(sovs.study.run(spec, options), options).split(",")
+    assert row[:2] == [spec.id(), "qp"] and int(row[2]) == m.active_steps
+    # Without the QP the same run asks the joints for more than their speed limits.
+    spec, options = sovs.study.plan(args[:-1] + ["none", "--out", str(tmp_path)])[0]
+    assert sovs.study.run(spec, options).metrics.dq_peak_ratio > 1.0
+
+
+def test_bad_limits_options_are_refused_naming_the_value():
+    with raises_visp(E.badValue, "--limits-mode", "'quadratic'"):
+        sovs.study.plan(["--limits-mode", "quadratic"])
+    with raises_visp(E.badValue, "--visibility-margin", "-1"):
+        sovs.study.plan(["--limits-mode", "qp", "--visibility-margin", "-1"])
