@@ -9,6 +9,8 @@
 #include <cmath>
 #include <string>
 
+#include <Eigen/Eigenvalues>
+
 #include <visp3/core/vpException.h>
 
 namespace
@@ -54,15 +56,25 @@ double checkedPeriod(const vpArmModel &model, double dt)
 }
 } // namespace
 
+//! The smaller Gram matrix of the camera Jacobian, its eigen-decomposition and the damped inverses of its
+//! eigenvalues, sized once.
+struct vpConstrainedVelocityCommand::PseudoInverse {
+  //! Sized for a Gram matrix of \e m x \e m: m = min(nq, 6).
+  explicit PseudoInverse(Eigen::Index m) : gram(Eigen::MatrixXd::Zero(m, m)), eig(m), inv_s2(Eigen::VectorXd::Zero(m))
+  {
+  }
+  Eigen::MatrixXd gram;                               //!< J J^T, or J^T J for fewer than six joints
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig; //!< its eigen-decomposition
+  Eigen::VectorXd inv_s2;                             //!< the damped inverses of its eigenvalues
+};
+
+vpConstrainedVelocityCommand::~vpConstrainedVelocityCommand() = default;
+
 vpConstrainedVelocityCommand::vpConstrainedVelocityCommand(vpArmModel &arm_model, double dt_)
     : model(arm_model), n(static_cast<Eigen::Index>(arm_model.nq())), dt(checkedPeriod(arm_model, dt_)), lambda(1e-4),
-      mapping(arm_model, dt)
+      mapping(arm_model, dt), pinv(new PseudoInverse(std::min<Eigen::Index>(n, 6)))
 {
-  const Eigen::Index m = std::min<Eigen::Index>(n, 6);
-  gram = Eigen::MatrixXd::Zero(m, m);
   Jp = Eigen::MatrixXd::Zero(n, 6);
-  eig = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m);
-  inv_s2 = Eigen::VectorXd::Zero(m);
   dq_ref = ddq_ref = ddq = tau = dq_cmd = dq_out = dq_ref_out = Eigen::VectorXd::Zero(n);
   v_out.setZero();
 }
@@ -117,6 +129,9 @@ void vpConstrainedVelocityCommand::pseudoInverse()
   // J^+ = V diag(s_i / (s_i^2 + l_i^2)) U^T from the eigen-decomposition of the smaller Gram matrix: J J^T (6 x 6)
   // for an arm of 6 joints or more, J^T J (n x n) below, so that no direction outside the range of J is inverted.
   const vpArmModel::Matrix6X &J = model.get_cJc();
+  Eigen::MatrixXd &gram = pinv->gram;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> &eig = pinv->eig;
+  Eigen::VectorXd &inv_s2 = pinv->inv_s2;
   const bool wide = n >= 6;
   if (wide)
     gram.noalias() = J * J.transpose();

@@ -7,10 +7,10 @@
 #ifndef vpConstrainedVelocityCommand_h
 #define vpConstrainedVelocityCommand_h
 
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 
 #include <visp3/core/vpCameraParameters.h>
 #include <visp3/core/vpColVector.h>
@@ -104,6 +104,7 @@ public:
     joint.
   */
   vpConstrainedVelocityCommand(vpArmModel &model, double dt);
+  ~vpConstrainedVelocityCommand(); //!< Frees the workspace of the pseudo-inverse.
   vpConstrainedVelocityCommand(const vpConstrainedVelocityCommand &) = delete;
   vpConstrainedVelocityCommand &operator=(const vpConstrainedVelocityCommand &) = delete;
 
@@ -192,15 +193,16 @@ public:
   void resetCounters() { mapping.resetCounters(); }
 
 private:
+  struct PseudoInverse; // the eigen-decomposition of the Gram matrix, in the source file
   void pseudoInverse();
 
   vpArmModel &model;
   Eigen::Index n;
   double dt, lambda;
   vpConstrainedJointMapping mapping;
-  Eigen::MatrixXd gram, Jp;
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig;
-  Eigen::VectorXd inv_s2, dq_ref, ddq_ref, ddq, tau, dq_cmd, dq_out, dq_ref_out;
+  std::unique_ptr<PseudoInverse> pinv;
+  Eigen::MatrixXd Jp;
+  Eigen::VectorXd dq_ref, ddq_ref, ddq, tau, dq_cmd, dq_out, dq_ref_out;
   vpArmModel::Vector6 v_out;
 };
 
