@@ -21,11 +21,14 @@ okRows() {
 grep -qF "scenes placed by (0, 0.1, -0.2) m, (0, 0, 0) deg, those of Table I by (0.45, 0.35, 1.5) m, (180, 0, 0) deg" \
   "$dir/placed/report.md" || fail "the report does not state the placements: $(grep '^Plant' "$dir/placed/report.md")"
 grep -v 'sovs_scene_placement_section_iii' "$model" >"$dir/translated.xml" || fail "cannot copy $model"
-"$exe" --robot "$dir/translated.xml" --scenario fixed-L1,fixed-L2 --noise 0 --no-plots --quiet --out "$dir/translated" \
+# Each of these runs reaches its first limit within 1.3 s (data/franka_emika_panda.md): 2 s of each show it.
+"$exe" --robot "$dir/translated.xml" --scenario fixed-L1,fixed-L2 --noise 0 --duration 2 --no-plots --quiet \
+  --out "$dir/translated" \
   >"$dir/stdout1" 2>"$dir/stderr1" || fail "sovs-experiments exited with $?: $(cat "$dir/stderr1")"
 set -- $(okRows "$dir/translated/metrics.csv")
 [ "$2" = 8 ] && [ "$1" -lt 8 ] || fail "translated only: $1 of $2 ok"
-grep -q 'joint range\|speed limit' "$dir/translated/metrics.csv" || fail "translated only: no limit reached"
+[ "$(grep -c 'joint range\|speed limit' "$dir/translated/metrics.csv")" = 8 ] ||
+  fail "translated only: not every run reached a limit: $(cat "$dir/translated/metrics.csv")"
 sed 's|<numeric name="sovs_scene_placement_section_iii" data="[^"]*"/>|<numeric name="sovs_scene_placement_section_iii" data="0.45 0.35 1.5 180 nan 0"/>|' \
   "$model" >"$dir/undefined.xml" || fail "cannot copy $model"
 if "$exe" --robot "$dir/undefined.xml" --scenario fixed-L1 --controller SO --edot Lv --noise 0 --duration 0.1 --no-plots \
