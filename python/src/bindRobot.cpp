@@ -20,6 +20,29 @@ namespace sovs::python
 {
 namespace
 {
+// The visibility rows' methods that vpConstrainedJointMapping and vpConstrainedVelocityCommand share, bound on \e c
+// of the Python class \e name: the target's points from an (N, 3) array.
+template <typename C> void bindVisibilityRows(py::class_<C> &c, const std::string &name)
+{
+  c.def("setVisibility", &C::setVisibility, arg("cam"), arg("width"), arg("height"), arg("margin") = 20.0,
+        arg("k0") = 100.0, arg("k1") = 20.0)
+      .def("clearVisibility", &C::clearVisibility)
+      .def(
+          "setObjectPoints",
+          [name](C &self, const vpMatrix &oX) {
+            if (oX.getCols() != 3)
+              throw vpException(vpException::dimensionError,
+                                "%s.setObjectPoints: oX must be an (N, 3) array, got %u columns", name.c_str(),
+                                oX.getCols());
+            std::vector<vpPoint> points;
+            for (unsigned int i = 0; i < oX.getRows(); ++i)
+              points.emplace_back(oX[i][0], oX[i][1], oX[i][2]);
+            self.setObjectPoints(points);
+          },
+          arg("oX"), "The target's points: an (N, 3) array of their coordinates in the object frame (m), copied.")
+      .def("setObjectPose", &C::setObjectPose, arg("fMo"));
+}
+
 void bindVispRobot(py::module_ &m)
 {
   py::class_<vpRobot> r(m, "Robot", "ViSP's vpRobot: its frames and states, and the velocity command.");
@@ -152,23 +175,6 @@ void bindConstrainedJointMapping(py::module_ &m)
       .def("setTorqueRateLimits", &Q::setTorqueRateLimits, arg("dtau_max"))
       .def("setJointLimits", &Q::setJointLimits, arg("q_min"), arg("q_max"), arg("dq_max"))
       .def("setAccelerationLimits", &Q::setAccelerationLimits, arg("ddq_max"))
-      .def("setVisibility", &Q::setVisibility, arg("cam"), arg("width"), arg("height"), arg("margin") = 20.0,
-           arg("k0") = 100.0, arg("k1") = 20.0)
-      .def("clearVisibility", &Q::clearVisibility)
-      .def(
-          "setObjectPoints",
-          [](Q &c, const vpMatrix &oX) {
-            if (oX.getCols() != 3)
-              throw vpException(vpException::dimensionError,
-                                "ConstrainedJointMapping.setObjectPoints: oX must be an (N, 3) array, got %u columns",
-                                oX.getCols());
-            std::vector<vpPoint> points;
-            for (unsigned int i = 0; i < oX.getRows(); ++i)
-              points.emplace_back(oX[i][0], oX[i][1], oX[i][2]);
-            c.setObjectPoints(points);
-          },
-          arg("oX"), "The target's points: an (N, 3) array of their coordinates in the object frame (m), copied.")
-      .def("setObjectPose", &Q::setObjectPose, arg("fMo"))
       .def("setMinimumDepth", &Q::setMinimumDepth, arg("Z_min"))
       .def("setCostWeights", &Q::setCostWeights, arg("epsilon"), arg("w_visibility"), arg("w_hard"))
       .def("setLastTorque", &Q::setLastTorque, arg("tau"))
@@ -199,40 +205,24 @@ void bindConstrainedJointMapping(py::module_ &m)
       .def("getRelaxedSteps", &Q::getRelaxedSteps)
       .def("getFallbackSteps", &Q::getFallbackSteps)
       .def("resetCounters", &Q::resetCounters);
+  bindVisibilityRows(q, "ConstrainedJointMapping");
 }
 
 void bindConstrainedVelocityCommand(py::module_ &m)
 {
   using V = vpConstrainedVelocityCommand;
-  py::class_<V>(m, "ConstrainedVelocityCommand",
-                "The joint velocity command of a velocity interface (vpConstrainedVelocityCommand): dq+ = dq + dt ddq, "
-                "ddq the constrained joint mapping's closest to (J^+ v - dq) / dt within the speed, range and "
-                "acceleration limits and the visibility barrier; no torque rows. Joint vectors in are read without a "
-                "copy; the command out is a new array; state getters are views.")
-      .def(py::init<vpArmModel &, double>(), arg("model"), arg("dt"), py::keep_alive<1, 2>())
+  py::class_<V> command(
+      m, "ConstrainedVelocityCommand",
+      "The joint velocity command of a velocity interface (vpConstrainedVelocityCommand): dq+ = dq + dt ddq, "
+      "ddq the constrained joint mapping's closest to (J^+ v - dq) / dt within the speed, range and "
+      "acceleration limits and the visibility barrier; no torque rows. Joint vectors in are read without a "
+      "copy; the command out is a new array; state getters are views.");
+  command.def(py::init<vpArmModel &, double>(), arg("model"), arg("dt"), py::keep_alive<1, 2>())
       .def("nq", &V::nq)
       .def("getPeriod", &V::getPeriod)
       .def("setDamping", &V::setDamping, arg("lambda_"))
       .def("setJointLimits", &V::setJointLimits, arg("q_min"), arg("q_max"), arg("dq_max"))
       .def("setAccelerationLimits", &V::setAccelerationLimits, arg("ddq_max"))
-      .def("setVisibility", &V::setVisibility, arg("cam"), arg("width"), arg("height"), arg("margin") = 20.0,
-           arg("k0") = 100.0, arg("k1") = 20.0)
-      .def("clearVisibility", &V::clearVisibility)
-      .def(
-          "setObjectPoints",
-          [](V &c, const vpMatrix &oX) {
-            if (oX.getCols() != 3)
-              throw vpException(vpException::dimensionError,
-                                "ConstrainedVelocityCommand.setObjectPoints: oX must be an (N, 3) array, got %u "
-                                "columns",
-                                oX.getCols());
-            std::vector<vpPoint> points;
-            for (unsigned int i = 0; i < oX.getRows(); ++i)
-              points.emplace_back(oX[i][0], oX[i][1], oX[i][2]);
-            c.setObjectPoints(points);
-          },
-          arg("oX"), "The target's points: an (N, 3) array of their coordinates in the object frame (m), copied.")
-      .def("setObjectPose", &V::setObjectPose, arg("fMo"))
       .def("setCostWeights", &V::setCostWeights, arg("epsilon"), arg("w_visibility"), arg("w_hard"))
       .def(
           "compute",
@@ -252,6 +242,7 @@ void bindConstrainedVelocityCommand(py::module_ &m)
       .def("getRelaxedSteps", &V::getRelaxedSteps)
       .def("getFallbackSteps", &V::getFallbackSteps)
       .def("resetCounters", &V::resetCounters);
+  bindVisibilityRows(command, "ConstrainedVelocityCommand");
 }
 } // namespace
 
